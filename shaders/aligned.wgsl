@@ -1,0 +1,14 @@
+// Axis-aligned boxes: the slab test straight in world space (Program 16.2).
+
+fn hit_boxes(r: Ray, best: ptr<function, Hit>) {
+    for (var i = 0u; i < scene.counts.y; i += 1u) {
+        let b = scene.boxes[i];
+        let s = slab_t(r, b.mins, b.maxs);
+        if s.t < 0.0 || s.t >= (*best).t {
+            continue;
+        }
+        let p = r.origin + s.t * r.dir;
+        let uv = box_uv(p, b.mins, b.maxs, s.axis);
+        *best = Hit(s.t, p, slab_normal(s, r.dir), uv, b.material, s.axis, OBJECT_BOX + i32(i), s.inside);
+    }
+}

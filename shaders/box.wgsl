@@ -1,0 +1,52 @@
+// Ray/box intersection in the box's own space: the lecture's slab test.
+
+struct SlabHit {
+    // -1 for a miss.
+    t: f32,
+    // The axis (0, 1, 2) of the slab that gave t.
+    axis: u32,
+    inside: bool,
+}
+
+fn slab_t(r: Ray, mins: vec3f, maxs: vec3f) -> SlabHit {
+    // The lecture's form: where the ray crosses each of the six planes. A zero direction
+    // component divides by zero here and relies on the result being +-inf.
+    let t_mins = (mins - r.origin) / r.dir;
+    let t_maxs = (maxs - r.origin) / r.dir;
+    let t_min = min(t_mins, t_maxs);
+    let t_max = max(t_mins, t_maxs);
+    let t_near = max(max(t_min.x, t_min.y), t_min.z);
+    let t_far = min(min(t_max.x, t_max.y), t_max.z);
+    if t_near >= t_far || t_far < 0.0 {
+        return SlabHit(-1.0, 0u, false);
+    }
+    // A ray that starts inside the box leaves through the far slab.
+    let inside = t_near < 0.0;
+    let t = select(t_near, t_far, inside);
+    let slabs = select(t_min, t_max, vec3<bool>(inside));
+    var axis = 2u;
+    if t == slabs.x {
+        axis = 0u;
+    } else if t == slabs.y {
+        axis = 1u;
+    }
+    return SlabHit(t, axis, inside);
+}
+
+// The face's normal in box space, facing the ray: against the direction along the slab's axis.
+fn slab_normal(s: SlabHit, dir: vec3f) -> vec3f {
+    var n = vec3f(0.0);
+    n[s.axis] = -sign(dir[s.axis]);
+    return n;
+}
+
+// The lecture's per-face texture coordinates, from the box-space point.
+fn box_uv(p: vec3f, mins: vec3f, maxs: vec3f, axis: u32) -> vec2f {
+    let size = maxs - mins;
+    let s = (p - mins) / max(max(size.x, size.y), size.z);
+    switch axis {
+        case 0u: { return s.zy; }
+        case 1u: { return s.zx; }
+        default: { return s.yx; }
+    }
+}

@@ -1,0 +1,19 @@
+// Oriented boxes (Program 16.5): move the ray into box space, run the slab test there, and move
+// the normal back. Both transforms come from the CPU; nothing is inverted per pixel.
+
+fn hit_boxes(r: Ray, best: ptr<function, Hit>) {
+    for (var i = 0u; i < scene.counts.y; i += 1u) {
+        let b = scene.boxes[i];
+        // The direction is not renormalised, so t means the same distance in both spaces.
+        let local = Ray((b.box_from_world * vec4f(r.origin, 1.0)).xyz, (b.box_from_world * vec4f(r.dir, 0.0)).xyz);
+        let s = slab_t(local, b.mins, b.maxs);
+        if s.t < 0.0 || s.t >= (*best).t {
+            continue;
+        }
+        let p_local = local.origin + s.t * local.dir;
+        // Normals go back with the inverse transpose of world_from_box, i.e. box_from_world transposed.
+        let n = normalize((transpose(b.box_from_world) * vec4f(slab_normal(s, local.dir), 0.0)).xyz);
+        let uv = box_uv(p_local, b.mins, b.maxs, s.axis);
+        *best = Hit(s.t, r.origin + s.t * r.dir, n, uv, b.material, s.axis, OBJECT_BOX + i32(i), s.inside);
+    }
+}

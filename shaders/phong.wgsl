@@ -1,0 +1,26 @@
+// ADS (Phong) lighting (Program 16.3): one point light, no attenuation.
+
+// The lighting factor at a hit, which the surface's colour is multiplied by.
+fn lighting(r: Ray, h: Hit) -> vec3f {
+    let m = scene.materials[h.material];
+    // A sky box is not lit: it shows its image as it is.
+    if m.unlit != 0u {
+        return vec3f(1.0);
+    }
+    let light = scene.light;
+    var ads = light.global_ambient + light.ambient * m.ambient;
+    if light_visible(h) {
+        let to_light = normalize(light.position - h.p);
+        let mirrored = reflect(-to_light, h.n);
+        let cos_theta = dot(to_light, h.n);
+        let cos_phi = dot(-r.dir, mirrored);
+        ads += light.diffuse * m.diffuse * max(cos_theta, 0.0);
+        // pow(0, s) is 0 for s > 0; lavapipe gives 0 for pow(0, 0) as well, and s is never 0.
+        ads += light.specular * m.specular * pow(max(cos_phi, 0.0), m.shininess);
+    }
+    return vec3f(ads);
+}
+
+fn shade(r: Ray, h: Hit) -> vec3f {
+    return lighting(r, h) * albedo(h);
+}

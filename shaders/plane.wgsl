@@ -1,0 +1,27 @@
+// A bounded, two-sided plane (Program 16.8's floor): y = 0 in its own space.
+
+fn hit_planes(r: Ray, best: ptr<function, Hit>) {
+    for (var i = 0u; i < scene.counts.z; i += 1u) {
+        let pl = scene.planes[i];
+        let o = (pl.plane_from_world * vec4f(r.origin, 1.0)).xyz;
+        let d = (pl.plane_from_world * vec4f(r.dir, 0.0)).xyz;
+        // A ray parallel to the plane never crosses it.
+        if d.y == 0.0 {
+            continue;
+        }
+        let t = -o.y / d.y;
+        if t <= 0.0 || t >= (*best).t {
+            continue;
+        }
+        let q = o + t * d;
+        if abs(q.x) > 0.5 * pl.width || abs(q.z) > 0.5 * pl.depth {
+            continue;
+        }
+        // Two-sided: the normal faces the side the ray came from.
+        let n_local = vec3f(0.0, -sign(d.y), 0.0);
+        let n = normalize((transpose(pl.plane_from_world) * vec4f(n_local, 0.0)).xyz);
+        let extent = max(pl.width, pl.depth);
+        let uv = vec2f(q.x + 0.5 * pl.width, q.z + 0.5 * pl.depth) / extent;
+        *best = Hit(t, r.origin + t * r.dir, n, uv, pl.material, 0u, OBJECT_PLANE + i32(i), false);
+    }
+}

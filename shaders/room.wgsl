@@ -1,0 +1,29 @@
+// The room, or sky box (Programs 16.7-16.8): a big cube around everything, seen from inside.
+
+fn hit_room(r: Ray, best: ptr<function, Hit>) {
+    if scene.counts.w == 0u {
+        return;
+    }
+    let half = scene.room.half;
+    let s = slab_t(r, vec3f(-half), vec3f(half));
+    // From inside, the ray leaves through the far slab; anything else is not a room hit.
+    if s.t < 0.0 || !s.inside || s.t >= (*best).t {
+        return;
+    }
+    let p = r.origin + s.t * r.dir;
+    // The inward normal, and the face it names: +x -> 0 (the -x wall), -x -> 1, +y -> 2 (floor),
+    // -y -> 3 (ceiling), +z -> 4 (the far wall, in front of the camera), -z -> 5.
+    let n = slab_normal(s, r.dir);
+    let face = 2u * s.axis + select(0u, 1u, n[s.axis] < 0.0);
+    let q = (p + half) / (2.0 * half);
+    var uv: vec2f;
+    switch face {
+        case 0u: { uv = q.zy; }
+        case 1u: { uv = vec2f(1.0 - q.z, q.y); }
+        case 2u: { uv = q.xz; }
+        case 3u: { uv = vec2f(q.x, 1.0 - q.z); }
+        case 4u: { uv = vec2f(1.0 - q.x, q.y); }
+        default: { uv = q.xy; }
+    }
+    *best = Hit(s.t, p, n, uv, scene.room.material, face, OBJECT_ROOM, true);
+}

@@ -1,0 +1,104 @@
+// The scene uniform. Mirrored field for field by `src/scene.rs` (`#[repr(C)]`); a test checks
+// every size and offset against naga's layouter, so the two cannot drift apart.
+
+struct Camera {
+    // A pinhole at the origin of camera space, looking down -z with the image plane at z = -1.
+    world_from_camera: mat4x4f,
+}
+
+struct Light {
+    position: vec3f,
+    ambient: f32,
+    diffuse: f32,
+    specular: f32,
+    global_ambient: f32,
+    _pad: f32,
+}
+
+// How a surface looks. `pattern`: 0 flat colour, 1 texture layer, 2 checkerboard,
+// 3 one texture layer per room face. The weights say what a hit adds to its pixel:
+// base x albedo, plus reflect x (what the mirror ray sees), plus refract x (what the
+// refracted ray sees), all times the lighting.
+struct Material {
+    color: vec3f,
+    texture: i32,
+    ambient: f32,
+    diffuse: f32,
+    specular: f32,
+    shininess: f32,
+    base: f32,
+    reflect: f32,
+    refract: f32,
+    // Refraction ratio n1/n2 when entering; leaving uses its reciprocal.
+    ior_ratio: f32,
+    pattern: u32,
+    unlit: u32,
+    _pad0: u32,
+    _pad1: u32,
+}
+
+struct Sphere {
+    center: vec3f,
+    radius: f32,
+    material: u32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
+}
+
+// A box (cuboid) given by its corners in its own space. For an axis-aligned box that space is world space
+// and the two transforms are the identity.
+struct Cuboid {
+    world_from_box: mat4x4f,
+    box_from_world: mat4x4f,
+    mins: vec3f,
+    material: u32,
+    maxs: vec3f,
+    _pad: u32,
+}
+
+// A rectangle on its own y = 0 plane, |x| <= width/2 and |z| <= depth/2, seen from both sides.
+struct Plane {
+    world_from_plane: mat4x4f,
+    plane_from_world: mat4x4f,
+    width: f32,
+    depth: f32,
+    material: u32,
+    _pad: u32,
+}
+
+// The room (sky box): a cube of half-size `half` around the origin, seen from inside.
+struct Room {
+    half: f32,
+    material: u32,
+    _pad0: u32,
+    _pad1: u32,
+}
+
+// Per-render knobs that are not part of the scene.
+struct Frame {
+    max_depth: u32,
+    threshold: f32,
+    _pad0: u32,
+    _pad1: u32,
+}
+
+const MAX_MATERIALS: u32 = 8u;
+const MAX_SPHERES: u32 = 3u;
+const MAX_BOXES: u32 = 2u;
+const MAX_PLANES: u32 = 2u;
+
+struct Scene {
+    camera: Camera,
+    light: Light,
+    frame: Frame,
+    // How many spheres, boxes and planes are live, and whether the room is (0 or 1).
+    counts: vec4u,
+    room: Room,
+    materials: array<Material, MAX_MATERIALS>,
+    spheres: array<Sphere, MAX_SPHERES>,
+    boxes: array<Cuboid, MAX_BOXES>,
+    planes: array<Plane, MAX_PLANES>,
+}
+
+@group(0) @binding(1) var<uniform> scene: Scene;

@@ -1,0 +1,206 @@
+//! Stage 1: compute basics. The lecture's first compute shader adds two arrays; here it runs on
+//! the same framework device as the ray stages, with the readback the lecture does with
+//! `glGetBufferSubData`.
+
+use std::time::Instant;
+
+use clap::{Arg, Command, value_parser};
+use wgpu::util::DeviceExt;
+
+use crate::error::{Error, Result};
+use crate::gpu::Gpu;
+use crate::shader::{self, Module};
+
+/// The lecture's two input arrays.
+pub const LECTURE_LHS: [i32; 6] = [10, 12, 16, 18, 50, 17];
+pub const LECTURE_RHS: [i32; 6] = [30, 14, 80, 20, 51, 12];
+
+/// Invocations per workgroup; `WORKGROUP` in `add.wgsl`.
+const WORKGROUP: u32 = 64;
+
+/// The shader, validated and compiled once.
+pub struct Adder {
+    pipeline: wgpu::ComputePipeline,
+}
+
+impl Adder {
+    pub fn new(gpu: &Gpu, modules: &[Module]) -> Result<Adder> {
+        let composed = shader::compose("", modules);
+        composed.validate()?;
+        let module = gpu.scoped("the shader did not compile", |d| {
+            d.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some("add"),
+                source: wgpu::ShaderSource::Wgsl(composed.source.into()),
+            })
+        })?;
+        let pipeline = gpu.scoped("the compute pipeline could not be made", |d| {
+            d.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                label: Some("add"),
+                layout: None,
+                module: &module,
+                entry_point: Some("main"),
+                compilation_options: Default::default(),
+                cache: None,
+            })
+        })?;
+        Ok(Adder { pipeline })
+    }
+
+    /// `lhs[i] + rhs[i]` for every i, on the GPU.
+    pub fn add(&self, gpu: &Gpu, lhs: &[i32], rhs: &[i32]) -> Result<Vec<i32>> {
+        if lhs.len() != rhs.len() || lhs.is_empty() {
+            return Err(Error::usage("the arrays must have the same, non-zero length"));
+        }
+        let bytes = (lhs.len() * 4) as u64;
+        let limits = gpu.device.limits();
+        let max = u64::from(limits.max_storage_buffer_binding_size).min(limits.max_buffer_size);
+        if bytes > max {
+            return Err(Error::usage(format!(
+                "--len {} needs {} MiB per array, above this device's {} MiB per buffer; use --len up to {}",
+                lhs.len(),
+                bytes >> 20,
+                max >> 20,
+                max / 4
+            )));
+        }
+        let device = &gpu.device;
+        let input = |label, data: &[i32]| {
+            device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some(label),
+                contents: bytemuck::cast_slice(data),
+                usage: wgpu::BufferUsages::STORAGE,
+            })
+        };
+        let (a, b) = (input("lhs", lhs), input("rhs", rhs));
+        let sum = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("sum"),
+            size: bytes,
+            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+            mapped_at_creation: false,
+        });
+        let readback = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("sum readback"),
+            size: bytes,
+            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let bind_group = gpu.scoped("the buffers could not be bound", |d| {
+            d.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("add"),
+                layout: &self.pipeline.get_bind_group_layout(0),
+                entries: &[
+                    wgpu::BindGroupEntry { binding: 0, resource: a.as_entire_binding() },
+                    wgpu::BindGroupEntry { binding: 1, resource: b.as_entire_binding() },
+                    wgpu::BindGroupEntry { binding: 2, resource: sum.as_entire_binding() },
+                ],
+            })
+        })?;
+        let (x, y) = grid(lhs.len() as u64, WORKGROUP, limits.max_compute_workgroups_per_dimension);
+        let mut encoder = device.create_command_encoder(&Default::default());
+        {
+            let mut pass = encoder.begin_compute_pass(&Default::default());
+            pass.set_pipeline(&self.pipeline);
+            pass.set_bind_group(0, &bind_group, &[]);
+            pass.dispatch_workgroups(x, y, 1);
+        }
+        encoder.copy_buffer_to_buffer(&sum, 0, &readback, 0, bytes);
+        gpu.queue.submit([encoder.finish()]);
+        let (sender, receiver) = std::sync::mpsc::channel();
+        readback.slice(..).map_async(wgpu::MapMode::Read, move |r| {
+            let _ = sender.send(r);
+        });
+        gpu.wait()?;
+        receiver
+            .recv()
+            .map_err(|_| Error::runtime("the readback was dropped"))?
+            .map_err(|e| Error::runtime(format!("could not read the sum back: {e}")))?;
+        let out = bytemuck::cast_slice::<u8, i32>(
+            &readback.slice(..).get_mapped_range().map_err(|e| Error::runtime(format!("could not map the sum: {e}")))?,
+        )
+        .to_vec();
+        gpu.check()?;
+        Ok(out)
+    }
+}
+
+/// Workgroups for `n` items: as many as one row of the grid allows, then more rows.
+pub fn grid(n: u64, per_group: u32, max_per_dimension: u32) -> (u32, u32) {
+    let groups = n.div_ceil(u64::from(per_group));
+    let x = groups.min(u64::from(max_per_dimension)).max(1);
+    (x as u32, groups.div_ceil(x) as u32)
+}
+
+/// Two arrays of `len` values in -1 000 000..1 000 000 from a fixed seed (splitmix64).
+pub fn seeded_arrays(len: usize, seed: u64) -> (Vec<i32>, Vec<i32>) {
+    let mut state = seed;
+    let mut next = || {
+        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) % 2_000_000) as i32 - 1_000_000
+    };
+    let lhs = (0..len).map(|_| next()).collect();
+    let rhs = (0..len).map(|_| next()).collect();
+    (lhs, rhs)
+}
+
+/// What stage 1 prints: the lecture's arrays and their sum, or for `len`, a check of that many
+/// seeded pairs against the CPU.
+pub fn report(gpu: &Gpu, adder: &Adder, len: Option<usize>, seed: u64) -> Result<String> {
+    let Some(len) = len else {
+        let sum = adder.add(gpu, &LECTURE_LHS, &LECTURE_RHS)?;
+        return Ok(format!("  {LECTURE_LHS:?}\n+ {LECTURE_RHS:?}\n= {sum:?}\n"));
+    };
+    let (lhs, rhs) = seeded_arrays(len, seed);
+    let start = Instant::now();
+    let sum = adder.add(gpu, &lhs, &rhs)?;
+    let ms = start.elapsed().as_secs_f64() * 1e3;
+    let wrong = lhs.iter().zip(&rhs).zip(&sum).filter(|((a, b), s)| a.wrapping_add(**b) != **s).count();
+    if wrong > 0 {
+        return Err(Error::runtime(format!("{wrong} of {len} sums differ from the CPU's")));
+    }
+    let (x, y) = grid(len as u64, WORKGROUP, gpu.device.limits().max_compute_workgroups_per_dimension);
+    Ok(format!(
+        "added {len} seeded pairs (seed {seed}) in {x}x{y} workgroups of {WORKGROUP} on {}: all match the CPU ({ms:.1} ms with upload and readback)\n",
+        gpu.describe()
+    ))
+}
+
+/// Stage 1's `main`.
+pub fn run(name: &'static str, modules: &[Module]) -> ! {
+    crate::exit_on_error(name, run_with_args(name, modules, std::env::args_os()))
+}
+
+pub fn run_with_args<I, T>(name: &'static str, modules: &[Module], args: I) -> Result<()>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    let cmd = Command::new(name)
+        .about("raystages stage1: compute basics, adding two arrays on the GPU (the book's Program 16.1)")
+        .arg(
+            Arg::new("len")
+                .long("len")
+                .value_name("N")
+                .help("Add two seeded random arrays of N elements and check the sum against the CPU")
+                .value_parser(value_parser!(u64).range(1..=1 << 30)),
+        )
+        .arg(
+            Arg::new("seed")
+                .long("seed")
+                .value_name("SEED")
+                .help("Seed for --len's arrays")
+                .value_parser(value_parser!(u64))
+                .default_value("1"),
+        );
+    let Some(matches) = crate::cli::matches(cmd, args)? else {
+        return Ok(());
+    };
+    let len = matches.get_one::<u64>("len").map(|n| *n as usize);
+    let seed = *matches.get_one::<u64>("seed").expect("has a default");
+    let gpu = Gpu::headless()?;
+    let adder = Adder::new(&gpu, modules)?;
+    print!("{}", report(&gpu, &adder, len, seed)?);
+    Ok(())
+}

@@ -1,0 +1,207 @@
+//! The command line every ray stage shares. The stage decides which of its knobs appear:
+//! `--scene` where it has several scenes, `--depth` and `--threshold` where it has a ray stack,
+//! `--texture` where its scene is textured.
+
+use std::path::PathBuf;
+
+use clap::{Arg, ArgAction, ArgMatches, Command, value_parser};
+
+use crate::error::{Error, Result};
+use crate::stage::Stage;
+use crate::tracer::DEFAULT_THRESHOLD;
+
+/// The largest `--depth`: a ray tree deeper than this is a mistake, not a wish.
+pub const MAX_DEPTH: u32 = 64;
+/// The largest `--frames` for the window's test hook.
+pub const MAX_FRAMES: u64 = 100_000;
+
+/// What the command line asked for.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Args {
+    pub width: u32,
+    pub height: u32,
+    pub output: Option<PathBuf>,
+    pub headless: bool,
+    pub scene: String,
+    pub depth: u32,
+    pub threshold: f32,
+    pub texture: Option<PathBuf>,
+    /// Test hook: close the window after this many frames.
+    pub frames: Option<u64>,
+    /// Test hook: save the last frame the window showed.
+    pub screenshot: Option<PathBuf>,
+    /// Test hook: resize the window to these sizes, one per frame, before the last frames.
+    pub resize: Vec<(u32, u32)>,
+}
+
+pub fn command(stage: &Stage) -> Command {
+    let mut cmd = Command::new(stage.name)
+        .about(format!("raystages {}: {} (the book's Program {})", stage.name, stage.title, stage.program))
+        .long_about(format!(
+            "raystages {}: {} (the book's Program {}).\n\n\
+             Opens a window showing the ray-traced image: Esc quits, S saves a PNG. \
+             With --headless, or when there is no display, it writes a PNG instead and prints its path.",
+            stage.name, stage.title, stage.program
+        ))
+        .arg(
+            Arg::new("width")
+                .long("width")
+                .value_name("PIXELS")
+                .help("Image width")
+                .value_parser(value_parser!(u32).range(1..))
+                .default_value("512"),
+        )
+        .arg(
+            Arg::new("height")
+                .long("height")
+                .value_name("PIXELS")
+                .help("Image height")
+                .value_parser(value_parser!(u32).range(1..))
+                .default_value("512"),
+        )
+        .arg(
+            Arg::new("output")
+                .long("output")
+                .short('o')
+                .value_name("FILE.png")
+                .help(format!("Where to write the PNG [default: {}]", stage.default_output(stage.scenes[0].name)))
+                .value_parser(value_parser!(PathBuf)),
+        )
+        .arg(
+            Arg::new("headless")
+                .long("headless")
+                .help("Render once and write a PNG, with no window")
+                .action(ArgAction::SetTrue),
+        )
+        .arg(
+            Arg::new("frames")
+                .long("frames")
+                .value_name("N")
+                .help("Close the window after N frames (for tests)")
+                .value_parser(value_parser!(u64).range(1..=MAX_FRAMES))
+                .hide_short_help(true),
+        )
+        .arg(
+            Arg::new("screenshot")
+                .long("screenshot")
+                .value_name("FILE.png")
+                .help("Save the window's last frame here (for tests)")
+                .value_parser(value_parser!(PathBuf))
+                .hide_short_help(true),
+        )
+        .arg(
+            Arg::new("resize")
+                .long("resize")
+                .value_name("WxH")
+                .help("Resize the window to each of these sizes in turn, one per frame (for tests)")
+                .value_parser(parse_size)
+                .action(ArgAction::Append)
+                .hide_short_help(true),
+        );
+    if stage.scenes.len() > 1 {
+        let names: Vec<&'static str> = stage.scenes.iter().map(|s| s.name).collect();
+        let help: Vec<String> = stage.scenes.iter().map(|s| format!("{}: {}", s.name, s.about)).collect();
+        cmd = cmd.arg(
+            Arg::new("scene")
+                .long("scene")
+                .value_name("NAME")
+                .help(format!("Which scene: {}", help.join("; ")))
+                .value_parser(clap::builder::PossibleValuesParser::new(names))
+                .default_value(stage.scenes[0].name),
+        );
+    }
+    if stage.has_stack() {
+        cmd = cmd
+            .arg(
+                Arg::new("depth")
+                    .long("depth")
+                    .value_name("N")
+                    .help(format!(
+                        "Deepest ray of the tree, 1 (primary rays only) to {MAX_DEPTH} [default: the book's for the scene]"
+                    ))
+                    .value_parser(value_parser!(u32).range(1..=i64::from(MAX_DEPTH))),
+            )
+            .arg(
+                Arg::new("threshold")
+                    .long("threshold")
+                    .value_name("WEIGHT")
+                    .help(format!(
+                        "Skip secondary rays whose weight in the pixel is at most this, 0 to 1 [default: {DEFAULT_THRESHOLD:.5}]"
+                    ))
+                    .value_parser(parse_threshold),
+            );
+    }
+    if stage.scenes.iter().any(|s| !(s.build)().textures.is_empty()) {
+        cmd = cmd.arg(
+            Arg::new("texture")
+                .long("texture")
+                .value_name("IMAGE")
+                .help("Use this image (PNG, JPEG, ...) in place of the scene's first texture")
+                .value_parser(value_parser!(PathBuf)),
+        );
+    }
+    cmd
+}
+
+fn parse_threshold(s: &str) -> std::result::Result<f32, String> {
+    let t: f32 = s.parse().map_err(|_| format!("{s:?} is not a number"))?;
+    if (0.0..=1.0).contains(&t) { Ok(t) } else { Err(format!("{s} is outside 0 to 1")) }
+}
+
+fn parse_size(s: &str) -> std::result::Result<(u32, u32), String> {
+    let bad = || format!("{s:?} is not a size like 640x480");
+    let (w, h) = s.split_once('x').ok_or_else(bad)?;
+    Ok((w.parse().map_err(|_| bad())?, h.parse().map_err(|_| bad())?))
+}
+
+/// Parses `args` (the program name first). `--help` and `--version` come back as `Ok(None)`
+/// after printing; a mistake is one line, exit code 2.
+pub fn parse<I, T>(stage: &Stage, args: I) -> Result<Option<Args>>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    Ok(matches(command(stage), args)?.map(|m| args_from(stage, &m)))
+}
+
+/// Runs clap: `Ok(None)` after printing `--help`; a mistake becomes one line, exit code 2.
+pub fn matches<I, T>(command: Command, args: I) -> Result<Option<ArgMatches>>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    match command.try_get_matches_from(args) {
+        Ok(m) => Ok(Some(m)),
+        Err(e) if !e.use_stderr() => {
+            let _ = e.print();
+            Ok(None)
+        }
+        Err(e) => Err(Error::usage(first_line(&e.to_string()))),
+    }
+}
+
+fn args_from(stage: &Stage, m: &ArgMatches) -> Args {
+    let get = |id: &str| m.try_get_one::<PathBuf>(id).ok().flatten().cloned();
+    let scene = m.try_get_one::<String>("scene").ok().flatten().map_or(stage.scenes[0].name, String::as_str);
+    let choice = stage.scene(scene).unwrap_or(&stage.scenes[0]);
+    Args {
+        width: *m.get_one::<u32>("width").expect("has a default"),
+        height: *m.get_one::<u32>("height").expect("has a default"),
+        output: get("output"),
+        headless: m.get_flag("headless"),
+        scene: choice.name.to_string(),
+        depth: m.try_get_one::<u32>("depth").ok().flatten().copied().unwrap_or(choice.depth),
+        threshold: m.try_get_one::<f32>("threshold").ok().flatten().copied().unwrap_or(DEFAULT_THRESHOLD),
+        texture: get("texture"),
+        frames: m.get_one::<u64>("frames").copied(),
+        screenshot: get("screenshot"),
+        resize: m.get_many::<(u32, u32)>("resize").map(|v| v.copied().collect()).unwrap_or_default(),
+    }
+}
+
+/// clap's messages end with usage lines and a pointer to --help; we keep the first line and
+/// say where help is.
+fn first_line(message: &str) -> String {
+    let line = message.lines().next().unwrap_or("invalid arguments").trim();
+    format!("{} (see --help)", line.strip_prefix("error: ").unwrap_or(line))
+}

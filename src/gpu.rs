@@ -1,0 +1,173 @@
+//! The GPU context: instance, adapter, device and queue, headless or for a window.
+//!
+//! It honours `WGPU_BACKEND` (vulkan, gl, metal, dx12; comma-separated), `WGPU_ADAPTER_NAME`
+//! (a substring of the adapter's name) and `WGPU_POWER_PREF` (low or high), and turns every
+//! failure, validation errors included, into an [`Error`] rather than a panic.
+
+use std::sync::{Arc, Mutex};
+
+use crate::error::{Error, Result};
+
+/// How to get an adapter on a machine without a GPU.
+pub const NO_ADAPTER_HINT: &str =
+    "on Linux without a GPU, install a software Vulkan driver: apt-get install mesa-vulkan-drivers";
+
+pub struct Gpu {
+    pub instance: wgpu::Instance,
+    pub adapter: wgpu::Adapter,
+    pub device: wgpu::Device,
+    pub queue: wgpu::Queue,
+    /// Validation errors that no error scope caught; see [`Gpu::check`].
+    uncaptured: Arc<Mutex<Vec<String>>>,
+}
+
+impl Gpu {
+    /// A device with no window.
+    pub fn headless() -> Result<Gpu> {
+        let instance = wgpu::Instance::new(instance_descriptor(None)?);
+        pollster::block_on(Self::with_instance(instance, None))
+    }
+
+    /// A device on `instance` that can present to `surface`, if one is given.
+    pub async fn with_instance(
+        instance: wgpu::Instance,
+        surface: Option<&wgpu::Surface<'_>>,
+    ) -> Result<Gpu> {
+        let adapter = choose_adapter(&instance, surface).await?;
+        // Ask for everything the adapter offers, so that the size checks below are the adapter's.
+        let (device, queue) = adapter
+            .request_device(&wgpu::DeviceDescriptor {
+                label: Some("raystages"),
+                required_features: wgpu::Features::empty(),
+                required_limits: adapter.limits(),
+                experimental_features: wgpu::ExperimentalFeatures::disabled(),
+                memory_hints: wgpu::MemoryHints::Performance,
+                trace: wgpu::Trace::Off,
+            })
+            .await
+            .map_err(|e| Error::runtime(format!("could not open the GPU device: {e}")))?;
+        let uncaptured = Arc::new(Mutex::new(Vec::new()));
+        let sink = Arc::clone(&uncaptured);
+        device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
+            if let Ok(mut errors) = sink.lock() {
+                errors.push(one_line(&e.to_string()));
+            }
+        }));
+        Ok(Gpu {
+            instance,
+            adapter,
+            device,
+            queue,
+            uncaptured,
+        })
+    }
+
+    pub fn info(&self) -> wgpu::AdapterInfo {
+        self.adapter.get_info()
+    }
+
+    /// "llvmpipe (LLVM 15.0.6, 256 bits) (Vulkan)".
+    pub fn describe(&self) -> String {
+        let info = self.info();
+        format!("{} ({:?})", info.name, info.backend)
+    }
+
+    /// The adapter that the committed snapshots were made on: Mesa's lavapipe through Vulkan.
+    pub fn is_reference(&self) -> bool {
+        let info = self.info();
+        info.backend == wgpu::Backend::Vulkan && info.name.contains("llvmpipe")
+    }
+
+    /// Fails with the first validation error that no error scope caught since the last check.
+    pub fn check(&self) -> Result<()> {
+        let mut errors = self.uncaptured.lock().map_err(|_| Error::runtime("GPU error log poisoned"))?;
+        match errors.drain(..).next() {
+            Some(e) => Err(Error::runtime(format!("GPU validation error: {e}"))),
+            None => Ok(()),
+        }
+    }
+
+    /// Runs `create` inside a validation error scope and reports what it caught.
+    pub fn scoped<T>(&self, what: &str, create: impl FnOnce(&wgpu::Device) -> T) -> Result<T> {
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let value = create(&self.device);
+        match pollster::block_on(scope.pop()) {
+            Some(e) => Err(Error::runtime(format!("{what}: {}", one_line(&e.to_string())))),
+            None => Ok(value),
+        }
+    }
+
+    /// Waits for all submitted work.
+    pub fn wait(&self) -> Result<()> {
+        self.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map(|_| ())
+            .map_err(|e| Error::runtime(format!("waiting for the GPU failed: {e}")))
+    }
+}
+
+/// The instance settings, from the environment; `WGPU_BACKEND` is checked here so that a typo
+/// is an error rather than wgpu's silent "no backend".
+pub fn instance_descriptor(
+    display: Option<Box<dyn wgpu::wgt::WgpuHasDisplayHandle>>,
+) -> Result<wgpu::InstanceDescriptor> {
+    let mut desc = match display {
+        Some(d) => wgpu::InstanceDescriptor::new_with_display_handle_from_env(d),
+        None => wgpu::InstanceDescriptor::new_without_display_handle_from_env(),
+    };
+    if let Ok(list) = std::env::var("WGPU_BACKEND") {
+        desc.backends = parse_backends(&list)?;
+    }
+    Ok(desc)
+}
+
+fn parse_backends(list: &str) -> Result<wgpu::Backends> {
+    let mut backends = wgpu::Backends::empty();
+    for name in list.split(',').map(str::trim) {
+        backends |= match name.to_lowercase().as_str() {
+            "vulkan" | "vk" => wgpu::Backends::VULKAN,
+            "gl" | "gles" | "opengl" => wgpu::Backends::GL,
+            "metal" | "mtl" => wgpu::Backends::METAL,
+            "dx12" | "d3d12" => wgpu::Backends::DX12,
+            _ => {
+                return Err(Error::usage(format!(
+                    "WGPU_BACKEND={list:?} names an unknown backend {name:?}; use vulkan, gl, metal or dx12"
+                )));
+            }
+        };
+    }
+    Ok(backends)
+}
+
+async fn choose_adapter(
+    instance: &wgpu::Instance,
+    surface: Option<&wgpu::Surface<'_>>,
+) -> Result<wgpu::Adapter> {
+    if let Ok(wanted) = std::env::var("WGPU_ADAPTER_NAME") {
+        let adapters = instance.enumerate_adapters(wgpu::Backends::all()).await;
+        let names: Vec<String> = adapters.iter().map(|a| a.get_info().name).collect();
+        return adapters
+            .into_iter()
+            .filter(|a| surface.is_none_or(|s| a.is_surface_supported(s)))
+            .find(|a| a.get_info().name.to_lowercase().contains(&wanted.to_lowercase()))
+            .ok_or_else(|| {
+                Error::runtime(format!(
+                    "WGPU_ADAPTER_NAME={wanted:?} matches no adapter (found: {}); unset it or pick one of those",
+                    if names.is_empty() { "none".to_string() } else { names.join(", ") }
+                ))
+            });
+    }
+    instance
+        .request_adapter(&wgpu::RequestAdapterOptions {
+            power_preference: wgpu::PowerPreference::from_env().unwrap_or_default(),
+            compatible_surface: surface,
+            ..Default::default()
+        })
+        .await
+        .map_err(|_| Error::runtime(format!("no GPU adapter found; {NO_ADAPTER_HINT}")))
+}
+
+/// wgpu's messages run over several lines; we print one.
+pub(crate) fn one_line(message: &str) -> String {
+    message.split_whitespace().collect::<Vec<_>>().join(" ")
+}

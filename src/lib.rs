@@ -1,0 +1,134 @@
+//! raystages: GPU ray tracing in compute shaders, stage by stage, after chapter 16 of Gordon &
+//! Clevenger's *Computer Graphics Programming in OpenGL with C++*.
+//!
+//! This crate is the framework that every stage shares: the device ([`gpu`]), shader
+//! composition ([`shader`]), the scene ([`scene`], [`scenes`]), the compute ray tracer
+//! ([`tracer`]), PNG output ([`png`]), the window ([`window`]) and the command line ([`cli`]).
+//! A stage (`stages/stageN.rs`) names its shader modules and its scene, and calls [`run`].
+
+pub mod add;
+pub mod asset_gen;
+pub mod assets;
+pub mod cli;
+pub mod compare;
+pub mod error;
+pub mod gpu;
+pub mod png;
+pub mod scene;
+pub mod scenes;
+pub mod shader;
+pub mod stage;
+pub mod tracer;
+pub mod window;
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+pub use error::{Error, Result};
+pub use gpu::Gpu;
+pub use scene::{Material, Scene};
+pub use stage::{SceneChoice, Stage};
+pub use tracer::{RenderOptions, Rendered, Tracer};
+
+/// A stage's `main`: runs it and exits with 0, 1 (runtime error) or 2 (usage error).
+pub fn run(stage: &Stage) -> ! {
+    exit_on_error(stage.name, run_with_args(stage, std::env::args_os()))
+}
+
+/// Prints an error as one line and exits with its code.
+pub fn exit_on_error(name: &str, result: Result<()>) -> ! {
+    match result {
+        Ok(()) => std::process::exit(0),
+        Err(e) => {
+            eprintln!("{name}: error: {e}");
+            std::process::exit(e.exit_code())
+        }
+    }
+}
+
+/// Runs a stage with these arguments (the program name first).
+pub fn run_with_args<I, T>(stage: &Stage, args: I) -> Result<()>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    quiet_panics(stage.name);
+    let Some(args) = cli::parse(stage, args)? else {
+        return Ok(());
+    };
+    // Refuse a bad output path before any work is done.
+    for path in args.output.iter().chain(&args.screenshot) {
+        png::check_writable(path)?;
+    }
+    if !args.headless {
+        match window::run(stage, &args) {
+            Err(window::WindowError::NoDisplay(why)) => {
+                eprintln!("{}: no display ({why}); writing a PNG instead", stage.name);
+            }
+            Err(window::WindowError::Failed(e)) => return Err(e),
+            Ok(()) => return Ok(()),
+        }
+    }
+    headless(stage, &args)
+}
+
+/// The scene and texture layers that `args` choose.
+pub fn load_scene(stage: &Stage, args: &cli::Args) -> Result<(Scene, Vec<image::RgbaImage>)> {
+    let choice = stage.scene(&args.scene).ok_or_else(|| Error::usage(format!("unknown scene {:?}", args.scene)))?;
+    let scene = (choice.build)();
+    let layers = assets::load_layers(&scene.textures, args.texture.as_deref())?;
+    Ok((scene, layers))
+}
+
+fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
+    let (scene, layers) = load_scene(stage, args)?;
+    let gpu = Gpu::headless()?;
+    let mut tracer = Tracer::new(&gpu, stage.modules, scene, &layers)?;
+    let options = args.render_options();
+    let start = Instant::now();
+    let rendered = tracer.render(&gpu, &options)?;
+    let ms = start.elapsed().as_secs_f64() * 1e3;
+    let path = args.output.clone().unwrap_or_else(|| PathBuf::from(stage.default_output(&args.scene)));
+    png::save(&rendered.image, &path)?;
+    println!(
+        "{}: wrote {} ({}x{}, {} ms on {}, {})",
+        stage.name,
+        path.display(),
+        options.width,
+        options.height,
+        format_args!("{ms:.1}"),
+        gpu.describe(),
+        rays_line(&rendered.rays)
+    );
+    Ok(())
+}
+
+/// "1.00 rays per pixel (max 1)".
+pub fn rays_line(rays: &tracer::RayStats) -> String {
+    format!("{:.2} rays per pixel (max {})", rays.mean(), rays.max)
+}
+
+/// A panic is a bug, but even then the user sees one line, not a backtrace.
+fn quiet_panics(name: &'static str) {
+    std::panic::set_hook(Box::new(move |info| {
+        let what = info
+            .payload()
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| info.payload().downcast_ref::<String>().cloned())
+            .unwrap_or_default();
+        eprintln!("{name}: internal error: {}", gpu::one_line(&what));
+    }));
+}
+
+impl cli::Args {
+    pub fn render_options(&self) -> RenderOptions {
+        RenderOptions {
+            width: self.width,
+            height: self.height,
+            max_depth: self.depth,
+            threshold: self.threshold,
+            ..RenderOptions::default()
+        }
+    }
+}

@@ -1,0 +1,343 @@
+//! The scene: what the stages trace, on the CPU and, mirrored field for field, in WGSL
+//! (`shaders/scene.wgsl`). It holds only what the lecture's scenes use: spheres, boxes, bounded
+//! planes, one room (sky box), one point light and a handful of materials.
+
+use bytemuck::{Pod, Zeroable};
+use glam::{Mat4, UVec4, Vec3};
+
+/// Capacities of the uniform's arrays; the same constants stand in `scene.wgsl`.
+pub const MAX_MATERIALS: usize = 8;
+pub const MAX_SPHERES: usize = 3;
+pub const MAX_BOXES: usize = 2;
+pub const MAX_PLANES: usize = 2;
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct Camera {
+    /// A pinhole at the camera's origin looking down its -z, with the image plane at z = -1.
+    pub world_from_camera: Mat4,
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct Light {
+    pub position: Vec3,
+    pub ambient: f32,
+    pub diffuse: f32,
+    pub specular: f32,
+    /// The scene's global ambient term, added everywhere.
+    pub global_ambient: f32,
+    pub _pad: f32,
+}
+
+/// `pattern` values.
+pub const PATTERN_COLOR: u32 = 0;
+pub const PATTERN_TEXTURE: u32 = 1;
+pub const PATTERN_CHECKER: u32 = 2;
+pub const PATTERN_ROOM_FACES: u32 = 3;
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct Material {
+    pub color: Vec3,
+    /// The texture layer (the first of six for [`PATTERN_ROOM_FACES`]), or -1.
+    pub texture: i32,
+    pub ambient: f32,
+    pub diffuse: f32,
+    pub specular: f32,
+    pub shininess: f32,
+    /// What a hit adds: lighting x (base x albedo + reflect x reflected + refract x refracted).
+    pub base: f32,
+    pub reflect: f32,
+    pub refract: f32,
+    /// n1/n2 going in; coming out uses the reciprocal.
+    pub ior_ratio: f32,
+    pub pattern: u32,
+    /// 1 for the sky box, which shows its image without lighting.
+    pub unlit: u32,
+    pub _pad: [u32; 2],
+}
+
+impl Material {
+    /// The lecture's material: ambient 0.2, diffuse 0.7, specular 1.0, shininess 50.
+    pub fn lecture(color: Vec3) -> Material {
+        Material {
+            color,
+            texture: -1,
+            ambient: 0.2,
+            diffuse: 0.7,
+            specular: 1.0,
+            shininess: 50.0,
+            base: 1.0,
+            reflect: 0.0,
+            refract: 0.0,
+            ior_ratio: 1.0,
+            pattern: PATTERN_COLOR,
+            unlit: 0,
+            _pad: [0; 2],
+        }
+    }
+
+    /// Coloured by texture layer `layer` instead of `color`.
+    pub fn textured(self, layer: i32) -> Material {
+        Material { texture: layer, pattern: PATTERN_TEXTURE, ..self }
+    }
+
+    /// The lecture's 24 x 24 black and white checkerboard.
+    pub fn checker(self) -> Material {
+        Material { pattern: PATTERN_CHECKER, ..self }
+    }
+
+    /// An unlit sky box showing layers `first..first + 6`, one per face.
+    pub fn sky(first: i32) -> Material {
+        Material { texture: first, pattern: PATTERN_ROOM_FACES, unlit: 1, ..Material::lecture(Vec3::ONE) }
+    }
+
+    /// How much of the surface's own colour, the mirror ray and the refracted ray it shows.
+    pub fn weights(self, base: f32, reflect: f32, refract: f32) -> Material {
+        Material { base, reflect, refract, ..self }
+    }
+
+    pub fn ior_ratio(self, ior_ratio: f32) -> Material {
+        Material { ior_ratio, ..self }
+    }
+
+    pub fn diffuse(self, diffuse: f32) -> Material {
+        Material { diffuse, ..self }
+    }
+
+    pub fn shininess(self, shininess: f32) -> Material {
+        Material { shininess, ..self }
+    }
+
+    /// How many secondary rays a hit on this material can spawn (total internal reflection
+    /// folds the refracted ray into the mirror ray, so never more than this).
+    pub fn branching(&self) -> u32 {
+        u32::from(self.reflect != 0.0) + u32::from(self.refract != 0.0)
+    }
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct Sphere {
+    pub center: Vec3,
+    pub radius: f32,
+    pub material: u32,
+    pub _pad: [u32; 3],
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct Cuboid {
+    pub world_from_box: Mat4,
+    pub box_from_world: Mat4,
+    /// Corners in box space.
+    pub mins: Vec3,
+    pub material: u32,
+    pub maxs: Vec3,
+    pub _pad: u32,
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct Plane {
+    pub world_from_plane: Mat4,
+    pub plane_from_world: Mat4,
+    pub width: f32,
+    pub depth: f32,
+    pub material: u32,
+    pub _pad: u32,
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct Room {
+    /// Half the side: the room spans -half..half on every axis.
+    pub half: f32,
+    pub material: u32,
+    pub _pad: [u32; 2],
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct Frame {
+    /// The deepest ray of the tree that is traced (the primary ray is depth 1).
+    pub max_depth: u32,
+    /// Secondary rays whose weight is at most this are not traced.
+    pub threshold: f32,
+    pub _pad: [u32; 2],
+}
+
+/// The uniform buffer's contents: `Scene` in `scene.wgsl`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct SceneUniform {
+    pub camera: Camera,
+    pub light: Light,
+    pub frame: Frame,
+    /// Live spheres, boxes and planes, and 1 if there is a room.
+    pub counts: UVec4,
+    pub room: Room,
+    pub materials: [Material; MAX_MATERIALS],
+    pub spheres: [Sphere; MAX_SPHERES],
+    pub boxes: [Cuboid; MAX_BOXES],
+    pub planes: [Plane; MAX_PLANES],
+}
+
+/// `world_from_object = T(position) Ry Rx Rz`, the lecture's order, with angles in degrees;
+/// returned with its inverse, built from the inverse factors rather than a general inverse.
+pub fn placement(position: Vec3, degrees: Vec3) -> (Mat4, Mat4) {
+    let r = degrees * (std::f32::consts::PI / 180.0);
+    let world_from_object = Mat4::from_translation(position)
+        * Mat4::from_rotation_y(r.y)
+        * Mat4::from_rotation_x(r.x)
+        * Mat4::from_rotation_z(r.z);
+    let object_from_world = Mat4::from_rotation_z(-r.z)
+        * Mat4::from_rotation_x(-r.x)
+        * Mat4::from_rotation_y(-r.y)
+        * Mat4::from_translation(-position);
+    (world_from_object, object_from_world)
+}
+
+/// Copies what fits of `src` into `dst` and says how much that was.
+fn fill<T: Copy>(dst: &mut [T], src: &[T]) -> u32 {
+    let n = src.len().min(dst.len());
+    dst[..n].copy_from_slice(&src[..n]);
+    n as u32
+}
+
+/// A scene as the stages build it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    pub camera: Camera,
+    pub light: Light,
+    pub materials: Vec<Material>,
+    pub spheres: Vec<Sphere>,
+    pub boxes: Vec<Cuboid>,
+    pub planes: Vec<Plane>,
+    pub room: Option<Room>,
+    /// Image files in `assets/`, one texture layer each, in layer order.
+    pub textures: Vec<&'static str>,
+}
+
+impl Scene {
+    /// The lecture's setting, empty: a camera at (0, 0, 5) looking down -z, and the light at
+    /// (-3, 2, 4) with ambient 0.2, diffuse 0.7, specular 1.0 under a global ambient of 0.3.
+    pub fn lecture() -> Scene {
+        Scene {
+            camera: Camera { world_from_camera: Mat4::from_translation(Vec3::new(0.0, 0.0, 5.0)) },
+            light: Light {
+                position: Vec3::new(-3.0, 2.0, 4.0),
+                ambient: 0.2,
+                diffuse: 0.7,
+                specular: 1.0,
+                global_ambient: 0.3,
+                _pad: 0.0,
+            },
+            materials: Vec::new(),
+            spheres: Vec::new(),
+            boxes: Vec::new(),
+            planes: Vec::new(),
+            room: None,
+            textures: Vec::new(),
+        }
+    }
+
+    /// Adds a material and returns its index.
+    pub fn material(&mut self, m: Material) -> u32 {
+        self.materials.push(m);
+        (self.materials.len() - 1) as u32
+    }
+
+    /// Adds an image from `assets/` as a texture layer and returns the layer.
+    pub fn texture(&mut self, file: &'static str) -> i32 {
+        self.textures.push(file);
+        (self.textures.len() - 1) as i32
+    }
+
+    pub fn sphere(&mut self, center: Vec3, radius: f32, material: u32) {
+        self.spheres.push(Sphere { center, radius, material, _pad: [0; 3] });
+    }
+
+    /// A box aligned with the world axes, by its corners.
+    pub fn aabb(&mut self, mins: Vec3, maxs: Vec3, material: u32) {
+        self.boxes.push(Cuboid {
+            world_from_box: Mat4::IDENTITY,
+            box_from_world: Mat4::IDENTITY,
+            mins,
+            material,
+            maxs,
+            _pad: 0,
+        });
+    }
+
+    /// A box with corners `mins`, `maxs` in its own space, rotated by `degrees` and moved to `position`.
+    pub fn oriented_box(&mut self, mins: Vec3, maxs: Vec3, position: Vec3, degrees: Vec3, material: u32) {
+        let (world_from_box, box_from_world) = placement(position, degrees);
+        self.boxes.push(Cuboid { world_from_box, box_from_world, mins, material, maxs, _pad: 0 });
+    }
+
+    /// A width x depth rectangle, rotated by `degrees` and centred at `position`.
+    pub fn plane(&mut self, position: Vec3, degrees: Vec3, width: f32, depth: f32, material: u32) {
+        let (world_from_plane, plane_from_world) = placement(position, degrees);
+        self.planes.push(Plane { world_from_plane, plane_from_world, width, depth, material, _pad: 0 });
+    }
+
+    /// The room around everything, from -half to half on each axis.
+    pub fn room(&mut self, half: f32, material: u32) {
+        self.room = Some(Room { half, material, _pad: [0; 2] });
+    }
+
+    /// The most secondary rays one hit can spawn, over the materials in use.
+    pub fn branching(&self) -> u32 {
+        self.materials.iter().map(Material::branching).max().unwrap_or(0)
+    }
+
+    /// The most rays the depth-first walk of a ray tree `max_depth` deep ever holds pending:
+    /// each pop of a ray adds at most `branching - 1` to the stack, along at most
+    /// `max_depth - 1` levels.
+    pub fn stack_size(&self, max_depth: u32) -> u32 {
+        max_depth.saturating_sub(1) * self.branching().saturating_sub(1) + 1
+    }
+
+    /// Checks the capacities; a stage's scene that breaks them is a bug, caught by the tests.
+    pub fn check(&self) -> Result<(), String> {
+        let over = |what: &str, n: usize, max: usize| {
+            if n > max { Err(format!("the scene has {n} {what}, more than the {max} the uniform holds")) } else { Ok(()) }
+        };
+        over("materials", self.materials.len(), MAX_MATERIALS)?;
+        over("spheres", self.spheres.len(), MAX_SPHERES)?;
+        over("boxes", self.boxes.len(), MAX_BOXES)?;
+        over("planes", self.planes.len(), MAX_PLANES)?;
+        let used = self
+            .spheres
+            .iter()
+            .map(|s| s.material)
+            .chain(self.boxes.iter().map(|b| b.material))
+            .chain(self.planes.iter().map(|p| p.material))
+            .chain(self.room.iter().map(|r| r.material));
+        for m in used {
+            if m as usize >= self.materials.len() {
+                return Err(format!("an object uses material {m}, which the scene does not define"));
+            }
+        }
+        Ok(())
+    }
+
+    /// The uniform for one render. Call [`Scene::check`] first; extra objects are dropped.
+    pub fn uniform(&self, frame: Frame) -> SceneUniform {
+        let mut u = SceneUniform::zeroed();
+        u.camera = self.camera;
+        u.light = self.light;
+        u.frame = frame;
+        let spheres = fill(&mut u.spheres, &self.spheres);
+        let boxes = fill(&mut u.boxes, &self.boxes);
+        let planes = fill(&mut u.planes, &self.planes);
+        fill(&mut u.materials, &self.materials);
+        u.counts = UVec4::new(spheres, boxes, planes, u32::from(self.room.is_some()));
+        if let Some(room) = self.room {
+            u.room = room;
+        }
+        u
+    }
+}

@@ -1,0 +1,51 @@
+//! What a stage is: its shader modules and its scene(s). A stage binary declares one and hands
+//! it to [`crate::run`].
+
+use crate::scene::Scene;
+use crate::shader::Module;
+
+/// One scene a stage can trace.
+#[derive(Clone, Copy, Debug)]
+pub struct SceneChoice {
+    /// The `--scene` name.
+    pub name: &'static str,
+    pub about: &'static str,
+    pub build: fn() -> Scene,
+    /// The maximum ray depth the book uses for it (stage 10's default `--depth`).
+    pub depth: u32,
+}
+
+#[derive(Clone, Copy, Debug)]
+pub struct Stage {
+    /// "stage4": the binary, the default output file and the snapshot's name.
+    pub name: &'static str,
+    /// What the stage adds, in a few words.
+    pub title: &'static str,
+    /// The book program(s) it follows.
+    pub program: &'static str,
+    /// The shader, in order; the framework prepends only computed constants.
+    pub modules: &'static [Module],
+    /// The first is the default.
+    pub scenes: &'static [SceneChoice],
+}
+
+impl Stage {
+    pub fn scene(&self, name: &str) -> Option<&SceneChoice> {
+        self.scenes.iter().find(|s| s.name == name)
+    }
+
+    /// Whether the stage walks a ray tree with a stack, and so has a depth and threshold.
+    pub fn has_stack(&self) -> bool {
+        self.modules.contains(&crate::shader::STACK)
+    }
+
+    /// The file a render is written to by default: `stage4.png`, or `stage10-mirrors.png` for
+    /// a scene other than the first.
+    pub fn default_output(&self, scene: &str) -> String {
+        if self.scenes.first().is_some_and(|s| s.name == scene) {
+            format!("{}.png", self.name)
+        } else {
+            format!("{}-{scene}.png", self.name)
+        }
+    }
+}

@@ -1,0 +1,453 @@
+//! The window: winit shows the compute texture on a full-screen triangle, as the lecture's
+//! display program does.
+//!
+//! Keys: Esc quits, S saves a PNG, R resets the camera, the arrow keys move the light, and
+//! [ / ] change the ray depth where the stage has a stack. Drag with the mouse to orbit and
+//! scroll to zoom. The title shows the size, the ms per frame and the rays per pixel. A frame
+//! is traced only when something changed.
+
+use std::collections::VecDeque;
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Instant;
+
+use glam::{Mat4, Vec3};
+use winit::application::ApplicationHandler;
+use winit::dpi::PhysicalSize;
+use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
+use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
+use winit::keyboard::{Key, NamedKey};
+use winit::window::{Window, WindowId};
+
+use crate::cli::{Args, MAX_DEPTH};
+use crate::error::{Error, Result};
+use crate::gpu::{self, Gpu};
+use crate::shader;
+use crate::stage::Stage;
+use crate::tracer::{RenderOptions, Tracer};
+use crate::{Scene, png};
+
+pub enum WindowError {
+    /// No display to open a window on: the caller writes a PNG instead.
+    NoDisplay(String),
+    Failed(Error),
+}
+
+impl From<Error> for WindowError {
+    fn from(e: Error) -> Self {
+        WindowError::Failed(e)
+    }
+}
+
+/// Opens the stage's window and runs until it is closed.
+pub fn run(stage: &Stage, args: &Args) -> Result<(), WindowError> {
+    let (scene, layers) = crate::load_scene(stage, args)?;
+    let event_loop = EventLoop::new().map_err(|e| WindowError::NoDisplay(gpu::one_line(&e.to_string())))?;
+    event_loop.set_control_flow(ControlFlow::Wait);
+    let mut app = App {
+        stage,
+        args,
+        scene,
+        layers,
+        state: None,
+        error: None,
+        resizes: args.resize.iter().copied().collect(),
+    };
+    event_loop.run_app(&mut app).map_err(|e| Error::runtime(format!("the window's event loop failed: {e}")))?;
+    match app.error {
+        Some(e) => Err(WindowError::Failed(e)),
+        None => Ok(()),
+    }
+}
+
+struct App<'a> {
+    stage: &'a Stage,
+    args: &'a Args,
+    scene: Scene,
+    layers: Vec<image::RgbaImage>,
+    state: Option<State>,
+    error: Option<Error>,
+    /// Test hook: sizes still to resize to.
+    resizes: VecDeque<(u32, u32)>,
+}
+
+/// An orbit around the origin: the lecture's camera is yaw 0, pitch 0 at its distance.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Orbit {
+    yaw: f32,
+    pitch: f32,
+    distance: f32,
+}
+
+impl Orbit {
+    fn world_from_camera(&self) -> Mat4 {
+        Mat4::from_rotation_y(self.yaw) * Mat4::from_rotation_x(self.pitch) * Mat4::from_translation(Vec3::Z * self.distance)
+    }
+}
+
+struct State {
+    window: Arc<Window>,
+    surface: wgpu::Surface<'static>,
+    config: wgpu::SurfaceConfiguration,
+    gpu: Gpu,
+    tracer: Tracer,
+    display: Display,
+    options: RenderOptions,
+    /// The scene as the stage made it, to reset to.
+    home: Scene,
+    orbit: Orbit,
+    home_orbit: Orbit,
+    drag_from: Option<(f64, f64)>,
+    cursor: (f64, f64),
+    dirty: bool,
+    frames: u64,
+    last_frame: Option<wgpu::Texture>,
+}
+
+impl ApplicationHandler for App<'_> {
+    fn resumed(&mut self, event_loop: &ActiveEventLoop) {
+        if self.state.is_some() {
+            return;
+        }
+        match self.open(event_loop) {
+            Ok(state) => {
+                state.window.request_redraw();
+                self.state = Some(state);
+            }
+            Err(e) => self.fail(event_loop, e),
+        }
+    }
+
+    fn window_event(&mut self, event_loop: &ActiveEventLoop, _: WindowId, event: WindowEvent) {
+        let result = self.handle(event_loop, event);
+        if let Err(e) = result {
+            self.fail(event_loop, e);
+        }
+    }
+}
+
+impl App<'_> {
+    fn fail(&mut self, event_loop: &ActiveEventLoop, e: Error) {
+        self.error.get_or_insert(e);
+        event_loop.exit();
+    }
+
+    fn open(&mut self, event_loop: &ActiveEventLoop) -> Result<State> {
+        let attributes = Window::default_attributes()
+            .with_title(self.stage.name)
+            .with_inner_size(PhysicalSize::new(self.args.width, self.args.height));
+        let window = Arc::new(
+            event_loop
+                .create_window(attributes)
+                .map_err(|e| Error::runtime(format!("could not open a window: {e}")))?,
+        );
+        let instance = wgpu::Instance::new(gpu::instance_descriptor(Some(Box::new(event_loop.owned_display_handle())))?);
+        let surface = instance
+            .create_surface(Arc::clone(&window))
+            .map_err(|e| Error::runtime(format!("could not draw into the window: {e}")))?;
+        let gpu = pollster::block_on(Gpu::with_instance(instance, Some(&surface)))?;
+        let caps = surface.get_capabilities(&gpu.adapter);
+        // The image is stored as it is, with no gamma: show it that way, through a format that
+        // is not sRGB-encoded, or it would look brighter than its PNG.
+        let format = caps
+            .formats
+            .iter()
+            .copied()
+            .find(|f| !f.is_srgb())
+            .or_else(|| caps.formats.first().copied())
+            .ok_or_else(|| Error::runtime("the window's surface offers no format"))?;
+        let size = window.inner_size();
+        let mut usage = wgpu::TextureUsages::RENDER_ATTACHMENT;
+        if caps.usages.contains(wgpu::TextureUsages::COPY_SRC) {
+            // For --screenshot, which reads back exactly what was presented.
+            usage |= wgpu::TextureUsages::COPY_SRC;
+        }
+        let config = wgpu::SurfaceConfiguration {
+            usage,
+            format,
+            color_space: wgpu::SurfaceColorSpace::Auto,
+            width: size.width,
+            height: size.height,
+            present_mode: wgpu::PresentMode::AutoVsync,
+            desired_maximum_frame_latency: 2,
+            alpha_mode: wgpu::CompositeAlphaMode::Auto,
+            view_formats: vec![],
+        };
+        if size.width > 0 && size.height > 0 {
+            surface.configure(&gpu.device, &config);
+        }
+        let tracer = Tracer::new(&gpu, self.stage.modules, self.scene.clone(), &self.layers)?;
+        let display = Display::new(&gpu, format)?;
+        let distance = self.scene.camera.world_from_camera.w_axis.truncate().length();
+        let orbit = Orbit { yaw: 0.0, pitch: 0.0, distance };
+        Ok(State {
+            window,
+            surface,
+            config,
+            gpu,
+            tracer,
+            display,
+            options: RenderOptions { width: size.width, height: size.height, ..self.args.render_options() },
+            home: self.scene.clone(),
+            orbit,
+            home_orbit: orbit,
+            drag_from: None,
+            cursor: (0.0, 0.0),
+            dirty: true,
+            frames: 0,
+            last_frame: None,
+        })
+    }
+
+    fn handle(&mut self, event_loop: &ActiveEventLoop, event: WindowEvent) -> Result<()> {
+        let has_stack = self.stage.has_stack();
+        let Some(state) = self.state.as_mut() else {
+            return Ok(());
+        };
+        match event {
+            WindowEvent::CloseRequested => event_loop.exit(),
+            WindowEvent::Resized(size) => state.resize(size),
+            WindowEvent::RedrawRequested => {
+                if state.draw()? {
+                    state.frames += 1;
+                    self.after_frame(event_loop)?;
+                }
+            }
+            WindowEvent::KeyboardInput { event, .. } if event.state == ElementState::Pressed => {
+                let light = &mut state.home.light.position;
+                match event.logical_key.as_ref() {
+                    Key::Named(NamedKey::Escape) => event_loop.exit(),
+                    Key::Character("s" | "S") => {
+                        let path = self
+                            .args
+                            .output
+                            .clone()
+                            .unwrap_or_else(|| PathBuf::from(self.stage.default_output(&self.args.scene)));
+                        png::save(&state.tracer.read_back(&state.gpu)?.image, &path)?;
+                        println!("{}: saved {}", self.stage.name, path.display());
+                    }
+                    Key::Character("r" | "R") => state.orbit = state.home_orbit,
+                    Key::Named(NamedKey::ArrowLeft) => light.x -= 0.5,
+                    Key::Named(NamedKey::ArrowRight) => light.x += 0.5,
+                    Key::Named(NamedKey::ArrowUp) => light.y += 0.5,
+                    Key::Named(NamedKey::ArrowDown) => light.y -= 0.5,
+                    Key::Character("[") if has_stack => state.options.max_depth = (state.options.max_depth - 1).max(1),
+                    Key::Character("]") if has_stack => state.options.max_depth = (state.options.max_depth + 1).min(MAX_DEPTH),
+                    _ => return Ok(()),
+                }
+                state.changed()?;
+            }
+            WindowEvent::MouseInput { state: pressed, button: MouseButton::Left, .. } => {
+                state.drag_from = (pressed == ElementState::Pressed).then_some(state.cursor);
+            }
+            WindowEvent::CursorMoved { position, .. } => {
+                state.cursor = (position.x, position.y);
+                if let Some((x, y)) = state.drag_from {
+                    state.drag_from = Some(state.cursor);
+                    state.orbit.yaw -= ((position.x - x) * 0.01) as f32;
+                    state.orbit.pitch = (state.orbit.pitch - ((position.y - y) * 0.01) as f32).clamp(-1.5, 1.5);
+                    state.changed()?;
+                }
+            }
+            WindowEvent::MouseWheel { delta, .. } => {
+                let lines = match delta {
+                    MouseScrollDelta::LineDelta(_, y) => y,
+                    MouseScrollDelta::PixelDelta(p) => (p.y / 40.0) as f32,
+                };
+                state.orbit.distance = (state.orbit.distance * 0.9f32.powf(lines)).clamp(0.5, 19.0);
+                state.changed()?;
+            }
+            _ => {}
+        }
+        Ok(())
+    }
+
+    /// The test hook: resize, screenshot and close after `--frames`.
+    fn after_frame(&mut self, event_loop: &ActiveEventLoop) -> Result<()> {
+        let Some(state) = self.state.as_mut() else {
+            return Ok(());
+        };
+        let Some(frames) = self.args.frames else {
+            return Ok(());
+        };
+        if let Some((w, h)) = self.resizes.pop_front() {
+            if let Some(size) = state.window.request_inner_size(PhysicalSize::new(w, h)) {
+                state.resize(size);
+            }
+        } else if state.frames >= frames {
+            if let Some(path) = &self.args.screenshot {
+                png::save(&state.screenshot()?, path)?;
+                println!("{}: saved the window's frame {} to {}", self.stage.name, state.frames, path.display());
+            }
+            event_loop.exit();
+            return Ok(());
+        }
+        // Keep drawing, so the count advances even if the window manager ignores a resize.
+        state.dirty = true;
+        state.window.request_redraw();
+        Ok(())
+    }
+}
+
+impl State {
+    fn changed(&mut self) -> Result<()> {
+        let mut scene = self.home.clone();
+        scene.camera.world_from_camera = self.orbit.world_from_camera();
+        self.tracer.set_scene(scene)?;
+        self.dirty = true;
+        self.window.request_redraw();
+        Ok(())
+    }
+
+    fn resize(&mut self, size: PhysicalSize<u32>) {
+        // A minimised window is 0 x 0: nothing to configure or draw until it comes back.
+        if size.width > 0 && size.height > 0 {
+            self.config.width = size.width;
+            self.config.height = size.height;
+            self.surface.configure(&self.gpu.device, &self.config);
+            self.options.width = size.width;
+            self.options.height = size.height;
+            self.dirty = true;
+            self.window.request_redraw();
+        }
+    }
+
+    /// Traces and presents a frame if anything changed; false if nothing was presented.
+    fn draw(&mut self) -> Result<bool> {
+        if !self.dirty || self.config.width == 0 || self.config.height == 0 {
+            return Ok(false);
+        }
+        let frame = match self.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(f) | wgpu::CurrentSurfaceTexture::Suboptimal(f) => f,
+            wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => return Ok(false),
+            wgpu::CurrentSurfaceTexture::Outdated => {
+                self.surface.configure(&self.gpu.device, &self.config);
+                self.window.request_redraw();
+                return Ok(false);
+            }
+            wgpu::CurrentSurfaceTexture::Lost => {
+                self.surface = self
+                    .gpu
+                    .instance
+                    .create_surface(Arc::clone(&self.window))
+                    .map_err(|e| Error::runtime(format!("could not draw into the window again: {e}")))?;
+                self.surface.configure(&self.gpu.device, &self.config);
+                self.window.request_redraw();
+                return Ok(false);
+            }
+            wgpu::CurrentSurfaceTexture::Validation => {
+                return Err(Error::runtime("the window's surface reported a validation error"));
+            }
+        };
+        let start = Instant::now();
+        let mut encoder = self.gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
+        self.tracer.encode(&self.gpu, &mut encoder, &self.options)?;
+        let image = self.tracer.output_view().expect("encode made the target");
+        let view = frame.texture.create_view(&wgpu::TextureViewDescriptor::default());
+        self.display.draw(&self.gpu, &mut encoder, image, &view);
+        self.gpu.queue.submit([encoder.finish()]);
+        self.gpu.wait()?;
+        let ms = start.elapsed().as_secs_f64() * 1e3;
+        let rays = self.tracer.read_rays(&self.gpu)?;
+        self.last_frame = Some(frame.texture.clone());
+        self.gpu.queue.present(frame);
+        self.window.set_title(&format!(
+            "{}x{}  {ms:.1} ms  {}{}",
+            self.options.width,
+            self.options.height,
+            crate::rays_line(&rays),
+            if self.tracer.uses_stack() {
+                format!("  depth {}", self.options.max_depth)
+            } else {
+                String::new()
+            }
+        ));
+        self.dirty = false;
+        Ok(true)
+    }
+
+    /// The last presented frame, read back from the surface where it allows that, or else the
+    /// traced texture it showed.
+    fn screenshot(&self) -> Result<image::RgbaImage> {
+        match &self.last_frame {
+            Some(texture) if self.config.usage.contains(wgpu::TextureUsages::COPY_SRC) => {
+                let mut image = crate::tracer::read_texture(&self.gpu, texture)?;
+                if matches!(self.config.format, wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb) {
+                    for p in image.pixels_mut() {
+                        p.0.swap(0, 2);
+                    }
+                }
+                Ok(image)
+            }
+            _ => Ok(self.tracer.read_back(&self.gpu)?.image),
+        }
+    }
+}
+
+/// The render pipeline that shows the traced texture.
+struct Display {
+    pipeline: wgpu::RenderPipeline,
+    layout: wgpu::BindGroupLayout,
+}
+
+impl Display {
+    fn new(gpu: &Gpu, format: wgpu::TextureFormat) -> Result<Display> {
+        let composed = shader::compose("", &[shader::DISPLAY]);
+        composed.validate()?;
+        let module = gpu.scoped("the display shader did not compile", |d| {
+            d.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some("display"),
+                source: wgpu::ShaderSource::Wgsl(composed.source.into()),
+            })
+        })?;
+        let pipeline = gpu.scoped("the display pipeline could not be made", |d| {
+            d.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some("display"),
+                layout: None,
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some("vs_main"),
+                    compilation_options: Default::default(),
+                    buffers: &[],
+                },
+                primitive: wgpu::PrimitiveState::default(),
+                depth_stencil: None,
+                multisample: wgpu::MultisampleState::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some("fs_main"),
+                    compilation_options: Default::default(),
+                    targets: &[Some(format.into())],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        })?;
+        let layout = pipeline.get_bind_group_layout(0);
+        Ok(Display { pipeline, layout })
+    }
+
+    fn draw(&self, gpu: &Gpu, encoder: &mut wgpu::CommandEncoder, image: &wgpu::TextureView, target: &wgpu::TextureView) {
+        let bind_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("display"),
+            layout: &self.layout,
+            entries: &[wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(image) }],
+        });
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("display"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: target,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::BLACK), store: wgpu::StoreOp::Store },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(0, &bind_group, &[]);
+        pass.draw(0..3, 0..1);
+    }
+}

@@ -1,0 +1,37 @@
+//! Stage 10: many rays (the book's Programs 16.11-16.13).
+//!
+//! Builds on stage 9: `STACK` replaces `REFRACT`. WGSL, like GLSL, has no recursion, so the ray
+//! tree is walked with an explicit stack of pending rays, each with its weight in the pixel,
+//! sized from the scene and `--depth` rather than the book's fixed 100 entries. Rays whose
+//! weight is at most `--threshold` are not traced. The stage prints the rays traced per pixel,
+//! which answers the lecture's last question: how many rays are needed?
+
+use raystages::shader::*;
+use raystages::{SceneChoice, Stage, scenes};
+
+pub const STAGE: Stage = Stage {
+    name: "stage10",
+    title: "many rays: an explicit ray stack",
+    program: "16.11-16.13",
+    modules: &[SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, PLANE, ROOM, WORLD_ROOM, TEXTURE, PHONG, SHADOW, STACK, MAIN],
+    scenes: &[
+        SceneChoice {
+            name: "combined",
+            about: "a glass sphere and an ice box in a cyan room (16.11-16.12)",
+            build: scenes::program_16_12,
+            depth: 4,
+        },
+        SceneChoice { name: "mirrors", about: "the hall of mirrors (16.13)", build: scenes::program_16_13, depth: 14 },
+        SceneChoice {
+            name: "spheres",
+            about: "reflective, refractive, and both, side by side",
+            build: scenes::three_spheres,
+            depth: 6,
+        },
+        SceneChoice { name: "cubes", about: "stars through two clear cubes, 5 rays", build: scenes::two_cubes, depth: 5 },
+    ],
+};
+
+fn main() {
+    raystages::run(&STAGE)
+}

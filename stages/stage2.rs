@@ -1,0 +1,21 @@
+//! Stage 2: plain ray casting (the book's Program 16.2).
+//!
+//! Builds on stage 1's compute dispatch: one invocation per pixel casts a ray from the lecture's
+//! pinhole camera and writes the colour of the closest hit, a sphere (the quadratic) or an
+//! axis-aligned box (the slab test), into a storage texture. The texture is cleared to pink
+//! first, so a pixel the shader never wrote shows; a miss is black.
+
+use raystages::shader::*;
+use raystages::{SceneChoice, Stage, scenes};
+
+pub const STAGE: Stage = Stage {
+    name: "stage2",
+    title: "plain ray casting of a sphere and a box",
+    program: "16.2",
+    modules: &[SCENE, RAY, CAMERA, SPHERE, BOX, ALIGNED, WORLD, COLOR, FLAT, TRACE, MAIN],
+    scenes: &[SceneChoice { name: "lecture", about: "a red sphere and a green box", build: scenes::program_16_2, depth: 1 }],
+};
+
+fn main() {
+    raystages::run(&STAGE)
+}

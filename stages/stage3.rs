@@ -1,0 +1,20 @@
+//! Stage 3: ADS (Phong) lighting (the book's Program 16.3).
+//!
+//! Builds on stage 2: flat colours (`FLAT`) give way to ambient, diffuse and specular lighting
+//! from one point light (`PHONG`). Program 16.3 has no shadow test yet, so every point sees the
+//! light (`UNSHADOWED`, which stage 4 replaces).
+
+use raystages::shader::*;
+use raystages::{SceneChoice, Stage, scenes};
+
+pub const STAGE: Stage = Stage {
+    name: "stage3",
+    title: "ADS (Phong) lighting",
+    program: "16.3",
+    modules: &[SCENE, RAY, CAMERA, SPHERE, BOX, ALIGNED, WORLD, COLOR, PHONG, UNSHADOWED, TRACE, MAIN],
+    scenes: &[SceneChoice { name: "lecture", about: "a red sphere and a green box", build: scenes::program_16_2, depth: 1 }],
+};
+
+fn main() {
+    raystages::run(&STAGE)
+}

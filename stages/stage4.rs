@@ -1,0 +1,20 @@
+//! Stage 4: shadows (the book's Program 16.4).
+//!
+//! Builds on stage 3: `SHADOW` replaces `UNSHADOWED`. A ray from just off the hit point towards
+//! the light finds whether anything is closer than the light; if so, the point gets only the
+//! ambient term.
+
+use raystages::shader::*;
+use raystages::{SceneChoice, Stage, scenes};
+
+pub const STAGE: Stage = Stage {
+    name: "stage4",
+    title: "shadows",
+    program: "16.4",
+    modules: &[SCENE, RAY, CAMERA, SPHERE, BOX, ALIGNED, WORLD, COLOR, PHONG, SHADOW, TRACE, MAIN],
+    scenes: &[SceneChoice { name: "lecture", about: "a red sphere and a green box", build: scenes::program_16_2, depth: 1 }],
+};
+
+fn main() {
+    raystages::run(&STAGE)
+}

@@ -1,0 +1,84 @@
+//! Properties of every render that do not depend on the exact image.
+
+mod common;
+
+use common::{RAY_STAGES, gpu, pink_pixels, render, stages, tracer};
+use raystages::RenderOptions;
+
+/// 301 x 203 is a multiple of neither workgroup side: the partial workgroups at the right and
+/// bottom edges must still write their pixels, and no more.
+#[test]
+fn odd_sizes_leave_no_pixel_unwritten() {
+    for stage in RAY_STAGES {
+        for scene in stage.scenes {
+            let rendered = render(stage, scene.name, 301, 203);
+            assert_eq!(rendered.image.dimensions(), (301, 203));
+            assert_eq!(pink_pixels(&rendered.image), 0, "{} {}: unwritten pixels", stage.name, scene.name);
+            assert!(rendered.image.pixels().all(|p| p[3] == 255), "{} {}: alpha must be 1", stage.name, scene.name);
+            assert_eq!(rendered.rays.pixels, 301 * 203);
+        }
+    }
+}
+
+/// The clear is really pink and really overwritten: a 1 x 1 image is one invocation of an
+/// 8 x 8 workgroup, the other 63 skipped by the bounds check.
+#[test]
+fn a_single_pixel_renders() {
+    let rendered = render(&stages::stage2::STAGE, "lecture", 1, 1);
+    assert_eq!(pink_pixels(&rendered.image), 0);
+    assert_eq!(rendered.rays.total, 1);
+}
+
+/// The book's stack loop miscompiles on Mesa 22.3.6 and turns every mirror black. The hall of
+/// mirrors is all mirrors and cyan walls: a black pixel there means a lost ray.
+#[test]
+fn mirrors_are_not_black() {
+    let image = render(&stages::stage10::STAGE, "mirrors", 256, 256).image;
+    let black = image.pixels().filter(|p| p[0] < 8 && p[1] < 8 && p[2] < 8).count();
+    assert_eq!(black, 0, "{black} black pixels in the hall of mirrors");
+    // And the mirrors show more than their own colour: the small front mirror fills about a
+    // third of the view, and at depth 14 its pixels differ from depth 1's flat base term.
+    let deep = render(&stages::stage10::STAGE, "mirrors", 64, 64).image;
+    let mut shallow_tracer = tracer(&stages::stage10::STAGE, "mirrors");
+    let shallow = shallow_tracer
+        .render(gpu(), &RenderOptions { width: 64, height: 64, max_depth: 1, ..RenderOptions::default() })
+        .expect("renders")
+        .image;
+    let changed = deep.pixels().zip(shallow.pixels()).filter(|(a, b)| a != b).count();
+    assert!(changed > 64 * 64 / 4, "depth 14 should change most pixels against depth 1, changed {changed}");
+}
+
+/// Rays per pixel: stages without secondary rays trace exactly one ray per pixel; the
+/// lecture's two-cube figure needs exactly 5 where a star is seen through both cubes.
+#[test]
+fn ray_counts() {
+    for stage in &RAY_STAGES[..6] {
+        let rays = render(stage, "lecture", 64, 64).rays;
+        assert_eq!((rays.total, rays.max), (64 * 64, 1), "{}", stage.name);
+    }
+    let cubes = render(&stages::stage10::STAGE, "cubes", 128, 128).rays;
+    assert_eq!(cubes.max, 5, "through both cubes a ray is bent 4 times: 5 rays");
+    let mirror = render(&stages::stage8::STAGE, "lecture", 64, 64).rays;
+    assert_eq!(mirror.max, 2, "stage 8 traces at most one reflected ray");
+    let glass = render(&stages::stage9::STAGE, "lecture", 64, 64).rays;
+    assert_eq!(glass.max, 3, "stage 9 traces in and out: 3 rays");
+}
+
+/// Depth bounds the tree, and the cut-off only ever removes rays.
+#[test]
+fn depth_and_threshold_bound_the_rays() {
+    let mut t = tracer(&stages::stage10::STAGE, "combined");
+    let mut rays = |max_depth, threshold| {
+        let options = RenderOptions { width: 96, height: 96, max_depth, threshold, ..RenderOptions::default() };
+        t.render(gpu(), &options).expect("renders").rays
+    };
+    let mut last = 0;
+    for depth in 1..=8 {
+        let r = rays(depth, 0.0);
+        assert!(u64::from(r.max) < 1u64 << depth, "depth {depth}: at most 2^depth - 1 rays, got {}", r.max);
+        assert!(r.total >= last, "a deeper tree never traces fewer rays");
+        last = r.total;
+        assert!(rays(depth, 0.05).total <= r.total, "the cut-off only removes rays");
+    }
+    assert_eq!(rays(1, 0.0).max, 1);
+}
