@@ -53,7 +53,7 @@ impl Adder {
         }
         let bytes = (lhs.len() * 4) as u64;
         let limits = gpu.device.limits();
-        let max = u64::from(limits.max_storage_buffer_binding_size).min(limits.max_buffer_size);
+        let max = limits.max_storage_buffer_binding_size.min(limits.max_buffer_size);
         if bytes > max {
             return Err(Error::usage(format!(
                 "--len {} needs {} MiB per array, above this device's {} MiB per buffer; use --len up to {}",
@@ -89,9 +89,18 @@ impl Adder {
                 label: Some("add"),
                 layout: &self.pipeline.get_bind_group_layout(0),
                 entries: &[
-                    wgpu::BindGroupEntry { binding: 0, resource: a.as_entire_binding() },
-                    wgpu::BindGroupEntry { binding: 1, resource: b.as_entire_binding() },
-                    wgpu::BindGroupEntry { binding: 2, resource: sum.as_entire_binding() },
+                    wgpu::BindGroupEntry {
+                        binding: 0,
+                        resource: a.as_entire_binding(),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 1,
+                        resource: b.as_entire_binding(),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 2,
+                        resource: sum.as_entire_binding(),
+                    },
                 ],
             })
         })?;
@@ -115,7 +124,10 @@ impl Adder {
             .map_err(|_| Error::runtime("the readback was dropped"))?
             .map_err(|e| Error::runtime(format!("could not read the sum back: {e}")))?;
         let out = bytemuck::cast_slice::<u8, i32>(
-            &readback.slice(..).get_mapped_range().map_err(|e| Error::runtime(format!("could not map the sum: {e}")))?,
+            &readback
+                .slice(..)
+                .get_mapped_range()
+                .map_err(|e| Error::runtime(format!("could not map the sum: {e}")))?,
         )
         .to_vec();
         gpu.check()?;
@@ -156,11 +168,20 @@ pub fn report(gpu: &Gpu, adder: &Adder, len: Option<usize>, seed: u64) -> Result
     let start = Instant::now();
     let sum = adder.add(gpu, &lhs, &rhs)?;
     let ms = start.elapsed().as_secs_f64() * 1e3;
-    let wrong = lhs.iter().zip(&rhs).zip(&sum).filter(|((a, b), s)| a.wrapping_add(**b) != **s).count();
+    let wrong = lhs
+        .iter()
+        .zip(&rhs)
+        .zip(&sum)
+        .filter(|((a, b), s)| a.wrapping_add(**b) != **s)
+        .count();
     if wrong > 0 {
         return Err(Error::runtime(format!("{wrong} of {len} sums differ from the CPU's")));
     }
-    let (x, y) = grid(len as u64, WORKGROUP, gpu.device.limits().max_compute_workgroups_per_dimension);
+    let (x, y) = grid(
+        len as u64,
+        WORKGROUP,
+        gpu.device.limits().max_compute_workgroups_per_dimension,
+    );
     Ok(format!(
         "added {len} seeded pairs (seed {seed}) in {x}x{y} workgroups of {WORKGROUP} on {}: all match the CPU ({ms:.1} ms with upload and readback)\n",
         gpu.describe()

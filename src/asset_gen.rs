@@ -228,10 +228,7 @@ fn ice() -> RgbaImage {
 fn cracks(u: f32, v: f32) -> f32 {
     const PX: f32 = 1.0 / SIZE as f32;
     let mut strength: f32 = 0.0;
-    for (i, (freq, width, weight)) in [(3, 2.2, 0.85), (7, 1.4, 0.6), (16, 0.9, 0.4)]
-        .into_iter()
-        .enumerate()
-    {
+    for (i, (freq, width, weight)) in [(3, 2.2, 0.85), (7, 1.4, 0.6), (16, 0.9, 0.4)].into_iter().enumerate() {
         let n = |u: f32, v: f32| tiled(u, v, freq, 2, 23 + i as u64);
         let (n0, nx, ny) = (n(u, v), n(u + PX, v), n(u, v + PX));
         // |n| over its slope estimates the distance in pixels to the zero line.
@@ -247,9 +244,7 @@ fn cracks(u: f32, v: f32) -> f32 {
 
 /// Night sky: a faint nebula on near-black blue, with seeded stars of varied brightness.
 fn stars() -> RgbaImage {
-    let mut sky: Vec<Rgb> = (0..SIZE * SIZE)
-        .map(|i| nebula(i % SIZE, i / SIZE))
-        .collect();
+    let mut sky: Vec<Rgb> = (0..SIZE * SIZE).map(|i| nebula(i % SIZE, i / SIZE)).collect();
     let mut rng = Rng(41);
     for bright in (0..700).map(|i| i < 14) {
         let (x, y) = (rng.next_f32() * SIZE as f32, rng.next_f32() * SIZE as f32);
@@ -284,8 +279,7 @@ fn splat(sky: &mut [Rgb], cx: f32, cy: f32, radius: f32, colour: Rgb) {
             let (ox, oy) = (px as f32 + 0.5 - cx, py as f32 + 0.5 - cy);
             let q = 1.0 + (ox * ox + oy * oy) / (radius * radius);
             let w = 1.0 / (q * q);
-            let i =
-                (py.rem_euclid(SIZE as i32) * SIZE as i32 + px.rem_euclid(SIZE as i32)) as usize;
+            let i = (py.rem_euclid(SIZE as i32) * SIZE as i32 + px.rem_euclid(SIZE as i32)) as usize;
             sky[i] = std::array::from_fn(|c| sky[i][c] + w * colour[c]);
         }
     }
@@ -451,9 +445,9 @@ mod tests {
         let means: Vec<[f64; 3]> = assets[4..]
             .iter()
             .map(|(_, img)| {
-                let sum = img.pixels().fold([0.0; 3], |s, p| {
-                    std::array::from_fn(|c| s[c] + f64::from(p[c]))
-                });
+                let sum = img
+                    .pixels()
+                    .fold([0.0; 3], |s, p| std::array::from_fn(|c| s[c] + f64::from(p[c])));
                 sum.map(|s| s / f64::from(SIZE * SIZE))
             })
             .collect();

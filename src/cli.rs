@@ -36,7 +36,10 @@ pub struct Args {
 
 pub fn command(stage: &Stage) -> Command {
     let mut cmd = Command::new(stage.name)
-        .about(format!("raystages {}: {} (the book's Program {})", stage.name, stage.title, stage.program))
+        .about(format!(
+            "raystages {}: {} (the book's Program {})",
+            stage.name, stage.title, stage.program
+        ))
         .long_about(format!(
             "raystages {}: {} (the book's Program {}).\n\n\
              Opens a window showing the ray-traced image: Esc quits, S saves a PNG. \
@@ -48,6 +51,7 @@ pub fn command(stage: &Stage) -> Command {
                 .long("width")
                 .value_name("PIXELS")
                 .help("Image width")
+                .allow_negative_numbers(true)
                 .value_parser(value_parser!(u32).range(1..))
                 .default_value("512"),
         )
@@ -56,6 +60,7 @@ pub fn command(stage: &Stage) -> Command {
                 .long("height")
                 .value_name("PIXELS")
                 .help("Image height")
+                .allow_negative_numbers(true)
                 .value_parser(value_parser!(u32).range(1..))
                 .default_value("512"),
         )
@@ -64,7 +69,10 @@ pub fn command(stage: &Stage) -> Command {
                 .long("output")
                 .short('o')
                 .value_name("FILE.png")
-                .help(format!("Where to write the PNG [default: {}]", stage.default_output(stage.scenes[0].name)))
+                .help(format!(
+                    "Where to write the PNG [default: {}]",
+                    stage.default_output(stage.scenes[0].name)
+                ))
                 .value_parser(value_parser!(PathBuf)),
         )
         .arg(
@@ -100,7 +108,11 @@ pub fn command(stage: &Stage) -> Command {
         );
     if stage.scenes.len() > 1 {
         let names: Vec<&'static str> = stage.scenes.iter().map(|s| s.name).collect();
-        let help: Vec<String> = stage.scenes.iter().map(|s| format!("{}: {}", s.name, s.about)).collect();
+        let help: Vec<String> = stage
+            .scenes
+            .iter()
+            .map(|s| format!("{}: {}", s.name, s.about))
+            .collect();
         cmd = cmd.arg(
             Arg::new("scene")
                 .long("scene")
@@ -145,7 +157,11 @@ pub fn command(stage: &Stage) -> Command {
 
 fn parse_threshold(s: &str) -> std::result::Result<f32, String> {
     let t: f32 = s.parse().map_err(|_| format!("{s:?} is not a number"))?;
-    if (0.0..=1.0).contains(&t) { Ok(t) } else { Err(format!("{s} is outside 0 to 1")) }
+    if (0.0..=1.0).contains(&t) {
+        Ok(t)
+    } else {
+        Err(format!("{s} is outside 0 to 1"))
+    }
 }
 
 fn parse_size(s: &str) -> std::result::Result<(u32, u32), String> {
@@ -182,7 +198,11 @@ where
 
 fn args_from(stage: &Stage, m: &ArgMatches) -> Args {
     let get = |id: &str| m.try_get_one::<PathBuf>(id).ok().flatten().cloned();
-    let scene = m.try_get_one::<String>("scene").ok().flatten().map_or(stage.scenes[0].name, String::as_str);
+    let scene = m
+        .try_get_one::<String>("scene")
+        .ok()
+        .flatten()
+        .map_or(stage.scenes[0].name, String::as_str);
     let choice = stage.scene(scene).unwrap_or(&stage.scenes[0]);
     Args {
         width: *m.get_one::<u32>("width").expect("has a default"),
@@ -190,12 +210,25 @@ fn args_from(stage: &Stage, m: &ArgMatches) -> Args {
         output: get("output"),
         headless: m.get_flag("headless"),
         scene: choice.name.to_string(),
-        depth: m.try_get_one::<u32>("depth").ok().flatten().copied().unwrap_or(choice.depth),
-        threshold: m.try_get_one::<f32>("threshold").ok().flatten().copied().unwrap_or(DEFAULT_THRESHOLD),
+        depth: m
+            .try_get_one::<u32>("depth")
+            .ok()
+            .flatten()
+            .copied()
+            .unwrap_or(choice.depth),
+        threshold: m
+            .try_get_one::<f32>("threshold")
+            .ok()
+            .flatten()
+            .copied()
+            .unwrap_or(DEFAULT_THRESHOLD),
         texture: get("texture"),
         frames: m.get_one::<u64>("frames").copied(),
         screenshot: get("screenshot"),
-        resize: m.get_many::<(u32, u32)>("resize").map(|v| v.copied().collect()).unwrap_or_default(),
+        resize: m
+            .get_many::<(u32, u32)>("resize")
+            .map(|v| v.copied().collect())
+            .unwrap_or_default(),
     }
 }
 

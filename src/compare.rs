@@ -18,7 +18,11 @@ pub struct Difference {
 
 /// Compares two images of the same size.
 pub fn compare(reference: &RgbaImage, test: &RgbaImage) -> Difference {
-    assert_eq!(reference.dimensions(), test.dimensions(), "compared images must have the same size");
+    assert_eq!(
+        reference.dimensions(),
+        test.dimensions(),
+        "compared images must have the same size"
+    );
     let (w, h) = reference.dimensions();
     let rgb = |img: &RgbaImage| img.pixels().flat_map(|p| [p[0], p[1], p[2]]).collect::<Vec<u8>>();
     let errors = nv_flip::flip(
@@ -39,5 +43,10 @@ pub fn compare(reference: &RgbaImage, test: &RgbaImage) -> Difference {
         max_channel = max_channel.max(d);
         pixels_differing += usize::from(d > 0);
     }
-    Difference { flip_mean, max_channel, pixels_differing, error_map }
+    Difference {
+        flip_mean,
+        max_channel,
+        pixels_differing,
+        error_map,
+    }
 }

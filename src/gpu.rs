@@ -29,10 +29,7 @@ impl Gpu {
     }
 
     /// A device on `instance` that can present to `surface`, if one is given.
-    pub async fn with_instance(
-        instance: wgpu::Instance,
-        surface: Option<&wgpu::Surface<'_>>,
-    ) -> Result<Gpu> {
+    pub async fn with_instance(instance: wgpu::Instance, surface: Option<&wgpu::Surface<'_>>) -> Result<Gpu> {
         let adapter = choose_adapter(&instance, surface).await?;
         // Ask for everything the adapter offers, so that the size checks below are the adapter's.
         let (device, queue) = adapter
@@ -80,7 +77,10 @@ impl Gpu {
 
     /// Fails with the first validation error that no error scope caught since the last check.
     pub fn check(&self) -> Result<()> {
-        let mut errors = self.uncaptured.lock().map_err(|_| Error::runtime("GPU error log poisoned"))?;
+        let mut errors = self
+            .uncaptured
+            .lock()
+            .map_err(|_| Error::runtime("GPU error log poisoned"))?;
         match errors.drain(..).next() {
             Some(e) => Err(Error::runtime(format!("GPU validation error: {e}"))),
             None => Ok(()),
@@ -139,10 +139,7 @@ fn parse_backends(list: &str) -> Result<wgpu::Backends> {
     Ok(backends)
 }
 
-async fn choose_adapter(
-    instance: &wgpu::Instance,
-    surface: Option<&wgpu::Surface<'_>>,
-) -> Result<wgpu::Adapter> {
+async fn choose_adapter(instance: &wgpu::Instance, surface: Option<&wgpu::Surface<'_>>) -> Result<wgpu::Adapter> {
     if let Ok(wanted) = std::env::var("WGPU_ADAPTER_NAME") {
         let adapters = instance.enumerate_adapters(wgpu::Backends::all()).await;
         let names: Vec<String> = adapters.iter().map(|a| a.get_info().name).collect();
@@ -153,7 +150,11 @@ async fn choose_adapter(
             .ok_or_else(|| {
                 Error::runtime(format!(
                     "WGPU_ADAPTER_NAME={wanted:?} matches no adapter (found: {}); unset it or pick one of those",
-                    if names.is_empty() { "none".to_string() } else { names.join(", ") }
+                    if names.is_empty() {
+                        "none".to_string()
+                    } else {
+                        names.join(", ")
+                    }
                 ))
             });
     }

@@ -74,7 +74,9 @@ where
 
 /// The scene and texture layers that `args` choose.
 pub fn load_scene(stage: &Stage, args: &cli::Args) -> Result<(Scene, Vec<image::RgbaImage>)> {
-    let choice = stage.scene(&args.scene).ok_or_else(|| Error::usage(format!("unknown scene {:?}", args.scene)))?;
+    let choice = stage
+        .scene(&args.scene)
+        .ok_or_else(|| Error::usage(format!("unknown scene {:?}", args.scene)))?;
     let scene = (choice.build)();
     let layers = assets::load_layers(&scene.textures, args.texture.as_deref())?;
     Ok((scene, layers))
@@ -88,7 +90,10 @@ fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
     let start = Instant::now();
     let rendered = tracer.render(&gpu, &options)?;
     let ms = start.elapsed().as_secs_f64() * 1e3;
-    let path = args.output.clone().unwrap_or_else(|| PathBuf::from(stage.default_output(&args.scene)));
+    let path = args
+        .output
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(stage.default_output(&args.scene)));
     png::save(&rendered.image, &path)?;
     println!(
         "{}: wrote {} ({}x{}, {} ms on {}, {})",

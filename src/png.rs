@@ -39,7 +39,9 @@ pub fn save(image: &RgbaImage, path: &Path) -> Result<()> {
 pub fn check_writable(path: &Path) -> Result<()> {
     let shown = path.display();
     if path.extension().is_none_or(|e| !e.eq_ignore_ascii_case("png")) {
-        return Err(Error::usage(format!("--output {shown}: the file name must end in .png")));
+        return Err(Error::usage(format!(
+            "--output {shown}: the file name must end in .png"
+        )));
     }
     let parent = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p,
@@ -53,7 +55,9 @@ pub fn check_writable(path: &Path) -> Result<()> {
     }
     if let Ok(meta) = std::fs::metadata(path) {
         if meta.is_dir() {
-            return Err(Error::usage(format!("--output {shown} is a folder; give a file name ending in .png")));
+            return Err(Error::usage(format!(
+                "--output {shown} is a folder; give a file name ending in .png"
+            )));
         }
         if meta.permissions().readonly() {
             return Err(Error::usage(format!(

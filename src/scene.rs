@@ -80,22 +80,39 @@ impl Material {
 
     /// Coloured by texture layer `layer` instead of `color`.
     pub fn textured(self, layer: i32) -> Material {
-        Material { texture: layer, pattern: PATTERN_TEXTURE, ..self }
+        Material {
+            texture: layer,
+            pattern: PATTERN_TEXTURE,
+            ..self
+        }
     }
 
     /// The lecture's 24 x 24 black and white checkerboard.
     pub fn checker(self) -> Material {
-        Material { pattern: PATTERN_CHECKER, ..self }
+        Material {
+            pattern: PATTERN_CHECKER,
+            ..self
+        }
     }
 
     /// An unlit sky box showing layers `first..first + 6`, one per face.
     pub fn sky(first: i32) -> Material {
-        Material { texture: first, pattern: PATTERN_ROOM_FACES, unlit: 1, ..Material::lecture(Vec3::ONE) }
+        Material {
+            texture: first,
+            pattern: PATTERN_ROOM_FACES,
+            unlit: 1,
+            ..Material::lecture(Vec3::ONE)
+        }
     }
 
     /// How much of the surface's own colour, the mirror ray and the refracted ray it shows.
     pub fn weights(self, base: f32, reflect: f32, refract: f32) -> Material {
-        Material { base, reflect, refract, ..self }
+        Material {
+            base,
+            reflect,
+            refract,
+            ..self
+        }
     }
 
     pub fn ior_ratio(self, ior_ratio: f32) -> Material {
@@ -225,7 +242,9 @@ impl Scene {
     /// (-3, 2, 4) with ambient 0.2, diffuse 0.7, specular 1.0 under a global ambient of 0.3.
     pub fn lecture() -> Scene {
         Scene {
-            camera: Camera { world_from_camera: Mat4::from_translation(Vec3::new(0.0, 0.0, 5.0)) },
+            camera: Camera {
+                world_from_camera: Mat4::from_translation(Vec3::new(0.0, 0.0, 5.0)),
+            },
             light: Light {
                 position: Vec3::new(-3.0, 2.0, 4.0),
                 ambient: 0.2,
@@ -256,7 +275,12 @@ impl Scene {
     }
 
     pub fn sphere(&mut self, center: Vec3, radius: f32, material: u32) {
-        self.spheres.push(Sphere { center, radius, material, _pad: [0; 3] });
+        self.spheres.push(Sphere {
+            center,
+            radius,
+            material,
+            _pad: [0; 3],
+        });
     }
 
     /// A box aligned with the world axes, by its corners.
@@ -274,18 +298,36 @@ impl Scene {
     /// A box with corners `mins`, `maxs` in its own space, rotated by `degrees` and moved to `position`.
     pub fn oriented_box(&mut self, mins: Vec3, maxs: Vec3, position: Vec3, degrees: Vec3, material: u32) {
         let (world_from_box, box_from_world) = placement(position, degrees);
-        self.boxes.push(Cuboid { world_from_box, box_from_world, mins, material, maxs, _pad: 0 });
+        self.boxes.push(Cuboid {
+            world_from_box,
+            box_from_world,
+            mins,
+            material,
+            maxs,
+            _pad: 0,
+        });
     }
 
     /// A width x depth rectangle, rotated by `degrees` and centred at `position`.
     pub fn plane(&mut self, position: Vec3, degrees: Vec3, width: f32, depth: f32, material: u32) {
         let (world_from_plane, plane_from_world) = placement(position, degrees);
-        self.planes.push(Plane { world_from_plane, plane_from_world, width, depth, material, _pad: 0 });
+        self.planes.push(Plane {
+            world_from_plane,
+            plane_from_world,
+            width,
+            depth,
+            material,
+            _pad: 0,
+        });
     }
 
     /// The room around everything, from -half to half on each axis.
     pub fn room(&mut self, half: f32, material: u32) {
-        self.room = Some(Room { half, material, _pad: [0; 2] });
+        self.room = Some(Room {
+            half,
+            material,
+            _pad: [0; 2],
+        });
     }
 
     /// The most secondary rays one hit can spawn, over the materials in use.
@@ -303,7 +345,13 @@ impl Scene {
     /// Checks the capacities; a stage's scene that breaks them is a bug, caught by the tests.
     pub fn check(&self) -> Result<(), String> {
         let over = |what: &str, n: usize, max: usize| {
-            if n > max { Err(format!("the scene has {n} {what}, more than the {max} the uniform holds")) } else { Ok(()) }
+            if n > max {
+                Err(format!(
+                    "the scene has {n} {what}, more than the {max} the uniform holds"
+                ))
+            } else {
+                Ok(())
+            }
         };
         over("materials", self.materials.len(), MAX_MATERIALS)?;
         over("spheres", self.spheres.len(), MAX_SPHERES)?;

@@ -13,8 +13,14 @@ const CYAN: Vec3 = vec3(0.25, 1.0, 1.0);
 
 /// The six sky-box images, in the layer order of the room's faces: face 0 (the -x wall) shows
 /// the -x image, 1 the +x, 2 (floor) the -y, 3 (ceiling) the +y, 4 (in front) the -z, 5 the +z.
-pub const SKY_FACES: [&str; 6] =
-    ["sky_neg_x.png", "sky_pos_x.png", "sky_neg_y.png", "sky_pos_y.png", "sky_neg_z.png", "sky_pos_z.png"];
+pub const SKY_FACES: [&str; 6] = [
+    "sky_neg_x.png",
+    "sky_pos_x.png",
+    "sky_neg_y.png",
+    "sky_pos_y.png",
+    "sky_neg_z.png",
+    "sky_pos_z.png",
+];
 
 /// Program 16.2: a red sphere and a green axis-aligned box. Stages 3 and 4 light and shadow
 /// the same scene; flat shading ignores the materials' lighting terms.
@@ -155,7 +161,11 @@ pub fn program_16_13() -> Scene {
     s.light.position = vec3(-2.0, 2.0, 3.0);
     s.light.ambient = 0.4;
     let red = s.material(Material::lecture(RED));
-    let mirror = s.material(Material::lecture(Vec3::ONE).shininess(100.0).weights(1.5 * 0.1, 1.5 * 0.9, 0.0));
+    let mirror = s.material(
+        Material::lecture(Vec3::ONE)
+            .shininess(100.0)
+            .weights(1.5 * 0.1, 1.5 * 0.9, 0.0),
+    );
     let room = s.material(Material::lecture(CYAN));
     s.sphere(vec3(0.0, -0.33, 3.3), 0.25, red);
     s.plane(vec3(0.0, 0.0, 3.8), vec3(90.0, -1.0, 0.0), 4.0, 4.0, mirror);
@@ -185,11 +195,29 @@ pub fn three_spheres() -> Scene {
 pub fn two_cubes() -> Scene {
     let mut s = Scene::lecture();
     let stars = s.texture("stars.png");
-    let sky = s.material(Material { unlit: 1, ..Material::lecture(Vec3::ONE).textured(stars) });
+    let sky = s.material(Material {
+        unlit: 1,
+        ..Material::lecture(Vec3::ONE).textured(stars)
+    });
     let tint = vec3(0.3, 0.5, 1.0);
-    let clear = s.material(Material { unlit: 1, ..Material::lecture(tint).weights(0.06, 0.0, 0.9).ior_ratio(0.66667) });
-    s.oriented_box(Vec3::splat(-0.6), Vec3::splat(0.6), vec3(0.5, 0.25, 2.0), vec3(15.0, 30.0, 0.0), clear);
-    s.oriented_box(Vec3::splat(-1.3), Vec3::splat(1.3), vec3(-1.5, -0.5, -1.0), vec3(-20.0, -25.0, 10.0), clear);
+    let clear = s.material(Material {
+        unlit: 1,
+        ..Material::lecture(tint).weights(0.06, 0.0, 0.9).ior_ratio(0.66667)
+    });
+    s.oriented_box(
+        Vec3::splat(-0.6),
+        Vec3::splat(0.6),
+        vec3(0.5, 0.25, 2.0),
+        vec3(15.0, 30.0, 0.0),
+        clear,
+    );
+    s.oriented_box(
+        Vec3::splat(-1.3),
+        Vec3::splat(1.3),
+        vec3(-1.5, -0.5, -1.0),
+        vec3(-20.0, -25.0, 10.0),
+        clear,
+    );
     s.room(20.0, sky);
     s
 }

@@ -122,19 +122,16 @@ impl Composed {
                 e.emit_to_string(&self.source)
             ))
         })?;
-        let info = naga::valid::Validator::new(
-            naga::valid::ValidationFlags::all(),
-            naga::valid::Capabilities::empty(),
-        )
-        .validate(&module)
-        .map_err(|e| {
-            let at = e.location(&self.source).map(|l| self.locate(l.line_number));
-            Error::runtime(format!(
-                "WGSL validation error at {}: {}",
-                at.unwrap_or_default(),
-                e.emit_to_string(&self.source)
-            ))
-        })?;
+        let info = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
+            .validate(&module)
+            .map_err(|e| {
+                let at = e.location(&self.source).map(|l| self.locate(l.line_number));
+                Error::runtime(format!(
+                    "WGSL validation error at {}: {}",
+                    at.unwrap_or_default(),
+                    e.emit_to_string(&self.source)
+                ))
+            })?;
         Ok((module, info))
     }
 }

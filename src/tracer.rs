@@ -33,7 +33,13 @@ pub struct RenderOptions {
 
 impl Default for RenderOptions {
     fn default() -> Self {
-        RenderOptions { width: 512, height: 512, max_depth: 4, threshold: DEFAULT_THRESHOLD, workgroup: [8, 8] }
+        RenderOptions {
+            width: 512,
+            height: 512,
+            max_depth: 4,
+            threshold: DEFAULT_THRESHOLD,
+            workgroup: [8, 8],
+        }
     }
 }
 
@@ -219,7 +225,11 @@ impl Tracer {
 
     /// The stack entries a render with `options` needs (1 for stages without a stack).
     pub fn stack_size(&self, options: &RenderOptions) -> u32 {
-        if self.uses_stack { self.scene.stack_size(options.max_depth) } else { 1 }
+        if self.uses_stack {
+            self.scene.stack_size(options.max_depth)
+        } else {
+            1
+        }
     }
 
     /// Checks a size against the device's limits before anything is allocated.
@@ -227,7 +237,9 @@ impl Tracer {
         let limits = gpu.device.limits();
         let max = limits.max_texture_dimension_2d;
         if width == 0 || height == 0 {
-            return Err(Error::usage(format!("the image size {width}x{height} is empty; give a width and height of at least 1")));
+            return Err(Error::usage(format!(
+                "the image size {width}x{height} is empty; give a width and height of at least 1"
+            )));
         }
         if width > max || height > max {
             return Err(Error::usage(format!(
@@ -246,7 +258,10 @@ impl Tracer {
     }
 
     fn pipeline(&mut self, gpu: &Gpu, options: &RenderOptions) -> Result<&wgpu::ComputePipeline> {
-        let key = PipelineKey { stack_size: self.stack_size(options), workgroup: options.workgroup };
+        let key = PipelineKey {
+            stack_size: self.stack_size(options),
+            workgroup: options.workgroup,
+        };
         if !self.pipelines.contains_key(&key) {
             if !self.shaders.contains_key(&key.stack_size) {
                 let composed = compose(self.modules, key.stack_size);
@@ -270,7 +285,10 @@ impl Tracer {
                     layout: Some(layout),
                     module,
                     entry_point: Some("main"),
-                    compilation_options: wgpu::PipelineCompilationOptions { constants: &constants, ..Default::default() },
+                    compilation_options: wgpu::PipelineCompilationOptions {
+                        constants: &constants,
+                        ..Default::default()
+                    },
                     cache: None,
                 })
             })?;
@@ -280,14 +298,22 @@ impl Tracer {
     }
 
     fn ensure_target(&mut self, gpu: &Gpu, width: u32, height: u32) -> Result<()> {
-        if self.target.as_ref().is_some_and(|t| (t.width, t.height) == (width, height)) {
+        if self
+            .target
+            .as_ref()
+            .is_some_and(|t| (t.width, t.height) == (width, height))
+        {
             return Ok(());
         }
         Self::check_size(gpu, width, height)?;
         let device = &gpu.device;
         let texture = device.create_texture(&wgpu::TextureDescriptor {
             label: Some("ray traced image"),
-            size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+            size: wgpu::Extent3d {
+                width,
+                height,
+                depth_or_array_layers: 1,
+            },
             mip_level_count: 1,
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
@@ -311,25 +337,55 @@ impl Tracer {
             label: Some("tracer"),
             layout: &self.bind_layout,
             entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&view) },
-                wgpu::BindGroupEntry { binding: 1, resource: self.uniform.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::TextureView(&self.textures) },
-                wgpu::BindGroupEntry { binding: 3, resource: wgpu::BindingResource::Sampler(&self.sampler) },
-                wgpu::BindGroupEntry { binding: 4, resource: self.stats.as_entire_binding() },
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: wgpu::BindingResource::TextureView(&view),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: self.uniform.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: wgpu::BindingResource::TextureView(&self.textures),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 3,
+                    resource: wgpu::BindingResource::Sampler(&self.sampler),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 4,
+                    resource: self.stats.as_entire_binding(),
+                },
             ],
         });
-        self.target = Some(Target { width, height, view, texture, readback, bind_group });
+        self.target = Some(Target {
+            width,
+            height,
+            view,
+            texture,
+            readback,
+            bind_group,
+        });
         Ok(())
     }
 
     /// Records the pink clear and the ray-tracing dispatch into `encoder`.
     pub fn encode(&mut self, gpu: &Gpu, encoder: &mut wgpu::CommandEncoder, options: &RenderOptions) -> Result<()> {
         self.ensure_target(gpu, options.width, options.height)?;
-        let frame = Frame { max_depth: options.max_depth, threshold: options.threshold, _pad: [0; 2] };
-        gpu.queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(&self.scene.uniform(frame)));
+        let frame = Frame {
+            max_depth: options.max_depth,
+            threshold: options.threshold,
+            _pad: [0; 2],
+        };
+        gpu.queue
+            .write_buffer(&self.uniform, 0, bytemuck::bytes_of(&self.scene.uniform(frame)));
         let [wx, wy] = options.workgroup;
         self.pipeline(gpu, options)?;
-        let pipeline = &self.pipelines[&PipelineKey { stack_size: self.stack_size(options), workgroup: options.workgroup }];
+        let pipeline = &self.pipelines[&PipelineKey {
+            stack_size: self.stack_size(options),
+            workgroup: options.workgroup,
+        }];
         let target = self.target.as_ref().expect("ensure_target made it");
         encoder.clear_buffer(&self.stats, 0, None);
         let [r, g, b, a] = PINK.map(|c| f64::from(c) / 255.0);
@@ -339,14 +395,20 @@ impl Tracer {
                 view: &target.view,
                 depth_slice: None,
                 resolve_target: None,
-                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }), store: wgpu::StoreOp::Store },
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
+                    store: wgpu::StoreOp::Store,
+                },
             })],
             depth_stencil_attachment: None,
             timestamp_writes: None,
             occlusion_query_set: None,
             multiview_mask: None,
         });
-        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("ray trace"), timestamp_writes: None });
+        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+            label: Some("ray trace"),
+            timestamp_writes: None,
+        });
         pass.set_pipeline(pipeline);
         pass.set_bind_group(0, &target.bind_group, &[]);
         // Round up to whole workgroups; the shader skips the invocations past the edge.
@@ -356,7 +418,9 @@ impl Tracer {
 
     /// Traces the image and waits for the device: the render time, without the readback.
     pub fn dispatch(&mut self, gpu: &Gpu, options: &RenderOptions) -> Result<()> {
-        let mut encoder = gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("render") });
+        let mut encoder = gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("render") });
         self.encode(gpu, &mut encoder, options)?;
         gpu.queue.submit([encoder.finish()]);
         gpu.wait()?;
@@ -365,9 +429,15 @@ impl Tracer {
 
     /// Copies the last render back to the CPU.
     pub fn read_back(&self, gpu: &Gpu) -> Result<Rendered> {
-        let target = self.target.as_ref().ok_or_else(|| Error::runtime("nothing has been rendered yet"))?;
+        let target = self
+            .target
+            .as_ref()
+            .ok_or_else(|| Error::runtime("nothing has been rendered yet"))?;
         let image = copy_out(gpu, &target.texture, &target.readback)?;
-        Ok(Rendered { image, rays: self.read_rays(gpu)? })
+        Ok(Rendered {
+            image,
+            rays: self.read_rays(gpu)?,
+        })
     }
 
     /// Whether the shader walks a ray tree with a stack (and so has a depth).
@@ -377,13 +447,22 @@ impl Tracer {
 
     /// The ray counts of the last render.
     pub fn read_rays(&self, gpu: &Gpu) -> Result<RayStats> {
-        let target = self.target.as_ref().ok_or_else(|| Error::runtime("nothing has been rendered yet"))?;
-        let mut encoder = gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("ray stats") });
+        let target = self
+            .target
+            .as_ref()
+            .ok_or_else(|| Error::runtime("nothing has been rendered yet"))?;
+        let mut encoder = gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("ray stats"),
+        });
         encoder.copy_buffer_to_buffer(&self.stats, 0, &self.stats_readback, 0, 8);
         gpu.queue.submit([encoder.finish()]);
         let counts = map_read(gpu, &self.stats_readback, bytemuck::pod_read_unaligned::<[u32; 2]>)?;
         gpu.check()?;
-        Ok(RayStats { total: u64::from(counts[0]), max: counts[1], pixels: u64::from(target.width) * u64::from(target.height) })
+        Ok(RayStats {
+            total: u64::from(counts[0]),
+            max: counts[1],
+            pixels: u64::from(target.width) * u64::from(target.height),
+        })
     }
 
     /// Renders one image and reads it back.
@@ -407,14 +486,29 @@ pub fn read_texture(gpu: &Gpu, texture: &wgpu::Texture) -> Result<RgbaImage> {
 fn copy_out(gpu: &Gpu, texture: &wgpu::Texture, buffer: &wgpu::Buffer) -> Result<RgbaImage> {
     let (width, height) = (texture.width(), texture.height());
     let padded = padded_row(width);
-    let mut encoder = gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("readback") });
+    let mut encoder = gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+        label: Some("readback"),
+    });
     encoder.copy_texture_to_buffer(
-        wgpu::TexelCopyTextureInfo { texture, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
+        wgpu::TexelCopyTextureInfo {
+            texture,
+            mip_level: 0,
+            origin: wgpu::Origin3d::ZERO,
+            aspect: wgpu::TextureAspect::All,
+        },
         wgpu::TexelCopyBufferInfo {
             buffer,
-            layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(padded), rows_per_image: None },
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(padded),
+                rows_per_image: None,
+            },
         },
-        wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+        wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        },
     );
     gpu.queue.submit([encoder.finish()]);
     let pixels = map_read(gpu, buffer, |bytes| {
@@ -445,7 +539,10 @@ fn map_read<T>(gpu: &Gpu, buffer: &wgpu::Buffer, read: impl FnOnce(&[u8]) -> T) 
         .map_err(|_| Error::runtime("the readback was dropped"))?
         .map_err(|e| Error::runtime(format!("could not read the image back: {e}")))?;
     let value = {
-        let view = buffer.slice(..).get_mapped_range().map_err(|e| Error::runtime(format!("could not map the readback: {e}")))?;
+        let view = buffer
+            .slice(..)
+            .get_mapped_range()
+            .map_err(|e| Error::runtime(format!("could not map the readback: {e}")))?;
         read(&view)
     };
     buffer.unmap();
@@ -455,7 +552,11 @@ fn map_read<T>(gpu: &Gpu, buffer: &wgpu::Buffer, read: impl FnOnce(&[u8]) -> T) 
 /// The scene's images as one texture array (a 1 x 1 white layer when it has none).
 fn upload_layers(gpu: &Gpu, layers: &[RgbaImage]) -> Result<wgpu::TextureView> {
     let white = RgbaImage::from_pixel(1, 1, image::Rgba([255; 4]));
-    let layers: Vec<&RgbaImage> = if layers.is_empty() { vec![&white] } else { layers.iter().collect() };
+    let layers: Vec<&RgbaImage> = if layers.is_empty() {
+        vec![&white]
+    } else {
+        layers.iter().collect()
+    };
     let (width, height) = layers[0].dimensions();
     if layers.iter().any(|l| l.dimensions() != (width, height)) {
         return Err(Error::runtime("texture layers differ in size"));
@@ -465,7 +566,11 @@ fn upload_layers(gpu: &Gpu, layers: &[RgbaImage]) -> Result<wgpu::TextureView> {
         &gpu.queue,
         &wgpu::TextureDescriptor {
             label: Some("textures"),
-            size: wgpu::Extent3d { width, height, depth_or_array_layers: layers.len() as u32 },
+            size: wgpu::Extent3d {
+                width,
+                height,
+                depth_or_array_layers: layers.len() as u32,
+            },
             mip_level_count: 1,
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,

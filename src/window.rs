@@ -42,7 +42,18 @@ impl From<Error> for WindowError {
 /// Opens the stage's window and runs until it is closed.
 pub fn run(stage: &Stage, args: &Args) -> Result<(), WindowError> {
     let (scene, layers) = crate::load_scene(stage, args)?;
-    let event_loop = EventLoop::new().map_err(|e| WindowError::NoDisplay(gpu::one_line(&e.to_string())))?;
+    // winit prefixes the reason with its source location; the reason is the last part.
+    let event_loop = EventLoop::new().map_err(|e| {
+        let message = gpu::one_line(&e.to_string());
+        WindowError::NoDisplay(
+            message
+                .rsplit(": ")
+                .next()
+                .unwrap_or(&message)
+                .trim_end_matches('.')
+                .to_string(),
+        )
+    })?;
     event_loop.set_control_flow(ControlFlow::Wait);
     let mut app = App {
         stage,
@@ -53,7 +64,9 @@ pub fn run(stage: &Stage, args: &Args) -> Result<(), WindowError> {
         error: None,
         resizes: args.resize.iter().copied().collect(),
     };
-    event_loop.run_app(&mut app).map_err(|e| Error::runtime(format!("the window's event loop failed: {e}")))?;
+    event_loop
+        .run_app(&mut app)
+        .map_err(|e| Error::runtime(format!("the window's event loop failed: {e}")))?;
     match app.error {
         Some(e) => Err(WindowError::Failed(e)),
         None => Ok(()),
@@ -81,7 +94,9 @@ struct Orbit {
 
 impl Orbit {
     fn world_from_camera(&self) -> Mat4 {
-        Mat4::from_rotation_y(self.yaw) * Mat4::from_rotation_x(self.pitch) * Mat4::from_translation(Vec3::Z * self.distance)
+        Mat4::from_rotation_y(self.yaw)
+            * Mat4::from_rotation_x(self.pitch)
+            * Mat4::from_translation(Vec3::Z * self.distance)
     }
 }
 
@@ -101,7 +116,9 @@ struct State {
     cursor: (f64, f64),
     dirty: bool,
     frames: u64,
-    last_frame: Option<wgpu::Texture>,
+    /// Test hook: keep a copy of each presented frame, for --screenshot.
+    capture: bool,
+    captured: Option<image::RgbaImage>,
 }
 
 impl ApplicationHandler for App<'_> {
@@ -141,7 +158,9 @@ impl App<'_> {
                 .create_window(attributes)
                 .map_err(|e| Error::runtime(format!("could not open a window: {e}")))?,
         );
-        let instance = wgpu::Instance::new(gpu::instance_descriptor(Some(Box::new(event_loop.owned_display_handle())))?);
+        let instance = wgpu::Instance::new(gpu::instance_descriptor(Some(Box::new(
+            event_loop.owned_display_handle(),
+        )))?);
         let surface = instance
             .create_surface(Arc::clone(&window))
             .map_err(|e| Error::runtime(format!("could not draw into the window: {e}")))?;
@@ -179,7 +198,11 @@ impl App<'_> {
         let tracer = Tracer::new(&gpu, self.stage.modules, self.scene.clone(), &self.layers)?;
         let display = Display::new(&gpu, format)?;
         let distance = self.scene.camera.world_from_camera.w_axis.truncate().length();
-        let orbit = Orbit { yaw: 0.0, pitch: 0.0, distance };
+        let orbit = Orbit {
+            yaw: 0.0,
+            pitch: 0.0,
+            distance,
+        };
         Ok(State {
             window,
             surface,
@@ -187,7 +210,11 @@ impl App<'_> {
             gpu,
             tracer,
             display,
-            options: RenderOptions { width: size.width, height: size.height, ..self.args.render_options() },
+            options: RenderOptions {
+                width: size.width,
+                height: size.height,
+                ..self.args.render_options()
+            },
             home: self.scene.clone(),
             orbit,
             home_orbit: orbit,
@@ -195,7 +222,8 @@ impl App<'_> {
             cursor: (0.0, 0.0),
             dirty: true,
             frames: 0,
-            last_frame: None,
+            capture: self.args.screenshot.is_some(),
+            captured: None,
         })
     }
 
@@ -207,11 +235,9 @@ impl App<'_> {
         match event {
             WindowEvent::CloseRequested => event_loop.exit(),
             WindowEvent::Resized(size) => state.resize(size),
-            WindowEvent::RedrawRequested => {
-                if state.draw()? {
-                    state.frames += 1;
-                    self.after_frame(event_loop)?;
-                }
+            WindowEvent::RedrawRequested if state.draw()? => {
+                state.frames += 1;
+                self.after_frame(event_loop)?;
             }
             WindowEvent::KeyboardInput { event, .. } if event.state == ElementState::Pressed => {
                 let light = &mut state.home.light.position;
@@ -232,12 +258,18 @@ impl App<'_> {
                     Key::Named(NamedKey::ArrowUp) => light.y += 0.5,
                     Key::Named(NamedKey::ArrowDown) => light.y -= 0.5,
                     Key::Character("[") if has_stack => state.options.max_depth = (state.options.max_depth - 1).max(1),
-                    Key::Character("]") if has_stack => state.options.max_depth = (state.options.max_depth + 1).min(MAX_DEPTH),
+                    Key::Character("]") if has_stack => {
+                        state.options.max_depth = (state.options.max_depth + 1).min(MAX_DEPTH)
+                    }
                     _ => return Ok(()),
                 }
                 state.changed()?;
             }
-            WindowEvent::MouseInput { state: pressed, button: MouseButton::Left, .. } => {
+            WindowEvent::MouseInput {
+                state: pressed,
+                button: MouseButton::Left,
+                ..
+            } => {
                 state.drag_from = (pressed == ElementState::Pressed).then_some(state.cursor);
             }
             WindowEvent::CursorMoved { position, .. } => {
@@ -276,8 +308,17 @@ impl App<'_> {
             }
         } else if state.frames >= frames {
             if let Some(path) = &self.args.screenshot {
-                png::save(&state.screenshot()?, path)?;
-                println!("{}: saved the window's frame {} to {}", self.stage.name, state.frames, path.display());
+                let image = state
+                    .captured
+                    .take()
+                    .ok_or_else(|| Error::runtime("no frame was presented"))?;
+                png::save(&image, path)?;
+                println!(
+                    "{}: saved the window's frame {} to {}",
+                    self.stage.name,
+                    state.frames,
+                    path.display()
+                );
             }
             event_loop.exit();
             return Ok(());
@@ -340,7 +381,10 @@ impl State {
             }
         };
         let start = Instant::now();
-        let mut encoder = self.gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
+        let mut encoder = self
+            .gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
         self.tracer.encode(&self.gpu, &mut encoder, &self.options)?;
         let image = self.tracer.output_view().expect("encode made the target");
         let view = frame.texture.create_view(&wgpu::TextureViewDescriptor::default());
@@ -349,7 +393,9 @@ impl State {
         self.gpu.wait()?;
         let ms = start.elapsed().as_secs_f64() * 1e3;
         let rays = self.tracer.read_rays(&self.gpu)?;
-        self.last_frame = Some(frame.texture.clone());
+        if self.capture {
+            self.captured = Some(self.screenshot(&frame.texture)?);
+        }
         self.gpu.queue.present(frame);
         self.window.set_title(&format!(
             "{}x{}  {ms:.1} ms  {}{}",
@@ -366,13 +412,16 @@ impl State {
         Ok(true)
     }
 
-    /// The last presented frame, read back from the surface where it allows that, or else the
-    /// traced texture it showed.
-    fn screenshot(&self) -> Result<image::RgbaImage> {
-        match &self.last_frame {
-            Some(texture) if self.config.usage.contains(wgpu::TextureUsages::COPY_SRC) => {
+    /// The frame about to be presented, read back from the surface where it allows that, or
+    /// else the traced texture it shows.
+    fn screenshot(&self, frame: &wgpu::Texture) -> Result<image::RgbaImage> {
+        match frame {
+            texture if self.config.usage.contains(wgpu::TextureUsages::COPY_SRC) => {
                 let mut image = crate::tracer::read_texture(&self.gpu, texture)?;
-                if matches!(self.config.format, wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb) {
+                if matches!(
+                    self.config.format,
+                    wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb
+                ) {
                     for p in image.pixels_mut() {
                         p.0.swap(0, 2);
                     }
@@ -427,11 +476,20 @@ impl Display {
         Ok(Display { pipeline, layout })
     }
 
-    fn draw(&self, gpu: &Gpu, encoder: &mut wgpu::CommandEncoder, image: &wgpu::TextureView, target: &wgpu::TextureView) {
+    fn draw(
+        &self,
+        gpu: &Gpu,
+        encoder: &mut wgpu::CommandEncoder,
+        image: &wgpu::TextureView,
+        target: &wgpu::TextureView,
+    ) {
         let bind_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("display"),
             layout: &self.layout,
-            entries: &[wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(image) }],
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: wgpu::BindingResource::TextureView(image),
+            }],
         });
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("display"),
@@ -439,7 +497,10 @@ impl Display {
                 view: target,
                 depth_slice: None,
                 resolve_target: None,
-                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::BLACK), store: wgpu::StoreOp::Store },
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                    store: wgpu::StoreOp::Store,
+                },
             })],
             depth_stencil_attachment: None,
             timestamp_writes: None,

@@ -13,7 +13,9 @@ pub const STAGE: Stage = Stage {
     name: "stage10",
     title: "many rays: an explicit ray stack",
     program: "16.11-16.13",
-    modules: &[SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, PLANE, ROOM, WORLD_ROOM, TEXTURE, PHONG, SHADOW, STACK, MAIN],
+    modules: &[
+        SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, PLANE, ROOM, WORLD_ROOM, TEXTURE, PHONG, SHADOW, STACK, MAIN,
+    ],
     scenes: &[
         SceneChoice {
             name: "combined",
@@ -21,14 +23,24 @@ pub const STAGE: Stage = Stage {
             build: scenes::program_16_12,
             depth: 4,
         },
-        SceneChoice { name: "mirrors", about: "the hall of mirrors (16.13)", build: scenes::program_16_13, depth: 14 },
+        SceneChoice {
+            name: "mirrors",
+            about: "the hall of mirrors (16.13)",
+            build: scenes::program_16_13,
+            depth: 14,
+        },
         SceneChoice {
             name: "spheres",
             about: "reflective, refractive, and both, side by side",
             build: scenes::three_spheres,
             depth: 6,
         },
-        SceneChoice { name: "cubes", about: "stars through two clear cubes, 5 rays", build: scenes::two_cubes, depth: 5 },
+        SceneChoice {
+            name: "cubes",
+            about: "stars through two clear cubes, 5 rays",
+            build: scenes::two_cubes,
+            depth: 5,
+        },
     ],
 };
 

@@ -12,8 +12,15 @@ pub const STAGE: Stage = Stage {
     name: "stage2",
     title: "plain ray casting of a sphere and a box",
     program: "16.2",
-    modules: &[SCENE, RAY, CAMERA, SPHERE, BOX, ALIGNED, WORLD, COLOR, FLAT, TRACE, MAIN],
-    scenes: &[SceneChoice { name: "lecture", about: "a red sphere and a green box", build: scenes::program_16_2, depth: 1 }],
+    modules: &[
+        SCENE, RAY, CAMERA, SPHERE, BOX, ALIGNED, WORLD, COLOR, FLAT, TRACE, MAIN,
+    ],
+    scenes: &[SceneChoice {
+        name: "lecture",
+        about: "a red sphere and a green box",
+        build: scenes::program_16_2,
+        depth: 1,
+    }],
 };
 
 fn main() {

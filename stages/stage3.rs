@@ -11,8 +11,15 @@ pub const STAGE: Stage = Stage {
     name: "stage3",
     title: "ADS (Phong) lighting",
     program: "16.3",
-    modules: &[SCENE, RAY, CAMERA, SPHERE, BOX, ALIGNED, WORLD, COLOR, PHONG, UNSHADOWED, TRACE, MAIN],
-    scenes: &[SceneChoice { name: "lecture", about: "a red sphere and a green box", build: scenes::program_16_2, depth: 1 }],
+    modules: &[
+        SCENE, RAY, CAMERA, SPHERE, BOX, ALIGNED, WORLD, COLOR, PHONG, UNSHADOWED, TRACE, MAIN,
+    ],
+    scenes: &[SceneChoice {
+        name: "lecture",
+        about: "a red sphere and a green box",
+        build: scenes::program_16_2,
+        depth: 1,
+    }],
 };
 
 fn main() {

@@ -11,8 +11,15 @@ pub const STAGE: Stage = Stage {
     name: "stage4",
     title: "shadows",
     program: "16.4",
-    modules: &[SCENE, RAY, CAMERA, SPHERE, BOX, ALIGNED, WORLD, COLOR, PHONG, SHADOW, TRACE, MAIN],
-    scenes: &[SceneChoice { name: "lecture", about: "a red sphere and a green box", build: scenes::program_16_2, depth: 1 }],
+    modules: &[
+        SCENE, RAY, CAMERA, SPHERE, BOX, ALIGNED, WORLD, COLOR, PHONG, SHADOW, TRACE, MAIN,
+    ],
+    scenes: &[SceneChoice {
+        name: "lecture",
+        about: "a red sphere and a green box",
+        build: scenes::program_16_2,
+        depth: 1,
+    }],
 };
 
 fn main() {

@@ -11,8 +11,15 @@ pub const STAGE: Stage = Stage {
     name: "stage5",
     title: "an oriented (rotated) box",
     program: "16.5",
-    modules: &[SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, WORLD, COLOR, PHONG, SHADOW, TRACE, MAIN],
-    scenes: &[SceneChoice { name: "lecture", about: "a red sphere and a rotated green box", build: scenes::program_16_5, depth: 1 }],
+    modules: &[
+        SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, WORLD, COLOR, PHONG, SHADOW, TRACE, MAIN,
+    ],
+    scenes: &[SceneChoice {
+        name: "lecture",
+        about: "a red sphere and a rotated green box",
+        build: scenes::program_16_5,
+        depth: 1,
+    }],
 };
 
 fn main() {

@@ -12,8 +12,15 @@ pub const STAGE: Stage = Stage {
     name: "stage6",
     title: "textures",
     program: "16.6",
-    modules: &[SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, WORLD, TEXTURE, PHONG, SHADOW, TRACE, MAIN],
-    scenes: &[SceneChoice { name: "lecture", about: "an earth and a brick box", build: scenes::program_16_6, depth: 1 }],
+    modules: &[
+        SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, WORLD, TEXTURE, PHONG, SHADOW, TRACE, MAIN,
+    ],
+    scenes: &[SceneChoice {
+        name: "lecture",
+        about: "an earth and a brick box",
+        build: scenes::program_16_6,
+        depth: 1,
+    }],
 };
 
 fn main() {

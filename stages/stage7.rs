@@ -12,8 +12,15 @@ pub const STAGE: Stage = Stage {
     name: "stage7",
     title: "a skybox",
     program: "16.7-16.8",
-    modules: &[SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, PLANE, ROOM, WORLD_ROOM, TEXTURE, PHONG, SHADOW, TRACE, MAIN],
-    scenes: &[SceneChoice { name: "lecture", about: "stage 6 in a sky box over a checkerboard", build: scenes::program_16_8, depth: 1 }],
+    modules: &[
+        SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, PLANE, ROOM, WORLD_ROOM, TEXTURE, PHONG, SHADOW, TRACE, MAIN,
+    ],
+    scenes: &[SceneChoice {
+        name: "lecture",
+        about: "stage 6 in a sky box over a checkerboard",
+        build: scenes::program_16_8,
+        depth: 1,
+    }],
 };
 
 fn main() {

@@ -10,8 +10,15 @@ pub const STAGE: Stage = Stage {
     name: "stage8",
     title: "reflection",
     program: "16.9",
-    modules: &[SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, PLANE, ROOM, WORLD_ROOM, TEXTURE, PHONG, SHADOW, REFLECT, MAIN],
-    scenes: &[SceneChoice { name: "lecture", about: "a small earth beside a mirror box", build: scenes::program_16_9, depth: 2 }],
+    modules: &[
+        SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, PLANE, ROOM, WORLD_ROOM, TEXTURE, PHONG, SHADOW, REFLECT, MAIN,
+    ],
+    scenes: &[SceneChoice {
+        name: "lecture",
+        about: "a small earth beside a mirror box",
+        build: scenes::program_16_9,
+        depth: 2,
+    }],
 };
 
 fn main() {

@@ -12,8 +12,15 @@ pub const STAGE: Stage = Stage {
     name: "stage9",
     title: "refraction",
     program: "16.10",
-    modules: &[SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, PLANE, ROOM, WORLD_ROOM, TEXTURE, PHONG, SHADOW, REFRACT, MAIN],
-    scenes: &[SceneChoice { name: "lecture", about: "a glass sphere before a brick box", build: scenes::program_16_10, depth: 3 }],
+    modules: &[
+        SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, PLANE, ROOM, WORLD_ROOM, TEXTURE, PHONG, SHADOW, REFRACT, MAIN,
+    ],
+    scenes: &[SceneChoice {
+        name: "lecture",
+        about: "a glass sphere before a brick box",
+        build: scenes::program_16_10,
+        depth: 3,
+    }],
 };
 
 fn main() {

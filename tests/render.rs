@@ -13,8 +13,19 @@ fn odd_sizes_leave_no_pixel_unwritten() {
         for scene in stage.scenes {
             let rendered = render(stage, scene.name, 301, 203);
             assert_eq!(rendered.image.dimensions(), (301, 203));
-            assert_eq!(pink_pixels(&rendered.image), 0, "{} {}: unwritten pixels", stage.name, scene.name);
-            assert!(rendered.image.pixels().all(|p| p[3] == 255), "{} {}: alpha must be 1", stage.name, scene.name);
+            assert_eq!(
+                pink_pixels(&rendered.image),
+                0,
+                "{} {}: unwritten pixels",
+                stage.name,
+                scene.name
+            );
+            assert!(
+                rendered.image.pixels().all(|p| p[3] == 255),
+                "{} {}: alpha must be 1",
+                stage.name,
+                scene.name
+            );
             assert_eq!(rendered.rays.pixels, 301 * 203);
         }
     }
@@ -41,11 +52,22 @@ fn mirrors_are_not_black() {
     let deep = render(&stages::stage10::STAGE, "mirrors", 64, 64).image;
     let mut shallow_tracer = tracer(&stages::stage10::STAGE, "mirrors");
     let shallow = shallow_tracer
-        .render(gpu(), &RenderOptions { width: 64, height: 64, max_depth: 1, ..RenderOptions::default() })
+        .render(
+            gpu(),
+            &RenderOptions {
+                width: 64,
+                height: 64,
+                max_depth: 1,
+                ..RenderOptions::default()
+            },
+        )
         .expect("renders")
         .image;
     let changed = deep.pixels().zip(shallow.pixels()).filter(|(a, b)| a != b).count();
-    assert!(changed > 64 * 64 / 4, "depth 14 should change most pixels against depth 1, changed {changed}");
+    assert!(
+        changed > 64 * 64 / 4,
+        "depth 14 should change most pixels against depth 1, changed {changed}"
+    );
 }
 
 /// Rays per pixel: stages without secondary rays trace exactly one ray per pixel; the
@@ -69,13 +91,23 @@ fn ray_counts() {
 fn depth_and_threshold_bound_the_rays() {
     let mut t = tracer(&stages::stage10::STAGE, "combined");
     let mut rays = |max_depth, threshold| {
-        let options = RenderOptions { width: 96, height: 96, max_depth, threshold, ..RenderOptions::default() };
+        let options = RenderOptions {
+            width: 96,
+            height: 96,
+            max_depth,
+            threshold,
+            ..RenderOptions::default()
+        };
         t.render(gpu(), &options).expect("renders").rays
     };
     let mut last = 0;
     for depth in 1..=8 {
         let r = rays(depth, 0.0);
-        assert!(u64::from(r.max) < 1u64 << depth, "depth {depth}: at most 2^depth - 1 rays, got {}", r.max);
+        assert!(
+            u64::from(r.max) < 1u64 << depth,
+            "depth {depth}: at most 2^depth - 1 rays, got {}",
+            r.max
+        );
         assert!(r.total >= last, "a deeper tree never traces fewer rays");
         last = r.total;
         assert!(rays(depth, 0.05).total <= r.total, "the cut-off only removes rays");

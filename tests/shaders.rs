@@ -12,36 +12,62 @@ use raystages::shader;
 fn every_stage_validates() {
     for stage in RAY_STAGES {
         for depth in [1, 4, 14, 64] {
-            let stack = stage.scenes.iter().map(|s| (s.build)().stack_size(depth)).max().unwrap_or(1);
+            let stack = stage
+                .scenes
+                .iter()
+                .map(|s| (s.build)().stack_size(depth))
+                .max()
+                .unwrap_or(1);
             let composed = raystages::tracer::compose(stage.modules, stack);
             if let Err(e) = composed.validate() {
                 panic!("{} (stack {stack}): {e}", stage.name);
             }
         }
     }
-    shader::compose("", &[shader::ADD]).validate().expect("stage 1's shader");
-    shader::compose("", &[shader::DISPLAY]).validate().expect("the window's shader");
+    shader::compose("", &[shader::ADD])
+        .validate()
+        .expect("stage 1's shader");
+    shader::compose("", &[shader::DISPLAY])
+        .validate()
+        .expect("the window's shader");
 }
 
 #[test]
 fn every_module_is_used() {
-    let mut used: Vec<&str> = RAY_STAGES.iter().flat_map(|s| s.modules.iter().map(|m| m.name)).collect();
+    let mut used: Vec<&str> = RAY_STAGES
+        .iter()
+        .flat_map(|s| s.modules.iter().map(|m| m.name))
+        .collect();
     used.extend(["add", "display"]);
     for module in shader::ALL {
         assert!(used.contains(&module.name), "{}.wgsl is in no stage", module.name);
     }
     let files = std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/shaders")).expect("shaders/");
     for file in files {
-        let name = file.expect("a file").file_name().to_string_lossy().trim_end_matches(".wgsl").to_string();
-        assert!(shader::ALL.iter().any(|m| m.name == name), "shaders/{name}.wgsl is not in shader::ALL");
+        let name = file
+            .expect("a file")
+            .file_name()
+            .to_string_lossy()
+            .trim_end_matches(".wgsl")
+            .to_string();
+        assert!(
+            shader::ALL.iter().any(|m| m.name == name),
+            "shaders/{name}.wgsl is not in shader::ALL"
+        );
     }
 }
 
 /// A mistake is reported at its module and line, not at a line of the joined text.
 #[test]
 fn errors_name_the_module_and_line() {
-    const BROKEN: shader::Module = shader::Module { name: "broken", source: "fn f() -> f32 {\n    return undefined_thing;\n}\n" };
-    let err = shader::compose("const A: u32 = 1u;\n", &[shader::SCENE, BROKEN]).validate().unwrap_err().to_string();
+    const BROKEN: shader::Module = shader::Module {
+        name: "broken",
+        source: "fn f() -> f32 {\n    return undefined_thing;\n}\n",
+    };
+    let err = shader::compose("const A: u32 = 1u;\n", &[shader::SCENE, BROKEN])
+        .validate()
+        .unwrap_err()
+        .to_string();
     assert!(err.contains("broken.wgsl line 2"), "{err}");
 }
 
@@ -53,8 +79,19 @@ fn each_stage_changes_little() {
         let (before, after) = (pair[0].modules, pair[1].modules);
         let added = after.iter().filter(|m| !before.contains(m)).count();
         let removed = before.iter().filter(|m| !after.contains(m)).count();
-        let allowed = if pair[1].name == stages::stage7::STAGE.name { 3 } else if pair[1].name == "stage3" { 2 } else { 1 };
-        assert!(added <= allowed && removed <= 1, "{} -> {}: +{added} -{removed}", pair[0].name, pair[1].name);
+        let allowed = if pair[1].name == stages::stage7::STAGE.name {
+            3
+        } else if pair[1].name == "stage3" {
+            2
+        } else {
+            1
+        };
+        assert!(
+            added <= allowed && removed <= 1,
+            "{} -> {}: +{added} -{removed}",
+            pair[0].name,
+            pair[1].name
+        );
     }
 }
 
@@ -73,16 +110,68 @@ fn the_uniform_matches_wgsl_layout() {
     layouter.update(module.to_ctx()).expect("layouts");
     let rust = [
         rust_layout!(Camera { world_from_camera }),
-        rust_layout!(Light { position, ambient, diffuse, specular, global_ambient, _pad }),
-        rust_layout!(Material {
-            color, texture, ambient, diffuse, specular, shininess, base, reflect, refract, ior_ratio, pattern, unlit, _pad
+        rust_layout!(Light {
+            position,
+            ambient,
+            diffuse,
+            specular,
+            global_ambient,
+            _pad
         }),
-        rust_layout!(Sphere { center, radius, material, _pad }),
-        rust_layout!(Cuboid { world_from_box, box_from_world, mins, material, maxs, _pad }),
-        rust_layout!(Plane { world_from_plane, plane_from_world, width, depth, material, _pad }),
+        rust_layout!(Material {
+            color,
+            texture,
+            ambient,
+            diffuse,
+            specular,
+            shininess,
+            base,
+            reflect,
+            refract,
+            ior_ratio,
+            pattern,
+            unlit,
+            _pad
+        }),
+        rust_layout!(Sphere {
+            center,
+            radius,
+            material,
+            _pad
+        }),
+        rust_layout!(Cuboid {
+            world_from_box,
+            box_from_world,
+            mins,
+            material,
+            maxs,
+            _pad
+        }),
+        rust_layout!(Plane {
+            world_from_plane,
+            plane_from_world,
+            width,
+            depth,
+            material,
+            _pad
+        }),
         rust_layout!(Room { half, material, _pad }),
-        rust_layout!(Frame { max_depth, threshold, _pad }),
-        rust_layout!(SceneUniform { camera, light, frame, counts, room, materials, spheres, boxes, planes }),
+        rust_layout!(Frame {
+            max_depth,
+            threshold,
+            _pad
+        }),
+        rust_layout!(SceneUniform {
+            camera,
+            light,
+            frame,
+            counts,
+            room,
+            materials,
+            spheres,
+            boxes,
+            planes
+        }),
     ];
     for (name, size, fields) in rust {
         let wgsl_name = if name == "SceneUniform" { "Scene" } else { name };
@@ -91,15 +180,24 @@ fn the_uniform_matches_wgsl_layout() {
             .iter()
             .find(|(_, t)| t.name.as_deref() == Some(wgsl_name))
             .unwrap_or_else(|| panic!("scene.wgsl has no struct {wgsl_name}"));
-        let naga::TypeInner::Struct { members, span } = &ty.inner else { panic!("{wgsl_name} is not a struct") };
+        let naga::TypeInner::Struct { members, span } = &ty.inner else {
+            panic!("{wgsl_name} is not a struct")
+        };
         assert_eq!(size as u32, *span, "{name}: size");
         assert_eq!(layouter[handle].size, *span, "{name}: naga's size");
         // Rust pads with arrays where WGSL has several scalar fields: match offsets in order,
         // a Rust `_pad` array standing for the WGSL `_pad*` fields it covers.
-        let wgsl: Vec<(&str, u32)> =
-            members.iter().map(|m| (m.name.as_deref().unwrap_or(""), m.offset)).filter(|(n, _)| !n.starts_with("_pad") || n.len() == 4 || n.ends_with('0')).collect();
+        let wgsl: Vec<(&str, u32)> = members
+            .iter()
+            .map(|m| (m.name.as_deref().unwrap_or(""), m.offset))
+            .filter(|(n, _)| !n.starts_with("_pad") || n.len() == 4 || n.ends_with('0'))
+            .collect();
         let rust: Vec<(&str, u32)> = fields.iter().map(|(n, o)| (*n, *o as u32)).collect();
-        let names = |v: &[(&str, u32)]| v.iter().map(|(n, o)| (n.trim_end_matches('0').to_string(), *o)).collect::<Vec<_>>();
+        let names = |v: &[(&str, u32)]| {
+            v.iter()
+                .map(|(n, o)| (n.trim_end_matches('0').to_string(), *o))
+                .collect::<Vec<_>>()
+        };
         assert_eq!(names(&rust), names(&wgsl), "{name}: fields and offsets");
     }
 }

@@ -16,7 +16,11 @@ const FLIP_TOLERANCE: f32 = 0.02;
 
 fn check(stage: &Stage, scene: &str, name: &str) {
     let rendered = render(stage, scene, 512, 512);
-    assert_eq!(pink_pixels(&rendered.image), 0, "{name}: some pixels were never written");
+    assert_eq!(
+        pink_pixels(&rendered.image),
+        0,
+        "{name}: some pixels were never written"
+    );
     let png = raystages::png::encode(&rendered.image);
     let gpu = gpu();
     if gpu.is_reference() {
@@ -31,14 +35,26 @@ fn check(stage: &Stage, scene: &str, name: &str) {
         return;
     }
     let committed = format!("{}/snapshots/{name}.snap.png", env!("CARGO_MANIFEST_DIR"));
-    let expected = image::open(&committed).unwrap_or_else(|e| panic!("{committed}: {e}")).into_rgba8();
+    let expected = image::open(&committed)
+        .unwrap_or_else(|e| panic!("{committed}: {e}"))
+        .into_rgba8();
     let d = raystages::compare::compare(&expected, &rendered.image);
     let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/snapshot-diffs");
     std::fs::create_dir_all(&out).expect("target/ is writable");
     raystages::png::save(&rendered.image, &out.join(format!("{name}-actual.png"))).expect("write actual");
     raystages::png::save(&d.error_map, &out.join(format!("{name}-diff.png"))).expect("write diff");
-    println!("{name} on {}: FLIP mean {:.4}, max channel difference {}", gpu.describe(), d.flip_mean, d.max_channel);
-    assert!(d.flip_mean <= FLIP_TOLERANCE, "{name}: FLIP mean {} above {FLIP_TOLERANCE}; see {}", d.flip_mean, out.display());
+    println!(
+        "{name} on {}: FLIP mean {:.4}, max channel difference {}",
+        gpu.describe(),
+        d.flip_mean,
+        d.max_channel
+    );
+    assert!(
+        d.flip_mean <= FLIP_TOLERANCE,
+        "{name}: FLIP mean {} above {FLIP_TOLERANCE}; see {}",
+        d.flip_mean,
+        out.display()
+    );
 }
 
 #[test]

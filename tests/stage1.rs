@@ -27,7 +27,12 @@ fn millions_of_elements() {
     let (lhs, rhs) = seeded_arrays(len, 7);
     let sum = adder.add(gpu, &lhs, &rhs).expect("adds");
     assert_eq!(sum.len(), len);
-    let wrong = lhs.iter().zip(&rhs).zip(&sum).filter(|((a, b), s)| a.wrapping_add(**b) != **s).count();
+    let wrong = lhs
+        .iter()
+        .zip(&rhs)
+        .zip(&sum)
+        .filter(|((a, b), s)| a.wrapping_add(**b) != **s)
+        .count();
     assert_eq!(wrong, 0);
 }
 

@@ -5,7 +5,10 @@
 use std::path::PathBuf;
 
 fn main() {
-    let dir = std::env::args_os().nth(1).map(PathBuf::from).unwrap_or_else(raystages::assets::dir);
+    let dir = std::env::args_os()
+        .nth(1)
+        .map(PathBuf::from)
+        .unwrap_or_else(raystages::assets::dir);
     let result = (|| {
         std::fs::create_dir_all(&dir)
             .map_err(|e| raystages::Error::runtime(format!("cannot create {}: {e}", dir.display())))?;

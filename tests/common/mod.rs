@@ -6,6 +6,8 @@ use std::sync::OnceLock;
 
 use raystages::{Gpu, RenderOptions, Rendered, Stage, Tracer};
 
+#[path = "../../stages/stage10.rs"]
+pub mod stage10;
 #[path = "../../stages/stage2.rs"]
 pub mod stage2;
 #[path = "../../stages/stage3.rs"]
@@ -22,8 +24,6 @@ pub mod stage7;
 pub mod stage8;
 #[path = "../../stages/stage9.rs"]
 pub mod stage9;
-#[path = "../../stages/stage10.rs"]
-pub mod stage10;
 
 /// The stage files, compiled into the tests (a stage file's `main` is its binary's; the tests
 /// use its `STAGE`).
@@ -51,7 +51,11 @@ pub fn gpu() -> &'static Gpu {
         let gpu = Gpu::headless().unwrap_or_else(|e| panic!("{e}"));
         // In CI a missing Vulkan driver must not pass as a regression-free GL run.
         if std::env::var_os("CI").is_some() {
-            assert!(gpu.is_reference(), "CI must run on lavapipe through Vulkan, not {}", gpu.describe());
+            assert!(
+                gpu.is_reference(),
+                "CI must run on lavapipe through Vulkan, not {}",
+                gpu.describe()
+            );
         }
         gpu
     })
@@ -59,7 +63,9 @@ pub fn gpu() -> &'static Gpu {
 
 /// A tracer for one scene of a stage, with the committed assets.
 pub fn tracer(stage: &Stage, scene: &str) -> Tracer {
-    let choice = stage.scene(scene).unwrap_or_else(|| panic!("{} has no scene {scene}", stage.name));
+    let choice = stage
+        .scene(scene)
+        .unwrap_or_else(|| panic!("{} has no scene {scene}", stage.name));
     let scene = (choice.build)();
     let layers = raystages::assets::load_layers(&scene.textures, None).unwrap_or_else(|e| panic!("{e}"));
     Tracer::new(gpu(), stage.modules, scene, &layers).unwrap_or_else(|e| panic!("{e}"))
@@ -68,8 +74,15 @@ pub fn tracer(stage: &Stage, scene: &str) -> Tracer {
 /// Renders one scene of a stage at its book depth.
 pub fn render(stage: &Stage, scene: &str, width: u32, height: u32) -> Rendered {
     let depth = stage.scene(scene).map_or(1, |s| s.depth);
-    let options = RenderOptions { width, height, max_depth: depth, ..RenderOptions::default() };
-    tracer(stage, scene).render(gpu(), &options).unwrap_or_else(|e| panic!("{e}"))
+    let options = RenderOptions {
+        width,
+        height,
+        max_depth: depth,
+        ..RenderOptions::default()
+    };
+    tracer(stage, scene)
+        .render(gpu(), &options)
+        .unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// Pixels still showing the pink clear colour.

@@ -1,0 +1,303 @@
+//! Bad input, table-driven: each case must end with one clear line on stderr and the right exit
+//! code (2 for usage, 1 for runtime errors), with no panic or backtrace, and leave no file.
+
+use std::path::Path;
+use std::process::Command;
+
+struct Case {
+    what: &'static str,
+    bin: &'static str,
+    args: &'static [&'static str],
+    env: &'static [(&'static str, &'static str)],
+    code: i32,
+    says: &'static str,
+}
+
+const CASES: &[Case] = &[
+    Case {
+        what: "zero width",
+        bin: "stage4",
+        args: &["--width", "0"],
+        env: &[],
+        code: 2,
+        says: "0 is not in 1..",
+    },
+    Case {
+        what: "negative height",
+        bin: "stage4",
+        args: &["--height", "-5"],
+        env: &[],
+        code: 2,
+        says: "-5 is not in 1..",
+    },
+    Case {
+        what: "non-numeric width",
+        bin: "stage4",
+        args: &["--width", "abc"],
+        env: &[],
+        code: 2,
+        says: "invalid digit",
+    },
+    Case {
+        what: "above the largest texture",
+        bin: "stage4",
+        args: &["--width", "100000"],
+        env: &[],
+        code: 2,
+        says: "above this adapter's largest texture side",
+    },
+    Case {
+        what: "buffers above the device's limits",
+        bin: "stage1",
+        args: &["--len", "1073741824"],
+        env: &[],
+        code: 2,
+        says: "above this device's",
+    },
+    Case {
+        what: "unknown flag",
+        bin: "stage4",
+        args: &["--bogus"],
+        env: &[],
+        code: 2,
+        says: "unexpected argument '--bogus'",
+    },
+    Case {
+        what: "unknown scene",
+        bin: "stage10",
+        args: &["--scene", "nope"],
+        env: &[],
+        code: 2,
+        says: "invalid value 'nope'",
+    },
+    Case {
+        what: "depth 0",
+        bin: "stage10",
+        args: &["--depth", "0"],
+        env: &[],
+        code: 2,
+        says: "0 is not in 1..=64",
+    },
+    Case {
+        what: "depth 10 000",
+        bin: "stage10",
+        args: &["--depth", "10000"],
+        env: &[],
+        code: 2,
+        says: "10000 is not in 1..=64",
+    },
+    Case {
+        what: "threshold above 1",
+        bin: "stage10",
+        args: &["--threshold", "2"],
+        env: &[],
+        code: 2,
+        says: "outside 0 to 1",
+    },
+    Case {
+        what: "output into a missing folder",
+        bin: "stage4",
+        args: &["--output", "{dir}/missing/out.png"],
+        env: &[],
+        code: 2,
+        says: "does not exist",
+    },
+    Case {
+        what: "output onto a read-only file",
+        bin: "stage4",
+        args: &["--output", "{dir}/readonly.png"],
+        env: &[],
+        code: 2,
+        says: "is read-only",
+    },
+    Case {
+        what: "output onto a folder",
+        bin: "stage4",
+        args: &["--output", "{dir}/folder.png"],
+        env: &[],
+        code: 2,
+        says: "is a folder",
+    },
+    Case {
+        what: "output not a PNG",
+        bin: "stage4",
+        args: &["--output", "{dir}/out.jpg"],
+        env: &[],
+        code: 2,
+        says: "must end in .png",
+    },
+    Case {
+        what: "missing texture",
+        bin: "stage6",
+        args: &["--texture", "{dir}/nothing.png"],
+        env: &[],
+        code: 1,
+        says: "cannot open texture",
+    },
+    Case {
+        what: "corrupt texture",
+        bin: "stage6",
+        args: &["--texture", "{dir}/corrupt.png"],
+        env: &[],
+        code: 1,
+        says: "is not a readable image",
+    },
+    Case {
+        what: "missing asset",
+        bin: "stage6",
+        args: &[],
+        env: &[("RAYSTAGES_ASSETS", "{dir}/no-assets")],
+        code: 1,
+        says: "no-assets/earth.png",
+    },
+    Case {
+        what: "bogus backend",
+        bin: "stage4",
+        args: &[],
+        env: &[("WGPU_BACKEND", "bogus")],
+        code: 2,
+        says: "unknown backend",
+    },
+    Case {
+        what: "no adapter",
+        bin: "stage4",
+        args: &[],
+        env: &[
+            ("WGPU_BACKEND", "vulkan"),
+            ("VK_DRIVER_FILES", "/nonexistent.json"),
+            ("VK_ICD_FILENAMES", "/nonexistent.json"),
+        ],
+        code: 1,
+        says: "install a software Vulkan driver: apt-get install mesa-vulkan-drivers",
+    },
+    Case {
+        what: "no matching adapter name",
+        bin: "stage4",
+        args: &[],
+        env: &[("WGPU_ADAPTER_NAME", "no-such-gpu")],
+        code: 1,
+        says: "matches no adapter",
+    },
+];
+
+fn bin(name: &str) -> &'static str {
+    match name {
+        "stage1" => env!("CARGO_BIN_EXE_stage1"),
+        "stage4" => env!("CARGO_BIN_EXE_stage4"),
+        "stage6" => env!("CARGO_BIN_EXE_stage6"),
+        "stage10" => env!("CARGO_BIN_EXE_stage10"),
+        other => panic!("no binary {other}"),
+    }
+}
+
+/// A stage run with no display and a private runtime folder (Mesa's Vulkan driver complains on
+/// stderr when XDG_RUNTIME_DIR is unset, which would hide whether our own error is one line).
+fn stage(name: &str, dir: &Path) -> Command {
+    let mut cmd = Command::new(bin(name));
+    cmd.current_dir(dir)
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .env("XDG_RUNTIME_DIR", dir);
+    cmd
+}
+
+fn listing(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .expect("readable")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
+#[test]
+fn bad_input_is_one_clear_line() {
+    let dir = std::env::temp_dir().join(format!("raystages-cli-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("folder.png")).expect("make the test folder");
+    std::fs::write(dir.join("corrupt.png"), b"\x89PNG\r\n\x1a\nthis is not a PNG").expect("write");
+    std::fs::write(dir.join("readonly.png"), b"keep me").expect("write");
+    let mut perms = std::fs::metadata(dir.join("readonly.png")).expect("stat").permissions();
+    perms.set_readonly(true);
+    std::fs::set_permissions(dir.join("readonly.png"), perms).expect("chmod");
+    let before = listing(&dir);
+    let d = dir.to_string_lossy();
+    let mut failures = Vec::new();
+    for case in CASES {
+        let mut cmd = stage(case.bin, &dir);
+        cmd.args(case.args.iter().map(|a| a.replace("{dir}", &d)));
+        if case.bin != "stage1" {
+            cmd.arg("--headless");
+        }
+        for (k, v) in case.env {
+            cmd.env(k, v.replace("{dir}", &d));
+        }
+        let out = cmd.output().expect("runs");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        let lines: Vec<&str> = stderr.lines().collect();
+        println!("{:32} exit {:?}: {}", case.what, out.status.code(), stderr.trim());
+        let ok = out.status.code() == Some(case.code)
+            && lines.len() == 1
+            && lines[0].contains(case.says)
+            && !stderr.contains("panicked")
+            && !stderr.contains("backtrace");
+        if !ok {
+            failures.push(format!(
+                "{}: exit {:?}, stderr {stderr:?}",
+                case.what,
+                out.status.code()
+            ));
+        }
+    }
+    assert_eq!(listing(&dir), before, "a failed run left a file behind");
+    assert_eq!(
+        std::fs::read(dir.join("readonly.png")).expect("still there"),
+        b"keep me"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// Without a display, a stage still writes its image and says so.
+#[test]
+fn no_display_falls_back_to_a_png() {
+    let dir = std::env::temp_dir().join(format!("raystages-nodisplay-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("make the test folder");
+    let out = stage("stage4", &dir)
+        .args(["--width", "64", "--height", "48"])
+        .output()
+        .expect("runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert!(
+        stderr.contains("no display") && stderr.contains("writing a PNG instead"),
+        "{stderr}"
+    );
+    let image = image::open(dir.join("stage4.png"))
+        .expect("stage4.png written")
+        .into_rgba8();
+    assert_eq!(image.dimensions(), (64, 48));
+    assert_eq!(listing(&dir), ["stage4.png"], "no temporary file is left");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn help_explains_the_knobs() {
+    let out = Command::new(bin("stage10")).arg("--help").output().expect("runs");
+    assert!(out.status.success());
+    let help = String::from_utf8_lossy(&out.stdout);
+    for words in [
+        "--depth",
+        "--threshold",
+        "--scene",
+        "mirrors",
+        "--headless",
+        "--width",
+        "Esc quits",
+    ] {
+        assert!(help.contains(words), "--help lacks {words}:\n{help}");
+    }
+    let stage2 =
+        String::from_utf8_lossy(&Command::new(bin("stage4")).arg("--help").output().expect("runs").stdout).into_owned();
+    assert!(!stage2.contains("--depth"), "stage 4 has no ray stack, so no --depth");
+}
