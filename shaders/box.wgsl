@@ -9,12 +9,33 @@ struct SlabHit {
 }
 
 fn slab_t(r: Ray, mins: vec3f, maxs: vec3f) -> SlabHit {
-    // The lecture's form: where the ray crosses each of the six planes. A zero direction
-    // component divides by zero here and relies on the result being +-inf.
-    let t_mins = (mins - r.origin) / r.dir;
-    let t_maxs = (maxs - r.origin) / r.dir;
-    let t_min = min(t_mins, t_maxs);
-    let t_max = max(t_mins, t_maxs);
+    var t_min: vec3f;
+    var t_max: vec3f;
+    if ROBUST {
+        // No division by zero: a ray parallel to a slab is inside it for every t, or never.
+        for (var i = 0u; i < 3u; i += 1u) {
+            if abs(r.dir[i]) < 1.0e-30 {
+                if r.origin[i] < mins[i] || r.origin[i] > maxs[i] {
+                    return SlabHit(-1.0, 0u, false);
+                }
+                t_min[i] = -T_FAR;
+                t_max[i] = T_FAR;
+            } else {
+                let a = (mins[i] - r.origin[i]) / r.dir[i];
+                let b = (maxs[i] - r.origin[i]) / r.dir[i];
+                t_min[i] = min(a, b);
+                t_max[i] = max(a, b);
+            }
+        }
+    } else {
+        // The lecture's form: where the ray crosses each of the six planes. A zero direction
+        // component divides by zero here and relies on the result being +-inf, which WGSL does
+        // not promise (lavapipe compiles with fast math).
+        let t_mins = (mins - r.origin) / r.dir;
+        let t_maxs = (maxs - r.origin) / r.dir;
+        t_min = min(t_mins, t_maxs);
+        t_max = max(t_mins, t_maxs);
+    }
     let t_near = max(max(t_min.x, t_min.y), t_min.z);
     let t_far = min(min(t_max.x, t_max.y), t_max.z);
     if t_near >= t_far || t_far < 0.0 {

@@ -5,8 +5,9 @@ fn hit_planes(r: Ray, best: ptr<function, Hit>) {
         let pl = scene.planes[i];
         let o = (pl.plane_from_world * vec4f(r.origin, 1.0)).xyz;
         let d = (pl.plane_from_world * vec4f(r.dir, 0.0)).xyz;
-        // A ray parallel to the plane never crosses it.
-        if d.y == 0.0 {
+        // A ray parallel to the plane never crosses it (robustly: nor one so nearly parallel
+        // that t would overflow).
+        if select(d.y == 0.0, abs(d.y) < 1.0e-30, ROBUST) {
             continue;
         }
         let t = -o.y / d.y;

@@ -36,6 +36,24 @@ fn no_hit() -> Hit {
     return h;
 }
 
+// The numerical methods: the lecture's (false, the default, so the images match the course)
+// or the robust ones beside them, chosen per pipeline (`--method robust`).
+override ROBUST: bool = false;
+
+// Where a secondary or shadow ray starts: just off the surface at p, towards `side` (the unit
+// normal on the side the new ray leaves from). The lecture steps a fixed `distance`, too little
+// far from the origin and too much for fine detail; the robust method (Wachter & Binder,
+// Ray Tracing Gems ch. 6) steps a fixed number of units in the last place of each coordinate,
+// so the offset scales with the point, and a tiny fixed step near zero where ulps vanish.
+fn offset_origin(p: vec3f, side: vec3f, distance: f32) -> vec3f {
+    if !ROBUST {
+        return p + side * distance;
+    }
+    let ulps = vec3i(256.0 * side);
+    let nudged = bitcast<vec3f>(bitcast<vec3i>(p) + select(ulps, -ulps, p < vec3f(0.0)));
+    return select(nudged, p + side * (1.0 / 65536.0), abs(p) < vec3f(1.0 / 32.0));
+}
+
 // Rays of the ray tree (primary and secondary, not shadow rays) traced for this pixel.
 var<private> rays_traced: u32 = 0u;
 

@@ -2,8 +2,9 @@
 
 fn light_visible(h: Hit) -> bool {
     let to_light = scene.light.position - h.p;
-    // The lecture's fixed offset along the normal, so that the ray does not hit its own surface.
-    let shadow_ray = Ray(h.p + h.n * 0.01, normalize(to_light));
+    // Start just off the surface (the lecture's 0.01 along the normal), so that the ray does not
+    // hit the surface it starts on: shadow acne.
+    let shadow_ray = Ray(offset_origin(h.p, h.n, 0.01), normalize(to_light));
     let blocker = closest_hit(shadow_ray);
     return blocker.object < 0 || blocker.t >= length(to_light);
 }

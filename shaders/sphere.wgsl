@@ -1,20 +1,43 @@
-// Ray/sphere intersection: the lecture's quadratic.
+// Ray/sphere intersection: the lecture's quadratic, or the stable form of Ray Tracing Gems ch. 7
+// (Haines, Gunther, Akenine-Moller) when ROBUST.
 
 // The closest root of |o + t d - c|^2 = r^2 in front of the ray, or -1 when there is none.
 // Sets `inside` when the ray starts inside the sphere (t_near < 0 < t_far: the far root counts).
 fn sphere_t(r: Ray, s: Sphere, inside: ptr<function, bool>) -> f32 {
     let oc = r.origin - s.center;
-    // The lecture's form: a t^2 + b t + c = 0 with the discriminant b^2 - 4ac.
-    let a = dot(r.dir, r.dir);
-    let b = 2.0 * dot(r.dir, oc);
-    let c = dot(oc, oc) - s.radius * s.radius;
-    let disc = b * b - 4.0 * a * c;
-    if disc < 0.0 {
-        return -1.0;
+    var t_near: f32;
+    var t_far: f32;
+    if ROBUST {
+        // The direction is unit length, so a = 1 and b is half the lecture's b. b^2 - c loses
+        // every digit when the sphere is far away; the squared distance from the centre to the
+        // ray keeps them.
+        let b = dot(oc, r.dir);
+        let c = dot(oc, oc) - s.radius * s.radius;
+        let perp = oc - b * r.dir;
+        let disc = s.radius * s.radius - dot(perp, perp);
+        if disc < 0.0 {
+            return -1.0;
+        }
+        // Add the root to b's own sign, so nothing cancels; the other root comes from c = t0 t1.
+        let q = -(b + select(1.0, -1.0, b < 0.0) * sqrt(disc));
+        if q == 0.0 {
+            return -1.0;
+        }
+        t_near = min(c / q, q);
+        t_far = max(c / q, q);
+    } else {
+        // The lecture's form: a t^2 + b t + c = 0 with the discriminant b^2 - 4ac.
+        let a = dot(r.dir, r.dir);
+        let b = 2.0 * dot(r.dir, oc);
+        let c = dot(oc, oc) - s.radius * s.radius;
+        let disc = b * b - 4.0 * a * c;
+        if disc < 0.0 {
+            return -1.0;
+        }
+        let root = sqrt(disc);
+        t_near = (-b - root) / (2.0 * a);
+        t_far = (-b + root) / (2.0 * a);
     }
-    let root = sqrt(disc);
-    let t_near = (-b - root) / (2.0 * a);
-    let t_far = (-b + root) / (2.0 * a);
     if t_far < 0.0 {
         return -1.0;
     }

@@ -47,12 +47,12 @@ fn raytrace(primary: Ray) -> vec3f {
                 // Total internal reflection: the refracted share goes to the mirror ray.
                 reflect_weight += w * m.refract;
             } else if worth_tracing(w * m.refract) && top < STACK_SIZE {
-                stack[top] = Pending(Ray(h.p - h.n * 0.001, normalize(t)), w * m.refract, e.depth + 1u);
+                stack[top] = Pending(Ray(offset_origin(h.p, -h.n, 0.001), normalize(t)), w * m.refract, e.depth + 1u);
                 top += 1u;
             }
         }
         if worth_tracing(reflect_weight) && top < STACK_SIZE {
-            stack[top] = Pending(Ray(h.p + h.n * 0.001, reflect(e.ray.dir, h.n)), reflect_weight, e.depth + 1u);
+            stack[top] = Pending(Ray(offset_origin(h.p, h.n, 0.001), reflect(e.ray.dir, h.n)), reflect_weight, e.depth + 1u);
             top += 1u;
         }
     }

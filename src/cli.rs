@@ -8,7 +8,7 @@ use clap::{Arg, ArgAction, ArgMatches, Command, value_parser};
 
 use crate::error::{Error, Result};
 use crate::stage::Stage;
-use crate::tracer::DEFAULT_THRESHOLD;
+use crate::tracer::{DEFAULT_THRESHOLD, Method};
 
 /// The largest `--depth`: a ray tree deeper than this is a mistake, not a wish.
 pub const MAX_DEPTH: u32 = 64;
@@ -25,6 +25,7 @@ pub struct Args {
     pub scene: String,
     pub depth: u32,
     pub threshold: f32,
+    pub method: Method,
     pub texture: Option<PathBuf>,
     /// Test hook: close the window after this many frames.
     pub frames: Option<u64>,
@@ -80,6 +81,17 @@ pub fn command(stage: &Stage) -> Command {
                 .long("headless")
                 .help("Render once and write a PNG, with no window")
                 .action(ArgAction::SetTrue),
+        )
+        .arg(
+            Arg::new("method")
+                .long("method")
+                .value_name("METHOD")
+                .help(
+                    "lecture: the lecture's formulas, as in the course's images; robust: stable sphere roots, \
+                     slabs without inf or NaN, ray offsets scaled to the hit point",
+                )
+                .value_parser(["lecture", "robust"])
+                .default_value("lecture"),
         )
         .arg(
             Arg::new("frames")
@@ -222,6 +234,10 @@ fn args_from(stage: &Stage, m: &ArgMatches) -> Args {
             .flatten()
             .copied()
             .unwrap_or(DEFAULT_THRESHOLD),
+        method: match m.get_one::<String>("method").map(String::as_str) {
+            Some("robust") => Method::Robust,
+            _ => Method::Lecture,
+        },
         texture: get("texture"),
         frames: m.get_one::<u64>("frames").copied(),
         screenshot: get("screenshot"),

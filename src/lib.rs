@@ -28,7 +28,7 @@ pub use error::{Error, Result};
 pub use gpu::Gpu;
 pub use scene::{Material, Scene};
 pub use stage::{SceneChoice, Stage};
-pub use tracer::{RenderOptions, Rendered, Tracer};
+pub use tracer::{Method, RenderOptions, Rendered, Tracer};
 
 /// A stage's `main`: runs it and exits with 0, 1 (runtime error) or 2 (usage error).
 pub fn run(stage: &Stage) -> ! {
@@ -96,11 +96,12 @@ fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
         .unwrap_or_else(|| PathBuf::from(stage.default_output(&args.scene)));
     png::save(&rendered.image, &path)?;
     println!(
-        "{}: wrote {} ({}x{}, {} ms on {}, {})",
+        "{}: wrote {} ({}x{}, {} method, {} ms on {}, {})",
         stage.name,
         path.display(),
         options.width,
         options.height,
+        options.method.name(),
         format_args!("{ms:.1}"),
         gpu.describe(),
         rays_line(&rendered.rays)
@@ -133,6 +134,7 @@ impl cli::Args {
             height: self.height,
             max_depth: self.depth,
             threshold: self.threshold,
+            method: self.method,
             ..RenderOptions::default()
         }
     }

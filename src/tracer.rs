@@ -18,6 +18,27 @@ pub const PINK: [u8; 4] = [250, 128, 255, 255];
 /// The storage texture's format.
 pub const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
+/// The numerical methods a render uses: the lecture's, or the robust ones beside them
+/// (`ROBUST` in the shaders).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Method {
+    /// The lecture's formulas and fixed ray offsets: the course's images.
+    #[default]
+    Lecture,
+    /// The stable ray/sphere roots, the slab test without inf or NaN, and ray offsets scaled to
+    /// the hit point.
+    Robust,
+}
+
+impl Method {
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Lecture => "lecture",
+            Method::Robust => "robust",
+        }
+    }
+}
+
 /// What one render is asked for.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RenderOptions {
@@ -29,6 +50,7 @@ pub struct RenderOptions {
     pub threshold: f32,
     /// Invocations per workgroup, x by y: 8 x 8 unless a benchmark says otherwise.
     pub workgroup: [u32; 2],
+    pub method: Method,
 }
 
 impl Default for RenderOptions {
@@ -39,6 +61,7 @@ impl Default for RenderOptions {
             max_depth: 4,
             threshold: DEFAULT_THRESHOLD,
             workgroup: [8, 8],
+            method: Method::Lecture,
         }
     }
 }
@@ -83,6 +106,7 @@ struct Target {
 struct PipelineKey {
     stack_size: u32,
     workgroup: [u32; 2],
+    method: Method,
 }
 
 pub struct Tracer {
@@ -257,11 +281,12 @@ impl Tracer {
         Ok(())
     }
 
+    fn key(&self, options: &RenderOptions) -> PipelineKey {
+        PipelineKey { stack_size: self.stack_size(options), workgroup: options.workgroup, method: options.method }
+    }
+
     fn pipeline(&mut self, gpu: &Gpu, options: &RenderOptions) -> Result<&wgpu::ComputePipeline> {
-        let key = PipelineKey {
-            stack_size: self.stack_size(options),
-            workgroup: options.workgroup,
-        };
+        let key = self.key(options);
         if !self.pipelines.contains_key(&key) {
             if !self.shaders.contains_key(&key.stack_size) {
                 let composed = compose(self.modules, key.stack_size);
@@ -277,7 +302,8 @@ impl Tracer {
             }
             let module = &self.shaders[&key.stack_size];
             let [x, y] = key.workgroup;
-            let constants = [("WORKGROUP_X", f64::from(x)), ("WORKGROUP_Y", f64::from(y))];
+            let robust = f64::from(u8::from(key.method == Method::Robust));
+            let constants = [("WORKGROUP_X", f64::from(x)), ("WORKGROUP_Y", f64::from(y)), ("ROBUST", robust)];
             let layout = &self.pipeline_layout;
             let pipeline = gpu.scoped("the compute pipeline could not be made", |d| {
                 d.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
@@ -382,10 +408,7 @@ impl Tracer {
             .write_buffer(&self.uniform, 0, bytemuck::bytes_of(&self.scene.uniform(frame)));
         let [wx, wy] = options.workgroup;
         self.pipeline(gpu, options)?;
-        let pipeline = &self.pipelines[&PipelineKey {
-            stack_size: self.stack_size(options),
-            workgroup: options.workgroup,
-        }];
+        let pipeline = &self.pipelines[&self.key(options)];
         let target = self.target.as_ref().expect("ensure_target made it");
         encoder.clear_buffer(&self.stats, 0, None);
         let [r, g, b, a] = PINK.map(|c| f64::from(c) / 255.0);

@@ -1,8 +1,9 @@
 //! The window: winit shows the compute texture on a full-screen triangle, as the lecture's
 //! display program does.
 //!
-//! Keys: Esc quits, S saves a PNG, R resets the camera, the arrow keys move the light, and
-//! [ / ] change the ray depth where the stage has a stack. Drag with the mouse to orbit and
+//! Keys: Esc quits, S saves a PNG, R resets the camera, the arrow keys move the light, M switches
+//! between the lecture's and the robust methods, and [ / ] change the ray depth where the stage
+//! has a stack. Drag with the mouse to orbit and
 //! scroll to zoom. The title shows the size, the ms per frame and the rays per pixel. A frame
 //! is traced only when something changed.
 
@@ -24,7 +25,7 @@ use crate::error::{Error, Result};
 use crate::gpu::{self, Gpu};
 use crate::shader;
 use crate::stage::Stage;
-use crate::tracer::{RenderOptions, Tracer};
+use crate::tracer::{Method, RenderOptions, Tracer};
 use crate::{Scene, png};
 
 pub enum WindowError {
@@ -253,6 +254,12 @@ impl App<'_> {
                         println!("{}: saved {}", self.stage.name, path.display());
                     }
                     Key::Character("r" | "R") => state.orbit = state.home_orbit,
+                    Key::Character("m" | "M") => {
+                        state.options.method = match state.options.method {
+                            Method::Lecture => Method::Robust,
+                            Method::Robust => Method::Lecture,
+                        }
+                    }
                     Key::Named(NamedKey::ArrowLeft) => light.x -= 0.5,
                     Key::Named(NamedKey::ArrowRight) => light.x += 0.5,
                     Key::Named(NamedKey::ArrowUp) => light.y += 0.5,
@@ -398,9 +405,10 @@ impl State {
         }
         self.gpu.queue.present(frame);
         self.window.set_title(&format!(
-            "{}x{}  {ms:.1} ms  {}{}",
+            "{}x{}  {ms:.1} ms  {}  {}{}",
             self.options.width,
             self.options.height,
+            self.options.method.name(),
             crate::rays_line(&rays),
             if self.tracer.uses_stack() {
                 format!("  depth {}", self.options.max_depth)
