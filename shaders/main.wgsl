@@ -2,32 +2,59 @@
 // GLSL's `imageStore` becomes `textureStore`; `layout(local_size_x = ...)` becomes `@workgroup_size`.
 
 @group(0) @binding(0) var output: texture_storage_2d<rgba8unorm, write>;
-// [0] rays traced in all, [1] the most in one pixel.
-@group(0) @binding(4) var<storage, read_write> stats: array<atomic<u32>, 2>;
+// Rays of the ray tree traced for each pixel. A texture of its own rather than a shared atomic
+// counter: on lavapipe a workgroup barrier and atomics cost a third of a simple stage's time.
+@group(0) @binding(4) var ray_counts: texture_storage_2d<r32uint, write>;
+
+// Off for the speed benchmarks, which count rays in a render of their own.
+override COUNT_RAYS: bool = true;
+
+// Antialiasing: SAMPLE_GRID x SAMPLE_GRID stratified, seeded samples per pixel. At 1 the
+// single sample is the lecture's, at the pixel's corner with no offset.
+override SAMPLE_GRID: u32 = 1u;
 
 // Overridable so that the benchmark can run the lecture's 1 x 1 beside 8 x 8 and 16 x 16.
 override WORKGROUP_X: u32 = 8u;
 override WORKGROUP_Y: u32 = 8u;
 
-var<workgroup> group_rays: atomic<u32>;
-var<workgroup> group_max: atomic<u32>;
-
 @compute @workgroup_size(WORKGROUP_X, WORKGROUP_Y)
-fn main(@builtin(global_invocation_id) id: vec3u, @builtin(local_invocation_index) local: u32) {
+fn main(@builtin(global_invocation_id) id: vec3u) {
     let size = textureDimensions(output);
-    // The grid is rounded up to whole workgroups; the invocations past the edge draw nothing,
-    // but still reach the barrier below, which every invocation of the group must.
-    if all(id.xy < size) {
-        let color = raytrace(primary_ray(id.xy, size));
-        // No gamma and no tone mapping, as in the lecture; colours above 1 clamp here.
-        textureStore(output, id.xy, vec4f(clamp(color, vec3f(0.0), vec3f(1.0)), 1.0));
-        atomicAdd(&group_rays, rays_traced);
-        atomicMax(&group_max, rays_traced);
+    // The grid is rounded up to whole workgroups; the invocations past the edge draw nothing.
+    if any(id.xy >= size) {
+        return;
     }
-    // Sum within the workgroup first: one global atomic per group, not per pixel.
-    workgroupBarrier();
-    if local == 0u {
-        atomicAdd(&stats[0], atomicLoad(&group_rays));
-        atomicMax(&stats[1], atomicLoad(&group_max));
+    var color = vec3f(0.0);
+    for (var sy = 0u; sy < SAMPLE_GRID; sy += 1u) {
+        for (var sx = 0u; sx < SAMPLE_GRID; sx += 1u) {
+            color += raytrace(primary_ray(id.xy, size, sample_offset(id.xy, sx, sy)));
+        }
     }
+    color /= f32(SAMPLE_GRID * SAMPLE_GRID);
+    // No gamma and no tone mapping, as in the lecture; colours above 1 clamp here.
+    textureStore(output, id.xy, vec4f(clamp(color, vec3f(0.0), vec3f(1.0)), 1.0));
+    if COUNT_RAYS {
+        textureStore(ray_counts, id.xy, vec4u(rays_traced));
+    }
+}
+
+// Where in the pixel sample (sx, sy) of the grid falls: a seeded random point in its stratum.
+fn sample_offset(pixel: vec2u, sx: u32, sy: u32) -> vec2f {
+    if SAMPLE_GRID == 1u {
+        return vec2f(0.0);
+    }
+    let h = hash(hash(hash(pixel.x ^ scene.frame.seed) ^ pixel.y) ^ (sy * SAMPLE_GRID + sx));
+    let jitter = vec2f(f32(h & 0xffffu), f32(h >> 16u)) / 65536.0;
+    return (vec2f(f32(sx), f32(sy)) + jitter) / f32(SAMPLE_GRID);
+}
+
+// A 32-bit integer hash (the "lowbias32" mix of Chris Wellons' hash prospector).
+fn hash(x: u32) -> u32 {
+    var h = x;
+    h ^= h >> 16u;
+    h *= 0x7feb352du;
+    h ^= h >> 15u;
+    h *= 0x846ca68bu;
+    h ^= h >> 16u;
+    return h;
 }

@@ -79,8 +79,9 @@ struct Room {
 struct Frame {
     max_depth: u32,
     threshold: f32,
-    _pad0: u32,
-    _pad1: u32,
+    // Seeds the antialiasing jitter.
+    seed: u32,
+    _pad: u32,
 }
 
 const MAX_MATERIALS: u32 = 8u;

@@ -26,6 +26,7 @@ pub struct Args {
     pub depth: u32,
     pub threshold: f32,
     pub method: Method,
+    pub samples: u32,
     pub texture: Option<PathBuf>,
     /// Test hook: close the window after this many frames.
     pub frames: Option<u64>,
@@ -92,6 +93,16 @@ pub fn command(stage: &Stage) -> Command {
                 )
                 .value_parser(["lecture", "robust"])
                 .default_value("lecture"),
+        )
+        .arg(
+            Arg::new("samples")
+                .long("samples")
+                .value_name("N")
+                .help(
+                    "Antialiasing: N stratified, seeded rays per pixel, a square from 1 (the lecture's one ray) to 64",
+                )
+                .value_parser(parse_samples)
+                .default_value("1"),
         )
         .arg(
             Arg::new("frames")
@@ -167,6 +178,16 @@ pub fn command(stage: &Stage) -> Command {
     cmd
 }
 
+fn parse_samples(s: &str) -> std::result::Result<u32, String> {
+    let n: u32 = s.parse().map_err(|_| format!("{s:?} is not a whole number"))?;
+    let side = crate::tracer::sample_grid(crate::tracer::MAX_SAMPLES);
+    let squares: Vec<String> = (1..=side).map(|k| (k * k).to_string()).collect();
+    if !squares.contains(&n.to_string()) {
+        return Err(format!("{n} is not one of {}", squares.join(", ")));
+    }
+    Ok(n)
+}
+
 fn parse_threshold(s: &str) -> std::result::Result<f32, String> {
     let t: f32 = s.parse().map_err(|_| format!("{s:?} is not a number"))?;
     if (0.0..=1.0).contains(&t) {
@@ -238,6 +259,7 @@ fn args_from(stage: &Stage, m: &ArgMatches) -> Args {
             Some("robust") => Method::Robust,
             _ => Method::Lecture,
         },
+        samples: *m.get_one::<u32>("samples").expect("has a default"),
         texture: get("texture"),
         frames: m.get_one::<u64>("frames").copied(),
         screenshot: get("screenshot"),

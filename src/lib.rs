@@ -14,6 +14,8 @@ pub mod compare;
 pub mod error;
 pub mod gpu;
 pub mod png;
+pub mod probe;
+pub mod reference;
 pub mod scene;
 pub mod scenes;
 pub mod shader;
@@ -135,6 +137,7 @@ impl cli::Args {
             max_depth: self.depth,
             threshold: self.threshold,
             method: self.method,
+            samples: self.samples,
             ..RenderOptions::default()
         }
     }

@@ -182,7 +182,9 @@ pub struct Frame {
     pub max_depth: u32,
     /// Secondary rays whose weight is at most this are not traced.
     pub threshold: f32,
-    pub _pad: [u32; 2],
+    /// Seeds the antialiasing jitter.
+    pub seed: u32,
+    pub _pad: u32,
 }
 
 /// The uniform buffer's contents: `Scene` in `scene.wgsl`.

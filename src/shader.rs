@@ -74,6 +74,10 @@ modules! {
     MAIN = "main";
     /// The window's full-screen quad.
     DISPLAY = "display";
+    /// The stability tests' ray probe.
+    PROBE = "probe";
+    /// The stability tests' probe of the adapter's float behaviour.
+    PROBE_FLOAT = "probe_float";
 }
 
 /// A composed shader: the modules' text joined, after a prelude of constants.

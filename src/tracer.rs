@@ -51,6 +51,10 @@ pub struct RenderOptions {
     /// Invocations per workgroup, x by y: 8 x 8 unless a benchmark says otherwise.
     pub workgroup: [u32; 2],
     pub method: Method,
+    /// Record the rays traced per pixel (`COUNT_RAYS`); the speed benchmarks turn it off.
+    pub count_rays: bool,
+    /// Antialiasing samples per pixel: a square, 1 to 64, stratified and seeded.
+    pub samples: u32,
 }
 
 impl Default for RenderOptions {
@@ -62,9 +66,17 @@ impl Default for RenderOptions {
             threshold: DEFAULT_THRESHOLD,
             workgroup: [8, 8],
             method: Method::Lecture,
+            count_rays: true,
+            samples: 1,
         }
     }
 }
+
+/// The antialiasing jitter's seed: fixed, so that every render is the same.
+pub const SEED: u32 = 0x5eed_2026;
+
+/// The most antialiasing samples per pixel (a 8 x 8 grid).
+pub const MAX_SAMPLES: u32 = 64;
 
 /// Half of one 8-bit step: a ray weighted less cannot move a pixel by a full step unless what it
 /// sees is brighter than white.
@@ -99,6 +111,9 @@ struct Target {
     view: wgpu::TextureView,
     texture: wgpu::Texture,
     readback: wgpu::Buffer,
+    /// Rays traced per pixel (r32uint), and its readback.
+    counts: wgpu::Texture,
+    counts_readback: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
 }
 
@@ -107,6 +122,8 @@ struct PipelineKey {
     stack_size: u32,
     workgroup: [u32; 2],
     method: Method,
+    count_rays: bool,
+    sample_grid: u32,
 }
 
 pub struct Tracer {
@@ -118,8 +135,6 @@ pub struct Tracer {
     shaders: HashMap<u32, wgpu::ShaderModule>,
     pipelines: HashMap<PipelineKey, wgpu::ComputePipeline>,
     uniform: wgpu::Buffer,
-    stats: wgpu::Buffer,
-    stats_readback: wgpu::Buffer,
     textures: wgpu::TextureView,
     sampler: wgpu::Sampler,
     target: Option<Target>,
@@ -171,10 +186,10 @@ impl Tracer {
                 entry(3, wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering)),
                 entry(
                     4,
-                    wgpu::BindingType::Buffer {
-                        ty: wgpu::BufferBindingType::Storage { read_only: false },
-                        has_dynamic_offset: false,
-                        min_binding_size: None,
+                    wgpu::BindingType::StorageTexture {
+                        access: wgpu::StorageTextureAccess::WriteOnly,
+                        format: wgpu::TextureFormat::R32Uint,
+                        view_dimension: wgpu::TextureViewDimension::D2,
                     },
                 ),
             ],
@@ -188,18 +203,6 @@ impl Tracer {
             label: Some("scene"),
             size: std::mem::size_of::<SceneUniform>() as u64,
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let stats = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("ray stats"),
-            size: 8,
-            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let stats_readback = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("ray stats readback"),
-            size: 8,
-            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
         let textures = upload_layers(gpu, layers)?;
@@ -222,8 +225,6 @@ impl Tracer {
             shaders: HashMap::new(),
             pipelines: HashMap::new(),
             uniform,
-            stats,
-            stats_readback,
             textures,
             sampler,
             target: None,
@@ -282,7 +283,13 @@ impl Tracer {
     }
 
     fn key(&self, options: &RenderOptions) -> PipelineKey {
-        PipelineKey { stack_size: self.stack_size(options), workgroup: options.workgroup, method: options.method }
+        PipelineKey {
+            stack_size: self.stack_size(options),
+            workgroup: options.workgroup,
+            method: options.method,
+            count_rays: options.count_rays,
+            sample_grid: sample_grid(options.samples),
+        }
     }
 
     fn pipeline(&mut self, gpu: &Gpu, options: &RenderOptions) -> Result<&wgpu::ComputePipeline> {
@@ -303,7 +310,13 @@ impl Tracer {
             let module = &self.shaders[&key.stack_size];
             let [x, y] = key.workgroup;
             let robust = f64::from(u8::from(key.method == Method::Robust));
-            let constants = [("WORKGROUP_X", f64::from(x)), ("WORKGROUP_Y", f64::from(y)), ("ROBUST", robust)];
+            let constants = [
+                ("WORKGROUP_X", f64::from(x)),
+                ("WORKGROUP_Y", f64::from(y)),
+                ("ROBUST", robust),
+                ("COUNT_RAYS", f64::from(u8::from(key.count_rays))),
+                ("SAMPLE_GRID", f64::from(key.sample_grid)),
+            ];
             let layout = &self.pipeline_layout;
             let pipeline = gpu.scoped("the compute pipeline could not be made", |d| {
                 d.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
@@ -333,7 +346,7 @@ impl Tracer {
         }
         Self::check_size(gpu, width, height)?;
         let device = &gpu.device;
-        let texture = device.create_texture(&wgpu::TextureDescriptor {
+        let texture_descriptor = wgpu::TextureDescriptor {
             label: Some("ray traced image"),
             size: wgpu::Extent3d {
                 width,
@@ -351,10 +364,24 @@ impl Tracer {
                 | wgpu::TextureUsages::TEXTURE_BINDING
                 | wgpu::TextureUsages::COPY_SRC,
             view_formats: &[],
-        });
+        };
+        let texture = device.create_texture(&texture_descriptor);
         let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
         let readback = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("image readback"),
+            size: u64::from(padded_row(width)) * u64::from(height),
+            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let counts = device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("rays per pixel"),
+            format: wgpu::TextureFormat::R32Uint,
+            usage: wgpu::TextureUsages::STORAGE_BINDING | wgpu::TextureUsages::COPY_SRC,
+            ..texture_descriptor
+        });
+        let counts_view = counts.create_view(&wgpu::TextureViewDescriptor::default());
+        let counts_readback = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("rays per pixel readback"),
             size: u64::from(padded_row(width)) * u64::from(height),
             usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
@@ -381,7 +408,7 @@ impl Tracer {
                 },
                 wgpu::BindGroupEntry {
                     binding: 4,
-                    resource: self.stats.as_entire_binding(),
+                    resource: wgpu::BindingResource::TextureView(&counts_view),
                 },
             ],
         });
@@ -391,6 +418,8 @@ impl Tracer {
             view,
             texture,
             readback,
+            counts,
+            counts_readback,
             bind_group,
         });
         Ok(())
@@ -402,7 +431,8 @@ impl Tracer {
         let frame = Frame {
             max_depth: options.max_depth,
             threshold: options.threshold,
-            _pad: [0; 2],
+            seed: SEED,
+            _pad: 0,
         };
         gpu.queue
             .write_buffer(&self.uniform, 0, bytemuck::bytes_of(&self.scene.uniform(frame)));
@@ -410,7 +440,6 @@ impl Tracer {
         self.pipeline(gpu, options)?;
         let pipeline = &self.pipelines[&self.key(options)];
         let target = self.target.as_ref().expect("ensure_target made it");
-        encoder.clear_buffer(&self.stats, 0, None);
         let [r, g, b, a] = PINK.map(|c| f64::from(c) / 255.0);
         encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("pink clear"),
@@ -450,17 +479,13 @@ impl Tracer {
         gpu.check()
     }
 
-    /// Copies the last render back to the CPU.
-    pub fn read_back(&self, gpu: &Gpu) -> Result<Rendered> {
+    /// Copies the last render's image back to the CPU.
+    pub fn read_back(&self, gpu: &Gpu) -> Result<RgbaImage> {
         let target = self
             .target
             .as_ref()
             .ok_or_else(|| Error::runtime("nothing has been rendered yet"))?;
-        let image = copy_out(gpu, &target.texture, &target.readback)?;
-        Ok(Rendered {
-            image,
-            rays: self.read_rays(gpu)?,
-        })
+        copy_out(gpu, &target.texture, &target.readback)
     }
 
     /// Whether the shader walks a ray tree with a stack (and so has a depth).
@@ -470,32 +495,44 @@ impl Tracer {
 
     /// The ray counts of the last render.
     pub fn read_rays(&self, gpu: &Gpu) -> Result<RayStats> {
+        let counts = self.read_ray_counts(gpu)?;
+        Ok(RayStats {
+            total: counts.iter().map(|&c| u64::from(c)).sum(),
+            max: counts.iter().copied().max().unwrap_or(0),
+            pixels: counts.len() as u64,
+        })
+    }
+
+    /// Rays of the ray tree traced for each pixel of the last render, row by row.
+    pub fn read_ray_counts(&self, gpu: &Gpu) -> Result<Vec<u32>> {
         let target = self
             .target
             .as_ref()
             .ok_or_else(|| Error::runtime("nothing has been rendered yet"))?;
-        let mut encoder = gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
-            label: Some("ray stats"),
-        });
-        encoder.copy_buffer_to_buffer(&self.stats, 0, &self.stats_readback, 0, 8);
-        gpu.queue.submit([encoder.finish()]);
-        let counts = map_read(gpu, &self.stats_readback, bytemuck::pod_read_unaligned::<[u32; 2]>)?;
-        gpu.check()?;
-        Ok(RayStats {
-            total: u64::from(counts[0]),
-            max: counts[1],
-            pixels: u64::from(target.width) * u64::from(target.height),
-        })
+        let raw = copy_out(gpu, &target.counts, &target.counts_readback)?.into_raw();
+        Ok(raw
+            .chunks_exact(4)
+            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+            .collect())
     }
 
     /// Renders one image and reads it back.
     pub fn render(&mut self, gpu: &Gpu, options: &RenderOptions) -> Result<Rendered> {
         self.dispatch(gpu, options)?;
-        self.read_back(gpu)
+        let rays = if options.count_rays {
+            self.read_rays(gpu)?
+        } else {
+            RayStats::default()
+        };
+        Ok(Rendered {
+            image: self.read_back(gpu)?,
+            rays,
+        })
     }
 }
 
-/// Reads any RGBA8 or BGRA8 texture with COPY_SRC usage back to the CPU, as it is stored.
+/// Reads any texture of 4 bytes per texel (RGBA8, BGRA8, R32) with COPY_SRC usage back to the
+/// CPU, as it is stored.
 pub fn read_texture(gpu: &Gpu, texture: &wgpu::Texture) -> Result<RgbaImage> {
     let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("texture readback"),
@@ -546,12 +583,17 @@ fn copy_out(gpu: &Gpu, texture: &wgpu::Texture, buffer: &wgpu::Buffer) -> Result
     Ok(RgbaImage::from_raw(width, height, pixels).expect("the readback holds width x height pixels"))
 }
 
+/// The side of the sample grid for `samples` per pixel (rounded down to a square).
+pub fn sample_grid(samples: u32) -> u32 {
+    (1..=8).rev().find(|k| k * k <= samples.max(1)).unwrap_or(1)
+}
+
 /// Rows of a texture-to-buffer copy start at multiples of 256 bytes.
 fn padded_row(width: u32) -> u32 {
     (width * 4).next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
 }
 
-fn map_read<T>(gpu: &Gpu, buffer: &wgpu::Buffer, read: impl FnOnce(&[u8]) -> T) -> Result<T> {
+pub(crate) fn map_read<T>(gpu: &Gpu, buffer: &wgpu::Buffer, read: impl FnOnce(&[u8]) -> T) -> Result<T> {
     let (sender, receiver) = std::sync::mpsc::channel();
     buffer.slice(..).map_async(wgpu::MapMode::Read, move |r| {
         let _ = sender.send(r);

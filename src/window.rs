@@ -250,7 +250,7 @@ impl App<'_> {
                             .output
                             .clone()
                             .unwrap_or_else(|| PathBuf::from(self.stage.default_output(&self.args.scene)));
-                        png::save(&state.tracer.read_back(&state.gpu)?.image, &path)?;
+                        png::save(&state.tracer.read_back(&state.gpu)?, &path)?;
                         println!("{}: saved {}", self.stage.name, path.display());
                     }
                     Key::Character("r" | "R") => state.orbit = state.home_orbit,
@@ -436,7 +436,7 @@ impl State {
                 }
                 Ok(image)
             }
-            _ => Ok(self.tracer.read_back(&self.gpu)?.image),
+            _ => self.tracer.read_back(&self.gpu),
         }
     }
 }

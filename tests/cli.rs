@@ -95,6 +95,22 @@ const CASES: &[Case] = &[
         says: "outside 0 to 1",
     },
     Case {
+        what: "samples 0",
+        bin: "stage4",
+        args: &["--samples", "0"],
+        env: &[],
+        code: 2,
+        says: "0 is not one of 1, 4, 9",
+    },
+    Case {
+        what: "samples not a square",
+        bin: "stage4",
+        args: &["--samples", "5"],
+        env: &[],
+        code: 2,
+        says: "5 is not one of",
+    },
+    Case {
         what: "output into a missing folder",
         bin: "stage4",
         args: &["--output", "{dir}/missing/out.png"],

@@ -38,7 +38,7 @@ fn every_module_is_used() {
         .iter()
         .flat_map(|s| s.modules.iter().map(|m| m.name))
         .collect();
-    used.extend(["add", "display"]);
+    used.extend(["add", "display", "probe", "probe_float"]);
     for module in shader::ALL {
         assert!(used.contains(&module.name), "{}.wgsl is in no stage", module.name);
     }
@@ -159,6 +159,7 @@ fn the_uniform_matches_wgsl_layout() {
         rust_layout!(Frame {
             max_depth,
             threshold,
+            seed,
             _pad
         }),
         rust_layout!(SceneUniform {

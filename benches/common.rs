@@ -1,0 +1,91 @@
+//! What the benchmarks share: the stage definitions from the stage files, and timing helpers.
+#![allow(dead_code, reason = "each benchmark uses a different part of this module")]
+
+use std::time::{Duration, Instant};
+
+#[path = "../stages/stage10.rs"]
+pub mod stage10;
+#[path = "../stages/stage2.rs"]
+pub mod stage2;
+#[path = "../stages/stage3.rs"]
+pub mod stage3;
+#[path = "../stages/stage4.rs"]
+pub mod stage4;
+#[path = "../stages/stage5.rs"]
+pub mod stage5;
+#[path = "../stages/stage6.rs"]
+pub mod stage6;
+#[path = "../stages/stage7.rs"]
+pub mod stage7;
+#[path = "../stages/stage8.rs"]
+pub mod stage8;
+#[path = "../stages/stage9.rs"]
+pub mod stage9;
+
+pub const RAY_STAGES: [&raystages::Stage; 9] = [
+    &stage2::STAGE,
+    &stage3::STAGE,
+    &stage4::STAGE,
+    &stage5::STAGE,
+    &stage6::STAGE,
+    &stage7::STAGE,
+    &stage8::STAGE,
+    &stage9::STAGE,
+    &stage10::STAGE,
+];
+
+/// Median, min and max of some timings, in ms.
+#[derive(Clone, Copy, Debug)]
+pub struct Summary {
+    pub median: f64,
+    pub min: f64,
+    pub max: f64,
+}
+
+pub fn summarize(samples: &[Duration]) -> Summary {
+    let mut ms: Vec<f64> = samples.iter().map(|d| d.as_secs_f64() * 1e3).collect();
+    ms.sort_by(f64::total_cmp);
+    let n = ms.len();
+    let median = if n % 2 == 1 {
+        ms[n / 2]
+    } else {
+        0.5 * (ms[n / 2 - 1] + ms[n / 2])
+    };
+    Summary {
+        median,
+        min: ms[0],
+        max: ms[n - 1],
+    }
+}
+
+/// Times `f` `runs` times after `warm` untimed runs.
+pub fn time(warm: usize, runs: usize, mut f: impl FnMut()) -> Vec<Duration> {
+    for _ in 0..warm {
+        f();
+    }
+    (0..runs)
+        .map(|_| {
+            let start = Instant::now();
+            f();
+            start.elapsed()
+        })
+        .collect()
+}
+
+pub fn progress(len: u64, what: &str) -> indicatif::ProgressBar {
+    let bar = indicatif::ProgressBar::new(len);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{msg:>12} [{bar:40}] {pos}/{len} {elapsed_precise}")
+            .expect("a valid template")
+            .progress_chars("=> "),
+    );
+    bar.set_message(what.to_string());
+    bar
+}
+
+/// Where the benchmarks write their CSV files and charts.
+pub fn out_dir() -> std::path::PathBuf {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/bench");
+    std::fs::create_dir_all(&dir).expect("target/ is writable");
+    dir
+}

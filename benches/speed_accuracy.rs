@@ -1,0 +1,382 @@
+//! `cargo bench --bench speed_accuracy`: speed against accuracy.
+//!
+//! 1. The knobs that trade one for the other, on stage 10's `combined` scene at 256 x 256:
+//!    the maximum depth (1-16), the stack's cut-off threshold, antialiasing samples (1, 4, 16,
+//!    stratified and seeded), the method (lecture or robust), and the f32 GPU against the f64
+//!    and f32 CPU reference tracers. Each is timed (median of 5) and its error measured as FLIP
+//!    mean against a converged f64 reference (depth 32, 64 samples per pixel, no cut-off).
+//! 2. How cost grows: time per pixel from 128^2 to 2048^2, and stage 10's time and rays per
+//!    pixel against depth, with and without the cut-off.
+//! 3. The far-sphere sweep of the stability tests: t error against distance, both methods.
+//!
+//! Writes `target/bench/speed_accuracy.csv`, `target/bench/cost.csv`, and the charts
+//! `target/bench/speed_accuracy.png` and `target/bench/sphere_t_error.png` (copied into `docs/`
+//! for the README). Labels need a TrueType font: DejaVu Sans (`apt-get install fonts-dejavu-core`).
+
+mod common;
+
+use std::fmt::Write as _;
+use std::time::Instant;
+
+use common::{progress, summarize, time};
+use plotters::prelude::*;
+use raystages::reference::{self, Features};
+use raystages::{Gpu, Method, RenderOptions, Tracer};
+
+const SIZE: u32 = 256;
+
+struct Point {
+    group: &'static str,
+    label: String,
+    ms: f64,
+    flip: f64,
+}
+
+fn main() {
+    let gpu = Gpu::headless().unwrap_or_else(|e| panic!("{e}"));
+    let adapter = gpu.describe();
+    println!("adapter: {adapter}");
+    let stage = &common::stage10::STAGE;
+    let choice = stage.scene("combined").expect("stage 10 has combined");
+    let scene = (choice.build)();
+    let layers = raystages::assets::load_layers(&scene.textures, None).unwrap_or_else(|e| panic!("{e}"));
+    let features = Features::from_modules(stage.modules);
+    let base = RenderOptions {
+        width: SIZE,
+        height: SIZE,
+        max_depth: choice.depth,
+        ..RenderOptions::default()
+    };
+
+    let start = Instant::now();
+    let converged = RenderOptions {
+        max_depth: 32,
+        threshold: 0.0,
+        samples: 64,
+        method: Method::Robust,
+        ..base
+    };
+    let truth = reference::render::<f64>(features, &scene, &layers, &(&converged).into()).image;
+    println!(
+        "converged f64 reference (depth 32, 64 samples): {:.1} s",
+        start.elapsed().as_secs_f64()
+    );
+
+    let mut settings: Vec<(&'static str, String, RenderOptions)> = Vec::new();
+    for depth in 1..=16 {
+        settings.push((
+            "depth",
+            format!("depth {depth}"),
+            RenderOptions {
+                max_depth: depth,
+                ..base
+            },
+        ));
+    }
+    for threshold in [0.0, 1.0 / 1024.0, 0.5 / 255.0, 1.0 / 64.0, 1.0 / 16.0, 0.25] {
+        settings.push((
+            "threshold",
+            format!("cut {threshold:.4}"),
+            RenderOptions {
+                max_depth: 8,
+                threshold,
+                ..base
+            },
+        ));
+    }
+    for samples in [1, 4, 16] {
+        settings.push(("samples", format!("{samples} spp"), RenderOptions { samples, ..base }));
+    }
+    for method in [Method::Lecture, Method::Robust] {
+        settings.push(("method", method.name().to_string(), RenderOptions { method, ..base }));
+    }
+    let bar = progress(settings.len() as u64 + 2, "settings");
+    let mut tracer = Tracer::new(&gpu, stage.modules, scene.clone(), &layers).unwrap_or_else(|e| panic!("{e}"));
+    let mut points = Vec::new();
+    for (group, label, options) in settings {
+        let image = tracer.render(&gpu, &options).expect("renders").image;
+        let timed = RenderOptions {
+            count_rays: false,
+            ..options
+        };
+        let ms = summarize(&time(1, 5, || tracer.dispatch(&gpu, &timed).expect("renders"))).median;
+        let flip = f64::from(raystages::compare::compare(&truth, &image).flip_mean);
+        points.push(Point { group, label, ms, flip });
+        bar.inc(1);
+    }
+    // The CPU reference tracers at the book's depth, one sample: what the GPU's f32 buys.
+    let cpu = |f64_: bool| {
+        let options: reference::Options = (&base).into();
+        let mut image = None;
+        let ms = summarize(&time(0, 3, || {
+            image = Some(if f64_ {
+                reference::render::<f64>(features, &scene, &layers, &options).image
+            } else {
+                reference::render::<f32>(features, &scene, &layers, &options).image
+            })
+        }))
+        .median;
+        (
+            ms,
+            f64::from(raystages::compare::compare(&truth, &image.expect("rendered")).flip_mean),
+        )
+    };
+    for (label, is_f64) in [("CPU f64", true), ("CPU f32", false)] {
+        let (ms, flip) = cpu(is_f64);
+        points.push(Point {
+            group: "cpu",
+            label: label.into(),
+            ms,
+            flip,
+        });
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    let gpu_4 = points.iter().find(|p| p.label == "depth 4").map_or(f64::NAN, |p| p.ms);
+
+    let front = pareto(&points);
+    let mut csv = String::from("group,setting,ms_per_frame,flip_mean,pareto\n");
+    println!("{:10} {:14} {:>10} {:>10}  pareto", "group", "setting", "ms", "FLIP");
+    for (i, p) in points.iter().enumerate() {
+        let on = front.contains(&i);
+        println!(
+            "{:10} {:14} {:>10.2} {:>10.4}  {}",
+            p.group,
+            p.label,
+            p.ms,
+            p.flip,
+            if on { "*" } else { "" }
+        );
+        let _ = writeln!(csv, "{},{},{:.3},{:.5},{on}", p.group, p.label, p.ms, p.flip);
+    }
+    for p in points.iter().filter(|p| p.group == "cpu") {
+        println!("{} / GPU f32 at depth 4: {:.1}x the time", p.label, p.ms / gpu_4);
+    }
+    let out = common::out_dir();
+    std::fs::write(out.join("speed_accuracy.csv"), csv).expect("write the CSV");
+
+    register_font();
+    chart_speed_accuracy(&points, &front, &out.join("speed_accuracy.png"), &adapter);
+    cost_growth(&gpu, &out);
+    let distances: Vec<f64> = (0..=24)
+        .map(|i| 10f64.powf(0.25 * f64::from(i)))
+        .map(|d| d.max(2.0))
+        .collect();
+    let sweep = |m| {
+        raystages::probe::far_sphere_sweep(&gpu, common::stage4::STAGE.modules, &distances, 2000, m)
+            .unwrap_or_else(|e| panic!("{e}"))
+    };
+    let (lecture, robust) = (sweep(Method::Lecture), sweep(Method::Robust));
+    chart_sphere_error(&lecture, &robust, &out.join("sphere_t_error.png"), &adapter);
+    println!("wrote {} (adapter: {adapter})", out.display());
+}
+
+/// The settings that no other beats on both time and error.
+fn pareto(points: &[Point]) -> Vec<usize> {
+    (0..points.len())
+        .filter(|&i| {
+            !points.iter().any(|q| {
+                q.ms <= points[i].ms && q.flip <= points[i].flip && (q.ms < points[i].ms || q.flip < points[i].flip)
+            })
+        })
+        .collect()
+}
+
+/// The chart's labels use DejaVu Sans from the system.
+fn register_font() {
+    let path = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+    let bytes = std::fs::read(path)
+        .unwrap_or_else(|e| panic!("{path}: {e}; the charts' labels need it: apt-get install fonts-dejavu-core"));
+    plotters::style::register_font("sans-serif", FontStyle::Normal, Box::leak(bytes.into_boxed_slice()))
+        .unwrap_or_else(|_| panic!("{path} is not a font"));
+}
+
+fn save(buffer: &[u8], w: u32, h: u32, path: &std::path::Path) {
+    let image = image::RgbImage::from_raw(w, h, buffer.to_vec()).expect("a full buffer");
+    raystages::png::save(&image::DynamicImage::ImageRgb8(image).to_rgba8(), path).unwrap_or_else(|e| panic!("{e}"));
+}
+
+fn chart_speed_accuracy(points: &[Point], front: &[usize], path: &std::path::Path, adapter: &str) {
+    let (w, h) = (1000, 700);
+    let mut buffer = vec![0u8; (w * h * 3) as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut buffer, (w, h)).into_drawing_area();
+        root.fill(&WHITE).expect("draw");
+        let (x0, x1) = bounds(points.iter().map(|p| p.ms));
+        let (y0, y1) = bounds(points.iter().map(|p| p.flip));
+        let mut chart = ChartBuilder::on(&root)
+            .caption(
+                format!("Stage 10 combined, {SIZE}x{SIZE}: error against time ({adapter})"),
+                ("sans-serif", 20),
+            )
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(70)
+            .build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())
+            .expect("a chart");
+        chart
+            .configure_mesh()
+            .x_desc("ms per frame (log)")
+            .y_desc("FLIP mean against the converged f64 reference (log)")
+            .label_style(("sans-serif", 14))
+            .draw()
+            .expect("draw");
+        let colors = [
+            ("depth", BLUE),
+            ("threshold", GREEN),
+            ("samples", MAGENTA),
+            ("method", RED),
+            ("cpu", BLACK),
+        ];
+        for (group, color) in colors {
+            let series: Vec<&Point> = points.iter().filter(|p| p.group == group).collect();
+            chart
+                .draw_series(series.iter().map(|p| Circle::new((p.ms, p.flip), 5, color.filled())))
+                .expect("draw")
+                .label(group)
+                .legend(move |(x, y)| Circle::new((x, y), 5, color.filled()));
+            chart
+                .draw_series(series.iter().map(|p| {
+                    Text::new(
+                        p.label.clone(),
+                        (p.ms, p.flip),
+                        ("sans-serif", 12).into_font().color(&color),
+                    )
+                }))
+                .expect("draw");
+        }
+        let mut front: Vec<(f64, f64)> = front.iter().map(|&i| (points[i].ms, points[i].flip)).collect();
+        front.sort_by(|a, b| a.0.total_cmp(&b.0));
+        chart
+            .draw_series(LineSeries::new(
+                front,
+                ShapeStyle::from(&BLACK.mix(0.5)).stroke_width(2),
+            ))
+            .expect("draw")
+            .label("Pareto front")
+            .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], BLACK));
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .expect("draw");
+        root.present().expect("draw");
+    }
+    save(&buffer, w, h, path);
+}
+
+fn chart_sphere_error(
+    lecture: &[raystages::probe::SweepPoint],
+    robust: &[raystages::probe::SweepPoint],
+    path: &std::path::Path,
+    adapter: &str,
+) {
+    let (w, h) = (900, 600);
+    let mut buffer = vec![0u8; (w * h * 3) as usize];
+    // A wrong hit or miss counts as the worst error, 1, so that breakage shows on the chart.
+    let error = |p: &raystages::probe::SweepPoint| if p.wrong > 0.01 { 1.0 } else { p.t_error.max(1e-9) };
+    {
+        let root = BitMapBackend::with_buffer(&mut buffer, (w, h)).into_drawing_area();
+        root.fill(&WHITE).expect("draw");
+        let mut chart = ChartBuilder::on(&root)
+            .caption(
+                format!("Ray/sphere: relative t error against distance ({adapter})"),
+                ("sans-serif", 20),
+            )
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(70)
+            .build_cartesian_2d((1.0..2e6f64).log_scale(), (1e-9..2.0f64).log_scale())
+            .expect("a chart");
+        chart
+            .configure_mesh()
+            .x_desc("distance / radius (log)")
+            .y_desc("median relative t error; 1 = over 1% of hits wrong (log)")
+            .label_style(("sans-serif", 14))
+            .draw()
+            .expect("draw");
+        for (name, sweep, color) in [
+            ("lecture: b^2 - 4ac", lecture, RED),
+            ("robust: RTG ch. 7", robust, BLUE),
+        ] {
+            chart
+                .draw_series(LineSeries::new(
+                    sweep.iter().map(|p| (p.distance, error(p))),
+                    color.stroke_width(2),
+                ))
+                .expect("draw")
+                .label(name)
+                .legend(move |(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], color));
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .expect("draw");
+        root.present().expect("draw");
+    }
+    save(&buffer, w, h, path);
+}
+
+/// Log-scale bounds with a margin.
+fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (lo, hi) = values.fold((f64::MAX, f64::MIN), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    (lo / 1.5, hi * 1.5)
+}
+
+/// Time per pixel across sizes (stage 4 and stage 10 combined), and stage 10's time and rays
+/// against depth with and without the cut-off.
+fn cost_growth(gpu: &Gpu, out: &std::path::Path) {
+    let mut csv = String::from("table,stage,setting,width,height,median_ms,ns_per_pixel,rays_per_pixel\n");
+    println!("\ntime per pixel against size (median of 5):");
+    for stage in [&common::stage4::STAGE, &common::stage10::STAGE] {
+        let choice = &stage.scenes[0];
+        let scene = (choice.build)();
+        let layers = raystages::assets::load_layers(&scene.textures, None).unwrap_or_else(|e| panic!("{e}"));
+        let mut tracer = Tracer::new(gpu, stage.modules, scene, &layers).unwrap_or_else(|e| panic!("{e}"));
+        for side in [128, 256, 512, 1024, 2048] {
+            let options = RenderOptions {
+                width: side,
+                height: side,
+                max_depth: choice.depth,
+                count_rays: false,
+                ..Default::default()
+            };
+            let ms = summarize(&time(1, 5, || tracer.dispatch(gpu, &options).expect("renders"))).median;
+            let ns = ms * 1e6 / f64::from(side * side);
+            println!("{:8} {side:>5}^2: {ms:>9.2} ms, {ns:>6.1} ns per pixel", stage.name);
+            let _ = writeln!(
+                csv,
+                "size,{},{},{side},{side},{ms:.3},{ns:.2},",
+                stage.name, choice.name
+            );
+        }
+    }
+    println!("\nstage 10 combined at 512^2 against depth: ms and rays per pixel, no cut-off / default cut-off:");
+    let stage = &common::stage10::STAGE;
+    let scene = (stage.scenes[0].build)();
+    let layers = raystages::assets::load_layers(&scene.textures, None).unwrap_or_else(|e| panic!("{e}"));
+    let mut tracer = Tracer::new(gpu, stage.modules, scene, &layers).unwrap_or_else(|e| panic!("{e}"));
+    for depth in [1, 2, 4, 6, 8, 12, 16] {
+        let mut line = format!("depth {depth:>2}:");
+        for (name, threshold) in [("none", 0.0), ("default", raystages::tracer::DEFAULT_THRESHOLD)] {
+            let options = RenderOptions {
+                max_depth: depth,
+                threshold,
+                ..Default::default()
+            };
+            let rays = tracer.render(gpu, &options).expect("renders").rays;
+            let timed = RenderOptions {
+                count_rays: false,
+                ..options
+            };
+            let ms = summarize(&time(1, 5, || tracer.dispatch(gpu, &timed).expect("renders"))).median;
+            line += &format!("  {name}: {ms:>7.2} ms, {:.2} rays/px (max {})", rays.mean(), rays.max);
+            let _ = writeln!(csv, "depth,stage10,{name} {depth},512,512,{ms:.3},,{:.3}", rays.mean());
+        }
+        println!("{line}  (2^depth - 1 = {})", (1u64 << depth) - 1);
+    }
+    std::fs::write(out.join("cost.csv"), csv).expect("write the CSV");
+}

@@ -1,0 +1,176 @@
+//! `cargo bench --bench stages`: every stage's render time (dispatch plus wait) and readback
+//! time, each the median of 10 after 2 warm-up renders, at three sizes; then, side by side at
+//! 512 x 512, the lecture's 1 x 1 workgroups against 8 x 8 and 16 x 16, and the GPU against the
+//! same scene on the CPU (the reference tracer in f32, rayon over rows). Prints a table, names
+//! the adapter and writes `target/bench/stages.csv`. A word after `--` keeps only the cases whose
+//! "stage scene" contains it: `cargo bench --bench stages -- stage4`.
+
+mod common;
+
+use std::fmt::Write as _;
+
+use common::{RAY_STAGES, progress, summarize, time};
+use raystages::{Gpu, RenderOptions, Tracer};
+
+const SIZES: [(u32, u32); 3] = [(512, 512), (1280, 720), (1920, 1080)];
+const WORKGROUPS: [[u32; 2]; 3] = [[1, 1], [8, 8], [16, 16]];
+const RUNS: usize = 10;
+
+fn main() {
+    let gpu = Gpu::headless().unwrap_or_else(|e| panic!("{e}"));
+    println!("adapter: {}", gpu.describe());
+    let mut csv = String::from(
+        "stage,scene,width,height,workgroup,render_median_ms,render_min_ms,render_max_ms,readback_median_ms,readback_min_ms,readback_max_ms,rays_per_pixel,mrays_per_s\n",
+    );
+    // `cargo bench --bench stages -- stage4` runs only the cases whose "stage scene" names match.
+    let filter = std::env::args()
+        .skip(1)
+        .find(|a| !a.starts_with('-'))
+        .unwrap_or_default();
+    let cases: Vec<(&raystages::Stage, &raystages::SceneChoice)> = RAY_STAGES
+        .iter()
+        .flat_map(|s| s.scenes.iter().map(move |c| (*s, c)))
+        .filter(|(s, c)| format!("{} {}", s.name, c.name).contains(&filter))
+        .collect();
+    // Each size at 8 x 8, and the other two workgroup sizes at 512 x 512.
+    let total = cases.len() * (SIZES.len() + WORKGROUPS.len() - 1);
+    let bar = progress(total as u64, "stages");
+    let mut rows = Vec::new();
+    for (stage, choice) in &cases {
+        let scene = (choice.build)();
+        let layers = raystages::assets::load_layers(&scene.textures, None).unwrap_or_else(|e| panic!("{e}"));
+        let mut tracer = Tracer::new(&gpu, stage.modules, scene, &layers).unwrap_or_else(|e| panic!("{e}"));
+        let mut runs = Vec::new();
+        for (width, height) in SIZES {
+            runs.push((width, height, [8, 8]));
+        }
+        for wg in WORKGROUPS {
+            if wg != [8, 8] {
+                runs.push((512, 512, wg));
+            }
+        }
+        for (width, height, workgroup) in runs {
+            // Rays are counted in a render of their own, so the timed renders do not pay for it.
+            let counted = RenderOptions {
+                width,
+                height,
+                max_depth: choice.depth,
+                workgroup,
+                ..RenderOptions::default()
+            };
+            let rays = tracer.render(&gpu, &counted).expect("renders").rays;
+            let options = RenderOptions {
+                count_rays: false,
+                ..counted
+            };
+            let render = summarize(&time(2, RUNS, || tracer.dispatch(&gpu, &options).expect("renders")));
+            let readback = summarize(&time(1, RUNS, || {
+                tracer.read_back(&gpu).expect("reads");
+            }));
+            let mrays = rays.total as f64 / (render.median * 1e-3) / 1e6;
+            let _ = writeln!(
+                csv,
+                "{},{},{width},{height},{}x{},{:.3},{:.3},{:.3},{:.3},{:.3},{:.3},{:.3},{mrays:.1}",
+                stage.name,
+                choice.name,
+                workgroup[0],
+                workgroup[1],
+                render.median,
+                render.min,
+                render.max,
+                readback.median,
+                readback.min,
+                readback.max,
+                rays.mean()
+            );
+            rows.push((
+                stage.name,
+                choice.name,
+                width,
+                height,
+                workgroup,
+                render,
+                readback,
+                rays.mean(),
+                mrays,
+            ));
+            bar.inc(1);
+        }
+    }
+    bar.finish_and_clear();
+    println!(
+        "{:8} {:9} {:>9} {:>5}  {:>24}  {:>22}  {:>9} {:>8}",
+        "stage", "scene", "size", "wg", "render ms (median min-max)", "readback ms (median)", "rays/px", "Mrays/s"
+    );
+    for (stage, scene, w, h, wg, render, readback, rpp, mrays) in &rows {
+        println!(
+            "{stage:8} {scene:9} {:>9} {:>5}  {:>9.2} ({:>6.2}-{:>7.2})  {:>9.2} ({:>5.2}-{:>5.2})  {rpp:>9.2} {mrays:>8.1}",
+            format!("{w}x{h}"),
+            format!("{}x{}", wg[0], wg[1]),
+            render.median,
+            render.min,
+            render.max,
+            readback.median,
+            readback.min,
+            readback.max,
+        );
+    }
+    // The same scenes on the CPU: the reference tracer in f32, rayon over rows.
+    println!("\nGPU (8x8) against the CPU reference tracer in f32 (rayon over rows), 512x512, median ms:");
+    let bar = progress(cases.len() as u64, "cpu");
+    let mut cpu_rows = Vec::new();
+    for (stage, choice) in &cases {
+        let scene = (choice.build)();
+        let layers = raystages::assets::load_layers(&scene.textures, None).unwrap_or_else(|e| panic!("{e}"));
+        let features = raystages::reference::Features::from_modules(stage.modules);
+        let options: raystages::reference::Options = (&RenderOptions {
+            max_depth: choice.depth,
+            ..RenderOptions::default()
+        })
+            .into();
+        let cpu = summarize(&time(0, 3, || {
+            raystages::reference::render::<f32>(features, &scene, &layers, &options);
+        }));
+        cpu_rows.push((stage.name, choice.name, cpu));
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    for (stage, scene, cpu) in &cpu_rows {
+        let gpu_ms = rows
+            .iter()
+            .find(|r| r.0 == *stage && r.1 == *scene && (r.2, r.3) == (512, 512) && r.4 == [8, 8])
+            .map_or(f64::NAN, |r| r.5.median);
+        println!(
+            "{stage:8} {scene:9} GPU {gpu_ms:9.2}  CPU f32 {:9.2} ({:.2}-{:.2})  GPU/CPU {:.2}",
+            cpu.median,
+            cpu.min,
+            cpu.max,
+            gpu_ms / cpu.median
+        );
+        let _ = writeln!(
+            csv,
+            "{stage},{scene},512,512,cpu-f32,{:.3},{:.3},{:.3},,,,,",
+            cpu.median, cpu.min, cpu.max
+        );
+    }
+
+    println!("\nworkgroups at 512x512, median render ms (lecture's 1x1 / 8x8 / 16x16, and 1x1 / 8x8):");
+    for (stage, choice) in &cases {
+        let pick = |wg: [u32; 2]| {
+            rows.iter()
+                .find(|r| r.0 == stage.name && r.1 == choice.name && (r.2, r.3) == (512, 512) && r.4 == wg)
+                .map(|r| r.5.median)
+        };
+        if let (Some(a), Some(b), Some(c)) = (pick([1, 1]), pick([8, 8]), pick([16, 16])) {
+            println!(
+                "{:8} {:9} {a:9.2} {b:9.2} {c:9.2}   {:6.1}x",
+                stage.name,
+                choice.name,
+                a / b
+            );
+        }
+    }
+    let path = common::out_dir().join("stages.csv");
+    std::fs::write(&path, csv).expect("write the CSV");
+    println!("\nwrote {} (adapter: {})", path.display(), gpu.describe());
+}

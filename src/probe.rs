@@ -1,0 +1,302 @@
+//! Probes: a stage's own WGSL functions run on rays a test chooses, for the stability tests and
+//! the accuracy charts. `shaders/probe.wgsl` is composed with the stage's modules (less the
+//! pixel entry point), so a probe measures exactly the code that renders.
+
+use wgpu::util::DeviceExt;
+
+use crate::error::{Error, Result};
+use crate::gpu::Gpu;
+use crate::scene::{Frame, Scene};
+use crate::shader::{self, Module};
+use crate::tracer::Method;
+
+/// A ray in, as `ProbeRay` in `probe.wgsl` (w unused).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct ProbeRay {
+    pub origin: [f32; 4],
+    pub dir: [f32; 4],
+}
+
+impl ProbeRay {
+    pub fn new(origin: [f32; 3], dir: [f32; 3]) -> ProbeRay {
+        ProbeRay {
+            origin: [origin[0], origin[1], origin[2], 0.0],
+            dir: [dir[0], dir[1], dir[2], 0.0],
+        }
+    }
+}
+
+/// What came back, as `ProbeHit` in `probe.wgsl`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct ProbeHit {
+    pub t: f32,
+    /// -1 for a miss.
+    pub object: i32,
+    /// For [`ProbeKind::Shadow`]: 1 if the light reaches the hit point.
+    pub lit: u32,
+    pub _pad: u32,
+    pub n: [f32; 4],
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ProbeKind {
+    /// The closest hit.
+    Hit = 0,
+    /// The closest hit, and the stage's `light_visible` there.
+    Shadow = 1,
+}
+
+/// Runs `rays` through the closest hit (and, for [`ProbeKind::Shadow`], the light test) of
+/// `modules` over `scene`. The stage must light its hits (stage 3 on), since the probe calls
+/// its `light_visible`.
+pub fn probe(
+    gpu: &Gpu,
+    modules: &[Module],
+    scene: &Scene,
+    method: Method,
+    kind: ProbeKind,
+    rays: &[ProbeRay],
+) -> Result<Vec<ProbeHit>> {
+    scene.check().map_err(Error::runtime)?;
+    let mut list: Vec<Module> = modules.iter().copied().filter(|m| *m != shader::MAIN).collect();
+    list.push(shader::PROBE);
+    let composed = crate::tracer::compose(&list, 1);
+    composed.validate()?;
+    let uniform = scene.uniform(Frame {
+        max_depth: 1,
+        threshold: 0.0,
+        seed: 0,
+        _pad: 0,
+    });
+    let constants = [
+        ("ROBUST", f64::from(u8::from(method == Method::Robust))),
+        ("PROBE_KIND", f64::from(kind as u32)),
+    ];
+    let device = &gpu.device;
+    let scene_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some("probe scene"),
+        contents: bytemuck::bytes_of(&uniform),
+        usage: wgpu::BufferUsages::UNIFORM,
+    });
+    let groups = rays.len().div_ceil(64) as u32;
+    if groups > gpu.device.limits().max_compute_workgroups_per_dimension {
+        return Err(Error::usage(format!(
+            "{} probe rays are more than one dispatch takes",
+            rays.len()
+        )));
+    }
+    let out = run(
+        gpu,
+        &composed.source,
+        &constants,
+        bytemuck::cast_slice(rays),
+        rays.len() * 32,
+        groups,
+        Some(&scene_buffer),
+    )?;
+    Ok(bytemuck::pod_collect_to_vec(&out))
+}
+
+/// The adapter's float behaviour, from `probe_float.wgsl`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FloatBehaviour {
+    pub one_over_zero_is_inf: bool,
+    pub zero_times_inf_is_nan: bool,
+    pub nan_ne_nan: bool,
+    pub nan_bit_test: bool,
+    pub min_nan_one_is_one: bool,
+    pub max_nan_one_is_one: bool,
+    pub inf_minus_inf_is_zero: bool,
+    pub sqrt_minus_one_is_nan: bool,
+    pub clamp_nan_is_zero: bool,
+    /// Adding 1 to a float's bits gives the next float up (the robust ray offsets).
+    pub bit_steps: bool,
+    /// `abs(0) < 1e-30` and `abs(1e-20) >= 1e-30` (the robust slab and plane tests).
+    pub tiny_compares: bool,
+}
+
+pub fn float_behaviour(gpu: &Gpu) -> Result<FloatBehaviour> {
+    let source = shader::compose("", &[shader::PROBE_FLOAT]);
+    source.validate()?;
+    let inputs = [0.0f32, 1.0];
+    let r: Vec<u32> = bytemuck::pod_collect_to_vec(&run(
+        gpu,
+        &source.source,
+        &[],
+        bytemuck::cast_slice(&inputs),
+        12 * 4,
+        1,
+        None,
+    )?);
+    let f = |i: usize| f32::from_bits(r[i]);
+    Ok(FloatBehaviour {
+        one_over_zero_is_inf: f(0) == f32::INFINITY,
+        zero_times_inf_is_nan: f(1).is_nan(),
+        nan_ne_nan: r[2] == 1,
+        nan_bit_test: r[3] == 1,
+        min_nan_one_is_one: f(4) == 1.0,
+        max_nan_one_is_one: f(5) == 1.0,
+        inf_minus_inf_is_zero: f(6) == 0.0,
+        sqrt_minus_one_is_nan: f(7).is_nan(),
+        clamp_nan_is_zero: f(8) == 0.0,
+        bit_steps: f(9) == f32::from_bits(1.0f32.to_bits() + 1),
+        tiny_compares: r[10] == 1 && r[11] == 0,
+    })
+}
+
+/// One dispatch of `probe_main` over `input`, with `output_len` bytes of results.
+fn run(
+    gpu: &Gpu,
+    source: &str,
+    constants: &[(&str, f64)],
+    input: &[u8],
+    output_len: usize,
+    groups: u32,
+    scene: Option<&wgpu::Buffer>,
+) -> Result<Vec<u8>> {
+    let device = &gpu.device;
+    let module = gpu.scoped("the probe shader did not compile", |d| {
+        d.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("probe"),
+            source: wgpu::ShaderSource::Wgsl(source.into()),
+        })
+    })?;
+    let pipeline = gpu.scoped("the probe pipeline could not be made", |d| {
+        d.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+            label: Some("probe"),
+            layout: None,
+            module: &module,
+            entry_point: Some("probe_main"),
+            compilation_options: wgpu::PipelineCompilationOptions {
+                constants,
+                ..Default::default()
+            },
+            cache: None,
+        })
+    })?;
+    let input = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some("probe input"),
+        contents: input,
+        usage: wgpu::BufferUsages::STORAGE,
+    });
+    let size = output_len.max(4) as u64;
+    let output = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("probe output"),
+        size,
+        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+        mapped_at_creation: false,
+    });
+    let readback = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("probe readback"),
+        size,
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let mut entries = vec![
+        wgpu::BindGroupEntry {
+            binding: 5,
+            resource: input.as_entire_binding(),
+        },
+        wgpu::BindGroupEntry {
+            binding: 6,
+            resource: output.as_entire_binding(),
+        },
+    ];
+    if let Some(scene) = scene {
+        entries.push(wgpu::BindGroupEntry {
+            binding: 1,
+            resource: scene.as_entire_binding(),
+        });
+    }
+    let bind_group = gpu.scoped("the probe's buffers could not be bound", |d| {
+        d.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("probe"),
+            layout: &pipeline.get_bind_group_layout(0),
+            entries: &entries,
+        })
+    })?;
+    let mut encoder = device.create_command_encoder(&Default::default());
+    {
+        let mut pass = encoder.begin_compute_pass(&Default::default());
+        pass.set_pipeline(&pipeline);
+        pass.set_bind_group(0, &bind_group, &[]);
+        pass.dispatch_workgroups(groups, 1, 1);
+    }
+    encoder.copy_buffer_to_buffer(&output, 0, &readback, 0, size);
+    gpu.queue.submit([encoder.finish()]);
+    crate::tracer::map_read(gpu, &readback, |bytes| bytes.to_vec())
+}
+
+/// One distance of [`far_sphere_sweep`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SweepPoint {
+    /// Distance of the sphere's centre from the ray origins, in radii.
+    pub distance: f64,
+    /// Rays whose hit or miss disagrees with the exact answer.
+    pub wrong: f64,
+    /// The median relative error in t over the rays that rightly hit.
+    pub t_error: f64,
+}
+
+/// A sphere of radius 1 at each distance from the ray origins, against `rays` seeded rays aimed
+/// at a disc 1.2 radii wide around its centre (rays within 0.1% of the silhouette are left out
+/// as ambiguous). The truth is exact, in f64, for the very f32 ray the GPU traces.
+pub fn far_sphere_sweep(
+    gpu: &Gpu,
+    modules: &[Module],
+    distances: &[f64],
+    rays: usize,
+    method: Method,
+) -> Result<Vec<SweepPoint>> {
+    let mut points = Vec::new();
+    for &d in distances {
+        let mut scene = Scene::lecture();
+        let m = scene.material(crate::Material::lecture(glam::Vec3::ONE));
+        scene.sphere(glam::vec3(0.0, 0.0, -(d as f32)), 1.0, m);
+        let mut state = 42u64;
+        let mut next = || {
+            state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = state;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut probes, mut truth) = (Vec::new(), Vec::new());
+        while probes.len() < rays {
+            let (a, rho) = (next() * std::f64::consts::TAU, 1.2 * next().sqrt());
+            let len = (rho * rho + d * d).sqrt();
+            let dir32 = [rho * a.cos() / len, rho * a.sin() / len, -d / len].map(|c| c as f32);
+            let [x, y, z] = dir32.map(f64::from);
+            // With oc = (0, 0, d): the squared distance of the centre from the ray is
+            // |oc x dir|^2 / |dir|^2 (no cancellation), and the near root of
+            // |dir|^2 t^2 + 2 (oc . dir) t + |oc|^2 - 1 = 0 follows from it.
+            let a2 = x * x + y * y + z * z;
+            let perp2 = d * d * (x * x + y * y) / a2;
+            if (perp2.sqrt() - 1.0).abs() < 1e-3 {
+                continue;
+            }
+            truth.push((perp2 < 1.0).then(|| (-d * z - (a2 * (1.0 - perp2)).sqrt()) / a2));
+            probes.push(ProbeRay::new([0.0; 3], dir32));
+        }
+        let hits = probe(gpu, modules, &scene, method, ProbeKind::Hit, &probes)?;
+        let wrong = hits
+            .iter()
+            .zip(&truth)
+            .filter(|(h, t)| (h.object >= 0) != t.is_some())
+            .count();
+        let mut errors: Vec<f64> = hits
+            .iter()
+            .zip(&truth)
+            .filter_map(|(h, t)| t.filter(|_| h.object >= 0).map(|t| ((f64::from(h.t) - t) / t).abs()))
+            .collect();
+        errors.sort_by(f64::total_cmp);
+        points.push(SweepPoint {
+            distance: d,
+            wrong: wrong as f64 / probes.len() as f64,
+            t_error: errors.get(errors.len() / 2).copied().unwrap_or(0.0),
+        });
+    }
+    Ok(points)
+}

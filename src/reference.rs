@@ -1,0 +1,1315 @@
+//! A CPU reference tracer: the ray stages' shaders ported to Rust, function by function.
+//!
+//! Each function below is named after, and follows, the WGSL function it ports (the file is
+//! named in a `// ---- file.wgsl ----` line above it), with the same constants, the same order
+//! of operations where it matters and the same edge cases: the lecture's pixel mapping, the
+//! `T_FAR` "no hit", the shadow and secondary-ray offsets, the room's face numbering, the stack
+//! walk with its weights, threshold, depth and size bound, and the seeded antialiasing samples.
+//! Which WGSL a stage composes comes from its module list ([`Features::from_modules`]); both of
+//! the shaders' methods are here ([`Method`], the shaders' `ROBUST`).
+//!
+//! It is generic over the float type ([`Real`]): in `f64` it is the oracle that the GPU's `f32`
+//! renders are measured against; in `f32` it is the same arithmetic as the shaders, a CPU path
+//! for speed comparisons. Rows are rendered in parallel with rayon.
+
+use std::fmt::Debug;
+use std::ops::{Add, Div, Mul, Neg, Rem, Sub};
+
+use bytemuck::Zeroable;
+use image::RgbaImage;
+use rayon::prelude::*;
+
+use crate::scene::{self, Frame, Scene};
+use crate::shader::{self, Module};
+use crate::tracer::{RenderOptions, SEED, sample_grid};
+
+/// The float type the reference computes in: `f32` (as the shaders) or `f64` (the oracle).
+pub trait Real:
+    Copy
+    + Send
+    + Sync
+    + Debug
+    + PartialOrd
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Rem<Output = Self>
+    + Neg<Output = Self>
+{
+    /// A constant or an `f64` input, rounded to this type.
+    fn of(x: f64) -> Self;
+    /// Scene data, which is `f32` as in the uniform.
+    fn of_f32(x: f32) -> Self;
+    fn to_f64(self) -> f64;
+    fn sqrt(self) -> Self;
+    fn abs(self) -> Self;
+    fn floor(self) -> Self;
+    fn min(self, other: Self) -> Self;
+    fn max(self, other: Self) -> Self;
+    fn atan2(self, x: Self) -> Self;
+    fn asin(self) -> Self;
+    fn powf(self, e: Self) -> Self;
+    /// [`Method::Robust`]'s origin for a ray leaving a surface at `p` on the side `n` points to.
+    /// It depends on the format's precision, hence one per type.
+    fn offset(p: V3<Self>, n: V3<Self>) -> V3<Self>;
+}
+
+macro_rules! real_ops {
+    ($t:ty) => {
+        fn to_f64(self) -> f64 {
+            f64::from(self)
+        }
+        fn sqrt(self) -> Self {
+            <$t>::sqrt(self)
+        }
+        fn abs(self) -> Self {
+            <$t>::abs(self)
+        }
+        fn floor(self) -> Self {
+            <$t>::floor(self)
+        }
+        fn min(self, other: Self) -> Self {
+            <$t>::min(self, other)
+        }
+        fn max(self, other: Self) -> Self {
+            <$t>::max(self, other)
+        }
+        fn atan2(self, x: Self) -> Self {
+            <$t>::atan2(self, x)
+        }
+        fn asin(self) -> Self {
+            <$t>::asin(self)
+        }
+        fn powf(self, e: Self) -> Self {
+            <$t>::powf(self, e)
+        }
+    };
+}
+
+impl Real for f32 {
+    fn of(x: f64) -> f32 {
+        x as f32
+    }
+    fn of_f32(x: f32) -> f32 {
+        x
+    }
+    real_ops!(f32);
+
+    /// Wächter & Binder: a fixed number of ulps away from the surface, or a fixed distance near
+    /// the origin, where ulps are too small to matter.
+    fn offset(p: V3<f32>, n: V3<f32>) -> V3<f32> {
+        const ORIGIN: f32 = 1.0 / 32.0;
+        const FLOAT_SCALE: f32 = 1.0 / 65536.0;
+        const INT_SCALE: f32 = 256.0;
+        let one = |p: f32, n: f32| {
+            let of = (INT_SCALE * n) as i32;
+            // Stepping the bits away from zero grows |p| for either sign of p.
+            let p_i = f32::from_bits((p.to_bits() as i32).wrapping_add(if p < 0.0 { -of } else { of }) as u32);
+            if p.abs() < ORIGIN { p + FLOAT_SCALE * n } else { p_i }
+        };
+        V3::new(one(p.x, n.x), one(p.y, n.y), one(p.z, n.z))
+    }
+}
+
+impl Real for f64 {
+    fn of(x: f64) -> f64 {
+        x
+    }
+    fn of_f32(x: f32) -> f64 {
+        f64::from(x)
+    }
+    real_ops!(f64);
+
+    /// f64 rounding errors are far below 1e-9 of the scene's scale, so a relative step does.
+    fn offset(p: V3<f64>, n: V3<f64>) -> V3<f64> {
+        let scale = 1.0f64.max(p.x.abs().max(p.y.abs()).max(p.z.abs()));
+        p + n * (1e-9 * scale)
+    }
+}
+
+fn c<T: Real>(x: f64) -> T {
+    T::of(x)
+}
+
+/// A 3-vector of [`Real`]s: `vec3f` with the few operations the shaders use.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct V3<T> {
+    pub x: T,
+    pub y: T,
+    pub z: T,
+}
+
+impl<T: Real> V3<T> {
+    pub fn new(x: T, y: T, z: T) -> V3<T> {
+        V3 { x, y, z }
+    }
+
+    pub fn splat(v: T) -> V3<T> {
+        V3::new(v, v, v)
+    }
+
+    pub fn from_f64(a: [f64; 3]) -> V3<T> {
+        V3::new(T::of(a[0]), T::of(a[1]), T::of(a[2]))
+    }
+
+    fn from_vec3(v: glam::Vec3) -> V3<T> {
+        V3::new(T::of_f32(v.x), T::of_f32(v.y), T::of_f32(v.z))
+    }
+
+    pub fn to_f64(self) -> [f64; 3] {
+        [self.x.to_f64(), self.y.to_f64(), self.z.to_f64()]
+    }
+
+    pub fn dot(self, o: V3<T>) -> T {
+        self.x * o.x + self.y * o.y + self.z * o.z
+    }
+
+    pub fn length(self) -> T {
+        self.dot(self).sqrt()
+    }
+
+    pub fn normalize(self) -> V3<T> {
+        self / self.length()
+    }
+
+    fn get(self, axis: u32) -> T {
+        match axis {
+            0 => self.x,
+            1 => self.y,
+            _ => self.z,
+        }
+    }
+
+    fn zip(self, o: V3<T>, f: impl Fn(T, T) -> T) -> V3<T> {
+        V3::new(f(self.x, o.x), f(self.y, o.y), f(self.z, o.z))
+    }
+
+    fn min(self, o: V3<T>) -> V3<T> {
+        self.zip(o, T::min)
+    }
+
+    fn max(self, o: V3<T>) -> V3<T> {
+        self.zip(o, T::max)
+    }
+}
+
+impl<T: Real> Add for V3<T> {
+    type Output = V3<T>;
+    fn add(self, o: V3<T>) -> V3<T> {
+        self.zip(o, |a, b| a + b)
+    }
+}
+
+impl<T: Real> Sub for V3<T> {
+    type Output = V3<T>;
+    fn sub(self, o: V3<T>) -> V3<T> {
+        self.zip(o, |a, b| a - b)
+    }
+}
+
+/// Component by component, as WGSL's `vec3f * vec3f`.
+impl<T: Real> Mul for V3<T> {
+    type Output = V3<T>;
+    fn mul(self, o: V3<T>) -> V3<T> {
+        self.zip(o, |a, b| a * b)
+    }
+}
+
+impl<T: Real> Mul<T> for V3<T> {
+    type Output = V3<T>;
+    fn mul(self, s: T) -> V3<T> {
+        V3::new(self.x * s, self.y * s, self.z * s)
+    }
+}
+
+/// Component by component, as WGSL's `vec3f / vec3f`.
+impl<T: Real> Div for V3<T> {
+    type Output = V3<T>;
+    fn div(self, o: V3<T>) -> V3<T> {
+        self.zip(o, |a, b| a / b)
+    }
+}
+
+impl<T: Real> Div<T> for V3<T> {
+    type Output = V3<T>;
+    fn div(self, s: T) -> V3<T> {
+        V3::new(self.x / s, self.y / s, self.z / s)
+    }
+}
+
+impl<T: Real> Neg for V3<T> {
+    type Output = V3<T>;
+    fn neg(self) -> V3<T> {
+        V3::new(-self.x, -self.y, -self.z)
+    }
+}
+
+/// WGSL's `sign`: 0 at 0 (Rust's `signum` gives 1).
+fn sign<T: Real>(x: T) -> T {
+    if x > c(0.0) {
+        c(1.0)
+    } else if x < c(0.0) {
+        c(-1.0)
+    } else {
+        c(0.0)
+    }
+}
+
+/// WGSL's `reflect`.
+fn reflect<T: Real>(d: V3<T>, n: V3<T>) -> V3<T> {
+    d - n * (c::<T>(2.0) * n.dot(d))
+}
+
+/// WGSL's `refract`: the zero vector under total internal reflection.
+fn refract<T: Real>(d: V3<T>, n: V3<T>, ratio: T) -> V3<T> {
+    let cos = n.dot(d);
+    let k = c::<T>(1.0) - ratio * ratio * (c::<T>(1.0) - cos * cos);
+    if k < c(0.0) {
+        return V3::splat(c(0.0));
+    }
+    d * ratio - n * (ratio * cos + k.sqrt())
+}
+
+/// A `mat4x4f`, column-major as glam and WGSL store it.
+#[derive(Clone, Copy, Debug)]
+struct M4<T> {
+    cols: [[T; 4]; 4],
+}
+
+impl<T: Real> M4<T> {
+    fn from_mat4(m: glam::Mat4) -> M4<T> {
+        M4 {
+            cols: m.to_cols_array_2d().map(|col| col.map(T::of_f32)),
+        }
+    }
+
+    /// `(m * vec4f(v, w)).xyz`.
+    fn mul(&self, v: V3<T>, w: T) -> V3<T> {
+        let c = &self.cols;
+        let row = |r: usize| c[0][r] * v.x + c[1][r] * v.y + c[2][r] * v.z + c[3][r] * w;
+        V3::new(row(0), row(1), row(2))
+    }
+
+    /// `(transpose(m) * vec4f(v, 0.0)).xyz`.
+    fn transpose_mul(&self, v: V3<T>) -> V3<T> {
+        let dot = |col: &[T; 4]| col[0] * v.x + col[1] * v.y + col[2] * v.z + col[3] * c(0.0);
+        V3::new(dot(&self.cols[0]), dot(&self.cols[1]), dot(&self.cols[2]))
+    }
+}
+
+/// Which version of the ray math to run: the GPU's own switch (`ROBUST` in the shaders), so
+/// that a render's options carry over unchanged. `Lecture` is the course's formulas and fixed
+/// offsets; `Robust` the RTG ch. 7 sphere roots, inf-free slabs, RTG ch. 6 origins, and
+/// `|d.y| < 1e-30` for a plane's parallel test.
+pub use crate::tracer::Method;
+
+/// How the ray tree is walked: the stage's `raytrace` module.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Walk {
+    /// `trace.wgsl`: one ray per pixel.
+    Trace,
+    /// `reflect.wgsl`: one mirror bounce.
+    Reflect,
+    /// `refract.wgsl`: in and out of a glass object.
+    Refract,
+    /// `stack.wgsl`: the whole weighted tree.
+    Stack,
+}
+
+/// Which WGSL a stage composes, where the modules differ in what they compute.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Features {
+    /// `PHONG` rather than `FLAT`.
+    pub phong: bool,
+    /// `SHADOW` rather than `UNSHADOWED`.
+    pub shadow: bool,
+    /// `ORIENTED` rather than `ALIGNED`.
+    pub oriented: bool,
+    /// `TEXTURE` rather than `COLOR`.
+    pub texture: bool,
+    /// `WORLD_ROOM` (planes and the room too) rather than `WORLD`.
+    pub room: bool,
+    pub walk: Walk,
+}
+
+impl Features {
+    /// Reads a stage's module list.
+    ///
+    /// # Panics
+    /// If the list names both or neither of a pair the shader needs one of, or `FLAT` with a
+    /// walk that calls `lighting` (which only `phong.wgsl` defines): such a shader would not
+    /// compile either.
+    pub fn from_modules(modules: &[Module]) -> Features {
+        let has = |m: Module| modules.contains(&m);
+        let one_of = |no: Module, yes: Module| match (has(no), has(yes)) {
+            (true, false) => false,
+            (false, true) => true,
+            _ => panic!(
+                "the module list must name one of {}.wgsl and {}.wgsl",
+                no.name, yes.name
+            ),
+        };
+        let walks = [
+            (shader::TRACE, Walk::Trace),
+            (shader::REFLECT, Walk::Reflect),
+            (shader::REFRACT, Walk::Refract),
+            (shader::STACK, Walk::Stack),
+        ];
+        let mut named = walks.iter().filter(|(m, _)| has(*m)).map(|&(_, w)| w);
+        let walk = match (named.next(), named.next()) {
+            (Some(w), None) => w,
+            _ => panic!("the module list must name one of trace, reflect, refract and stack"),
+        };
+        let phong = one_of(shader::FLAT, shader::PHONG);
+        assert!(
+            phong || walk == Walk::Trace,
+            "{walk:?} calls lighting, which flat.wgsl does not define"
+        );
+        Features {
+            phong,
+            // flat.wgsl never asks whether the light is visible.
+            shadow: if phong {
+                one_of(shader::UNSHADOWED, shader::SHADOW)
+            } else {
+                has(shader::SHADOW)
+            },
+            oriented: one_of(shader::ALIGNED, shader::ORIENTED),
+            texture: one_of(shader::COLOR, shader::TEXTURE),
+            room: one_of(shader::WORLD, shader::WORLD_ROOM),
+            walk,
+        }
+    }
+}
+
+/// What one reference render is asked for.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Options {
+    pub width: u32,
+    pub height: u32,
+    /// The deepest ray of the tree (`stack.wgsl`; the primary ray is depth 1).
+    pub max_depth: u32,
+    /// Secondary rays whose largest weight is at most this are not traced.
+    pub threshold: f64,
+    pub method: Method,
+    /// Antialiasing samples per pixel, rounded down to a square grid as the GPU's
+    /// `SAMPLE_GRID` is; 1 is the lecture's single ray at the pixel's corner.
+    pub samples: u32,
+}
+
+impl From<&RenderOptions> for Options {
+    /// The same render as the GPU's with these options.
+    fn from(o: &RenderOptions) -> Options {
+        Options {
+            width: o.width,
+            height: o.height,
+            max_depth: o.max_depth,
+            threshold: f64::from(o.threshold),
+            method: o.method,
+            samples: o.samples,
+        }
+    }
+}
+
+/// One pixel's primary ray (its first sample's, when antialiased), as traced.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PixelHit {
+    /// As in `ray.wgsl`: -1 for a miss, else `OBJECT_*` + the object's index.
+    pub object: i32,
+    /// `T_FAR` for a miss.
+    pub t: f64,
+    /// The unit normal, facing the ray; zero for a miss.
+    pub normal: [f64; 3],
+    /// Rays of the ray tree traced for the pixel, all samples, counted as `trace()` in
+    /// `ray.wgsl` counts them (shadow rays are not).
+    pub rays: u32,
+}
+
+/// A reference render.
+pub struct Reference {
+    pub image: RgbaImage,
+    /// One per pixel, row by row from the top.
+    pub hits: Vec<PixelHit>,
+}
+
+/// Renders `scene` as the stage with `features` does on the GPU, rows in parallel.
+///
+/// # Panics
+/// If the scene breaks the uniform's capacities ([`Scene::check`]), as `Tracer::new` refuses it.
+pub fn render<T: Real>(features: Features, scene: &Scene, layers: &[RgbaImage], options: &Options) -> Reference {
+    let world = World::<T>::new(features, scene, layers, options);
+    let (width, height) = (options.width, options.height);
+    let row = width.max(1) as usize;
+    let mut pixels = vec![0u8; 4 * width as usize * height as usize];
+    let mut hits = vec![
+        PixelHit {
+            object: -1,
+            t: 0.0,
+            normal: [0.0; 3],
+            rays: 0
+        };
+        width as usize * height as usize
+    ];
+    pixels
+        .par_chunks_mut(4 * row)
+        .zip(hits.par_chunks_mut(row))
+        .enumerate()
+        .for_each(|(py, (out, hits))| {
+            for (px, (rgba, hit)) in out.chunks_exact_mut(4).zip(hits).enumerate() {
+                let (color, h) = world.pixel(px as u32, py as u32, width, height);
+                rgba.copy_from_slice(&color);
+                *hit = h;
+            }
+        });
+    Reference {
+        image: RgbaImage::from_raw(width, height, pixels).expect("width x height pixels"),
+        hits,
+    }
+}
+
+/// One ray against the scene, for probes: the closest hit (among the planes and the room too
+/// if `features.room`), as (t, normal, object id as in `ray.wgsl`).
+pub fn closest_hit<T: Real>(
+    features: Features,
+    scene: &Scene,
+    origin: [f64; 3],
+    dir: [f64; 3],
+    method: Method,
+) -> Option<(f64, [f64; 3], i32)> {
+    let options = Options {
+        width: 1,
+        height: 1,
+        max_depth: 1,
+        threshold: 0.0,
+        method,
+        samples: 1,
+    };
+    let world = World::<T>::new(features, scene, &[], &options);
+    let h = world.closest_hit(&Ray {
+        origin: V3::from_f64(origin),
+        dir: V3::from_f64(dir),
+    });
+    (h.object >= 0).then(|| (h.t.to_f64(), h.n.to_f64(), h.object))
+}
+
+/// The primary ray through a pixel, as `camera.wgsl` makes it: (origin, unit direction).
+pub fn primary_ray(scene: &Scene, px: u32, py: u32, width: u32, height: u32) -> ([f64; 3], [f64; 3]) {
+    let camera = M4::<f64>::from_mat4(scene.camera.world_from_camera);
+    let r = camera_ray(&camera, px, py, width, height, (0.0, 0.0));
+    (r.origin.to_f64(), r.dir.to_f64())
+}
+
+/// [`Method::Robust`]'s origin for a ray leaving a surface at `p`, with `n` the unit normal on
+/// the side the ray leaves from, computed in `T`.
+pub fn robust_offset<T: Real>(p: [f64; 3], n: [f64; 3]) -> [f64; 3] {
+    T::offset(V3::<T>::from_f64(p), V3::from_f64(n)).to_f64()
+}
+
+// ---- ray.wgsl ----
+
+#[derive(Clone, Copy, Debug)]
+struct Ray<T> {
+    origin: V3<T>,
+    dir: V3<T>,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Hit<T> {
+    t: T,
+    p: V3<T>,
+    n: V3<T>,
+    uv: (T, T),
+    material: u32,
+    face: u32,
+    object: i32,
+    inside: bool,
+}
+
+const OBJECT_SPHERE: i32 = 0;
+const OBJECT_BOX: i32 = 4;
+const OBJECT_PLANE: i32 = 8;
+const OBJECT_ROOM: i32 = 12;
+
+const T_FAR: f64 = 1.0e30;
+
+fn no_hit<T: Real>() -> Hit<T> {
+    let zero = V3::splat(c(0.0));
+    Hit {
+        t: c(T_FAR),
+        p: zero,
+        n: zero,
+        uv: (c(0.0), c(0.0)),
+        material: 0,
+        face: 0,
+        object: -1,
+        inside: false,
+    }
+}
+
+/// `rays_traced`, and the primary ray's hit for [`PixelHit`].
+struct Tally<T> {
+    rays: u32,
+    primary: Hit<T>,
+}
+
+// ---- scene.wgsl, in T ----
+
+struct Light<T> {
+    position: V3<T>,
+    ambient: T,
+    diffuse: T,
+    specular: T,
+    global_ambient: T,
+}
+
+struct Material<T> {
+    color: V3<T>,
+    texture: i32,
+    ambient: T,
+    diffuse: T,
+    specular: T,
+    shininess: T,
+    base: T,
+    reflect: T,
+    refract: T,
+    ior_ratio: T,
+    pattern: u32,
+    unlit: u32,
+}
+
+struct Sphere<T> {
+    center: V3<T>,
+    radius: T,
+    material: u32,
+}
+
+struct Cuboid<T> {
+    box_from_world: M4<T>,
+    mins: V3<T>,
+    maxs: V3<T>,
+    material: u32,
+}
+
+struct Plane<T> {
+    plane_from_world: M4<T>,
+    width: T,
+    depth: T,
+    material: u32,
+}
+
+struct Room<T> {
+    half: T,
+    material: u32,
+}
+
+/// The uniform's contents in `T`, the texture layers and the stage's features.
+struct World<'a, T> {
+    features: Features,
+    method: Method,
+    camera: M4<T>,
+    light: Light<T>,
+    materials: Vec<Material<T>>,
+    spheres: Vec<Sphere<T>>,
+    boxes: Vec<Cuboid<T>>,
+    planes: Vec<Plane<T>>,
+    room: Option<Room<T>>,
+    layers: &'a [RgbaImage],
+    /// What the tracer binds when the scene has no images.
+    white: RgbaImage,
+    max_depth: u32,
+    threshold: T,
+    /// `STACK_SIZE`, as the tracer prepends it.
+    stack_size: usize,
+    /// `SAMPLE_GRID`, and the frame's seed for the jitter.
+    grid: u32,
+    seed: u32,
+}
+
+impl<'a, T: Real> World<'a, T> {
+    fn new(features: Features, scene: &Scene, layers: &'a [RgbaImage], options: &Options) -> World<'a, T> {
+        scene.check().unwrap_or_else(|e| panic!("{e}"));
+        // Built from the uniform, so that the reference sees what the shader sees.
+        let u = scene.uniform(Frame {
+            max_depth: options.max_depth,
+            threshold: options.threshold as f32,
+            seed: SEED,
+            ..Frame::zeroed()
+        });
+        let [spheres, boxes, planes, room] = u.counts.to_array().map(|n| n as usize);
+        let l = u.light;
+        World {
+            features,
+            method: options.method,
+            camera: M4::from_mat4(u.camera.world_from_camera),
+            light: Light {
+                position: V3::from_vec3(l.position),
+                ambient: T::of_f32(l.ambient),
+                diffuse: T::of_f32(l.diffuse),
+                specular: T::of_f32(l.specular),
+                global_ambient: T::of_f32(l.global_ambient),
+            },
+            materials: u.materials.iter().map(material).collect(),
+            spheres: u.spheres[..spheres]
+                .iter()
+                .map(|s| Sphere {
+                    center: V3::from_vec3(s.center),
+                    radius: T::of_f32(s.radius),
+                    material: s.material,
+                })
+                .collect(),
+            boxes: u.boxes[..boxes]
+                .iter()
+                .map(|b| Cuboid {
+                    box_from_world: M4::from_mat4(b.box_from_world),
+                    mins: V3::from_vec3(b.mins),
+                    maxs: V3::from_vec3(b.maxs),
+                    material: b.material,
+                })
+                .collect(),
+            planes: u.planes[..planes]
+                .iter()
+                .map(|p| Plane {
+                    plane_from_world: M4::from_mat4(p.plane_from_world),
+                    width: T::of_f32(p.width),
+                    depth: T::of_f32(p.depth),
+                    material: p.material,
+                })
+                .collect(),
+            room: (room != 0).then(|| Room {
+                half: T::of_f32(u.room.half),
+                material: u.room.material,
+            }),
+            layers,
+            white: RgbaImage::from_pixel(1, 1, image::Rgba([255; 4])),
+            max_depth: options.max_depth,
+            threshold: T::of(options.threshold),
+            stack_size: if features.walk == Walk::Stack {
+                scene.stack_size(options.max_depth) as usize
+            } else {
+                1
+            },
+            grid: sample_grid(options.samples),
+            seed: u.frame.seed,
+        }
+    }
+
+    fn material(&self, h: &Hit<T>) -> &Material<T> {
+        &self.materials[h.material as usize]
+    }
+
+    // ---- main.wgsl ----
+
+    /// One pixel: its samples' mean as the unorm store writes it, and the first sample's
+    /// primary hit, with the rays of all its samples.
+    fn pixel(&self, px: u32, py: u32, width: u32, height: u32) -> ([u8; 4], PixelHit) {
+        let mut tally = Tally {
+            rays: 0,
+            primary: no_hit(),
+        };
+        let mut color = V3::splat(c(0.0));
+        for sy in 0..self.grid {
+            for sx in 0..self.grid {
+                let offset = self.sample_offset(px, py, sx, sy);
+                color = color + self.raytrace(camera_ray(&self.camera, px, py, width, height, offset), &mut tally);
+            }
+        }
+        let color = color / c::<T>(f64::from(self.grid * self.grid));
+        let store = |x: T| (x.max(c(0.0)).min(c(1.0)) * c(255.0) + c(0.5)).floor().to_f64() as u8;
+        let h = tally.primary;
+        let hit = PixelHit {
+            object: h.object,
+            t: h.t.to_f64(),
+            normal: h.n.to_f64(),
+            rays: tally.rays,
+        };
+        ([store(color.x), store(color.y), store(color.z), 255], hit)
+    }
+
+    /// Where in the pixel sample (sx, sy) of the grid falls: a seeded random point in its stratum.
+    fn sample_offset(&self, px: u32, py: u32, sx: u32, sy: u32) -> (T, T) {
+        if self.grid == 1 {
+            return (c(0.0), c(0.0));
+        }
+        let h = hash(hash(hash(px ^ self.seed) ^ py) ^ (sy * self.grid + sx));
+        let jitter = |bits: u32| c::<T>(f64::from(bits)) / c(65536.0);
+        let grid = c::<T>(f64::from(self.grid));
+        (
+            (c::<T>(f64::from(sx)) + jitter(h & 0xffff)) / grid,
+            (c::<T>(f64::from(sy)) + jitter(h >> 16)) / grid,
+        )
+    }
+
+    // ---- ray.wgsl ----
+
+    fn trace(&self, r: &Ray<T>, tally: &mut Tally<T>) -> Hit<T> {
+        let h = self.closest_hit(r);
+        if tally.rays == 0 {
+            tally.primary = h;
+        }
+        tally.rays += 1;
+        h
+    }
+
+    /// Where a secondary or shadow ray starts: just off the surface at `p`, towards `side` (the
+    /// unit normal on the side the new ray leaves from): the lecture's fixed `distance`, or the
+    /// robust offset.
+    fn offset_origin(&self, p: V3<T>, side: V3<T>, distance: f64) -> V3<T> {
+        match self.method {
+            Method::Lecture => p + side * c::<T>(distance),
+            Method::Robust => T::offset(p, side),
+        }
+    }
+
+    // ---- world.wgsl, world_room.wgsl ----
+
+    fn closest_hit(&self, r: &Ray<T>) -> Hit<T> {
+        let mut best = no_hit();
+        self.hit_spheres(r, &mut best);
+        self.hit_boxes(r, &mut best);
+        if self.features.room {
+            self.hit_planes(r, &mut best);
+            self.hit_room(r, &mut best);
+        }
+        best
+    }
+
+    // ---- sphere.wgsl ----
+
+    /// The closest root in front of the ray, or -1, and whether the ray starts inside.
+    fn sphere_t(&self, r: &Ray<T>, s: &Sphere<T>) -> (T, bool) {
+        let (t_near, t_far) = match self.method {
+            Method::Lecture => {
+                let oc = r.origin - s.center;
+                let a = r.dir.dot(r.dir);
+                let b = c::<T>(2.0) * r.dir.dot(oc);
+                let cc = oc.dot(oc) - s.radius * s.radius;
+                let disc = b * b - c::<T>(4.0) * a * cc;
+                if disc < c(0.0) {
+                    return (c(-1.0), false);
+                }
+                let root = disc.sqrt();
+                ((-b - root) / (c::<T>(2.0) * a), (-b + root) / (c::<T>(2.0) * a))
+            }
+            Method::Robust => {
+                // RTG ch. 7: the discriminant from the ray's closest approach (no b^2 - 4ac
+                // cancellation), and the two roots without subtracting close numbers.
+                let f = r.origin - s.center;
+                let b = f.dot(r.dir);
+                let cc = f.dot(f) - s.radius * s.radius;
+                let g = f - r.dir * b;
+                let disc = s.radius * s.radius - g.dot(g);
+                if disc < c(0.0) {
+                    return (c(-1.0), false);
+                }
+                let q = -(b + if b >= c(0.0) { disc.sqrt() } else { -disc.sqrt() });
+                if q == c(0.0) {
+                    return (c(-1.0), false);
+                }
+                let (t0, t1) = (cc / q, q);
+                (t0.min(t1), t0.max(t1))
+            }
+        };
+        if t_far < c(0.0) {
+            return (c(-1.0), false);
+        }
+        let inside = t_near < c(0.0);
+        (if inside { t_far } else { t_near }, inside)
+    }
+
+    fn hit_spheres(&self, r: &Ray<T>, best: &mut Hit<T>) {
+        #[allow(clippy::approx_constant, reason = "sphere.wgsl's own PI, digit for digit")]
+        const PI: f64 = 3.14159265358979;
+        for (i, s) in self.spheres.iter().enumerate() {
+            let (t, inside) = self.sphere_t(r, s);
+            if t < c(0.0) || t >= best.t {
+                continue;
+            }
+            let p = r.origin + r.dir * t;
+            let n = (p - s.center).normalize();
+            let u = c::<T>(0.5) + (-n.z).atan2(n.x) / (c::<T>(2.0) * c(PI));
+            let v = c::<T>(0.5) - (-n.y).asin() / c(PI);
+            *best = Hit {
+                t,
+                p,
+                n: if inside { -n } else { n },
+                uv: (u, v),
+                material: s.material,
+                face: 0,
+                object: OBJECT_SPHERE + i as i32,
+                inside,
+            };
+        }
+    }
+
+    // ---- box.wgsl ----
+
+    /// (t, axis, inside), t -1 for a miss.
+    fn slab_t(&self, r: &Ray<T>, mins: V3<T>, maxs: V3<T>) -> (T, u32, bool) {
+        const MISS: (f64, u32, bool) = (-1.0, 0, false);
+        let (t_min, t_max) = match self.method {
+            // A zero direction component divides by zero and relies on the result being +-inf.
+            Method::Lecture => {
+                let t_mins = (mins - r.origin) / r.dir;
+                let t_maxs = (maxs - r.origin) / r.dir;
+                (t_mins.min(t_maxs), t_mins.max(t_maxs))
+            }
+            Method::Robust => {
+                let mut lo = [c::<T>(0.0); 3];
+                let mut hi = [c::<T>(0.0); 3];
+                for axis in 0..3 {
+                    let (o, d) = (r.origin.get(axis), r.dir.get(axis));
+                    let (min, max) = (mins.get(axis), maxs.get(axis));
+                    let i = axis as usize;
+                    if d.abs() < c(1e-30) {
+                        // Parallel to this slab: inside it for every t, or never.
+                        if o < min || o > max {
+                            return (c(MISS.0), MISS.1, MISS.2);
+                        }
+                        (lo[i], hi[i]) = (c(-T_FAR), c(T_FAR));
+                    } else {
+                        let (a, b) = ((min - o) / d, (max - o) / d);
+                        (lo[i], hi[i]) = (a.min(b), a.max(b));
+                    }
+                }
+                (V3::new(lo[0], lo[1], lo[2]), V3::new(hi[0], hi[1], hi[2]))
+            }
+        };
+        let t_near = t_min.x.max(t_min.y).max(t_min.z);
+        let t_far = t_max.x.min(t_max.y).min(t_max.z);
+        if t_near >= t_far || t_far < c(0.0) {
+            return (c(MISS.0), MISS.1, MISS.2);
+        }
+        let inside = t_near < c(0.0);
+        let t = if inside { t_far } else { t_near };
+        let slabs = if inside { t_max } else { t_min };
+        let axis = if t == slabs.x {
+            0
+        } else if t == slabs.y {
+            1
+        } else {
+            2
+        };
+        (t, axis, inside)
+    }
+
+    // ---- aligned.wgsl, oriented.wgsl ----
+
+    fn hit_boxes(&self, r: &Ray<T>, best: &mut Hit<T>) {
+        for (i, b) in self.boxes.iter().enumerate() {
+            // Aligned boxes test the world ray; oriented ones move it into box space first
+            // (the direction not renormalised, so that t is the same in both spaces).
+            let local = if self.features.oriented {
+                Ray {
+                    origin: b.box_from_world.mul(r.origin, c(1.0)),
+                    dir: b.box_from_world.mul(r.dir, c(0.0)),
+                }
+            } else {
+                *r
+            };
+            let (t, axis, inside) = self.slab_t(&local, b.mins, b.maxs);
+            if t < c(0.0) || t >= best.t {
+                continue;
+            }
+            let p_local = local.origin + local.dir * t;
+            let (p, n) = if self.features.oriented {
+                let n = b.box_from_world.transpose_mul(slab_normal(axis, local.dir)).normalize();
+                (r.origin + r.dir * t, n)
+            } else {
+                (p_local, slab_normal(axis, r.dir))
+            };
+            *best = Hit {
+                t,
+                p,
+                n,
+                uv: box_uv(p_local, b.mins, b.maxs, axis),
+                material: b.material,
+                face: axis,
+                object: OBJECT_BOX + i as i32,
+                inside,
+            };
+        }
+    }
+
+    // ---- plane.wgsl ----
+
+    fn hit_planes(&self, r: &Ray<T>, best: &mut Hit<T>) {
+        for (i, pl) in self.planes.iter().enumerate() {
+            let o = pl.plane_from_world.mul(r.origin, c(1.0));
+            let d = pl.plane_from_world.mul(r.dir, c(0.0));
+            let parallel = match self.method {
+                Method::Lecture => d.y == c(0.0),
+                Method::Robust => d.y.abs() < c(1e-30),
+            };
+            if parallel {
+                continue;
+            }
+            let t = -o.y / d.y;
+            if t <= c(0.0) || t >= best.t {
+                continue;
+            }
+            let q = o + d * t;
+            let half = c::<T>(0.5);
+            if q.x.abs() > half * pl.width || q.z.abs() > half * pl.depth {
+                continue;
+            }
+            let n_local = V3::new(c(0.0), -sign(d.y), c(0.0));
+            let n = pl.plane_from_world.transpose_mul(n_local).normalize();
+            let extent = pl.width.max(pl.depth);
+            let uv = ((q.x + half * pl.width) / extent, (q.z + half * pl.depth) / extent);
+            *best = Hit {
+                t,
+                p: r.origin + r.dir * t,
+                n,
+                uv,
+                material: pl.material,
+                face: 0,
+                object: OBJECT_PLANE + i as i32,
+                inside: false,
+            };
+        }
+    }
+
+    // ---- room.wgsl ----
+
+    fn hit_room(&self, r: &Ray<T>, best: &mut Hit<T>) {
+        let Some(room) = &self.room else {
+            return;
+        };
+        let half = room.half;
+        let (t, axis, inside) = self.slab_t(r, V3::splat(-half), V3::splat(half));
+        if t < c(0.0) || !inside || t >= best.t {
+            return;
+        }
+        let p = r.origin + r.dir * t;
+        let n = slab_normal(axis, r.dir);
+        let face = 2 * axis + u32::from(n.get(axis) < c(0.0));
+        let q = (p + V3::splat(half)) / (c::<T>(2.0) * half);
+        let one = c::<T>(1.0);
+        let uv = match face {
+            0 => (q.z, q.y),
+            1 => (one - q.z, q.y),
+            2 => (q.x, q.z),
+            3 => (q.x, one - q.z),
+            4 => (one - q.x, q.y),
+            _ => (q.x, q.y),
+        };
+        *best = Hit {
+            t,
+            p,
+            n,
+            uv,
+            material: room.material,
+            face,
+            object: OBJECT_ROOM,
+            inside: true,
+        };
+    }
+
+    // ---- color.wgsl, texture.wgsl ----
+
+    fn albedo(&self, h: &Hit<T>) -> V3<T> {
+        let m = self.material(h);
+        if !self.features.texture {
+            return m.color;
+        }
+        match m.pattern {
+            scene::PATTERN_TEXTURE => self.texel(h.uv, m.texture),
+            scene::PATTERN_CHECKER => {
+                let cell = ((c::<T>(24.0) * h.uv.0).floor(), (c::<T>(24.0) * h.uv.1).floor());
+                // WGSL's float % truncates, as Rust's does.
+                V3::splat(c::<T>(1.0) - (cell.0 + cell.1) % c(2.0))
+            }
+            scene::PATTERN_ROOM_FACES => self.texel(h.uv, m.texture + h.face as i32),
+            _ => m.color,
+        }
+    }
+
+    /// `textureSampleLevel` at level 0 with a bilinear, repeating sampler, at (u, 1 - v): v runs
+    /// up the image as in GL, while an image's first row is its top.
+    fn texel(&self, uv: (T, T), layer: i32) -> V3<T> {
+        let image = if self.layers.is_empty() {
+            &self.white
+        } else {
+            &self.layers[layer.clamp(0, self.layers.len() as i32 - 1) as usize]
+        };
+        let (w, h) = image.dimensions();
+        // Texel centres sit at half-integers; the two neighbours wrap around the edges.
+        let axis = |s: T, size: u32| {
+            let x = s * c(f64::from(size)) - c(0.5);
+            let x0 = x.floor();
+            let i0 = (x0.to_f64() as i64).rem_euclid(i64::from(size));
+            (i0 as u32, ((i0 + 1) % i64::from(size)) as u32, x - x0)
+        };
+        let (x0, x1, fx) = axis(uv.0, w);
+        let (y0, y1, fy) = axis(c::<T>(1.0) - uv.1, h);
+        // Rgba8Unorm reads a byte b as b / 255.
+        let at = |x: u32, y: u32| {
+            let p = image.get_pixel(x, y).0;
+            let unorm = |b: u8| c::<T>(f64::from(b)) / c(255.0);
+            V3::new(unorm(p[0]), unorm(p[1]), unorm(p[2]))
+        };
+        let lerp = |a: V3<T>, b: V3<T>, f: T| a + (b - a) * f;
+        lerp(lerp(at(x0, y0), at(x1, y0), fx), lerp(at(x0, y1), at(x1, y1), fx), fy)
+    }
+
+    // ---- flat.wgsl, phong.wgsl ----
+
+    fn shade(&self, r: &Ray<T>, h: &Hit<T>) -> V3<T> {
+        if self.features.phong {
+            self.lighting(r, h) * self.albedo(h)
+        } else {
+            self.albedo(h)
+        }
+    }
+
+    fn lighting(&self, r: &Ray<T>, h: &Hit<T>) -> V3<T> {
+        let m = self.material(h);
+        if m.unlit != 0 {
+            return V3::splat(c(1.0));
+        }
+        let light = &self.light;
+        let mut ads = light.global_ambient + light.ambient * m.ambient;
+        if self.light_visible(h) {
+            let to_light = (light.position - h.p).normalize();
+            let mirrored = reflect(-to_light, h.n);
+            let cos_theta = to_light.dot(h.n);
+            let cos_phi = (-r.dir).dot(mirrored);
+            ads = ads + light.diffuse * m.diffuse * cos_theta.max(c(0.0));
+            ads = ads + light.specular * m.specular * cos_phi.max(c(0.0)).powf(m.shininess);
+        }
+        V3::splat(ads)
+    }
+
+    // ---- unshadowed.wgsl, shadow.wgsl ----
+
+    fn light_visible(&self, h: &Hit<T>) -> bool {
+        if !self.features.shadow {
+            return true;
+        }
+        let to_light = self.light.position - h.p;
+        let dir = to_light.normalize();
+        let shadow_ray = Ray {
+            origin: self.offset_origin(h.p, h.n, 0.01),
+            dir,
+        };
+        let blocker = self.closest_hit(&shadow_ray);
+        blocker.object < 0 || blocker.t >= to_light.length()
+    }
+
+    // ---- trace.wgsl, reflect.wgsl, refract.wgsl, stack.wgsl ----
+
+    fn raytrace(&self, r: Ray<T>, tally: &mut Tally<T>) -> V3<T> {
+        match self.features.walk {
+            Walk::Trace => self.raytrace_trace(r, tally),
+            Walk::Reflect => self.raytrace_reflect(r, tally),
+            Walk::Refract => self.raytrace_refract(r, tally),
+            Walk::Stack => self.raytrace_stack(r, tally),
+        }
+    }
+
+    fn raytrace_trace(&self, r: Ray<T>, tally: &mut Tally<T>) -> V3<T> {
+        let h = self.trace(&r, tally);
+        if h.object < 0 {
+            return V3::splat(c(0.0));
+        }
+        self.shade(&r, &h)
+    }
+
+    fn raytrace_reflect(&self, r: Ray<T>, tally: &mut Tally<T>) -> V3<T> {
+        let h = self.trace(&r, tally);
+        if h.object < 0 {
+            return V3::splat(c(0.0));
+        }
+        if self.material(&h).reflect == c(0.0) {
+            return self.shade(&r, &h);
+        }
+        let dir = reflect(r.dir, h.n);
+        let mirror_ray = Ray {
+            origin: self.offset_origin(h.p, h.n, 0.001),
+            dir,
+        };
+        let seen = self.trace(&mirror_ray, tally);
+        let color = if seen.object >= 0 {
+            self.shade(&mirror_ray, &seen)
+        } else {
+            V3::splat(c(0.0))
+        };
+        self.lighting(&r, &h) * color
+    }
+
+    fn raytrace_refract(&self, r: Ray<T>, tally: &mut Tally<T>) -> V3<T> {
+        let h = self.trace(&r, tally);
+        if h.object < 0 {
+            return V3::splat(c(0.0));
+        }
+        let m = self.material(&h);
+        if m.refract == c(0.0) {
+            return self.shade(&r, &h);
+        }
+        let dir = bend(r.dir, h.n, m.ior_ratio);
+        let in_ray = Ray {
+            origin: self.offset_origin(h.p, -h.n, 0.001),
+            dir,
+        };
+        let exit = self.trace(&in_ray, tally);
+        // The book's second-level miss is white.
+        if exit.object < 0 {
+            return V3::splat(c(1.0));
+        }
+        let dir = bend(in_ray.dir, exit.n, c::<T>(1.0) / m.ior_ratio);
+        let out_ray = Ray {
+            origin: self.offset_origin(exit.p, -exit.n, 0.001),
+            dir,
+        };
+        let seen = self.trace(&out_ray, tally);
+        let color = if seen.object >= 0 {
+            self.shade(&out_ray, &seen)
+        } else {
+            V3::splat(c(0.0))
+        };
+        // m.refract x lighting x m.refract x lighting x color, in the shader's order.
+        self.lighting(&r, &h) * m.refract * m.refract * self.lighting(&in_ray, &exit) * color
+    }
+
+    /// The weighted walk of the whole ray tree, depth first: see `stack.wgsl`.
+    fn raytrace_stack(&self, primary: Ray<T>, tally: &mut Tally<T>) -> V3<T> {
+        struct Pending<T> {
+            ray: Ray<T>,
+            weight: V3<T>,
+            depth: u32,
+        }
+        let mut stack = Vec::with_capacity(self.stack_size);
+        stack.push(Pending {
+            ray: primary,
+            weight: V3::splat(c(1.0)),
+            depth: 1,
+        });
+        let mut color = V3::splat(c(0.0));
+        while let Some(e) = stack.pop() {
+            let h = self.trace(&e.ray, tally);
+            if h.object < 0 {
+                continue;
+            }
+            let m = self.material(&h);
+            let w = e.weight * self.lighting(&e.ray, &h);
+            if m.base != c(0.0) {
+                color = color + w * m.base * self.albedo(&h);
+            }
+            if e.depth >= self.max_depth {
+                continue;
+            }
+            let mut reflect_weight = w * m.reflect;
+            if m.refract != c(0.0) {
+                let ratio = if h.inside {
+                    c::<T>(1.0) / m.ior_ratio
+                } else {
+                    m.ior_ratio
+                };
+                let t = refract(e.ray.dir, h.n, ratio);
+                if t.dot(t) == c(0.0) {
+                    // Total internal reflection: the refracted share goes to the mirror ray.
+                    reflect_weight = reflect_weight + w * m.refract;
+                } else if self.worth_tracing(w * m.refract) && stack.len() < self.stack_size {
+                    let dir = t.normalize();
+                    stack.push(Pending {
+                        ray: Ray {
+                            origin: self.offset_origin(h.p, -h.n, 0.001),
+                            dir,
+                        },
+                        weight: w * m.refract,
+                        depth: e.depth + 1,
+                    });
+                }
+            }
+            if self.worth_tracing(reflect_weight) && stack.len() < self.stack_size {
+                let dir = reflect(e.ray.dir, h.n);
+                stack.push(Pending {
+                    ray: Ray {
+                        origin: self.offset_origin(h.p, h.n, 0.001),
+                        dir,
+                    },
+                    weight: reflect_weight,
+                    depth: e.depth + 1,
+                });
+            }
+        }
+        color
+    }
+
+    fn worth_tracing(&self, weight: V3<T>) -> bool {
+        weight.x.max(weight.y).max(weight.z) > self.threshold
+    }
+}
+
+/// `hash` (main.wgsl): the "lowbias32" integer hash.
+fn hash(x: u32) -> u32 {
+    let mut h = x;
+    h ^= h >> 16;
+    h = h.wrapping_mul(0x7feb_352d);
+    h ^= h >> 15;
+    h = h.wrapping_mul(0x846c_a68b);
+    h ^= h >> 16;
+    h
+}
+
+// ---- camera.wgsl ----
+
+/// `primary_ray`, `offset` in pixels from the pixel's corner.
+fn camera_ray<T: Real>(m: &M4<T>, px: u32, py: u32, width: u32, height: u32, offset: (T, T)) -> Ray<T> {
+    let w = c::<T>(f64::from(width));
+    let h = c::<T>(f64::from(height));
+    // The lecture's mapping has no half-pixel offset; row 0 is the top, so y counts up from the
+    // last row; x is scaled by the aspect ratio.
+    let x = (c::<T>(2.0) * (c::<T>(f64::from(px)) + offset.0) / w - c(1.0)) * (w / h);
+    let y = c::<T>(2.0) * (c::<T>(f64::from(height - 1 - py)) + offset.1) / h - c(1.0);
+    Ray {
+        origin: m.mul(V3::splat(c(0.0)), c(1.0)),
+        dir: m.mul(V3::new(x, y, c(-1.0)), c(0.0)).normalize(),
+    }
+}
+
+/// `slab_normal` (box.wgsl): the face's normal, against the direction along the slab's axis.
+fn slab_normal<T: Real>(axis: u32, dir: V3<T>) -> V3<T> {
+    let mut n = [c::<T>(0.0); 3];
+    n[axis as usize] = -sign(dir.get(axis));
+    V3::new(n[0], n[1], n[2])
+}
+
+/// `box_uv` (box.wgsl): the lecture's per-face texture coordinates, from the box-space point.
+fn box_uv<T: Real>(p: V3<T>, mins: V3<T>, maxs: V3<T>, axis: u32) -> (T, T) {
+    let size = maxs - mins;
+    let s = (p - mins) / size.x.max(size.y).max(size.z);
+    match axis {
+        0 => (s.z, s.y),
+        1 => (s.z, s.x),
+        _ => (s.y, s.x),
+    }
+}
+
+/// `bend` (refract.wgsl): the refracted direction, or the mirrored one under total internal
+/// reflection.
+fn bend<T: Real>(d: V3<T>, n: V3<T>, ratio: T) -> V3<T> {
+    let t = refract(d, n, ratio);
+    if t.dot(t) == c(0.0) {
+        return reflect(d, n);
+    }
+    t.normalize()
+}
+
+fn material<T: Real>(m: &scene::Material) -> Material<T> {
+    let f = T::of_f32;
+    Material {
+        color: V3::from_vec3(m.color),
+        texture: m.texture,
+        ambient: f(m.ambient),
+        diffuse: f(m.diffuse),
+        specular: f(m.specular),
+        shininess: f(m.shininess),
+        base: f(m.base),
+        reflect: f(m.reflect),
+        refract: f(m.refract),
+        ior_ratio: f(m.ior_ratio),
+        pattern: m.pattern,
+        unlit: m.unlit,
+    }
+}

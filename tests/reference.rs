@@ -1,0 +1,510 @@
+//! The CPU reference tracer (`raystages::reference`): its geometry checked against closed forms
+//! on seeded random rays, its renders against the GPU's, and its f32 form against its f64 form.
+
+mod common;
+
+use common::{RAY_STAGES, stages};
+use glam::{Mat4, Vec3, vec3};
+use raystages::compare::compare;
+use raystages::reference::{self, Features, Method, Options, Reference};
+use raystages::{Material, RenderOptions, Scene};
+
+/// splitmix64: a tiny, fixed PRNG, so that every run draws the same rays.
+struct SplitMix(u64);
+
+impl SplitMix {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in [lo, hi).
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * (self.next() >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    /// Uniform on the unit sphere.
+    fn unit(&mut self) -> [f64; 3] {
+        let z = self.range(-1.0, 1.0);
+        let phi = self.range(0.0, std::f64::consts::TAU);
+        let s = (1.0 - z * z).sqrt();
+        [s * phi.cos(), s * phi.sin(), z]
+    }
+
+    fn vec3(&mut self, lo: f32, hi: f32) -> Vec3 {
+        let mut f = || self.range(f64::from(lo), f64::from(hi)) as f32;
+        vec3(f(), f(), f())
+    }
+}
+
+fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+fn scale(a: [f64; 3], s: f64) -> [f64; 3] {
+    [a[0] * s, a[1] * s, a[2] * s]
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+fn length(a: [f64; 3]) -> f64 {
+    dot(a, a).sqrt()
+}
+
+fn normalize(a: [f64; 3]) -> [f64; 3] {
+    scale(a, 1.0 / length(a))
+}
+
+fn reflect(d: [f64; 3], n: [f64; 3]) -> [f64; 3] {
+    sub(d, scale(n, 2.0 * dot(n, d)))
+}
+
+fn f64s(v: Vec3) -> [f64; 3] {
+    [f64::from(v.x), f64::from(v.y), f64::from(v.z)]
+}
+
+/// `(m * vec4(p, w)).xyz` in f64, from the f32 matrix.
+fn transform(m: &Mat4, p: [f64; 3], w: f64) -> [f64; 3] {
+    let c = m.to_cols_array_2d();
+    let row = |r: usize| {
+        f64::from(c[0][r]) * p[0] + f64::from(c[1][r]) * p[1] + f64::from(c[2][r]) * p[2] + f64::from(c[3][r]) * w
+    };
+    [row(0), row(1), row(2)]
+}
+
+/// A direction into the side of a surface that `n` points away from, at least 17 degrees
+/// from grazing, so that a real second hit on a convex object is far away.
+fn into(rng: &mut SplitMix, n: [f64; 3]) -> [f64; 3] {
+    loop {
+        let d = normalize(sub(rng.unit(), scale(n, 1.5)));
+        if dot(d, n) < -0.3 {
+            return d;
+        }
+    }
+}
+
+/// The stage-5 shader: spheres and oriented boxes, no planes or room.
+fn world() -> Features {
+    Features::from_modules(stages::stage5::STAGE.modules)
+}
+
+fn one_sphere(center: Vec3, radius: f32) -> Scene {
+    let mut s = Scene::lecture();
+    let m = s.material(Material::lecture(Vec3::ONE));
+    s.sphere(center, radius, m);
+    s
+}
+
+/// Leaving a hit at `p` in `dir` (`n` faces the side the ray came from), with the robust
+/// origin: a hit back on the same surface this close is a self-hit.
+fn self_hit(scene: &Scene, p: [f64; 3], n: [f64; 3], dir: [f64; 3], same: impl Fn([f64; 3], i32) -> bool) -> bool {
+    let side = if dot(dir, n) < 0.0 { scale(n, -1.0) } else { n };
+    let origin = reference::robust_offset::<f64>(p, side);
+    reference::closest_hit::<f64>(world(), scene, origin, dir, Method::Robust)
+        .is_some_and(|(t, normal, object)| t < 1e-6 && same(normal, object))
+}
+
+/// Seeded rays at random spheres, from far outside, near and inside: the robust f64 hit is on
+/// the sphere, at the analytic root, with a unit normal facing the ray; leaving it with the
+/// robust offset never finds the sphere again at once; and for well-conditioned rays the
+/// lecture's quadratic agrees.
+#[test]
+fn sphere_hits_are_exact() {
+    let mut rng = SplitMix(0x5eed_0001);
+    let (mut hits, mut agreed) = (0, 0);
+    for i in 0..4000 {
+        let center = rng.vec3(-10.0, 10.0);
+        let radius = rng.range(0.05, 5.0) as f32;
+        let scene = one_sphere(center, radius);
+        let (c, r) = (f64s(center), f64::from(radius));
+        // Near (up to 20 radii), far (up to 1000) and inside, aimed at a point up to 1.2 radii
+        // from the centre, so that some miss and some graze.
+        let distance = match i % 4 {
+            0 | 1 => r * rng.range(1.01, 20.0),
+            2 => r * rng.range(20.0, 1000.0),
+            _ => r * rng.range(0.0, 0.99),
+        };
+        let origin = add(c, scale(rng.unit(), distance));
+        let target = add(c, scale(rng.unit(), r * rng.range(0.0, 1.2)));
+        let dir = normalize(sub(target, origin));
+        // The closed form, from the ray's closest approach to the centre.
+        let f = sub(origin, c);
+        let t_mid = -dot(f, dir);
+        let h2 = r * r - dot(add(f, scale(dir, t_mid)), add(f, scale(dir, t_mid)));
+        if h2.abs() < 1e-6 * r * r {
+            continue; // grazing: hit or miss is a matter of rounding
+        }
+        let expected = (h2 > 0.0)
+            .then(|| [t_mid - h2.sqrt(), t_mid + h2.sqrt()])
+            .and_then(|roots| roots.into_iter().find(|&t| t > 0.0));
+        let got = reference::closest_hit::<f64>(world(), &scene, origin, dir, Method::Robust);
+        let (Some(t_exp), Some((t, n, object))) = (expected, got) else {
+            assert_eq!(
+                expected.is_some(),
+                got.is_some(),
+                "ray {i}: expected {expected:?}, got {got:?}"
+            );
+            continue;
+        };
+        hits += 1;
+        assert_eq!(object, 0);
+        assert!(
+            (t - t_exp).abs() <= 1e-9 * t_exp.max(1.0),
+            "ray {i}: t {t} against {t_exp}"
+        );
+        let p = add(origin, scale(dir, t));
+        assert!(
+            (length(sub(p, c)) - r).abs() <= 1e-9 * r,
+            "ray {i}: |p - c| {} against r {r}",
+            length(sub(p, c))
+        );
+        assert!((length(n) - 1.0).abs() <= 1e-12, "ray {i}: |n| = {}", length(n));
+        assert!(dot(n, dir) <= 0.0, "ray {i}: the normal faces away from the ray");
+        let on_sphere = |_: [f64; 3], object: i32| object == 0;
+        assert!(
+            !self_hit(&scene, p, n, reflect(dir, n), on_sphere),
+            "ray {i}: the mirror ray hits its own sphere"
+        );
+        assert!(
+            !self_hit(&scene, p, n, into(&mut rng, n), on_sphere),
+            "ray {i}: the inward ray hits its own sphere"
+        );
+        // Well conditioned: not far, not inside, not within a tenth of a radius of grazing.
+        if i % 4 < 2 && h2 > 0.01 * r * r {
+            let lecture = reference::closest_hit::<f64>(world(), &scene, origin, dir, Method::Lecture);
+            let (t_l, n_l, _) = lecture.unwrap_or_else(|| panic!("ray {i}: the lecture misses"));
+            assert!(
+                (t_l - t).abs() <= 1e-9 * t.max(1.0),
+                "ray {i}: lecture t {t_l} against {t}"
+            );
+            assert!(
+                length(sub(n_l, n)) <= 1e-9,
+                "ray {i}: lecture normal {n_l:?} against {n:?}"
+            );
+            agreed += 1;
+        }
+    }
+    assert!(
+        hits > 2000 && agreed > 800,
+        "too few hits to judge: {hits} hits, {agreed} compared"
+    );
+}
+
+/// Seeded rays at random oriented boxes: the robust f64 hit lies on a face of the box (in its
+/// own space), the normal is that face's, unit and facing the ray; leaving it with the robust
+/// offset never finds the same face again at once; and the lecture agrees on rays that are
+/// parallel to no slab.
+#[test]
+fn box_hits_are_exact() {
+    let mut rng = SplitMix(0x5eed_0002);
+    let (mut hits, mut agreed) = (0, 0);
+    for i in 0..3000 {
+        let half = rng.vec3(0.1, 3.0);
+        let mut scene = Scene::lecture();
+        let m = scene.material(Material::lecture(Vec3::ONE));
+        scene.oriented_box(-half, half, rng.vec3(-5.0, 5.0), rng.vec3(-180.0, 180.0), m);
+        let b = scene.boxes[0];
+        let size = f64::from(half.max_element());
+        let local_point = |rng: &mut SplitMix, k: f64| {
+            let h = f64s(half);
+            [
+                h[0] * rng.range(-k, k),
+                h[1] * rng.range(-k, k),
+                h[2] * rng.range(-k, k),
+            ]
+        };
+        let inside = i % 4 == 3;
+        let origin = if inside {
+            transform(&b.world_from_box, local_point(&mut rng, 0.99), 1.0)
+        } else {
+            add(
+                f64s(b.world_from_box.w_axis.truncate()),
+                scale(rng.unit(), size * rng.range(2.0, 50.0)),
+            )
+        };
+        let target = transform(&b.world_from_box, local_point(&mut rng, 1.2), 1.0);
+        let dir = normalize(sub(target, origin));
+        let Some((t, n, object)) = reference::closest_hit::<f64>(world(), &scene, origin, dir, Method::Robust) else {
+            continue;
+        };
+        hits += 1;
+        assert_eq!(object, 4);
+        let p = add(origin, scale(dir, t));
+        let q = transform(&b.box_from_world, p, 1.0);
+        let tol = 1e-9 * size.max(1.0);
+        let h = f64s(half);
+        assert!(
+            (0..3).all(|a| q[a].abs() <= h[a] + tol),
+            "ray {i}: {q:?} is outside the box"
+        );
+        let face = (0..3)
+            .find(|&a| (q[a].abs() - h[a]).abs() <= tol)
+            .unwrap_or_else(|| panic!("ray {i}: {q:?} is on no face"));
+        assert!((length(n) - 1.0).abs() <= 1e-12, "ray {i}: |n| = {}", length(n));
+        assert!(dot(n, dir) <= 0.0, "ray {i}: the normal faces away from the ray");
+        let mut axis = [0.0; 3];
+        axis[face] = 1.0;
+        let face_normal = normalize(transform(&b.world_from_box, axis, 0.0));
+        assert!(
+            dot(n, face_normal).abs() >= 1.0 - 1e-6,
+            "ray {i}: {n:?} is not face {face}'s normal"
+        );
+        // A plane face can only be met again by a ray that turns back: any hit on it is a self-hit.
+        let same_face = |normal: [f64; 3], object: i32| object == 4 && dot(normal, n).abs() > 0.999;
+        assert!(
+            !self_hit(&scene, p, n, reflect(dir, n), same_face),
+            "ray {i}: the mirror ray hits its own face"
+        );
+        assert!(
+            !self_hit(&scene, p, n, into(&mut rng, n), same_face),
+            "ray {i}: the inward ray hits its own face"
+        );
+        let lecture = reference::closest_hit::<f64>(world(), &scene, origin, dir, Method::Lecture);
+        assert_eq!(lecture, Some((t, n, object)), "ray {i}: the lecture's slabs differ");
+        agreed += 1;
+    }
+    assert!(hits > 1500 && agreed == hits, "too few hits to judge: {hits}");
+}
+
+/// The robust f32 offset keeps f32 rays off their own surface too (no hit back within 1e-3,
+/// far below any real second hit of these rays), for origins up to 10 radii away.
+///
+/// Not further: the hit point `o + t d` then carries an error of about t x 6e-8, which outgrows
+/// the offset's 256 ulps of |p|. From 50 to 1000 radii away about 9% of these rays hit their own
+/// sphere again (more than with the lecture's fixed 0.001); taking the sphere's hit point as
+/// `c + r n` instead removes them all.
+#[test]
+fn robust_f32_origins_leave_the_surface() {
+    let mut rng = SplitMix(0x5eed_0003);
+    let mut hits = 0;
+    for i in 0..3000 {
+        let center = rng.vec3(-10.0, 10.0);
+        let radius = rng.range(0.05, 5.0) as f32;
+        let scene = one_sphere(center, radius);
+        let (c, r) = (f64s(center), f64::from(radius));
+        let origin = add(c, scale(rng.unit(), r * rng.range(1.1, 10.0)));
+        let dir = normalize(sub(add(c, scale(rng.unit(), r * 0.95)), origin));
+        // The f32 path's own hit point, as the shader computes it.
+        let Some((t, n, _)) = reference::closest_hit::<f32>(world(), &scene, origin, dir, Method::Robust) else {
+            continue;
+        };
+        hits += 1;
+        let p32 = [0, 1, 2].map(|a| (origin[a] as f32 + t as f32 * dir[a] as f32) as f64);
+        for (what, d) in [("mirror", reflect(dir, n)), ("inward", into(&mut rng, n))] {
+            let side = if dot(d, n) < 0.0 { scale(n, -1.0) } else { n };
+            let o = reference::robust_offset::<f32>(p32, side);
+            let again = reference::closest_hit::<f32>(world(), &scene, o, d, Method::Robust);
+            assert!(
+                again.is_none_or(|(t, _, _)| t >= 1e-3),
+                "ray {i}: the f32 {what} ray hits its own sphere at {again:?}"
+            );
+        }
+    }
+    assert!(hits > 2000, "too few hits to judge: {hits}");
+}
+
+/// A ray along a face's plane, parallel to its slab: the lecture's 0 / 0 is NaN there and the
+/// ray slips through; the robust slab sees that it is inside the slab and hits the front face.
+#[test]
+fn robust_slabs_need_no_inf() {
+    let mut scene = Scene::lecture();
+    let m = scene.material(Material::lecture(Vec3::ONE));
+    scene.aabb(Vec3::splat(-1.0), Vec3::splat(1.0), m);
+    let aligned = Features::from_modules(stages::stage4::STAGE.modules);
+    let (origin, dir) = ([1.0, 0.0, 5.0], [0.0, 0.0, -1.0]);
+    assert_eq!(
+        reference::closest_hit::<f32>(aligned, &scene, origin, dir, Method::Robust),
+        Some((4.0, [0.0, 0.0, 1.0], 4))
+    );
+    assert_eq!(
+        reference::closest_hit::<f32>(aligned, &scene, origin, dir, Method::Lecture),
+        None
+    );
+    // Just outside the slab, parallel: a miss either way.
+    let outside = [1.0 + 1e-6, 0.0, 5.0];
+    assert_eq!(
+        reference::closest_hit::<f32>(aligned, &scene, outside, dir, Method::Robust),
+        None
+    );
+}
+
+#[test]
+fn features_follow_the_module_lists() {
+    let stage2 = Features::from_modules(stages::stage2::STAGE.modules);
+    assert!(!stage2.phong && !stage2.oriented && !stage2.texture && !stage2.room);
+    assert_eq!(stage2.walk, reference::Walk::Trace);
+    let stage4 = Features::from_modules(stages::stage4::STAGE.modules);
+    assert!(stage4.phong && stage4.shadow && !stage4.oriented);
+    assert!(!Features::from_modules(stages::stage3::STAGE.modules).shadow);
+    let stage10 = Features::from_modules(stages::stage10::STAGE.modules);
+    assert!(stage10.phong && stage10.shadow && stage10.oriented && stage10.texture && stage10.room);
+    assert_eq!(stage10.walk, reference::Walk::Stack);
+    let walks: Vec<_> = RAY_STAGES
+        .iter()
+        .map(|s| Features::from_modules(s.modules).walk)
+        .collect();
+    use reference::Walk::*;
+    assert_eq!(
+        walks,
+        [Trace, Trace, Trace, Trace, Trace, Trace, Reflect, Refract, Stack]
+    );
+}
+
+/// The pinhole maps pixel (w/2, h/2 - 1) straight down the camera's -z, and row 0 to the top.
+#[test]
+fn primary_rays_follow_the_lecture() {
+    let scene = raystages::scenes::program_16_2();
+    assert_eq!(
+        reference::primary_ray(&scene, 64, 63, 128, 128),
+        ([0.0, 0.0, 5.0], [0.0, 0.0, -1.0])
+    );
+    let (_, top_left) = reference::primary_ray(&scene, 0, 0, 128, 128);
+    let expected = normalize([-1.0, 1.0 - 2.0 / 128.0, -1.0]);
+    assert!(length(sub(top_left, expected)) < 1e-15, "{top_left:?}");
+    // Twice as wide: x spans twice the range, pixels stay square.
+    let (_, left) = reference::primary_ray(&scene, 0, 31, 128, 64);
+    assert!(length(sub(left, normalize([-2.0, 0.0, -1.0]))) < 1e-15, "{left:?}");
+}
+
+fn reference_render<T: reference::Real>(stage: &raystages::Stage, scene: &str, size: u32, method: Method) -> Reference {
+    let choice = stage.scene(scene).expect("the stage has the scene");
+    let built = (choice.build)();
+    let layers = raystages::assets::load_layers(&built.textures, None).unwrap_or_else(|e| panic!("{e}"));
+    let options = Options {
+        method,
+        ..Options::from(&RenderOptions {
+            width: size,
+            height: size,
+            max_depth: choice.depth,
+            ..RenderOptions::default()
+        })
+    };
+    reference::render::<T>(Features::from_modules(stage.modules), &built, &layers, &options)
+}
+
+/// The FLIP mean allowed between the GPU's render and the f64 reference, per scene: about twice
+/// the largest that lavapipe (Mesa 22.3.6, Vulkan) gave at 128 x 128 over the three variants
+/// below, and at least 0.002. Stages 2-5 matched exactly, stage 6 and the mirrors differed only by
+/// 1-3 levels in the textures (0.0008, 0.00001); the rest differ mostly where an f32 and an f64
+/// checkerboard cell boundary fall on either side of a pixel: stage 7 0.0062, stage 8 0.0046,
+/// stage 9 0.0056, combined 0.0032, spheres 0.0086, cubes 0.0033.
+fn flip_bound(stage: &str, scene: &str) -> f32 {
+    match (stage, scene) {
+        ("stage2" | "stage3" | "stage4" | "stage5" | "stage6", _) | ("stage10", "mirrors") => 0.002,
+        ("stage7", _) => 0.0125,
+        ("stage8", _) => 0.0095,
+        ("stage9", _) => 0.0115,
+        ("stage10", "combined") => 0.0065,
+        ("stage10", "spheres") => 0.0175,
+        ("stage10", "cubes") => 0.0067,
+        _ => panic!("no FLIP bound measured for {stage} {scene}"),
+    }
+}
+
+/// Every stage's scene, and each of stage 10's, traced by the GPU and by the f64 reference, with
+/// the lecture's methods (the course's images), the robust ones, and 4 antialiasing samples: the
+/// images agree under FLIP and the mean rays per pixel within 1%. On lavapipe, where every
+/// pixel's ray count matched, the total and the most in one pixel must match exactly.
+#[test]
+fn the_gpu_matches_the_f64_reference() {
+    let exact = common::gpu().is_reference();
+    println!(
+        "{:<28} {:>8} {:>4} {:>9} {:>9}   on {}",
+        "GPU vs f64 reference",
+        "FLIP",
+        "max",
+        "GPU rays",
+        "ref rays",
+        common::gpu().describe()
+    );
+    for stage in RAY_STAGES {
+        let features = Features::from_modules(stage.modules);
+        for choice in stage.scenes {
+            let scene = (choice.build)();
+            let layers = raystages::assets::load_layers(&scene.textures, None).unwrap_or_else(|e| panic!("{e}"));
+            for (method, samples) in [(Method::Lecture, 1), (Method::Robust, 1), (Method::Lecture, 4)] {
+                let options = RenderOptions {
+                    width: 128,
+                    height: 128,
+                    max_depth: choice.depth,
+                    method,
+                    samples,
+                    ..RenderOptions::default()
+                };
+                let gpu = if (method, samples) == (Method::Lecture, 1) {
+                    common::render(stage, choice.name, 128, 128)
+                } else {
+                    common::tracer(stage, choice.name)
+                        .render(common::gpu(), &options)
+                        .unwrap_or_else(|e| panic!("{e}"))
+                };
+                let cpu = reference::render::<f64>(features, &scene, &layers, &Options::from(&options));
+                let d = compare(&cpu.image, &gpu.image);
+                let total: u64 = cpu.hits.iter().map(|h| u64::from(h.rays)).sum();
+                let rays = total as f64 / cpu.hits.len() as f64;
+                let name = format!("{} {} {} x{samples}", stage.name, choice.name, method.name());
+                println!(
+                    "{name:<28} {:>8.5} {:>4} {:>9.4} {rays:>9.4}",
+                    d.flip_mean,
+                    d.max_channel,
+                    gpu.rays.mean()
+                );
+                let bound = flip_bound(stage.name, choice.name);
+                assert!(d.flip_mean <= bound, "{name}: FLIP mean {} above {bound}", d.flip_mean);
+                assert!(
+                    (rays - gpu.rays.mean()).abs() <= 0.01 * gpu.rays.mean(),
+                    "{name}: {rays} rays per pixel against the GPU's {}",
+                    gpu.rays.mean()
+                );
+                if exact {
+                    let most = cpu.hits.iter().map(|h| h.rays).max().unwrap_or(0);
+                    assert_eq!(
+                        (total, most),
+                        (gpu.rays.total, gpu.rays.max),
+                        "{name}: rays (total, most)"
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// Stage 4 in f32 and in f64: the same object in every pixel, the same rays, t and the normal
+/// close, and the colours at most one level apart in at most a few pixels. At 256 x 256 they
+/// differed in one pixel by one level; t by 2e-5 relative and the normal by 6e-5 at most, both
+/// at the sphere's silhouette, where the lecture's quadratic loses half its digits.
+#[test]
+fn f32_and_f64_agree() {
+    let stage = &stages::stage4::STAGE;
+    let single = reference_render::<f32>(stage, "lecture", 256, Method::Lecture);
+    let double = reference_render::<f64>(stage, "lecture", 256, Method::Lecture);
+    for (i, (a, b)) in single.hits.iter().zip(&double.hits).enumerate() {
+        assert_eq!((a.object, a.rays), (b.object, b.rays), "pixel {i}");
+        if b.object >= 0 {
+            assert!((a.t - b.t).abs() <= 1e-4 * b.t, "pixel {i}: t {} against {}", a.t, b.t);
+            assert!(
+                length(sub(a.normal, b.normal)) <= 1e-3,
+                "pixel {i}: {:?} against {:?}",
+                a.normal,
+                b.normal
+            );
+        }
+    }
+    let d = compare(&double.image, &single.image);
+    assert!(
+        d.max_channel <= 1 && d.pixels_differing <= 16,
+        "{} pixels differ, by up to {}",
+        d.pixels_differing,
+        d.max_channel
+    );
+    assert!(d.flip_mean <= 1e-4, "FLIP mean {}", d.flip_mean);
+}

@@ -1,0 +1,478 @@
+//! Stability where methods fail. Each case runs the stage's own WGSL on the GPU (through a probe
+//! or a render), compares it with the f64 reference or with exact geometry, prints its figures,
+//! and asserts both that the lecture's method fails where it fails and that the robust one holds.
+
+mod common;
+
+use common::{gpu, stages};
+use glam::{Vec3, vec3};
+use raystages::probe::{ProbeHit, ProbeKind, ProbeRay, SweepPoint, far_sphere_sweep, float_behaviour, probe};
+use raystages::reference::{self, Features};
+use raystages::{Material, Method, RenderOptions, Scene, Tracer};
+
+/// A tiny seeded generator (splitmix64), so every case is the same every run.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+fn run(
+    modules: &[raystages::shader::Module],
+    scene: &Scene,
+    method: Method,
+    kind: ProbeKind,
+    rays: &[ProbeRay],
+) -> Vec<ProbeHit> {
+    probe(gpu(), modules, scene, method, kind, rays).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn finite(h: &ProbeHit) -> bool {
+    h.t.is_finite() && h.n.iter().all(|c| c.is_finite())
+}
+
+fn normalize(v: [f64; 3]) -> [f64; 3] {
+    let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    [v[0] / l, v[1] / l, v[2] / l]
+}
+
+/// A sphere of radius 1 at distance D from the ray origins, for D from 2 to 1e6 (see
+/// [`far_sphere_sweep`]: the truth is exact, in f64, for the very f32 ray the GPU traces). The
+/// lecture's b^2 - 4ac loses the discriminant to cancellation as D^2 grows; the
+/// perpendicular-distance form keeps it until f32 cannot place the ray itself.
+#[test]
+fn far_spheres() {
+    let modules = stages::stage4::STAGE.modules;
+    let distances = [2.0, 10.0, 100.0, 1e3, 3e3, 1e4, 3e4, 1e5, 3e5, 1e6];
+    let sweep = |method| far_sphere_sweep(gpu(), modules, &distances, 4000, method).unwrap_or_else(|e| panic!("{e}"));
+    let (lecture, robust) = (sweep(Method::Lecture), sweep(Method::Robust));
+    println!(
+        "{:>9} {:>22} {:>22}",
+        "D/r", "lecture: wrong, t err", "robust: wrong, t err"
+    );
+    for (l, r) in lecture.iter().zip(&robust) {
+        println!(
+            "{:>9.0e}   {:>8.3}%, {:>9.2e}   {:>8.3}%, {:>9.2e}",
+            l.distance,
+            100.0 * l.wrong,
+            l.t_error,
+            100.0 * r.wrong,
+            r.t_error
+        );
+    }
+    // Broken: over 1% of rays hit where they miss or the reverse, or t off by 1e-3.
+    let breaks = |s: &[SweepPoint]| {
+        s.iter()
+            .find(|p| p.wrong > 0.01 || p.t_error > 1e-3)
+            .map(|p| p.distance)
+    };
+    let (lb, rb) = (breaks(&lecture), breaks(&robust));
+    println!("breaks at D/r = lecture {lb:?}, robust {rb:?}");
+    let lb = lb.expect("the lecture's quadratic breaks somewhere in 2..1e6");
+    assert!(lb <= 1e4, "the lecture's discriminant breaks by D/r = 1e4 (got {lb})");
+    assert!(
+        rb.is_none_or(|d| d >= 1e5),
+        "the robust form holds to D/r = 1e5 at least (broke at {rb:?})"
+    );
+}
+
+/// Rays with zero direction components and origins exactly on a box's planes, edges and
+/// corners. The box is closed, so a ray that runs along a face is in it (the reference agrees).
+/// The lecture divides 0 by 0 there; with fast math the NaN drops out of min/max and the ray
+/// misses. The lecture's own centre column has rd.x = 0 exactly and stays right: 1/0 is inf.
+#[test]
+fn rays_along_box_planes() {
+    let modules = stages::stage4::STAGE.modules;
+    let mut scene = Scene::lecture();
+    let m = scene.material(Material::lecture(Vec3::ONE));
+    scene.aabb(Vec3::splat(-1.0), Vec3::ONE, m);
+    let features = Features::from_modules(modules);
+    let down = [0.0, 0.0, -1.0];
+    let cases: [(&str, [f32; 3], [f32; 3]); 7] = [
+        ("centre, rd.x = rd.y = 0", [0.0, 0.0, 5.0], down),
+        ("along the +x face", [1.0, 0.3, 5.0], down),
+        ("along the -y face", [0.2, -1.0, 5.0], down),
+        ("along an edge", [1.0, 1.0, 5.0], down),
+        ("along a corner's edge", [-1.0, -1.0, 5.0], down),
+        ("from a face, inwards", [1.0, 0.0, 0.0], [-1.0, 0.0, 0.0]),
+        ("outside, parallel", [1.5, 0.0, 5.0], down),
+    ];
+    let rays: Vec<ProbeRay> = cases.iter().map(|(_, o, d)| ProbeRay::new(*o, *d)).collect();
+    let lecture = run(modules, &scene, Method::Lecture, ProbeKind::Hit, &rays);
+    let robust = run(modules, &scene, Method::Robust, ProbeKind::Hit, &rays);
+    let (mut lecture_wrong, mut robust_wrong) = (0, 0);
+    for (i, (what, o, d)) in cases.iter().enumerate() {
+        let truth = reference::closest_hit::<f64>(
+            features,
+            &scene,
+            o.map(f64::from),
+            d.map(f64::from),
+            reference::Method::Robust,
+        );
+        let right = |h: &ProbeHit| match truth {
+            Some((t, _, _)) => h.object >= 0 && (f64::from(h.t) - t).abs() < 1e-6,
+            None => h.object < 0,
+        };
+        println!(
+            "{what:24} truth {:>6}  lecture {:>6}  robust {:>6}",
+            truth.map_or("miss".into(), |h| format!("t={}", h.0)),
+            if lecture[i].object >= 0 {
+                format!("t={}", lecture[i].t)
+            } else {
+                "miss".into()
+            },
+            if robust[i].object >= 0 {
+                format!("t={}", robust[i].t)
+            } else {
+                "miss".into()
+            },
+        );
+        lecture_wrong += usize::from(!right(&lecture[i]));
+        robust_wrong += usize::from(!right(&robust[i]));
+        assert!(finite(&robust[i]), "{what}: robust gave a NaN or inf");
+    }
+    assert!(
+        right_first(&lecture),
+        "the centre ray (rd.x = rd.y = 0) hits with the lecture's slabs too"
+    );
+    assert!(
+        lecture_wrong >= 3,
+        "the lecture's slabs miss rays that run along faces and edges ({lecture_wrong} wrong)"
+    );
+    assert_eq!(robust_wrong, 0, "the robust slabs get every case right");
+
+    fn right_first(hits: &[ProbeHit]) -> bool {
+        hits[0].object >= 0 && (hits[0].t - 4.0).abs() < 1e-6
+    }
+}
+
+/// Shadow acne: of the surface points the f64 reference sees lit, the share the GPU puts in
+/// shadow, for each offset method, with stage 4's scene at scale 1 and scaled up. A fixed 0.01
+/// step stops clearing the surface once the hit point's own rounding error outgrows it.
+#[test]
+fn shadow_acne() {
+    let modules = stages::stage4::STAGE.modules;
+    let features = Features::from_modules(modules);
+    println!("{:>7} {:>16} {:>16}", "scale", "lecture: acne", "robust: acne");
+    let acne_at = |scale: f32| {
+        let mut scene = raystages::scenes::program_16_2();
+        scene.camera.world_from_camera = glam::Mat4::from_translation(vec3(0.0, 0.0, 5.0 * scale));
+        scene.light.position *= scale;
+        for s in &mut scene.spheres {
+            s.center *= scale;
+            s.radius *= scale;
+        }
+        for b in &mut scene.boxes {
+            b.mins *= scale;
+            b.maxs *= scale;
+        }
+        let n = 96;
+        let rays: Vec<ProbeRay> = (0..n * n)
+            .map(|i| {
+                let (o, d) = reference::primary_ray(&scene, i % n, i / n, n, n);
+                ProbeRay::new(o.map(|c| c as f32), d.map(|c| c as f32))
+            })
+            .collect();
+        // The truth: exact hit points, and an f64 shadow ray from a negligible offset.
+        let truth: Vec<Option<bool>> = rays
+            .iter()
+            .map(|r| {
+                let (o, d) = (r.origin.map(f64::from), r.dir.map(f64::from));
+                let (o, d) = ([o[0], o[1], o[2]], [d[0], d[1], d[2]]);
+                let (t, n, _) = reference::closest_hit::<f64>(features, &scene, o, d, reference::Method::Robust)?;
+                let p = [o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]];
+                let light = scene.light.position.as_dvec3().to_array();
+                let to_light = [light[0] - p[0], light[1] - p[1], light[2] - p[2]];
+                let dist = (to_light.iter().map(|c| c * c).sum::<f64>()).sqrt();
+                let start = reference::robust_offset::<f64>(p, n);
+                let blocker = reference::closest_hit::<f64>(
+                    features,
+                    &scene,
+                    start,
+                    normalize(to_light),
+                    reference::Method::Robust,
+                );
+                Some(blocker.is_none_or(|(bt, _, _)| bt >= dist))
+            })
+            .collect();
+        let lit = truth.iter().filter(|t| **t == Some(true)).count();
+        let acne = |method| {
+            let hits = run(modules, &scene, method, ProbeKind::Shadow, &rays);
+            let wrong = hits
+                .iter()
+                .zip(&truth)
+                .filter(|(h, t)| **t == Some(true) && h.object >= 0 && h.lit == 0)
+                .count();
+            wrong as f64 / lit.max(1) as f64
+        };
+        let (l, r) = (acne(Method::Lecture), acne(Method::Robust));
+        println!("{scale:>7} {:>15.2}% {:>15.2}%", 100.0 * l, 100.0 * r);
+        (l, r)
+    };
+    let (l1, r1) = acne_at(1.0);
+    let (l1k, r1k) = acne_at(1000.0);
+    let (l100k, r100k) = acne_at(100_000.0);
+    assert!(l1 < 0.001 && r1 < 0.001, "at scale 1 neither method shows acne");
+    assert!(
+        l100k > 0.05,
+        "at scale 1e5 the lecture's fixed offset leaves acne on over 5% of lit points ({l100k})"
+    );
+    for (scale, r) in [(1000.0, r1k), (100_000.0, r100k)] {
+        assert!(
+            r < 0.002,
+            "at scale {scale} the robust offset leaves acne on {r} of lit points"
+        );
+    }
+    println!("(lecture at scale 1000: {:.2}%)", 100.0 * l1k);
+}
+
+/// Grazing rays at a sphere's silhouette and along a rotated box's edges: no NaN anywhere, and
+/// no holes (a miss where the exact answer is a clear hit).
+#[test]
+fn grazing_rays() {
+    let modules = stages::stage5::STAGE.modules;
+    let scene = raystages::scenes::program_16_5();
+    let features = Features::from_modules(modules);
+    let mut rng = Rng(7);
+    let sphere = scene.spheres[0];
+    let c = sphere.center.as_dvec3();
+    let eye = glam::DVec3::new(0.0, 0.0, 5.0);
+    let axis = (c - eye).normalize();
+    let (u, v) = axis.any_orthonormal_pair();
+    let mut rays = Vec::new();
+    // Aim just inside the silhouette: tangent rays at 1 - 1e-4 of the angular radius.
+    for _ in 0..2000 {
+        let a = rng.next() * std::f64::consts::TAU;
+        let dist = (c - eye).length();
+        let s = f64::from(sphere.radius) * (1.0 - 1e-4) / dist;
+        let dir = (axis + (u * a.cos() + v * a.sin()) * s).normalize();
+        rays.push(ProbeRay::new(eye.as_vec3().to_array(), dir.as_vec3().to_array()));
+    }
+    // Along the box's edges: from the eye towards points on its edges.
+    let b = scene.boxes[0];
+    for _ in 0..2000 {
+        let mut p = [0.0f32; 3];
+        let fixed = (rng.next() * 3.0) as usize % 3;
+        for (k, q) in p.iter_mut().enumerate() {
+            *q = if k == fixed {
+                b.mins[k] + (b.maxs[k] - b.mins[k]) * rng.next() as f32
+            } else if rng.next() < 0.5 {
+                b.mins[k]
+            } else {
+                b.maxs[k]
+            };
+        }
+        let world = b.world_from_box.transform_point3(Vec3::from(p));
+        let dir = (world - eye.as_vec3()).normalize();
+        rays.push(ProbeRay::new(eye.as_vec3().to_array(), dir.to_array()));
+    }
+    for method in [Method::Lecture, Method::Robust] {
+        let hits = run(modules, &scene, method, ProbeKind::Hit, &rays);
+        let nan = hits.iter().filter(|h| h.object >= 0 && !finite(h)).count();
+        let holes = rays[..2000]
+            .iter()
+            .zip(&hits)
+            .filter(|(r, h)| {
+                let truth = reference::closest_hit::<f64>(
+                    features,
+                    &scene,
+                    r.origin.map(f64::from)[..3].try_into().unwrap(),
+                    r.dir.map(f64::from)[..3].try_into().unwrap(),
+                    reference::Method::Robust,
+                );
+                truth.is_some() && h.object < 0
+            })
+            .count();
+        let edge_hits = hits[2000..].iter().filter(|h| h.object >= 0).count();
+        println!(
+            "{:8}: NaN {nan}, silhouette holes {holes} of 2000, edge rays that hit {edge_hits} of 2000",
+            method.name()
+        );
+        assert_eq!(nan, 0, "{}: no NaN at grazing hits", method.name());
+        assert!(
+            holes <= 2000 / 100,
+            "{}: at most 1% holes at the silhouette, got {holes}",
+            method.name()
+        );
+    }
+}
+
+/// Refraction's hard cases, in the stage's own `bend` and intersection code: a ray that starts
+/// inside the sphere finds the far side with the normal facing it; entering and leaving use
+/// reciprocal ratios; past the critical angle `refract` returns zero and `bend` mirrors instead.
+#[test]
+fn refraction_cases() {
+    // Inside the sphere: both methods take the far root and flip the normal.
+    let modules = stages::stage9::STAGE.modules;
+    let mut scene = Scene::lecture();
+    let glass = scene.material(Material::lecture(Vec3::ONE).weights(0.0, 0.0, 2.0).ior_ratio(0.66667));
+    scene.sphere(Vec3::ZERO, 1.0, glass);
+    let rays = [
+        ProbeRay::new([0.2, 0.1, 0.0], [0.0, 0.0, -1.0]),
+        ProbeRay::new([0.0, 0.0, 0.0], [1.0, 0.0, 0.0]),
+    ];
+    for method in [Method::Lecture, Method::Robust] {
+        for (r, h) in rays.iter().zip(run(modules, &scene, method, ProbeKind::Hit, &rays)) {
+            let p = [
+                r.origin[0] + h.t * r.dir[0],
+                r.origin[1] + h.t * r.dir[1],
+                r.origin[2] + h.t * r.dir[2],
+            ];
+            let radius = (p.iter().map(|c| c * c).sum::<f32>()).sqrt();
+            let facing = h.n[0] * r.dir[0] + h.n[1] * r.dir[1] + h.n[2] * r.dir[2];
+            println!(
+                "{:8} inside: t {:.6}, |p| {radius:.6}, n.d {facing:.3}",
+                method.name(),
+                h.t
+            );
+            assert!(
+                h.object >= 0 && h.t > 0.0 && (radius - 1.0).abs() < 1e-5,
+                "the far side is hit"
+            );
+            assert!(facing < 0.0, "the normal faces the ray");
+        }
+    }
+    // The full glass render in both methods: no NaN shows as a black or pink hole, and the
+    // image is the same to within a few levels.
+    let render = |method| {
+        let mut t = common::tracer(&stages::stage9::STAGE, "lecture");
+        t.render(
+            gpu(),
+            &RenderOptions {
+                width: 128,
+                height: 128,
+                max_depth: 3,
+                method,
+                ..RenderOptions::default()
+            },
+        )
+        .expect("renders")
+    };
+    let (lecture, robust) = (render(Method::Lecture), render(Method::Robust));
+    let d = raystages::compare::compare(&lecture.image, &robust.image);
+    println!(
+        "stage 9, lecture against robust: FLIP {:.4}, {} pixels differ",
+        d.flip_mean, d.pixels_differing
+    );
+    assert_eq!(common::pink_pixels(&robust.image), 0);
+    assert!(d.flip_mean < 0.02, "the two methods agree on a well-conditioned scene");
+    // Total internal reflection: a clear cube turned 45 degrees shows the camera an edge, so
+    // rays that enter one face meet the next face past the critical angle (41.8 degrees for
+    // n = 1.5) and bounce inside. With refraction only, each hit spawns one ray, so more than
+    // in-and-out rays per pixel means TIR folded the refracted ray into a mirror ray; a
+    // zero-direction ray would have shown as a NaN-black hole.
+    let mut scene = Scene::lecture();
+    let clear = scene.material(Material {
+        unlit: 1,
+        ..Material::lecture(Vec3::ONE).weights(0.0, 0.0, 1.0).ior_ratio(0.66667)
+    });
+    let wall = scene.material(Material::lecture(vec3(0.25, 1.0, 1.0)));
+    scene.oriented_box(
+        Vec3::splat(-1.0),
+        Vec3::ONE,
+        vec3(0.0, 0.0, 1.0),
+        vec3(0.0, 45.0, 0.0),
+        clear,
+    );
+    scene.room(20.0, wall);
+    let mut t = Tracer::new(gpu(), stages::stage10::STAGE.modules, scene, &[]).expect("a tracer");
+    for method in [Method::Lecture, Method::Robust] {
+        let r = t
+            .render(
+                gpu(),
+                &RenderOptions {
+                    width: 96,
+                    height: 96,
+                    max_depth: 12,
+                    method,
+                    ..RenderOptions::default()
+                },
+            )
+            .expect("renders");
+        let black = r.image.pixels().filter(|p| p[0] < 4 && p[1] < 4 && p[2] < 4).count();
+        println!(
+            "{:8} TIR cube: {:.2} rays per pixel (max {}), {black} black pixels",
+            method.name(),
+            r.rays.mean(),
+            r.rays.max
+        );
+        assert_eq!(common::pink_pixels(&r.image), 0);
+        assert_eq!(black, 0, "no ray is lost to a zero direction");
+        assert!(
+            r.rays.max > 3 && r.rays.max <= 12,
+            "TIR bounces rays inside the cube ({})",
+            r.rays.max
+        );
+    }
+}
+
+/// Stack exhaustion: the facing mirrors of Program 16.13 at depths 1 to 64. The stack never
+/// overflows (the ray count stays within the depth), the energy stays bounded (the image
+/// converges as the depth grows), and no pixel is NaN-black or pink.
+#[test]
+fn facing_mirrors_to_depth_64() {
+    let mut t: Tracer = common::tracer(&stages::stage10::STAGE, "mirrors");
+    let mut previous: Option<image::RgbaImage> = None;
+    let mut last_change = u8::MAX;
+    for depth in [1, 2, 3, 4, 8, 14, 16, 24, 32, 48, 63, 64] {
+        for method in [Method::Lecture, Method::Robust] {
+            let r = t
+                .render(
+                    gpu(),
+                    &RenderOptions {
+                        width: 48,
+                        height: 48,
+                        max_depth: depth,
+                        method,
+                        ..RenderOptions::default()
+                    },
+                )
+                .expect("renders");
+            assert_eq!(common::pink_pixels(&r.image), 0, "depth {depth}");
+            assert!(
+                r.rays.max <= depth,
+                "depth {depth}: at most one ray per level in an all-mirror scene"
+            );
+            let black = r.image.pixels().filter(|p| p[0] < 4 && p[1] < 4 && p[2] < 4).count();
+            assert_eq!(black, 0, "depth {depth}: no black (lost) pixel");
+            if method == Method::Robust {
+                if let Some(prev) = &previous {
+                    last_change = raystages::compare::compare(prev, &r.image).max_channel;
+                }
+                println!(
+                    "depth {depth:2}: {:.2} rays per pixel (max {}), change from the depth before {last_change}",
+                    r.rays.mean(),
+                    r.rays.max
+                );
+                previous = Some(r.image);
+            }
+        }
+    }
+    assert!(
+        last_change <= 1,
+        "from depth 63 to 64 the image changes by at most one level (it converges)"
+    );
+}
+
+/// The adapter's float behaviour, printed; what the robust methods rely on is asserted.
+#[test]
+fn float_behaviour_of_the_adapter() {
+    let f = float_behaviour(gpu()).expect("the probe runs");
+    println!("{} : {f:#?}", gpu().describe());
+    assert!(
+        f.bit_steps,
+        "the robust ray offsets step floats through their bit patterns"
+    );
+    assert!(f.tiny_compares, "the robust slab test compares |d| with 1e-30");
+    if gpu().is_reference() {
+        // Measured on lavapipe (DESIGN.md); the lecture's slabs need 1/0 = inf, and the robust
+        // methods never produce inf or NaN at all.
+        assert!(f.one_over_zero_is_inf && !f.nan_ne_nan && f.nan_bit_test && f.inf_minus_inf_is_zero);
+    }
+}
