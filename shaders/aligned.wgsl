@@ -1,7 +1,7 @@
 // Axis-aligned boxes: the slab test straight in world space (Program 16.2).
 
 fn hit_boxes(r: Ray, best: ptr<function, Hit>) {
-    for (var i = 0u; i < scene.counts.y; i += 1u) {
+    for (var i = 0u; i < BOXES; i += 1u) {
         let b = scene.boxes[i];
         let s = slab_t(r, b.mins, b.maxs);
         if s.t < 0.0 || s.t >= (*best).t {

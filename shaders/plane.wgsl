@@ -1,7 +1,7 @@
 // A bounded, two-sided plane (Program 16.8's floor): y = 0 in its own space.
 
 fn hit_planes(r: Ray, best: ptr<function, Hit>) {
-    for (var i = 0u; i < scene.counts.z; i += 1u) {
+    for (var i = 0u; i < PLANES; i += 1u) {
         let pl = scene.planes[i];
         let o = (pl.plane_from_world * vec4f(r.origin, 1.0)).xyz;
         let d = (pl.plane_from_world * vec4f(r.dir, 0.0)).xyz;

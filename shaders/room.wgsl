@@ -1,7 +1,7 @@
 // The room, or sky box (Programs 16.7-16.8): a big cube around everything, seen from inside.
 
 fn hit_room(r: Ray, best: ptr<function, Hit>) {
-    if scene.counts.w == 0u {
+    if !ROOM {
         return;
     }
     let half = scene.room.half;

@@ -46,19 +46,27 @@ fn sphere_t(r: Ray, s: Sphere, inside: ptr<function, bool>) -> f32 {
 }
 
 fn hit_spheres(r: Ray, best: ptr<function, Hit>) {
-    for (var i = 0u; i < scene.counts.x; i += 1u) {
+    for (var i = 0u; i < SPHERES; i += 1u) {
         let s = scene.spheres[i];
         var inside = false;
         let t = sphere_t(r, s, &inside);
         if t < 0.0 || t >= (*best).t {
             continue;
         }
-        let p = r.origin + t * r.dir;
+        var p = r.origin + t * r.dir;
         let n = normalize(p - s.center);
-        // The lecture's spherical texture coordinates, from the outward normal.
-        let u = 0.5 + atan2(-n.z, n.x) / (2.0 * PI);
-        let v = 0.5 - asin(-n.y) / PI;
-        *best = Hit(t, p, select(n, -n, inside), vec2f(u, v), s.material, 0u, OBJECT_SPHERE + i32(i), inside);
+        if ROBUST {
+            // o + t d carries an error of about t ulps, which outgrows the robust ray offset
+            // far from the origin; the point put back on the sphere does not.
+            p = s.center + s.radius * n;
+        }
+        // The lecture's spherical texture coordinates, from the outward normal; atan2 and asin
+        // are dear on a CPU driver, so only for a surface that is textured.
+        var uv = vec2f(0.0);
+        if scene.materials[s.material].pattern != 0u {
+            uv = vec2f(0.5 + atan2(-n.z, n.x) / (2.0 * PI), 0.5 - asin(-n.y) / PI);
+        }
+        *best = Hit(t, p, select(n, -n, inside), uv, s.material, 0u, OBJECT_SPHERE + i32(i), inside);
     }
 }
 

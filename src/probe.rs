@@ -70,10 +70,11 @@ pub fn probe(
         seed: 0,
         _pad: 0,
     });
-    let constants = [
+    let mut constants = vec![
         ("ROBUST", f64::from(u8::from(method == Method::Robust))),
         ("PROBE_KIND", f64::from(kind as u32)),
     ];
+    constants.extend(scene.constants());
     let device = &gpu.device;
     let scene_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
         label: Some("probe scene"),

@@ -635,7 +635,7 @@ impl<'a, T: Real> World<'a, T> {
             seed: SEED,
             ..Frame::zeroed()
         });
-        let [spheres, boxes, planes, room] = u.counts.to_array().map(|n| n as usize);
+        let [spheres, boxes, planes, room] = scene.constants().map(|(_, n)| n as usize);
         let l = u.light;
         World {
             features,
@@ -824,8 +824,12 @@ impl<'a, T: Real> World<'a, T> {
             if t < c(0.0) || t >= best.t {
                 continue;
             }
-            let p = r.origin + r.dir * t;
+            let mut p = r.origin + r.dir * t;
             let n = (p - s.center).normalize();
+            if self.method == Method::Robust {
+                // Back onto the sphere, as sphere.wgsl does.
+                p = s.center + n * s.radius;
+            }
             let u = c::<T>(0.5) + (-n.z).atan2(n.x) / (c::<T>(2.0) * c(PI));
             let v = c::<T>(0.5) - (-n.y).asin() / c(PI);
             *best = Hit {

@@ -3,7 +3,7 @@
 //! planes, one room (sky box), one point light and a handful of materials.
 
 use bytemuck::{Pod, Zeroable};
-use glam::{Mat4, UVec4, Vec3};
+use glam::{Mat4, Vec3};
 
 /// Capacities of the uniform's arrays; the same constants stand in `scene.wgsl`.
 pub const MAX_MATERIALS: usize = 8;
@@ -194,8 +194,6 @@ pub struct SceneUniform {
     pub camera: Camera,
     pub light: Light,
     pub frame: Frame,
-    /// Live spheres, boxes and planes, and 1 if there is a room.
-    pub counts: UVec4,
     pub room: Room,
     pub materials: [Material; MAX_MATERIALS],
     pub spheres: [Sphere; MAX_SPHERES],
@@ -218,11 +216,10 @@ pub fn placement(position: Vec3, degrees: Vec3) -> (Mat4, Mat4) {
     (world_from_object, object_from_world)
 }
 
-/// Copies what fits of `src` into `dst` and says how much that was.
-fn fill<T: Copy>(dst: &mut [T], src: &[T]) -> u32 {
+/// Copies what fits of `src` into `dst`.
+fn fill<T: Copy>(dst: &mut [T], src: &[T]) {
     let n = src.len().min(dst.len());
     dst[..n].copy_from_slice(&src[..n]);
-    n as u32
 }
 
 /// A scene as the stages build it.
@@ -332,6 +329,17 @@ impl Scene {
         });
     }
 
+    /// The shaders' pipeline constants for this scene: how many of each object it has.
+    pub fn constants(&self) -> [(&'static str, f64); 4] {
+        let n = |len: usize, max: usize| len.min(max) as f64;
+        [
+            ("SPHERES", n(self.spheres.len(), MAX_SPHERES)),
+            ("BOXES", n(self.boxes.len(), MAX_BOXES)),
+            ("PLANES", n(self.planes.len(), MAX_PLANES)),
+            ("ROOM", f64::from(u8::from(self.room.is_some()))),
+        ]
+    }
+
     /// The most secondary rays one hit can spawn, over the materials in use.
     pub fn branching(&self) -> u32 {
         self.materials.iter().map(Material::branching).max().unwrap_or(0)
@@ -380,11 +388,10 @@ impl Scene {
         u.camera = self.camera;
         u.light = self.light;
         u.frame = frame;
-        let spheres = fill(&mut u.spheres, &self.spheres);
-        let boxes = fill(&mut u.boxes, &self.boxes);
-        let planes = fill(&mut u.planes, &self.planes);
+        fill(&mut u.spheres, &self.spheres);
+        fill(&mut u.boxes, &self.boxes);
+        fill(&mut u.planes, &self.planes);
         fill(&mut u.materials, &self.materials);
-        u.counts = UVec4::new(spheres, boxes, planes, u32::from(self.room.is_some()));
         if let Some(room) = self.room {
             u.room = room;
         }

@@ -124,6 +124,8 @@ struct PipelineKey {
     method: Method,
     count_rays: bool,
     sample_grid: u32,
+    /// The scene's object counts, which the pipeline is specialised for.
+    objects: [u32; 4],
 }
 
 pub struct Tracer {
@@ -289,6 +291,7 @@ impl Tracer {
             method: options.method,
             count_rays: options.count_rays,
             sample_grid: sample_grid(options.samples),
+            objects: self.scene.constants().map(|(_, n)| n as u32),
         }
     }
 
@@ -310,13 +313,14 @@ impl Tracer {
             let module = &self.shaders[&key.stack_size];
             let [x, y] = key.workgroup;
             let robust = f64::from(u8::from(key.method == Method::Robust));
-            let constants = [
+            let mut constants = vec![
                 ("WORKGROUP_X", f64::from(x)),
                 ("WORKGROUP_Y", f64::from(y)),
                 ("ROBUST", robust),
                 ("COUNT_RAYS", f64::from(u8::from(key.count_rays))),
                 ("SAMPLE_GRID", f64::from(key.sample_grid)),
             ];
+            constants.extend(self.scene.constants());
             let layout = &self.pipeline_layout;
             let pipeline = gpu.scoped("the compute pipeline could not be made", |d| {
                 d.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {

@@ -6,8 +6,13 @@ fn committed_assets_match_the_generator() {
     let dir = raystages::assets::dir();
     let mut names = Vec::new();
     for (name, generated) in raystages::asset_gen::generate() {
-        let committed = image::open(dir.join(name)).unwrap_or_else(|e| panic!("assets/{name}: {e}")).into_rgba8();
-        assert!(committed == generated, "assets/{name} differs from the generator's; run cargo run --bin make-assets");
+        let committed = image::open(dir.join(name))
+            .unwrap_or_else(|e| panic!("assets/{name}: {e}"))
+            .into_rgba8();
+        assert!(
+            committed == generated,
+            "assets/{name} differs from the generator's; run cargo run --bin make-assets"
+        );
         names.push(name.to_string());
     }
     let mut files: Vec<String> = std::fs::read_dir(&dir)

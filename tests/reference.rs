@@ -276,12 +276,12 @@ fn box_hits_are_exact() {
 }
 
 /// The robust f32 offset keeps f32 rays off their own surface too (no hit back within 1e-3,
-/// far below any real second hit of these rays), for origins up to 10 radii away.
+/// far below any real second hit of these rays), for origins up to 1000 radii away.
 ///
-/// Not further: the hit point `o + t d` then carries an error of about t x 6e-8, which outgrows
-/// the offset's 256 ulps of |p|. From 50 to 1000 radii away about 9% of these rays hit their own
-/// sphere again (more than with the lecture's fixed 0.001); taking the sphere's hit point as
-/// `c + r n` instead removes them all.
+/// That needs the hit point put back on the sphere, `c + r n`, as the robust sphere.wgsl does:
+/// `o + t d` carries an error of about t x 6e-8, which outgrows the offset's 256 ulps of |p|,
+/// and from 50 to 1000 radii away about 9% of these rays then hit their own sphere again (more
+/// than with the lecture's fixed 0.001).
 #[test]
 fn robust_f32_origins_leave_the_surface() {
     let mut rng = SplitMix(0x5eed_0003);
@@ -291,14 +291,14 @@ fn robust_f32_origins_leave_the_surface() {
         let radius = rng.range(0.05, 5.0) as f32;
         let scene = one_sphere(center, radius);
         let (c, r) = (f64s(center), f64::from(radius));
-        let origin = add(c, scale(rng.unit(), r * rng.range(1.1, 10.0)));
+        let origin = add(c, scale(rng.unit(), r * 10f64.powf(rng.range(0.05, 3.0))));
         let dir = normalize(sub(add(c, scale(rng.unit(), r * 0.95)), origin));
-        // The f32 path's own hit point, as the shader computes it.
-        let Some((t, n, _)) = reference::closest_hit::<f32>(world(), &scene, origin, dir, Method::Robust) else {
+        // The f32 path's own hit point, as the robust shader computes it: back on the sphere.
+        let Some((_, n, _)) = reference::closest_hit::<f32>(world(), &scene, origin, dir, Method::Robust) else {
             continue;
         };
         hits += 1;
-        let p32 = [0, 1, 2].map(|a| (origin[a] as f32 + t as f32 * dir[a] as f32) as f64);
+        let p32 = [0, 1, 2].map(|a| (center[a] + radius * n[a] as f32) as f64);
         for (what, d) in [("mirror", reflect(dir, n)), ("inward", into(&mut rng, n))] {
             let side = if dot(d, n) < 0.0 { scale(n, -1.0) } else { n };
             let o = reference::robust_offset::<f32>(p32, side);

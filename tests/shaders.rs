@@ -166,7 +166,6 @@ fn the_uniform_matches_wgsl_layout() {
             camera,
             light,
             frame,
-            counts,
             room,
             materials,
             spheres,
