@@ -218,6 +218,8 @@ fn chart_speed_accuracy(points: &[Point], front: &[usize], path: &std::path::Pat
             .configure_mesh()
             .x_desc("ms per frame (log)")
             .y_desc("FLIP mean against the converged f64 reference (log)")
+            .x_label_formatter(&|v| format!("{v:.0}"))
+            .y_label_formatter(&|v| format!("{v:.3}"))
             .label_style(("sans-serif", 14))
             .draw()
             .expect("draw");
@@ -235,12 +237,17 @@ fn chart_speed_accuracy(points: &[Point], front: &[usize], path: &std::path::Pat
                 .expect("draw")
                 .label(group)
                 .legend(move |(x, y)| Circle::new((x, y), 5, color.filled()));
+            // Labels only where they say something: the front, the CPU and the methods; the
+            // depths and cut-offs past the knee sit on top of each other.
+            let labelled = series.iter().filter(|p| {
+                p.group == "cpu" || p.group == "method" || front.iter().any(|&i| std::ptr::eq(&points[i], **p))
+            });
             chart
-                .draw_series(series.iter().map(|p| {
+                .draw_series(labelled.map(|p| {
                     Text::new(
-                        p.label.clone(),
+                        format!(" {}", p.label),
                         (p.ms, p.flip),
-                        ("sans-serif", 12).into_font().color(&color),
+                        ("sans-serif", 13).into_font().color(&color),
                     )
                 }))
                 .expect("draw");
@@ -291,6 +298,8 @@ fn chart_sphere_error(
             .expect("a chart");
         chart
             .configure_mesh()
+            .x_label_formatter(&|v| format!("{v:.0e}"))
+            .y_label_formatter(&|v| format!("{v:.0e}"))
             .x_desc("distance / radius (log)")
             .y_desc("median relative t error; 1 = over 1% of hits wrong (log)")
             .label_style(("sans-serif", 14))

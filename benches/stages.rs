@@ -41,11 +41,12 @@ fn main() {
         let layers = raystages::assets::load_layers(&scene.textures, None).unwrap_or_else(|e| panic!("{e}"));
         let mut tracer = Tracer::new(&gpu, stage.modules, scene, &layers).unwrap_or_else(|e| panic!("{e}"));
         let mut runs = Vec::new();
+        let default = RenderOptions::default().workgroup;
         for (width, height) in SIZES {
-            runs.push((width, height, [8, 8]));
+            runs.push((width, height, default));
         }
         for wg in WORKGROUPS {
-            if wg != [8, 8] {
+            if wg != default {
                 runs.push((512, 512, wg));
             }
         }
@@ -116,7 +117,9 @@ fn main() {
         );
     }
     // The same scenes on the CPU: the reference tracer in f32, rayon over rows.
-    println!("\nGPU (8x8) against the CPU reference tracer in f32 (rayon over rows), 512x512, median ms:");
+    println!(
+        "\nGPU (default workgroups) against the CPU reference tracer in f32 (rayon over rows), 512x512, median ms:"
+    );
     let bar = progress(cases.len() as u64, "cpu");
     let mut cpu_rows = Vec::new();
     for (stage, choice) in &cases {
@@ -138,7 +141,9 @@ fn main() {
     for (stage, scene, cpu) in &cpu_rows {
         let gpu_ms = rows
             .iter()
-            .find(|r| r.0 == *stage && r.1 == *scene && (r.2, r.3) == (512, 512) && r.4 == [8, 8])
+            .find(|r| {
+                r.0 == *stage && r.1 == *scene && (r.2, r.3) == (512, 512) && r.4 == RenderOptions::default().workgroup
+            })
             .map_or(f64::NAN, |r| r.5.median);
         println!(
             "{stage:8} {scene:9} GPU {gpu_ms:9.2}  CPU f32 {:9.2} ({:.2}-{:.2})  GPU/CPU {:.2}",
@@ -154,7 +159,9 @@ fn main() {
         );
     }
 
-    println!("\nworkgroups at 512x512, median render ms (lecture's 1x1 / 8x8 / 16x16, and 1x1 / 8x8):");
+    println!(
+        "\nworkgroups at 512x512, median render ms (lecture's 1x1 / 8x8 / 16x16, then 1x1 / 8x8 and 1x1 / 16x16):"
+    );
     for (stage, choice) in &cases {
         let pick = |wg: [u32; 2]| {
             rows.iter()
@@ -163,10 +170,11 @@ fn main() {
         };
         if let (Some(a), Some(b), Some(c)) = (pick([1, 1]), pick([8, 8]), pick([16, 16])) {
             println!(
-                "{:8} {:9} {a:9.2} {b:9.2} {c:9.2}   {:6.1}x",
+                "{:8} {:9} {a:9.2} {b:9.2} {c:9.2}   {:6.1}x {:6.1}x",
                 stage.name,
                 choice.name,
-                a / b
+                a / b,
+                a / c
             );
         }
     }

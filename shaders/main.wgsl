@@ -14,8 +14,8 @@ override COUNT_RAYS: bool = true;
 override SAMPLE_GRID: u32 = 1u;
 
 // Overridable so that the benchmark can run the lecture's 1 x 1 beside 8 x 8 and 16 x 16.
-override WORKGROUP_X: u32 = 8u;
-override WORKGROUP_Y: u32 = 8u;
+override WORKGROUP_X: u32 = 16u;
+override WORKGROUP_Y: u32 = 16u;
 
 @compute @workgroup_size(WORKGROUP_X, WORKGROUP_Y)
 fn main(@builtin(global_invocation_id) id: vec3u) {

@@ -117,6 +117,7 @@ pub fn command(stage: &Stage) -> Command {
                 .long("screenshot")
                 .value_name("FILE.png")
                 .help("Save the window's last frame here (for tests)")
+                .requires("frames")
                 .value_parser(value_parser!(PathBuf))
                 .hide_short_help(true),
         )

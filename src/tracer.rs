@@ -48,7 +48,7 @@ pub struct RenderOptions {
     pub max_depth: u32,
     /// Secondary rays whose weight is at most this are not traced (stage 10).
     pub threshold: f32,
-    /// Invocations per workgroup, x by y: 8 x 8 unless a benchmark says otherwise.
+    /// Invocations per workgroup, x by y: 16 x 16 unless a benchmark says otherwise.
     pub workgroup: [u32; 2],
     pub method: Method,
     /// Record the rays traced per pixel (`COUNT_RAYS`); the speed benchmarks turn it off.
@@ -64,7 +64,8 @@ impl Default for RenderOptions {
             height: 512,
             max_depth: 4,
             threshold: DEFAULT_THRESHOLD,
-            workgroup: [8, 8],
+            // Measured best or level with 8 x 8 for most stages on lavapipe (benches/stages.rs).
+            workgroup: [16, 16],
             method: Method::Lecture,
             count_rays: true,
             samples: 1,
@@ -75,7 +76,7 @@ impl Default for RenderOptions {
 /// The antialiasing jitter's seed: fixed, so that every render is the same.
 pub const SEED: u32 = 0x5eed_2026;
 
-/// The most antialiasing samples per pixel (a 8 x 8 grid).
+/// The most antialiasing samples per pixel (an 8 x 8 grid).
 pub const MAX_SAMPLES: u32 = 64;
 
 /// Half of one 8-bit step: a ray weighted less cannot move a pixel by a full step unless what it

@@ -423,21 +423,19 @@ impl State {
     /// The frame about to be presented, read back from the surface where it allows that, or
     /// else the traced texture it shows.
     fn screenshot(&self, frame: &wgpu::Texture) -> Result<image::RgbaImage> {
-        match frame {
-            texture if self.config.usage.contains(wgpu::TextureUsages::COPY_SRC) => {
-                let mut image = crate::tracer::read_texture(&self.gpu, texture)?;
-                if matches!(
-                    self.config.format,
-                    wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb
-                ) {
-                    for p in image.pixels_mut() {
-                        p.0.swap(0, 2);
-                    }
-                }
-                Ok(image)
-            }
-            _ => self.tracer.read_back(&self.gpu),
+        if !self.config.usage.contains(wgpu::TextureUsages::COPY_SRC) {
+            return self.tracer.read_back(&self.gpu);
         }
+        let mut image = crate::tracer::read_texture(&self.gpu, frame)?;
+        if matches!(
+            self.config.format,
+            wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb
+        ) {
+            for p in image.pixels_mut() {
+                p.0.swap(0, 2);
+            }
+        }
+        Ok(image)
     }
 }
 

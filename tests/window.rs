@@ -1,5 +1,6 @@
-//! The window, under Xvfb: a stage shows a few frames through the test hook, is resized
-//! (1 x 1 included), and its last presented frame must equal the headless render at that size.
+//! The window, under Xvfb: a stage shows frames through the test hook through a storm of resizes
+//! (1 x 1 and 0 x 0 included), and its last presented frame must equal the headless render at
+//! that size.
 
 mod common;
 
@@ -13,9 +14,16 @@ fn window_frames_match_the_headless_render() {
     let out = Command::new("xvfb-run")
         .args(["-a", "-s", "-screen 0 1024x768x24"])
         .arg(env!("CARGO_BIN_EXE_stage4"))
-        .args([
-            "--frames", "8", "--resize", "300x200", "--resize", "1x1", "--resize", "0x0", "--resize", "320x240",
-        ])
+        .args(["--frames", "20"])
+        // A storm of resizes, a frame apart: tiny, empty (minimised), odd and large, then the last.
+        .args(
+            [
+                "300x200", "1x1", "0x0", "640x480", "7x3", "1x1", "513x257", "0x0", "1024x16", "16x1024", "301x203",
+                "320x240",
+            ]
+            .iter()
+            .flat_map(|size| ["--resize", size]),
+        )
         .arg("--screenshot")
         .arg(&shot)
         .env("XDG_RUNTIME_DIR", &dir)
