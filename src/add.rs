@@ -144,14 +144,8 @@ pub fn grid(n: u64, per_group: u32, max_per_dimension: u32) -> (u32, u32) {
 
 /// Two arrays of `len` values in -1 000 000..1 000 000 from a fixed seed (splitmix64).
 pub fn seeded_arrays(len: usize, seed: u64) -> (Vec<i32>, Vec<i32>) {
-    let mut state = seed;
-    let mut next = || {
-        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) % 2_000_000) as i32 - 1_000_000
-    };
+    let mut rng = crate::rng::SplitMix64(seed);
+    let mut next = || (rng.next_u64() % 2_000_000) as i32 - 1_000_000;
     let lhs = (0..len).map(|_| next()).collect();
     let rhs = (0..len).map(|_| next()).collect();
     (lhs, rhs)

@@ -30,12 +30,7 @@ pub fn generate() -> Vec<(&'static str, RgbaImage)> {
 
 // ---------------------------------------------------------------- randomness
 
-/// The splitmix64 finaliser: a cheap, well-mixed 64-bit integer hash.
-fn mix64(mut z: u64) -> u64 {
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
-}
+use crate::rng::{SplitMix64, mix64};
 
 /// Hash of a lattice point under a seed.
 fn hash2(x: i32, y: i32, seed: u64) -> u64 {
@@ -47,13 +42,12 @@ fn unit(h: u64) -> f32 {
     (h >> 40) as f32 / (1u64 << 24) as f32
 }
 
-/// splitmix64 generator, for scattering stars.
-struct Rng(u64);
+/// The seeded generator, for scattering stars.
+struct Rng(SplitMix64);
 
 impl Rng {
     fn next_f32(&mut self) -> f32 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        unit(mix64(self.0))
+        unit(self.0.next_u64())
     }
 }
 
@@ -245,7 +239,7 @@ fn cracks(u: f32, v: f32) -> f32 {
 /// Night sky: a faint nebula on near-black blue, with seeded stars of varied brightness.
 fn stars() -> RgbaImage {
     let mut sky: Vec<Rgb> = (0..SIZE * SIZE).map(|i| nebula(i % SIZE, i / SIZE)).collect();
-    let mut rng = Rng(41);
+    let mut rng = Rng(SplitMix64(41));
     for bright in (0..700).map(|i| i < 14) {
         let (x, y) = (rng.next_f32() * SIZE as f32, rng.next_f32() * SIZE as f32);
         let b = rng.next_f32();

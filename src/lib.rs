@@ -16,6 +16,7 @@ pub mod gpu;
 pub mod png;
 pub mod probe;
 pub mod reference;
+pub mod rng;
 pub mod scene;
 pub mod scenes;
 pub mod shader;

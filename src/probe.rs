@@ -256,14 +256,8 @@ pub fn far_sphere_sweep(
         let mut scene = Scene::lecture();
         let m = scene.material(crate::Material::lecture(glam::Vec3::ONE));
         scene.sphere(glam::vec3(0.0, 0.0, -(d as f32)), 1.0, m);
-        let mut state = 42u64;
-        let mut next = || {
-            state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-            let mut z = state;
-            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-            ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = crate::rng::SplitMix64(42);
+        let mut next = || rng.next_f64();
         let (mut probes, mut truth) = (Vec::new(), Vec::new());
         while probes.len() < rays {
             let (a, rho) = (next() * std::f64::consts::TAU, 1.2 * next().sqrt());

@@ -9,21 +9,13 @@ use raystages::compare::compare;
 use raystages::reference::{self, Features, Method, Options, Reference};
 use raystages::{Material, RenderOptions, Scene};
 
-/// splitmix64: a tiny, fixed PRNG, so that every run draws the same rays.
-struct SplitMix(u64);
+/// The library's splitmix64, with the draws these tests need, so that every run draws the same rays.
+struct SplitMix(raystages::rng::SplitMix64);
 
 impl SplitMix {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-
     /// Uniform in [lo, hi).
     fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * (self.next() >> 11) as f64 / (1u64 << 53) as f64
+        lo + (hi - lo) * self.0.next_f64()
     }
 
     /// Uniform on the unit sphere.
@@ -119,7 +111,7 @@ fn self_hit(scene: &Scene, p: [f64; 3], n: [f64; 3], dir: [f64; 3], same: impl F
 /// lecture's quadratic agrees.
 #[test]
 fn sphere_hits_are_exact() {
-    let mut rng = SplitMix(0x5eed_0001);
+    let mut rng = SplitMix(raystages::rng::SplitMix64(0x5eed_0001));
     let (mut hits, mut agreed) = (0, 0);
     for i in 0..4000 {
         let center = rng.vec3(-10.0, 10.0);
@@ -205,7 +197,7 @@ fn sphere_hits_are_exact() {
 /// parallel to no slab.
 #[test]
 fn box_hits_are_exact() {
-    let mut rng = SplitMix(0x5eed_0002);
+    let mut rng = SplitMix(raystages::rng::SplitMix64(0x5eed_0002));
     let (mut hits, mut agreed) = (0, 0);
     for i in 0..3000 {
         let half = rng.vec3(0.1, 3.0);
@@ -284,7 +276,7 @@ fn box_hits_are_exact() {
 /// than with the lecture's fixed 0.001).
 #[test]
 fn robust_f32_origins_leave_the_surface() {
-    let mut rng = SplitMix(0x5eed_0003);
+    let mut rng = SplitMix(raystages::rng::SplitMix64(0x5eed_0003));
     let mut hits = 0;
     for i in 0..3000 {
         let center = rng.vec3(-10.0, 10.0);

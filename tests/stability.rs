@@ -10,19 +10,6 @@ use raystages::probe::{ProbeHit, ProbeKind, ProbeRay, SweepPoint, far_sphere_swe
 use raystages::reference::{self, Features};
 use raystages::{Material, Method, RenderOptions, Scene, Tracer};
 
-/// A tiny seeded generator (splitmix64), so every case is the same every run.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
 fn run(
     modules: &[raystages::shader::Module],
     scene: &Scene,
@@ -239,7 +226,7 @@ fn grazing_rays() {
     let modules = stages::stage5::STAGE.modules;
     let scene = raystages::scenes::program_16_5();
     let features = Features::from_modules(modules);
-    let mut rng = Rng(7);
+    let mut rng = raystages::rng::SplitMix64(7);
     let sphere = scene.spheres[0];
     let c = sphere.center.as_dvec3();
     let eye = glam::DVec3::new(0.0, 0.0, 5.0);
@@ -248,7 +235,7 @@ fn grazing_rays() {
     let mut rays = Vec::new();
     // Aim just inside the silhouette: tangent rays at 1 - 1e-4 of the angular radius.
     for _ in 0..2000 {
-        let a = rng.next() * std::f64::consts::TAU;
+        let a = rng.next_f64() * std::f64::consts::TAU;
         let dist = (c - eye).length();
         let s = f64::from(sphere.radius) * (1.0 - 1e-4) / dist;
         let dir = (axis + (u * a.cos() + v * a.sin()) * s).normalize();
@@ -258,11 +245,11 @@ fn grazing_rays() {
     let b = scene.boxes[0];
     for _ in 0..2000 {
         let mut p = [0.0f32; 3];
-        let fixed = (rng.next() * 3.0) as usize % 3;
+        let fixed = (rng.next_f64() * 3.0) as usize % 3;
         for (k, q) in p.iter_mut().enumerate() {
             *q = if k == fixed {
-                b.mins[k] + (b.maxs[k] - b.mins[k]) * rng.next() as f32
-            } else if rng.next() < 0.5 {
+                b.mins[k] + (b.maxs[k] - b.mins[k]) * rng.next_f64() as f32
+            } else if rng.next_f64() < 0.5 {
                 b.mins[k]
             } else {
                 b.maxs[k]
