@@ -65,9 +65,6 @@ fn slab_normal(s: SlabHit, dir: vec3f) -> vec3f {
 fn box_uv(p: vec3f, mins: vec3f, maxs: vec3f, axis: u32) -> vec2f {
     let size = maxs - mins;
     let s = (p - mins) / max(max(size.x, size.y), size.z);
-    switch axis {
-        case 0u: { return s.zy; }
-        case 1u: { return s.zx; }
-        default: { return s.yx; }
-    }
+    // An x face (s.z, s.y), a y face (s.z, s.x), a z face (s.y, s.x).
+    return vec2f(select(s.z, s.y, axis == 2u), select(s.y, s.x, axis != 0u));
 }

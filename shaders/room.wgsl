@@ -16,14 +16,10 @@ fn hit_room(r: Ray, best: ptr<function, Hit>) {
     let n = slab_normal(s, r.dir);
     let face = 2u * s.axis + select(0u, 1u, n[s.axis] < 0.0);
     let q = (p + half) / (2.0 * half);
-    var uv: vec2f;
-    switch face {
-        case 0u: { uv = q.zy; }
-        case 1u: { uv = vec2f(1.0 - q.z, q.y); }
-        case 2u: { uv = q.xz; }
-        case 3u: { uv = vec2f(q.x, 1.0 - q.z); }
-        case 4u: { uv = vec2f(1.0 - q.x, q.y); }
-        default: { uv = q.xy; }
-    }
+    // Face 0 (q.z, q.y), 1 (1 - q.z, q.y), 2 (q.x, q.z), 3 (q.x, 1 - q.z), 4 (1 - q.x, q.y),
+    // 5 (q.x, q.y); with selects rather than a switch, which a SIMD driver runs case by case.
+    let u = select(q.z, q.x, s.axis != 0u);
+    let v = select(q.y, q.z, s.axis == 1u);
+    let uv = vec2f(select(u, 1.0 - u, face == 1u || face == 4u), select(v, 1.0 - v, face == 3u));
     *best = Hit(s.t, p, n, uv, scene.room.material, face, OBJECT_ROOM, true);
 }
