@@ -42,7 +42,6 @@ impl From<Error> for WindowError {
 
 /// Opens the stage's window and runs until it is closed.
 pub fn run(stage: &Stage, args: &Args) -> Result<(), WindowError> {
-    let (scene, layers) = crate::load_scene(stage, args)?;
     // winit prefixes the reason with its source location; the reason is the last part.
     let event_loop = EventLoop::new().map_err(|e| {
         let message = gpu::one_line(&e.to_string());
@@ -55,6 +54,8 @@ pub fn run(stage: &Stage, args: &Args) -> Result<(), WindowError> {
                 .to_string(),
         )
     })?;
+    // Only once there is a display: the headless fallback loads the scene itself.
+    let (scene, layers) = crate::load_scene(stage, args)?;
     event_loop.set_control_flow(ControlFlow::Wait);
     let mut app = App {
         stage,
