@@ -151,6 +151,15 @@ pub fn seeded_arrays(len: usize, seed: u64) -> (Vec<i32>, Vec<i32>) {
     (lhs, rhs)
 }
 
+/// How many of `sum` differ from the CPU's wrapping `lhs + rhs` (WGSL's i32 addition wraps).
+pub fn mismatches(lhs: &[i32], rhs: &[i32], sum: &[i32]) -> usize {
+    lhs.iter()
+        .zip(rhs)
+        .zip(sum)
+        .filter(|((a, b), s)| a.wrapping_add(**b) != **s)
+        .count()
+}
+
 /// What stage 1 prints: the lecture's arrays and their sum, or for `len`, a check of that many
 /// seeded pairs against the CPU.
 pub fn report(gpu: &Gpu, adder: &Adder, len: Option<usize>, seed: u64) -> Result<String> {
@@ -162,12 +171,7 @@ pub fn report(gpu: &Gpu, adder: &Adder, len: Option<usize>, seed: u64) -> Result
     let start = Instant::now();
     let sum = adder.add(gpu, &lhs, &rhs)?;
     let ms = start.elapsed().as_secs_f64() * 1e3;
-    let wrong = lhs
-        .iter()
-        .zip(&rhs)
-        .zip(&sum)
-        .filter(|((a, b), s)| a.wrapping_add(**b) != **s)
-        .count();
+    let wrong = mismatches(&lhs, &rhs, &sum);
     if wrong > 0 {
         return Err(Error::runtime(format!("{wrong} of {len} sums differ from the CPU's")));
     }

@@ -2,7 +2,7 @@
 
 mod common;
 
-use raystages::add::{Adder, grid, report, seeded_arrays};
+use raystages::add::{Adder, grid, mismatches, report, seeded_arrays};
 use raystages::shader::ADD;
 
 #[test]
@@ -27,13 +27,7 @@ fn millions_of_elements() {
     let (lhs, rhs) = seeded_arrays(len, 7);
     let sum = adder.add(gpu, &lhs, &rhs).expect("adds");
     assert_eq!(sum.len(), len);
-    let wrong = lhs
-        .iter()
-        .zip(&rhs)
-        .zip(&sum)
-        .filter(|((a, b), s)| a.wrapping_add(**b) != **s)
-        .count();
-    assert_eq!(wrong, 0);
+    assert_eq!(mismatches(&lhs, &rhs, &sum), 0);
 }
 
 #[test]
