@@ -44,7 +44,9 @@ pub fn command(stage: &Stage) -> Command {
         ))
         .long_about(format!(
             "raystages {}: {} (the book's Program {}).\n\n\
-             Opens a window showing the ray-traced image: Esc quits, S saves a PNG. \
+             Opens a window showing the ray-traced image: Esc quits, S saves a PNG, dragging orbits the \
+             camera, scrolling zooms, R resets the camera, the arrow keys move the light, M switches \
+             between the lecture's and the robust methods, and [ / ] change the depth (stage 10). \
              With --headless, or when there is no display, it writes a PNG instead and prints its path.",
             stage.name, stage.title, stage.program
         ))
