@@ -3,30 +3,35 @@
 mod common;
 
 use common::{RAY_STAGES, gpu, pink_pixels, render, stages, tracer};
-use raystages::RenderOptions;
+use raystages::{Method, RenderOptions};
 
 /// 301 x 203 is a multiple of neither workgroup side: the partial workgroups at the right and
-/// bottom edges must still write their pixels, and no more.
+/// bottom edges must still write their pixels, and no more. Both methods, and antialiasing.
 #[test]
 fn odd_sizes_leave_no_pixel_unwritten() {
     for stage in RAY_STAGES {
         for scene in stage.scenes {
-            let rendered = render(stage, scene.name, 301, 203);
-            assert_eq!(rendered.image.dimensions(), (301, 203));
-            assert_eq!(
-                pink_pixels(&rendered.image),
-                0,
-                "{} {}: unwritten pixels",
-                stage.name,
-                scene.name
-            );
-            assert!(
-                rendered.image.pixels().all(|p| p[3] == 255),
-                "{} {}: alpha must be 1",
-                stage.name,
-                scene.name
-            );
-            assert_eq!(rendered.rays.pixels, 301 * 203);
+            let mut t = tracer(stage, scene.name);
+            for (method, samples) in [(Method::Lecture, 1), (Method::Robust, 1), (Method::Lecture, 4)] {
+                let options = RenderOptions {
+                    width: 301,
+                    height: 203,
+                    max_depth: scene.depth,
+                    method,
+                    samples,
+                    ..Default::default()
+                };
+                let rendered = t.render(gpu(), &options).unwrap_or_else(|e| panic!("{e}"));
+                let what = format!("{} {} {} x{samples}", stage.name, scene.name, method.name());
+                assert_eq!(rendered.image.dimensions(), (301, 203), "{what}");
+                assert_eq!(pink_pixels(&rendered.image), 0, "{what}: unwritten pixels");
+                assert!(rendered.image.pixels().all(|p| p[3] == 255), "{what}: alpha must be 1");
+                assert_eq!(rendered.rays.pixels, 301 * 203, "{what}");
+                assert!(
+                    rendered.rays.total >= u64::from(samples) * 301 * 203,
+                    "{what}: a ray per sample at least"
+                );
+            }
         }
     }
 }
