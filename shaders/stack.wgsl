@@ -6,11 +6,13 @@
 // so a pending ray needs only its weight, the product of the factors above it, and the pixel is
 // the sum of weight x lighting x base x albedo over the tree. Nothing is returned up the stack,
 // so there is no per-entry phase to update (the book's `stack[i].phase++` after a push is what
-// Mesa 22.3.6 miscompiles) and each entry is popped exactly once.
+// Mesa 22.3.6 miscompiles) and each waiting ray is taken exactly once.
 //
-// The framework sizes the stack: walking a tree of depth D whose nodes have at most B children
-// depth-first holds at most (D - 1)(B - 1) + 1 pending rays, so it prepends STACK_SIZE from the
-// scene's materials (B) and the maximum depth (D).
+// The ray being traced stays in registers, and one child of each hit is traced next: only a
+// sibling left for later goes into the array. Walking a tree of depth D whose nodes have at most
+// B children that way leaves at most (D - 1)(B - 1) rays waiting, so the framework prepends
+// STACK_SIZE from the scene's materials (B) and the maximum depth (D): 3 for `combined` at depth 4,
+// none (an array of 1) where no material sends two rays.
 
 struct Pending {
     ray: Ray,
@@ -20,40 +22,58 @@ struct Pending {
 
 fn raytrace(primary: Ray) -> vec3f {
     var stack: array<Pending, STACK_SIZE>;
-    stack[0] = Pending(primary, vec3f(1.0), 1u);
-    var top = 1u;
+    var top = 0u;
+    // Keeping it out of the array matters on lavapipe: with every ray going through the array,
+    // stage 10 at depth 4 took 138 ms instead of 94 (512 x 512, one thread).
+    var e = Pending(primary, vec3f(1.0), 1u);
     var color = vec3f(0.0);
-    while top > 0u {
-        top -= 1u;
-        let e = stack[top];
+    loop {
+        var has_next = false;
+        var next: Pending;
         let h = trace(e.ray);
         // A miss is black.
-        if h.object < 0 {
-            continue;
-        }
-        let m = scene.materials[h.material];
-        let w = e.weight * lighting(e.ray, h);
-        if m.base != 0.0 {
-            color += w * m.base * albedo(h);
-        }
-        if e.depth >= scene.frame.max_depth {
-            continue;
-        }
-        var reflect_weight = w * m.reflect;
-        if m.refract != 0.0 {
-            let ratio = select(m.ior_ratio, 1.0 / m.ior_ratio, h.inside);
-            let t = refract(e.ray.dir, h.n, ratio);
-            if dot(t, t) == 0.0 {
-                // Total internal reflection: the refracted share goes to the mirror ray.
-                reflect_weight += w * m.refract;
-            } else if worth_tracing(w * m.refract) && top < STACK_SIZE {
-                stack[top] = Pending(Ray(offset_origin(h.p, -h.n, 0.001), normalize(t)), w * m.refract, e.depth + 1u);
-                top += 1u;
+        if h.object >= 0 {
+            let m = scene.materials[h.material];
+            let w = e.weight * lighting(e.ray, h);
+            if m.base != 0.0 {
+                color += w * m.base * albedo(h);
+            }
+            if e.depth < scene.frame.max_depth {
+                var reflect_weight = w * m.reflect;
+                var refracted: Pending;
+                var has_refracted = false;
+                if m.refract != 0.0 {
+                    let ratio = select(m.ior_ratio, 1.0 / m.ior_ratio, h.inside);
+                    let t = refract(e.ray.dir, h.n, ratio);
+                    if dot(t, t) == 0.0 {
+                        // Total internal reflection: the refracted share goes to the mirror ray.
+                        reflect_weight += w * m.refract;
+                    } else if worth_tracing(w * m.refract) {
+                        refracted = Pending(Ray(offset_origin(h.p, -h.n, 0.001), normalize(t)), w * m.refract, e.depth + 1u);
+                        has_refracted = true;
+                    }
+                }
+                // The mirror ray is traced next and the refracted one waits, if there are both.
+                if worth_tracing(reflect_weight) {
+                    next = Pending(Ray(offset_origin(h.p, h.n, 0.001), reflect(e.ray.dir, h.n)), reflect_weight, e.depth + 1u);
+                    has_next = true;
+                    if has_refracted && top < STACK_SIZE {
+                        stack[top] = refracted;
+                        top += 1u;
+                    }
+                } else if has_refracted {
+                    next = refracted;
+                    has_next = true;
+                }
             }
         }
-        if worth_tracing(reflect_weight) && top < STACK_SIZE {
-            stack[top] = Pending(Ray(offset_origin(h.p, h.n, 0.001), reflect(e.ray.dir, h.n)), reflect_weight, e.depth + 1u);
-            top += 1u;
+        if has_next {
+            e = next;
+        } else if top > 0u {
+            top -= 1u;
+            e = stack[top];
+        } else {
+            break;
         }
     }
     return color;

@@ -143,9 +143,10 @@ pub struct Tracer {
     target: Option<Target>,
 }
 
-/// The composed shader for `modules`, with the stack sized for `stack_size` pending rays.
+/// The composed shader for `modules`, with the stack sized for `stack_size` waiting rays (at
+/// least 1: WGSL has no empty arrays).
 pub fn compose(modules: &[Module], stack_size: u32) -> Composed {
-    shader::compose(&format!("const STACK_SIZE: u32 = {stack_size}u;\n"), modules)
+    shader::compose(&format!("const STACK_SIZE: u32 = {}u;\n", stack_size.max(1)), modules)
 }
 
 impl Tracer {
