@@ -23,8 +23,9 @@ struct Pending {
 fn raytrace(primary: Ray) -> vec3f {
     var stack: array<Pending, STACK_SIZE>;
     var top = 0u;
-    // Keeping it out of the array matters on lavapipe: with every ray going through the array,
-    // stage 10 at depth 4 took 138 ms instead of 94 (512 x 512, one thread).
+    // The ray being traced. Keeping it out of the array matters on lavapipe: with every ray
+    // going through the array, stage 10 at depth 4 took 138 ms instead of 94 (512 x 512, one
+    // thread).
     var e = Pending(primary, vec3f(1.0), 1u);
     var color = vec3f(0.0);
     loop {
