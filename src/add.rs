@@ -25,24 +25,8 @@ pub struct Adder {
 
 impl Adder {
     pub fn new(gpu: &Gpu, modules: &[Module]) -> Result<Adder> {
-        let composed = shader::compose("", modules);
-        composed.validate()?;
-        let module = gpu.scoped("the shader did not compile", |d| {
-            d.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some("add"),
-                source: wgpu::ShaderSource::Wgsl(composed.source.into()),
-            })
-        })?;
-        let pipeline = gpu.scoped("the compute pipeline could not be made", |d| {
-            d.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-                label: Some("add"),
-                layout: None,
-                module: &module,
-                entry_point: Some("main"),
-                compilation_options: Default::default(),
-                cache: None,
-            })
-        })?;
+        let module = gpu.shader("add", &shader::compose("", modules))?;
+        let pipeline = gpu.compute_pipeline("add", &module, None, "main", &[])?;
         Ok(Adder { pipeline })
     }
 
@@ -114,22 +98,7 @@ impl Adder {
         }
         encoder.copy_buffer_to_buffer(&sum, 0, &readback, 0, bytes);
         gpu.queue.submit([encoder.finish()]);
-        let (sender, receiver) = std::sync::mpsc::channel();
-        readback.slice(..).map_async(wgpu::MapMode::Read, move |r| {
-            let _ = sender.send(r);
-        });
-        gpu.wait()?;
-        receiver
-            .recv()
-            .map_err(|_| Error::runtime("the readback was dropped"))?
-            .map_err(|e| Error::runtime(format!("could not read the sum back: {e}")))?;
-        let out = bytemuck::cast_slice::<u8, i32>(
-            &readback
-                .slice(..)
-                .get_mapped_range()
-                .map_err(|e| Error::runtime(format!("could not map the sum: {e}")))?,
-        )
-        .to_vec();
+        let out = gpu.read_buffer(&readback, bytemuck::pod_collect_to_vec::<u8, i32>)?;
         gpu.check()?;
         Ok(out)
     }

@@ -97,6 +97,64 @@ impl Gpu {
         }
     }
 
+    /// Validates `composed` with naga (whose message names the module and line, where wgpu's
+    /// would name only a line of the joined text) and compiles it.
+    pub fn shader(&self, label: &str, composed: &crate::shader::Composed) -> Result<wgpu::ShaderModule> {
+        composed.validate()?;
+        self.scoped("the shader did not compile", |d| {
+            d.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some(label),
+                source: wgpu::ShaderSource::Wgsl(composed.source.as_str().into()),
+            })
+        })
+    }
+
+    /// A compute pipeline for `entry` in `module`; `layout` None lets wgpu derive it.
+    pub fn compute_pipeline(
+        &self,
+        label: &str,
+        module: &wgpu::ShaderModule,
+        layout: Option<&wgpu::PipelineLayout>,
+        entry: &str,
+        constants: &[(&str, f64)],
+    ) -> Result<wgpu::ComputePipeline> {
+        self.scoped("the compute pipeline could not be made", |d| {
+            d.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                label: Some(label),
+                layout,
+                module,
+                entry_point: Some(entry),
+                compilation_options: wgpu::PipelineCompilationOptions {
+                    constants,
+                    ..Default::default()
+                },
+                cache: None,
+            })
+        })
+    }
+
+    /// Maps `buffer` (MAP_READ, its copy already submitted), waits, and reads it with `read`.
+    pub fn read_buffer<T>(&self, buffer: &wgpu::Buffer, read: impl FnOnce(&[u8]) -> T) -> Result<T> {
+        let (sender, receiver) = std::sync::mpsc::channel();
+        buffer.slice(..).map_async(wgpu::MapMode::Read, move |r| {
+            let _ = sender.send(r);
+        });
+        self.wait()?;
+        receiver
+            .recv()
+            .map_err(|_| Error::runtime("the readback was dropped"))?
+            .map_err(|e| Error::runtime(format!("could not read back from the GPU: {e}")))?;
+        let value = {
+            let view = buffer
+                .slice(..)
+                .get_mapped_range()
+                .map_err(|e| Error::runtime(format!("could not map the readback: {e}")))?;
+            read(&view)
+        };
+        buffer.unmap();
+        Ok(value)
+    }
+
     /// Waits for all submitted work.
     pub fn wait(&self) -> Result<()> {
         self.device

@@ -63,7 +63,6 @@ pub fn probe(
     let mut list: Vec<Module> = modules.iter().copied().filter(|m| *m != shader::MAIN).collect();
     list.push(shader::PROBE);
     let composed = crate::tracer::compose(&list, 1);
-    composed.validate()?;
     let uniform = scene.uniform(Frame {
         max_depth: 1,
         threshold: 0.0,
@@ -90,7 +89,7 @@ pub fn probe(
     }
     let out = run(
         gpu,
-        &composed.source,
+        &composed,
         &constants,
         bytemuck::cast_slice(rays),
         rays.len() * 32,
@@ -120,17 +119,9 @@ pub struct FloatBehaviour {
 
 pub fn float_behaviour(gpu: &Gpu) -> Result<FloatBehaviour> {
     let source = shader::compose("", &[shader::PROBE_FLOAT]);
-    source.validate()?;
     let inputs = [0.0f32, 1.0];
-    let r: Vec<u32> = bytemuck::pod_collect_to_vec(&run(
-        gpu,
-        &source.source,
-        &[],
-        bytemuck::cast_slice(&inputs),
-        12 * 4,
-        1,
-        None,
-    )?);
+    let r: Vec<u32> =
+        bytemuck::pod_collect_to_vec(&run(gpu, &source, &[], bytemuck::cast_slice(&inputs), 12 * 4, 1, None)?);
     let f = |i: usize| f32::from_bits(r[i]);
     Ok(FloatBehaviour {
         one_over_zero_is_inf: f(0) == f32::INFINITY,
@@ -150,7 +141,7 @@ pub fn float_behaviour(gpu: &Gpu) -> Result<FloatBehaviour> {
 /// One dispatch of `probe_main` over `input`, with `output_len` bytes of results.
 fn run(
     gpu: &Gpu,
-    source: &str,
+    composed: &crate::shader::Composed,
     constants: &[(&str, f64)],
     input: &[u8],
     output_len: usize,
@@ -158,25 +149,8 @@ fn run(
     scene: Option<&wgpu::Buffer>,
 ) -> Result<Vec<u8>> {
     let device = &gpu.device;
-    let module = gpu.scoped("the probe shader did not compile", |d| {
-        d.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("probe"),
-            source: wgpu::ShaderSource::Wgsl(source.into()),
-        })
-    })?;
-    let pipeline = gpu.scoped("the probe pipeline could not be made", |d| {
-        d.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-            label: Some("probe"),
-            layout: None,
-            module: &module,
-            entry_point: Some("probe_main"),
-            compilation_options: wgpu::PipelineCompilationOptions {
-                constants,
-                ..Default::default()
-            },
-            cache: None,
-        })
-    })?;
+    let module = gpu.shader("probe", composed)?;
+    let pipeline = gpu.compute_pipeline("probe", &module, None, "probe_main", constants)?;
     let input = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
         label: Some("probe input"),
         contents: input,
@@ -227,7 +201,7 @@ fn run(
     }
     encoder.copy_buffer_to_buffer(&output, 0, &readback, 0, size);
     gpu.queue.submit([encoder.finish()]);
-    crate::tracer::map_read(gpu, &readback, |bytes| bytes.to_vec())
+    gpu.read_buffer(&readback, |bytes| bytes.to_vec())
 }
 
 /// One distance of [`far_sphere_sweep`].

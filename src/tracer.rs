@@ -301,15 +301,7 @@ impl Tracer {
         let key = self.key(options);
         if !self.pipelines.contains_key(&key) {
             if !self.shaders.contains_key(&key.stack_size) {
-                let composed = compose(self.modules, key.stack_size);
-                // naga's message names the module and line; wgpu's would name only the joined text.
-                composed.validate()?;
-                let module = gpu.scoped("the shader did not compile", |d| {
-                    d.create_shader_module(wgpu::ShaderModuleDescriptor {
-                        label: Some("tracer"),
-                        source: wgpu::ShaderSource::Wgsl(composed.source.into()),
-                    })
-                })?;
+                let module = gpu.shader("tracer", &compose(self.modules, key.stack_size))?;
                 self.shaders.insert(key.stack_size, module);
             }
             let module = &self.shaders[&key.stack_size];
@@ -323,20 +315,7 @@ impl Tracer {
                 ("SAMPLE_GRID", f64::from(key.sample_grid)),
             ];
             constants.extend(self.scene.constants());
-            let layout = &self.pipeline_layout;
-            let pipeline = gpu.scoped("the compute pipeline could not be made", |d| {
-                d.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-                    label: Some("tracer"),
-                    layout: Some(layout),
-                    module,
-                    entry_point: Some("main"),
-                    compilation_options: wgpu::PipelineCompilationOptions {
-                        constants: &constants,
-                        ..Default::default()
-                    },
-                    cache: None,
-                })
-            })?;
+            let pipeline = gpu.compute_pipeline("tracer", module, Some(&self.pipeline_layout), "main", &constants)?;
             self.pipelines.insert(key, pipeline);
         }
         Ok(&self.pipelines[&key])
@@ -577,7 +556,7 @@ fn copy_out(gpu: &Gpu, texture: &wgpu::Texture, buffer: &wgpu::Buffer) -> Result
         },
     );
     gpu.queue.submit([encoder.finish()]);
-    let pixels = map_read(gpu, buffer, |bytes| {
+    let pixels = gpu.read_buffer(buffer, |bytes| {
         let row = width as usize * 4;
         let mut pixels = Vec::with_capacity(row * height as usize);
         for padded in bytes.chunks_exact(padded as usize).take(height as usize) {
@@ -597,27 +576,6 @@ pub fn sample_grid(samples: u32) -> u32 {
 /// Rows of a texture-to-buffer copy start at multiples of 256 bytes.
 fn padded_row(width: u32) -> u32 {
     (width * 4).next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
-}
-
-pub(crate) fn map_read<T>(gpu: &Gpu, buffer: &wgpu::Buffer, read: impl FnOnce(&[u8]) -> T) -> Result<T> {
-    let (sender, receiver) = std::sync::mpsc::channel();
-    buffer.slice(..).map_async(wgpu::MapMode::Read, move |r| {
-        let _ = sender.send(r);
-    });
-    gpu.wait()?;
-    receiver
-        .recv()
-        .map_err(|_| Error::runtime("the readback was dropped"))?
-        .map_err(|e| Error::runtime(format!("could not read the image back: {e}")))?;
-    let value = {
-        let view = buffer
-            .slice(..)
-            .get_mapped_range()
-            .map_err(|e| Error::runtime(format!("could not map the readback: {e}")))?;
-        read(&view)
-    };
-    buffer.unmap();
-    Ok(value)
 }
 
 /// The scene's images as one texture array (a 1 x 1 white layer when it has none).

@@ -448,14 +448,7 @@ struct Display {
 
 impl Display {
     fn new(gpu: &Gpu, format: wgpu::TextureFormat) -> Result<Display> {
-        let composed = shader::compose("", &[shader::DISPLAY]);
-        composed.validate()?;
-        let module = gpu.scoped("the display shader did not compile", |d| {
-            d.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some("display"),
-                source: wgpu::ShaderSource::Wgsl(composed.source.into()),
-            })
-        })?;
+        let module = gpu.shader("display", &shader::compose("", &[shader::DISPLAY]))?;
         let pipeline = gpu.scoped("the display pipeline could not be made", |d| {
             d.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some("display"),
