@@ -34,6 +34,17 @@ pub const RAY_STAGES: [&raystages::Stage; 9] = [
     &stage10::STAGE,
 ];
 
+/// A tracer for one scene of a stage, with the committed assets; also the scene and layers.
+pub fn tracer(
+    gpu: &raystages::Gpu,
+    stage: &raystages::Stage,
+    choice: &raystages::SceneChoice,
+) -> (raystages::Scene, Vec<image::RgbaImage>, raystages::Tracer) {
+    let (scene, layers) = choice.load(None).unwrap_or_else(|e| panic!("{e}"));
+    let tracer = raystages::Tracer::new(gpu, stage.modules, scene.clone(), &layers).unwrap_or_else(|e| panic!("{e}"));
+    (scene, layers, tracer)
+}
+
 /// Median, min and max of some timings, in ms.
 #[derive(Clone, Copy, Debug)]
 pub struct Summary {

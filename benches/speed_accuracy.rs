@@ -21,7 +21,7 @@ use std::time::Instant;
 use common::{progress, summarize, time};
 use plotters::prelude::*;
 use raystages::reference::{self, Features};
-use raystages::{Gpu, Method, RenderOptions, Tracer};
+use raystages::{Gpu, Method, RenderOptions};
 
 const SIZE: u32 = 256;
 
@@ -38,8 +38,7 @@ fn main() {
     println!("adapter: {adapter}");
     let stage = &common::stage10::STAGE;
     let choice = stage.scene("combined").expect("stage 10 has combined");
-    let scene = (choice.build)();
-    let layers = raystages::assets::load_layers(&scene.textures, None).unwrap_or_else(|e| panic!("{e}"));
+    let (scene, layers, mut tracer) = common::tracer(&gpu, stage, choice);
     let features = Features::from_modules(stage.modules);
     let base = RenderOptions {
         width: SIZE,
@@ -91,7 +90,6 @@ fn main() {
         settings.push(("method", method.name().to_string(), RenderOptions { method, ..base }));
     }
     let bar = progress(settings.len() as u64 + 2, "settings");
-    let mut tracer = Tracer::new(&gpu, stage.modules, scene.clone(), &layers).unwrap_or_else(|e| panic!("{e}"));
     let mut points = Vec::new();
     for (group, label, options) in settings {
         let image = tracer.render(&gpu, &options).expect("renders").image;
@@ -342,9 +340,7 @@ fn cost_growth(gpu: &Gpu, out: &std::path::Path) {
     println!("\ntime per pixel against size (median of 5):");
     for stage in [&common::stage4::STAGE, &common::stage10::STAGE] {
         let choice = &stage.scenes[0];
-        let scene = (choice.build)();
-        let layers = raystages::assets::load_layers(&scene.textures, None).unwrap_or_else(|e| panic!("{e}"));
-        let mut tracer = Tracer::new(gpu, stage.modules, scene, &layers).unwrap_or_else(|e| panic!("{e}"));
+        let (_, _, mut tracer) = common::tracer(gpu, stage, choice);
         for side in [128, 256, 512, 1024, 2048] {
             let options = RenderOptions {
                 width: side,
@@ -365,9 +361,7 @@ fn cost_growth(gpu: &Gpu, out: &std::path::Path) {
     }
     println!("\nstage 10 combined at 512^2 against depth: ms and rays per pixel, no cut-off / default cut-off:");
     let stage = &common::stage10::STAGE;
-    let scene = (stage.scenes[0].build)();
-    let layers = raystages::assets::load_layers(&scene.textures, None).unwrap_or_else(|e| panic!("{e}"));
-    let mut tracer = Tracer::new(gpu, stage.modules, scene, &layers).unwrap_or_else(|e| panic!("{e}"));
+    let (_, _, mut tracer) = common::tracer(gpu, stage, &stage.scenes[0]);
     for depth in [1, 2, 4, 6, 8, 12, 16] {
         let mut line = format!("depth {depth:>2}:");
         for (name, threshold) in [("none", 0.0), ("default", raystages::tracer::DEFAULT_THRESHOLD)] {

@@ -10,7 +10,7 @@ mod common;
 use std::fmt::Write as _;
 
 use common::{RAY_STAGES, progress, summarize, time};
-use raystages::{Gpu, RenderOptions, Tracer};
+use raystages::{Gpu, RenderOptions};
 
 const SIZES: [(u32, u32); 3] = [(512, 512), (1280, 720), (1920, 1080)];
 const WORKGROUPS: [[u32; 2]; 3] = [[1, 1], [8, 8], [16, 16]];
@@ -36,10 +36,10 @@ fn main() {
     let total = cases.len() * (SIZES.len() + WORKGROUPS.len() - 1);
     let bar = progress(total as u64, "stages");
     let mut rows = Vec::new();
+    // Kept for the CPU comparison below, so the textures are read once.
+    let mut loaded = Vec::new();
     for (stage, choice) in &cases {
-        let scene = (choice.build)();
-        let layers = raystages::assets::load_layers(&scene.textures, None).unwrap_or_else(|e| panic!("{e}"));
-        let mut tracer = Tracer::new(&gpu, stage.modules, scene, &layers).unwrap_or_else(|e| panic!("{e}"));
+        let (scene, layers, mut tracer) = common::tracer(&gpu, stage, choice);
         let mut runs = Vec::new();
         let default = RenderOptions::default().workgroup;
         for (width, height) in SIZES {
@@ -97,6 +97,7 @@ fn main() {
             ));
             bar.inc(1);
         }
+        loaded.push((scene, layers));
     }
     bar.finish_and_clear();
     println!(
@@ -122,9 +123,7 @@ fn main() {
     );
     let bar = progress(cases.len() as u64, "cpu");
     let mut cpu_rows = Vec::new();
-    for (stage, choice) in &cases {
-        let scene = (choice.build)();
-        let layers = raystages::assets::load_layers(&scene.textures, None).unwrap_or_else(|e| panic!("{e}"));
+    for ((stage, choice), (scene, layers)) in cases.iter().zip(&loaded) {
         let features = raystages::reference::Features::from_modules(stage.modules);
         let options: raystages::reference::Options = (&RenderOptions {
             max_depth: choice.depth,
@@ -132,7 +131,7 @@ fn main() {
         })
             .into();
         let cpu = summarize(&time(0, 3, || {
-            raystages::reference::render::<f32>(features, &scene, &layers, &options);
+            raystages::reference::render::<f32>(features, scene, layers, &options);
         }));
         cpu_rows.push((stage.name, choice.name, cpu));
         bar.inc(1);

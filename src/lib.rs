@@ -80,9 +80,7 @@ pub fn load_scene(stage: &Stage, args: &cli::Args) -> Result<(Scene, Vec<image::
     let choice = stage
         .scene(&args.scene)
         .ok_or_else(|| Error::usage(format!("unknown scene {:?}", args.scene)))?;
-    let scene = (choice.build)();
-    let layers = assets::load_layers(&scene.textures, args.texture.as_deref())?;
-    Ok((scene, layers))
+    choice.load(args.texture.as_deref())
 }
 
 fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {

@@ -1,6 +1,11 @@
 //! What a stage is: its shader modules and its scene(s). A stage binary declares one and hands
 //! it to [`crate::run`].
 
+use std::path::Path;
+
+use image::RgbaImage;
+
+use crate::error::Result;
 use crate::scene::Scene;
 use crate::shader::Module;
 
@@ -13,6 +18,16 @@ pub struct SceneChoice {
     pub build: fn() -> Scene,
     /// The maximum ray depth the book uses for it (stage 10's default `--depth`).
     pub depth: u32,
+}
+
+impl SceneChoice {
+    /// The scene and its texture layers from `assets/`; `texture` replaces the first layer
+    /// (`--texture`).
+    pub fn load(&self, texture: Option<&Path>) -> Result<(Scene, Vec<RgbaImage>)> {
+        let scene = (self.build)();
+        let layers = crate::assets::load_layers(&scene.textures, texture)?;
+        Ok((scene, layers))
+    }
 }
 
 #[derive(Clone, Copy, Debug)]

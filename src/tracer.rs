@@ -422,8 +422,8 @@ impl Tracer {
         gpu.queue
             .write_buffer(&self.uniform, 0, bytemuck::bytes_of(&self.scene.uniform(frame)));
         let [wx, wy] = options.workgroup;
-        self.pipeline(gpu, options)?;
-        let pipeline = &self.pipelines[&self.key(options)];
+        // A handle (wgpu pipelines are reference-counted), so that `self` is free again.
+        let pipeline = self.pipeline(gpu, options)?.clone();
         let target = self.target.as_ref().expect("ensure_target made it");
         let [r, g, b, a] = PINK.map(|c| f64::from(c) / 255.0);
         encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
@@ -446,7 +446,7 @@ impl Tracer {
             label: Some("ray trace"),
             timestamp_writes: None,
         });
-        pass.set_pipeline(pipeline);
+        pass.set_pipeline(&pipeline);
         pass.set_bind_group(0, &target.bind_group, &[]);
         // Round up to whole workgroups; the shader skips the invocations past the edge.
         pass.dispatch_workgroups(target.width.div_ceil(wx), target.height.div_ceil(wy), 1);

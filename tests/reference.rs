@@ -369,8 +369,7 @@ fn primary_rays_follow_the_lecture() {
 
 fn reference_render<T: reference::Real>(stage: &raystages::Stage, scene: &str, size: u32, method: Method) -> Reference {
     let choice = stage.scene(scene).expect("the stage has the scene");
-    let built = (choice.build)();
-    let layers = raystages::assets::load_layers(&built.textures, None).unwrap_or_else(|e| panic!("{e}"));
+    let (built, layers) = choice.load(None).unwrap_or_else(|e| panic!("{e}"));
     let options = Options {
         method,
         ..Options::from(&RenderOptions {
@@ -421,8 +420,7 @@ fn the_gpu_matches_the_f64_reference() {
     for stage in RAY_STAGES {
         let features = Features::from_modules(stage.modules);
         for choice in stage.scenes {
-            let scene = (choice.build)();
-            let layers = raystages::assets::load_layers(&scene.textures, None).unwrap_or_else(|e| panic!("{e}"));
+            let (scene, layers) = choice.load(None).unwrap_or_else(|e| panic!("{e}"));
             for (method, samples) in [(Method::Lecture, 1), (Method::Robust, 1), (Method::Lecture, 4)] {
                 let options = RenderOptions {
                     width: 128,

@@ -66,8 +66,7 @@ pub fn tracer(stage: &Stage, scene: &str) -> Tracer {
     let choice = stage
         .scene(scene)
         .unwrap_or_else(|| panic!("{} has no scene {scene}", stage.name));
-    let scene = (choice.build)();
-    let layers = raystages::assets::load_layers(&scene.textures, None).unwrap_or_else(|e| panic!("{e}"));
+    let (scene, layers) = choice.load(None).unwrap_or_else(|e| panic!("{e}"));
     Tracer::new(gpu(), stage.modules, scene, &layers).unwrap_or_else(|e| panic!("{e}"))
 }
 
