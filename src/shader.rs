@@ -118,24 +118,17 @@ impl Composed {
 
     /// Parses and validates the shader with naga; no device is needed.
     pub fn validate(&self) -> Result<(naga::Module, naga::valid::ModuleInfo)> {
-        let module = naga::front::wgsl::parse_str(&self.source).map_err(|e| {
-            let at = e.location(&self.source).map(|l| self.locate(l.line_number));
-            Error::runtime(format!(
-                "WGSL parse error at {}: {}",
-                at.unwrap_or_default(),
-                e.emit_to_string(&self.source)
-            ))
-        })?;
+        let module = naga::front::wgsl::parse_str(&self.source)
+            .map_err(|e| self.error("parse", e.location(&self.source), e.emit_to_string(&self.source)))?;
         let info = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
             .validate(&module)
-            .map_err(|e| {
-                let at = e.location(&self.source).map(|l| self.locate(l.line_number));
-                Error::runtime(format!(
-                    "WGSL validation error at {}: {}",
-                    at.unwrap_or_default(),
-                    e.emit_to_string(&self.source)
-                ))
-            })?;
+            .map_err(|e| self.error("validation", e.location(&self.source), e.emit_to_string(&self.source)))?;
         Ok((module, info))
+    }
+
+    /// naga's report, headed by where in which module it is.
+    fn error(&self, kind: &str, at: Option<naga::SourceLocation>, report: String) -> Error {
+        let at = at.map(|l| self.locate(l.line_number)).unwrap_or_default();
+        Error::runtime(format!("WGSL {kind} error at {at}: {report}"))
     }
 }
