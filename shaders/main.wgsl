@@ -24,13 +24,21 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
     if any(id.xy >= size) {
         return;
     }
+    // The single sample is traced outside any loop. lavapipe's compiler unrolls a loop only when
+    // its body is small; a whole ray tracer is not, and straight-line code inside a loop that
+    // is left as a loop ran 2-3x slower there, even with one pass (stage 7: 47 -> 17 ms, stage
+    // 10 `combined`: 72 -> 38 ms, one thread, 512 x 512; the images are bit-identical).
     var color = vec3f(0.0);
-    for (var sy = 0u; sy < SAMPLE_GRID; sy += 1u) {
-        for (var sx = 0u; sx < SAMPLE_GRID; sx += 1u) {
-            color += raytrace(primary_ray(id.xy, size, sample_offset(id.xy, sx, sy)));
+    if SAMPLE_GRID == 1u {
+        color = raytrace(primary_ray(id.xy, size, vec2f(0.0)));
+    } else {
+        // One loop over the grid rather than one per axis: nested loops cost more again.
+        let samples = SAMPLE_GRID * SAMPLE_GRID;
+        for (var i = 0u; i < samples; i += 1u) {
+            color += raytrace(primary_ray(id.xy, size, sample_offset(id.xy, i % SAMPLE_GRID, i / SAMPLE_GRID)));
         }
+        color /= f32(samples);
     }
-    color /= f32(SAMPLE_GRID * SAMPLE_GRID);
     // No gamma and no tone mapping, as in the lecture; colours above 1 clamp here.
     textureStore(output, id.xy, vec4f(clamp(color, vec3f(0.0), vec3f(1.0)), 1.0));
     if COUNT_RAYS {
