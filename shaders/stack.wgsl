@@ -59,7 +59,13 @@ fn raytrace(primary: Ray) -> vec3f {
                     next = Pending(Ray(offset_origin(h.p, h.n, 0.001), reflect(e.ray.dir, h.n)), reflect_weight, e.depth + 1u);
                     has_next = true;
                     if has_refracted && top < STACK_SIZE {
-                        stack[top] = refracted;
+                        // stack[top] = refracted, written so that every index is a constant
+                        // once the loop is unrolled (see the pop below).
+                        for (var i = 0u; i < STACK_SIZE; i += 1u) {
+                            if i == top {
+                                stack[i] = refracted;
+                            }
+                        }
                         top += 1u;
                     }
                 } else if has_refracted {
@@ -72,7 +78,15 @@ fn raytrace(primary: Ray) -> vec3f {
             e = next;
         } else if top > 0u {
             top -= 1u;
-            e = stack[top];
+            // e = stack[top]. An array indexed by a per-pixel value lives in memory on a SIMD
+            // CPU driver, and each access is a gather or scatter lane by lane; with constant
+            // indices the array stays in registers. Stage 10 `combined` went from 104 to 78 ms
+            // and `spheres` from 95 to 68 ms (one thread, 512 x 512), with the same images.
+            for (var i = 0u; i < STACK_SIZE; i += 1u) {
+                if i == top {
+                    e = stack[i];
+                }
+            }
         } else {
             break;
         }

@@ -219,7 +219,7 @@ impl Tracer {
             min_filter: wgpu::FilterMode::Linear,
             ..Default::default()
         });
-        let uses_stack = modules.contains(&shader::STACK);
+        let uses_stack = modules.iter().any(|m| m.name == shader::STACK.name);
         Ok(Tracer {
             modules,
             scene,
