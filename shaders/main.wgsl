@@ -20,10 +20,6 @@ override WORKGROUP_Y: u32 = 16u;
 @compute @workgroup_size(WORKGROUP_X, WORKGROUP_Y)
 fn main(@builtin(global_invocation_id) id: vec3u) {
     let size = textureDimensions(output);
-    // The grid is rounded up to whole workgroups; the invocations past the edge draw nothing.
-    if any(id.xy >= size) {
-        return;
-    }
     // The single sample is traced outside any loop. lavapipe's compiler unrolls a loop only when
     // its body is small; a whole ray tracer is not, and straight-line code inside a loop that
     // is left as a loop ran 2-3x slower there, even with one pass (stage 7: 47 -> 17 ms, stage
@@ -38,6 +34,14 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
             color += raytrace(primary_ray(id.xy, size, sample_offset(id.xy, i % SAMPLE_GRID, i / SAMPLE_GRID)));
         }
         color /= f32(samples);
+    }
+    // The grid is rounded up to whole workgroups; the invocations past the edge draw nothing.
+    // They still trace (a ray from outside the image, never stored) rather than return early:
+    // after an early return every later instruction runs under a per-lane mask, and lavapipe
+    // then reads each uniform value lane by lane instead of once (stage 2: 5.1 -> 3.5 ms,
+    // stage 5: 8.7 -> 6.6 ms, one thread, 512 x 512; same images).
+    if any(id.xy >= size) {
+        return;
     }
     // No gamma and no tone mapping, as in the lecture; colours above 1 clamp here.
     textureStore(output, id.xy, vec4f(clamp(color, vec3f(0.0), vec3f(1.0)), 1.0));
