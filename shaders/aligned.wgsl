@@ -2,7 +2,7 @@
 
 fn hit_boxes(r: Ray, best: ptr<function, Hit>) {
     for (var i = 0u; i < BOXES; i += 1u) {
-        let b = scene.boxes[i];
+        let b = boxes[i];
         let s = slab_t(r, b.mins, b.maxs);
         if s.t < 0.0 || s.t >= (*best).t {
             continue;

@@ -19,6 +19,7 @@ override WORKGROUP_Y: u32 = 16u;
 
 @compute @workgroup_size(WORKGROUP_X, WORKGROUP_Y)
 fn main(@builtin(global_invocation_id) id: vec3u) {
+    load_scene();
     let size = textureDimensions(output);
     // The single sample is traced outside any loop. lavapipe's compiler unrolls a loop only when
     // its body is small; a whole ray tracer is not, and straight-line code inside a loop that
@@ -55,7 +56,7 @@ fn sample_offset(pixel: vec2u, sx: u32, sy: u32) -> vec2f {
     if SAMPLE_GRID == 1u {
         return vec2f(0.0);
     }
-    let h = hash(hash(hash(pixel.x ^ scene.frame.seed) ^ pixel.y) ^ (sy * SAMPLE_GRID + sx));
+    let h = hash(hash(hash(pixel.x ^ frame.seed) ^ pixel.y) ^ (sy * SAMPLE_GRID + sx));
     let jitter = vec2f(f32(h & 0xffffu), f32(h >> 16u)) / 65536.0;
     return (vec2f(f32(sx), f32(sy)) + jitter) / f32(SAMPLE_GRID);
 }

@@ -3,7 +3,7 @@
 
 fn hit_boxes(r: Ray, best: ptr<function, Hit>) {
     for (var i = 0u; i < BOXES; i += 1u) {
-        let b = scene.boxes[i];
+        let b = boxes[i];
         // The direction is not renormalised, so t means the same distance in both spaces.
         let local = Ray((b.box_from_world * vec4f(r.origin, 1.0)).xyz, (b.box_from_world * vec4f(r.dir, 0.0)).xyz);
         let s = slab_t(local, b.mins, b.maxs);

@@ -7,7 +7,6 @@ fn lighting(r: Ray, h: Hit) -> vec3f {
     if m.unlit != 0u {
         return vec3f(1.0);
     }
-    let light = scene.light;
     var ads = light.global_ambient + light.ambient * m.ambient;
     if light_visible(h) {
         let to_light = normalize(light.position - h.p);

@@ -2,7 +2,7 @@
 
 fn hit_planes(r: Ray, best: ptr<function, Hit>) {
     for (var i = 0u; i < PLANES; i += 1u) {
-        let pl = scene.planes[i];
+        let pl = planes[i];
         let o = (pl.plane_from_world * vec4f(r.origin, 1.0)).xyz;
         let d = (pl.plane_from_world * vec4f(r.dir, 0.0)).xyz;
         // A ray parallel to the plane never crosses it (robustly: nor one so nearly parallel

@@ -4,7 +4,7 @@ fn hit_room(r: Ray, best: ptr<function, Hit>) {
     if !ROOM {
         return;
     }
-    let half = scene.room.half;
+    let half = room.half;
     let s = slab_t(r, vec3f(-half), vec3f(half));
     // From inside, the ray leaves through the far slab; anything else is not a room hit.
     if s.t < 0.0 || !s.inside || s.t >= (*best).t {
@@ -21,5 +21,5 @@ fn hit_room(r: Ray, best: ptr<function, Hit>) {
     let u = select(q.z, q.x, s.axis != 0u);
     let v = select(q.y, q.z, s.axis == 1u);
     let uv = vec2f(select(u, 1.0 - u, face == 1u || face == 4u), select(v, 1.0 - v, face == 3u));
-    *best = Hit(s.t, p, n, uv, scene.room.material, face, OBJECT_ROOM, true);
+    *best = Hit(s.t, p, n, uv, room.material, face, OBJECT_ROOM, true);
 }

@@ -109,3 +109,32 @@ struct Scene {
 }
 
 @group(0) @binding(1) var<uniform> scene: Scene;
+
+// The objects, the room, the light and the frame knobs, copied out of the uniform by
+// `load_scene` at the very start of each invocation, before any branch, and read from these
+// copies from then on. The materials stay in the uniform: each pixel indexes them with its own
+// hit. On lavapipe a uniform read inside a loop or a branch is made lane by lane, once per pixel
+// of a group of 8; read up front it is made once and stays in registers. Stage 10, which traces
+// in a loop, went about a fifth faster (`combined`: 0.79 of the time, one thread, same images).
+var<private> spheres: array<Sphere, MAX_SPHERES>;
+var<private> boxes: array<Cuboid, MAX_BOXES>;
+var<private> planes: array<Plane, MAX_PLANES>;
+var<private> room: Room;
+var<private> light: Light;
+var<private> frame: Frame;
+
+// Only the live objects: the counts are pipeline constants, so these loops unroll.
+fn load_scene() {
+    for (var i = 0u; i < SPHERES; i += 1u) {
+        spheres[i] = scene.spheres[i];
+    }
+    for (var i = 0u; i < BOXES; i += 1u) {
+        boxes[i] = scene.boxes[i];
+    }
+    for (var i = 0u; i < PLANES; i += 1u) {
+        planes[i] = scene.planes[i];
+    }
+    room = scene.room;
+    light = scene.light;
+    frame = scene.frame;
+}

@@ -47,7 +47,7 @@ fn sphere_t(r: Ray, s: Sphere, inside: ptr<function, bool>) -> f32 {
 
 fn hit_spheres(r: Ray, best: ptr<function, Hit>) {
     for (var i = 0u; i < SPHERES; i += 1u) {
-        let s = scene.spheres[i];
+        let s = spheres[i];
         var inside = false;
         let t = sphere_t(r, s, &inside);
         if t < 0.0 || t >= (*best).t {

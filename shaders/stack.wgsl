@@ -39,7 +39,7 @@ fn raytrace(primary: Ray) -> vec3f {
             if m.base != 0.0 {
                 color += w * m.base * albedo(h);
             }
-            if e.depth < scene.frame.max_depth {
+            if e.depth < frame.max_depth {
                 var reflect_weight = w * m.reflect;
                 var refracted: Pending;
                 var has_refracted = false;
@@ -96,5 +96,5 @@ fn raytrace(primary: Ray) -> vec3f {
 
 // A ray whose largest weight is below the threshold cannot change the pixel by much: skip it.
 fn worth_tracing(weight: vec3f) -> bool {
-    return max(max(weight.x, weight.y), weight.z) > scene.frame.threshold;
+    return max(max(weight.x, weight.y), weight.z) > frame.threshold;
 }
