@@ -5,8 +5,9 @@
 //! `shaders/stack.wgsl`); the others stay as they are. A CASE is `stageN`, `stageN:SCENE` or
 //! `stageN:SCENE:DEPTH`. For each case it prints the median, min and max render time of both
 //! (dispatch plus wait, 512 x 512 unless `AB_SIZE` says otherwise, `AB_RUNS` renders each,
-//! default 15), the median of the paired ratios, and whether the two images are equal. For
-//! stable figures run it on one thread: `LP_NUM_THREADS=1 cargo bench --bench ab -- /tmp/v stage7`.
+//! default 15; `AB_METHOD=robust` for the robust methods), the median of the paired ratios, and
+//! whether the two images are equal. For stable figures run it on one thread:
+//! `LP_NUM_THREADS=1 cargo bench --bench ab -- /tmp/v stage7`.
 
 mod common;
 
@@ -14,7 +15,7 @@ use std::time::Instant;
 
 use common::{RAY_STAGES, summarize};
 use raystages::shader::Module;
-use raystages::{Gpu, RenderOptions, Tracer};
+use raystages::{Gpu, Method, RenderOptions, Tracer};
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).filter(|a| !a.starts_with('-')).collect();
@@ -25,6 +26,10 @@ fn main() {
     let env = |name: &str, default: u32| std::env::var(name).ok().and_then(|v| v.parse().ok()).unwrap_or(default);
     let runs = env("AB_RUNS", 15) as usize;
     let size = env("AB_SIZE", 512);
+    let method = match std::env::var("AB_METHOD").as_deref() {
+        Ok("robust") => Method::Robust,
+        _ => Method::Lecture,
+    };
     let gpu = Gpu::headless().unwrap_or_else(|e| panic!("{e}"));
     println!("adapter: {}", gpu.describe());
     for case in cases {
@@ -69,6 +74,7 @@ fn main() {
             width: size,
             height: size,
             max_depth: depth,
+            method,
             ..RenderOptions::default()
         };
         let images: Vec<_> = tracers
@@ -100,7 +106,8 @@ fn main() {
             .collect();
         ratios.sort_by(f64::total_cmp);
         println!(
-            "{case} at {size}x{size}, depth {depth}, {} replaced:",
+            "{case} at {size}x{size}, depth {depth}, {} method, {} replaced:",
+            method.name(),
             if changed.is_empty() {
                 "nothing".to_string()
             } else {

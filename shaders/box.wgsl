@@ -13,20 +13,17 @@ fn slab_t(r: Ray, mins: vec3f, maxs: vec3f) -> SlabHit {
     var t_max: vec3f;
     if ROBUST {
         // No division by zero: a ray parallel to a slab is inside it for every t, or never.
-        for (var i = 0u; i < 3u; i += 1u) {
-            if abs(r.dir[i]) < 1.0e-30 {
-                if r.origin[i] < mins[i] || r.origin[i] > maxs[i] {
-                    return SlabHit(-1.0, 0u, false);
-                }
-                t_min[i] = -T_FAR;
-                t_max[i] = T_FAR;
-            } else {
-                let a = (mins[i] - r.origin[i]) / r.dir[i];
-                let b = (maxs[i] - r.origin[i]) / r.dir[i];
-                t_min[i] = min(a, b);
-                t_max[i] = max(a, b);
-            }
+        // (Written with vector selects, not a loop over the axes, so no component is indexed by
+        // a loop counter.)
+        let parallel = abs(r.dir) < vec3f(1.0e-30);
+        if any(parallel & ((r.origin < mins) | (r.origin > maxs))) {
+            return SlabHit(-1.0, 0u, false);
         }
+        let dir = select(r.dir, vec3f(1.0), parallel);
+        let a = (mins - r.origin) / dir;
+        let b = (maxs - r.origin) / dir;
+        t_min = select(min(a, b), vec3f(-T_FAR), parallel);
+        t_max = select(max(a, b), vec3f(T_FAR), parallel);
     } else {
         // The lecture's form: where the ray crosses each of the six planes. A zero direction
         // component divides by zero here and relies on the result being +-inf, which WGSL does
