@@ -23,8 +23,8 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
     let size = textureDimensions(output);
     // The single sample is traced outside any loop. lavapipe's compiler unrolls a loop only when
     // its body is small; a whole ray tracer is not, and straight-line code inside a loop that
-    // is left as a loop ran 2-3x slower there, even with one pass (stage 7: 47 -> 17 ms, stage
-    // 10 `combined`: 72 -> 38 ms, one thread, 512 x 512; the images are bit-identical).
+    // is left as a loop ran 2-3.5x slower there, even with one pass (stage 7: 50 -> 14 ms, stage
+    // 10 `combined`: 88 -> 46 ms, one thread, 512 x 512; the images are bit-identical).
     var color = vec3f(0.0);
     if SAMPLE_GRID == 1u {
         color = raytrace(primary_ray(id.xy, size, vec2f(0.0)));
@@ -40,7 +40,7 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
     // They still trace (a ray from outside the image, never stored) rather than return early:
     // after an early return every later instruction runs under a per-lane mask, and lavapipe
     // then reads each uniform value lane by lane instead of once (stage 2: 5.1 -> 3.5 ms,
-    // stage 5: 8.7 -> 6.6 ms, one thread, 512 x 512; same images).
+    // stage 5: 9.4 -> 7.2 ms, one thread, 512 x 512; same images).
     if any(id.xy >= size) {
         return;
     }

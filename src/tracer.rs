@@ -219,6 +219,7 @@ impl Tracer {
             min_filter: wgpu::FilterMode::Linear,
             ..Default::default()
         });
+        // By name, so that a changed copy of the stack module (the `ab` bench) counts too.
         let uses_stack = modules.iter().any(|m| m.name == shader::STACK.name);
         Ok(Tracer {
             modules,
