@@ -28,8 +28,13 @@ fn main() {
     let size = env("AB_SIZE", 512);
     let method = match std::env::var("AB_METHOD").as_deref() {
         Ok("robust") => Method::Robust,
-        _ => Method::Lecture,
+        Ok("lecture") | Err(_) => Method::Lecture,
+        Ok(other) => panic!("AB_METHOD={other}: use lecture or robust"),
     };
+    assert!(
+        std::path::Path::new(dir).is_dir(),
+        "{dir} is not a folder of .wgsl files"
+    );
     let gpu = Gpu::headless().unwrap_or_else(|e| panic!("{e}"));
     println!("adapter: {}", gpu.describe());
     for case in cases {
