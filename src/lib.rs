@@ -88,6 +88,19 @@ fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
     let gpu = Gpu::headless()?;
     let mut tracer = Tracer::new(&gpu, stage.modules, scene, &layers)?;
     let options = args.render_options();
+    // The pipeline is made, and lavapipe compiles its shader, at the first dispatch (100-400 ms
+    // here): a 1 x 1 render first keeps that out of the render time printed (dispatch, wait and
+    // readback), and it is printed on its own.
+    let start = Instant::now();
+    tracer.dispatch(
+        &gpu,
+        &RenderOptions {
+            width: 1,
+            height: 1,
+            ..options
+        },
+    )?;
+    let compile_ms = start.elapsed().as_secs_f64() * 1e3;
     let start = Instant::now();
     let rendered = tracer.render(&gpu, &options)?;
     let ms = start.elapsed().as_secs_f64() * 1e3;
@@ -97,7 +110,7 @@ fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
         .unwrap_or_else(|| PathBuf::from(stage.default_output(&args.scene)));
     png::save(&rendered.image, &path)?;
     println!(
-        "{}: wrote {} ({}x{}, {} method, {} ms on {}, {})",
+        "{}: wrote {} ({}x{}, {} method, {} ms on {} after {} ms compiling the shader, {})",
         stage.name,
         path.display(),
         options.width,
@@ -105,6 +118,7 @@ fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
         options.method.name(),
         format_args!("{ms:.1}"),
         gpu.describe(),
+        format_args!("{compile_ms:.0}"),
         rays_line(&rendered.rays)
     );
     Ok(())
