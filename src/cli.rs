@@ -103,6 +103,7 @@ pub fn command(stage: &Stage) -> Command {
                 .help(
                     "Antialiasing: N stratified, seeded rays per pixel, a square from 1 (the lecture's one ray) to 64",
                 )
+                .allow_negative_numbers(true)
                 .value_parser(parse_samples)
                 .default_value("1"),
         )
@@ -111,6 +112,7 @@ pub fn command(stage: &Stage) -> Command {
                 .long("frames")
                 .value_name("N")
                 .help("Close the window after N frames (for tests)")
+                .allow_negative_numbers(true)
                 .value_parser(value_parser!(u64).range(1..=MAX_FRAMES))
                 .hide_short_help(true),
         )
@@ -157,6 +159,7 @@ pub fn command(stage: &Stage) -> Command {
                     .help(format!(
                         "Deepest ray of the tree, 1 (primary rays only) to {MAX_DEPTH} [default: the book's for the scene]"
                     ))
+                    .allow_negative_numbers(true)
                     .value_parser(value_parser!(u32).range(1..=i64::from(MAX_DEPTH))),
             )
             .arg(
@@ -166,6 +169,7 @@ pub fn command(stage: &Stage) -> Command {
                     .help(format!(
                         "Skip secondary rays whose weight in the pixel is at most this, 0 to 1 [default: {DEFAULT_THRESHOLD:.5}]"
                     ))
+                    .allow_negative_numbers(true)
                     .value_parser(parse_threshold),
             );
     }

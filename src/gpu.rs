@@ -65,8 +65,7 @@ impl Gpu {
 
     /// "llvmpipe (LLVM 15.0.6, 256 bits) (Vulkan)".
     pub fn describe(&self) -> String {
-        let info = self.info();
-        format!("{} ({:?})", info.name, info.backend)
+        describe(&self.info())
     }
 
     /// The adapter that the committed snapshots were made on: Mesa's lavapipe through Vulkan.
@@ -101,7 +100,7 @@ impl Gpu {
     /// would name only a line of the joined text) and compiles it.
     pub fn shader(&self, label: &str, composed: &crate::shader::Composed) -> Result<wgpu::ShaderModule> {
         composed.validate()?;
-        self.scoped("the shader did not compile", |d| {
+        self.scoped(&format!("the {label} shader did not compile"), |d| {
             d.create_shader_module(wgpu::ShaderModuleDescriptor {
                 label: Some(label),
                 source: wgpu::ShaderSource::Wgsl(composed.source.as_str().into()),
@@ -118,7 +117,7 @@ impl Gpu {
         entry: &str,
         constants: &[(&str, f64)],
     ) -> Result<wgpu::ComputePipeline> {
-        self.scoped("the compute pipeline could not be made", |d| {
+        self.scoped(&format!("the {label} compute pipeline could not be made"), |d| {
             d.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
                 label: Some(label),
                 layout,
@@ -197,16 +196,15 @@ fn parse_backends(list: &str) -> Result<wgpu::Backends> {
     Ok(backends)
 }
 
+/// An adapter's name and backend, as `Gpu::describe` prints them.
+fn describe(info: &wgpu::AdapterInfo) -> String {
+    format!("{} ({:?})", info.name, info.backend)
+}
+
 async fn choose_adapter(instance: &wgpu::Instance, surface: Option<&wgpu::Surface<'_>>) -> Result<wgpu::Adapter> {
     if let Ok(wanted) = std::env::var("WGPU_ADAPTER_NAME") {
         let adapters = instance.enumerate_adapters(wgpu::Backends::all()).await;
-        let names: Vec<String> = adapters
-            .iter()
-            .map(|a| {
-                let info = a.get_info();
-                format!("{} ({:?})", info.name, info.backend)
-            })
-            .collect();
+        let names: Vec<String> = adapters.iter().map(|a| describe(&a.get_info())).collect();
         return adapters
             .into_iter()
             .filter(|a| surface.is_none_or(|s| a.is_surface_supported(s)))

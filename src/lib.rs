@@ -88,6 +88,8 @@ fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
     let gpu = Gpu::headless()?;
     let mut tracer = Tracer::new(&gpu, stage.modules, scene, &layers)?;
     let options = args.render_options();
+    // A size over the device's limits is refused before anything is compiled.
+    Tracer::check_size(&gpu, options.width, options.height)?;
     // The pipeline is made, and lavapipe compiles its shader, at the first dispatch (100-400 ms
     // here): a 1 x 1 render first keeps that out of the render time printed (dispatch, wait and
     // readback), and it is printed on its own.

@@ -132,3 +132,9 @@ impl Composed {
         Error::runtime(format!("WGSL {kind} error at {at}: {report}"))
     }
 }
+
+/// Whether `modules` walk a ray tree with the stack (stage 10), and so take a depth and a
+/// threshold. By name, so that a changed copy of the module (the `ab` bench) counts too.
+pub fn uses_stack(modules: &[Module]) -> bool {
+    modules.iter().any(|m| m.name == STACK.name)
+}

@@ -51,7 +51,7 @@ impl Stage {
 
     /// Whether the stage walks a ray tree with a stack, and so has a depth and threshold.
     pub fn has_stack(&self) -> bool {
-        self.modules.contains(&crate::shader::STACK)
+        crate::shader::uses_stack(self.modules)
     }
 
     /// The file a render is written to by default: `stage4.png`, or `stage10-mirrors.png` for

@@ -219,8 +219,7 @@ impl Tracer {
             min_filter: wgpu::FilterMode::Linear,
             ..Default::default()
         });
-        // By name, so that a changed copy of the stack module (the `ab` bench) counts too.
-        let uses_stack = modules.iter().any(|m| m.name == shader::STACK.name);
+        let uses_stack = shader::uses_stack(modules);
         Ok(Tracer {
             modules,
             scene,
@@ -569,9 +568,10 @@ fn copy_out(gpu: &Gpu, texture: &wgpu::Texture, buffer: &wgpu::Buffer) -> Result
     Ok(RgbaImage::from_raw(width, height, pixels).expect("the readback holds width x height pixels"))
 }
 
-/// The side of the sample grid for `samples` per pixel (rounded down to a square).
+/// The side of the sample grid for `samples` per pixel (rounded down to a square, at most
+/// `MAX_SAMPLES`).
 pub fn sample_grid(samples: u32) -> u32 {
-    (1..=8).rev().find(|k| k * k <= samples.max(1)).unwrap_or(1)
+    samples.clamp(1, MAX_SAMPLES).isqrt()
 }
 
 /// Rows of a texture-to-buffer copy start at multiples of 256 bytes.

@@ -87,6 +87,22 @@ const CASES: &[Case] = &[
         says: "10000 is not in 1..=64",
     },
     Case {
+        what: "depth negative",
+        bin: "stage10",
+        args: &["--depth", "-1"],
+        env: &[],
+        code: 2,
+        says: "invalid value '-1' for '--depth <N>'",
+    },
+    Case {
+        what: "threshold negative",
+        bin: "stage10",
+        args: &["--threshold", "-0.5"],
+        env: &[],
+        code: 2,
+        says: "-0.5 is outside 0 to 1",
+    },
+    Case {
         what: "threshold above 1",
         bin: "stage10",
         args: &["--threshold", "2"],
@@ -313,7 +329,7 @@ fn help_explains_the_knobs() {
     ] {
         assert!(help.contains(words), "--help lacks {words}:\n{help}");
     }
-    let stage2 =
+    let stage4 =
         String::from_utf8_lossy(&Command::new(bin("stage4")).arg("--help").output().expect("runs").stdout).into_owned();
-    assert!(!stage2.contains("--depth"), "stage 4 has no ray stack, so no --depth");
+    assert!(!stage4.contains("--depth"), "stage 4 has no ray stack, so no --depth");
 }
