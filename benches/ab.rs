@@ -1,28 +1,93 @@
-//! `cargo bench --bench ab -- DIR CASE...`: a shader change timed side by side with the shipped
-//! shaders, in one process, renders alternating, so that the machine's drift hits both alike.
+//! `cargo bench --bench ab -- BEFORE AFTER CASE...`: two versions of the shaders timed side by
+//! side in one process, renders alternating (and which goes first alternating too), so that the
+//! machine's drift hits both alike. It also says whether the two images are equal.
 //!
-//! Every `DIR/NAME.wgsl` replaces the module `NAME` (e.g. `DIR/stack.wgsl` replaces
-//! `shaders/stack.wgsl`); the others stay as they are. A CASE is `stageN`, `stageN:SCENE` or
-//! `stageN:SCENE:DEPTH`. For each case it prints the median, min and max render time of both
-//! (dispatch plus wait, 512 x 512 unless `AB_SIZE` says otherwise, `AB_RUNS` renders each,
-//! default 15; `AB_METHOD=robust` for the robust methods), the median of the paired ratios, and
-//! whether the two images are equal. For stable figures run it on one thread:
-//! `LP_NUM_THREADS=1 cargo bench --bench ab -- /tmp/v stage7`.
+//! BEFORE and AFTER are each one of:
+//! - `shipped`: the shaders built into this binary;
+//! - a folder: every `DIR/NAME.wgsl` replaces the module `NAME` (e.g. `DIR/stack.wgsl` replaces
+//!   `shaders/stack.wgsl`), the others are shipped ones;
+//! - a git revision: every module as `git show REV:shaders/NAME.wgsl` has it. `C^ C` measures
+//!   exactly what commit C changed in the shaders.
+//!
+//! A CASE is `stageN`, `stageN:SCENE` or `stageN:SCENE:DEPTH`. For each case it prints the
+//! median, min and max render time of both (dispatch plus wait, 512 x 512 unless `AB_SIZE` says
+//! otherwise, `AB_RUNS` renders each, default 15; `AB_METHOD=robust` for the robust methods) and
+//! the median of the paired ratios after / before. For stable figures run it on one thread:
+//! `LP_NUM_THREADS=1 cargo bench --bench ab -- d6ef0a4^ d6ef0a4 stage7`.
 
 mod common;
 
 use std::time::Instant;
 
-use common::{RAY_STAGES, summarize};
+use common::{RAY_STAGES, median_of_sorted, summarize};
 use raystages::shader::Module;
 use raystages::{Gpu, Method, RenderOptions, Tracer};
 
+/// Where a version of the shaders comes from.
+enum Source {
+    Shipped,
+    Folder(String),
+    Revision(String),
+}
+
+impl Source {
+    fn parse(arg: &str) -> Source {
+        if arg == "shipped" {
+            Source::Shipped
+        } else if std::path::Path::new(arg).is_dir() {
+            Source::Folder(arg.to_string())
+        } else {
+            Source::Revision(arg.to_string())
+        }
+    }
+
+    /// `modules` as this version has them.
+    fn modules(&self, modules: &'static [Module]) -> &'static [Module] {
+        let replaced: Vec<Module> = modules
+            .iter()
+            .map(|m| {
+                let source = match self {
+                    Source::Shipped => return *m,
+                    Source::Folder(dir) => match std::fs::read_to_string(format!("{dir}/{}.wgsl", m.name)) {
+                        Ok(source) => source,
+                        Err(_) => return *m,
+                    },
+                    Source::Revision(rev) => git_show(rev, m.name),
+                };
+                // Leaked: a module's source is `&'static`, and this process is short.
+                Module {
+                    name: m.name,
+                    source: Box::leak(source.into_boxed_str()),
+                }
+            })
+            .collect();
+        Box::leak(replaced.into_boxed_slice())
+    }
+}
+
+fn git_show(rev: &str, module: &str) -> String {
+    let object = format!("{rev}:shaders/{module}.wgsl");
+    let out = std::process::Command::new("git")
+        .args(["show", &object])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap_or_else(|e| panic!("git show {object}: {e}"));
+    assert!(
+        out.status.success(),
+        "{rev} is neither `shipped`, a folder nor a revision with {object}: {}",
+        String::from_utf8_lossy(&out.stderr).trim()
+    );
+    String::from_utf8(out.stdout).expect("WGSL is UTF-8")
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).filter(|a| !a.starts_with('-')).collect();
-    let Some((dir, cases)) = args.split_first() else {
-        println!("usage: cargo bench --bench ab -- DIR stageN[:SCENE[:DEPTH]]...");
+    let [before, after, cases @ ..] = args.as_slice() else {
+        println!("usage: cargo bench --bench ab -- BEFORE AFTER stageN[:SCENE[:DEPTH]]...");
+        println!("BEFORE and AFTER: `shipped`, a folder of NAME.wgsl files, or a git revision");
         return;
     };
+    let sources = [Source::parse(before), Source::parse(after)];
     let env = |name: &str, default: u32| std::env::var(name).ok().and_then(|v| v.parse().ok()).unwrap_or(default);
     let runs = env("AB_RUNS", 15) as usize;
     let size = env("AB_SIZE", 512);
@@ -31,10 +96,6 @@ fn main() {
         Ok("lecture") | Err(_) => Method::Lecture,
         Ok(other) => panic!("AB_METHOD={other}: use lecture or robust"),
     };
-    assert!(
-        std::path::Path::new(dir).is_dir(),
-        "{dir} is not a folder of .wgsl files"
-    );
     let gpu = Gpu::headless().unwrap_or_else(|e| panic!("{e}"));
     println!("adapter: {}", gpu.describe());
     for case in cases {
@@ -51,30 +112,16 @@ fn main() {
         }
         .unwrap_or_else(|| panic!("{case}: no such scene"));
         let depth = parts.next().map_or(choice.depth, |d| d.parse().expect("a depth"));
-        let replaced: Vec<Module> = stage
-            .modules
+        let modules = sources.each_ref().map(|s| s.modules(stage.modules));
+        let changed: Vec<&str> = modules[0]
             .iter()
-            .map(|m| match std::fs::read_to_string(format!("{dir}/{}.wgsl", m.name)) {
-                // Leaked: a module's source is `&'static`, and this process is short.
-                Ok(source) => Module {
-                    name: m.name,
-                    source: Box::leak(source.into_boxed_str()),
-                },
-                Err(_) => *m,
-            })
-            .collect();
-        let changed: Vec<&str> = replaced
-            .iter()
-            .zip(stage.modules)
+            .zip(modules[1])
             .filter(|(a, b)| a.source != b.source)
             .map(|(a, _)| a.name)
             .collect();
         let (scene, layers) = choice.load(None).unwrap_or_else(|e| panic!("{e}"));
-        let modules: [&'static [Module]; 2] = [stage.modules, Box::leak(replaced.into_boxed_slice())];
-        let mut tracers: Vec<Tracer> = modules
-            .iter()
-            .map(|m| Tracer::new(&gpu, m, scene.clone(), &layers).unwrap_or_else(|e| panic!("{e}")))
-            .collect();
+        let mut tracers =
+            modules.map(|m| Tracer::new(&gpu, m, scene.clone(), &layers).unwrap_or_else(|e| panic!("{e}")));
         let options = RenderOptions {
             width: size,
             height: size,
@@ -90,17 +137,18 @@ fn main() {
             count_rays: false,
             ..options
         };
-        let mut times = [Vec::new(), Vec::new()];
         for _ in 0..2 {
             for t in &mut tracers {
                 t.dispatch(&gpu, &timed).unwrap_or_else(|e| panic!("{e}"));
             }
         }
-        for _ in 0..runs {
-            for (t, samples) in tracers.iter_mut().zip(&mut times) {
+        let mut times = [Vec::new(), Vec::new()];
+        for run in 0..runs {
+            // Before first on even runs, after first on odd ones.
+            for k in [run % 2, 1 - run % 2] {
                 let start = Instant::now();
-                t.dispatch(&gpu, &timed).unwrap_or_else(|e| panic!("{e}"));
-                samples.push(start.elapsed());
+                tracers[k].dispatch(&gpu, &timed).unwrap_or_else(|e| panic!("{e}"));
+                times[k].push(start.elapsed());
             }
         }
         let [a, b] = [summarize(&times[0]), summarize(&times[1])];
@@ -111,25 +159,25 @@ fn main() {
             .collect();
         ratios.sort_by(f64::total_cmp);
         println!(
-            "{case} at {size}x{size}, depth {depth}, {} method, {} replaced:",
+            "{case} at {size}x{size}, depth {depth}, {} method; modules that differ: {}",
             method.name(),
             if changed.is_empty() {
-                "nothing".to_string()
+                "none".to_string()
             } else {
                 changed.join(", ")
             }
         );
         println!(
-            "  shipped  median {:8.2} ms (min {:.2}, max {:.2})",
+            "  before  median {:8.2} ms (min {:.2}, max {:.2})",
             a.median, a.min, a.max
         );
         println!(
-            "  changed  median {:8.2} ms (min {:.2}, max {:.2})",
+            "  after   median {:8.2} ms (min {:.2}, max {:.2})",
             b.median, b.min, b.max
         );
         println!(
-            "  changed / shipped, median of {runs} pairs: {:.3}; images {}",
-            ratios[ratios.len() / 2],
+            "  after / before, median of {runs} pairs: {:.3}; images {}",
+            median_of_sorted(&ratios),
             if images[0] == images[1] { "equal" } else { "differ" }
         );
     }

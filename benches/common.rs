@@ -56,16 +56,20 @@ pub struct Summary {
 pub fn summarize(samples: &[Duration]) -> Summary {
     let mut ms: Vec<f64> = samples.iter().map(|d| d.as_secs_f64() * 1e3).collect();
     ms.sort_by(f64::total_cmp);
-    let n = ms.len();
-    let median = if n % 2 == 1 {
-        ms[n / 2]
-    } else {
-        0.5 * (ms[n / 2 - 1] + ms[n / 2])
-    };
     Summary {
-        median,
+        median: median_of_sorted(&ms),
         min: ms[0],
-        max: ms[n - 1],
+        max: ms[ms.len() - 1],
+    }
+}
+
+/// The median of sorted values: the middle one, or the mean of the middle two.
+pub fn median_of_sorted(sorted: &[f64]) -> f64 {
+    let n = sorted.len();
+    if n % 2 == 1 {
+        sorted[n / 2]
+    } else {
+        0.5 * (sorted[n / 2 - 1] + sorted[n / 2])
     }
 }
 

@@ -23,8 +23,9 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
     let size = textureDimensions(output);
     // The single sample is traced outside any loop. lavapipe's compiler unrolls a loop only when
     // its body is small; a whole ray tracer is not, and straight-line code inside a loop that
-    // is left as a loop ran 2-3.5x slower there, even with one pass (stage 7: 50 -> 14 ms, stage
-    // 10 `combined`: 88 -> 46 ms, one thread, 512 x 512; the images are bit-identical).
+    // is left as a loop ran 2-3x slower there, even with one pass. Stage 7 takes 0.37 of the
+    // time it did, stage 10 `combined` 0.53, with the same images (one thread, 512 x 512:
+    // `cargo bench --bench ab -- d6ef0a4^ d6ef0a4 stage7 stage10:combined`).
     var color = vec3f(0.0);
     if SAMPLE_GRID == 1u {
         color = raytrace(primary_ray(id.xy, size, vec2f(0.0)));
@@ -39,8 +40,9 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
     // The grid is rounded up to whole workgroups; the invocations past the edge draw nothing.
     // They still trace (a ray from outside the image, never stored) rather than return early:
     // after an early return every later instruction runs under a per-lane mask, and lavapipe
-    // then reads each uniform value lane by lane instead of once (stage 2: 5.1 -> 3.5 ms,
-    // stage 5: 9.4 -> 7.2 ms, one thread, 512 x 512; same images).
+    // then reads each uniform value lane by lane instead of once. Stage 2 takes 0.67 of the
+    // time, stage 5 0.74, with the same images (`cargo bench --bench ab -- 072d3e0^ 072d3e0
+    // stage2 stage5`, one thread).
     if any(id.xy >= size) {
         return;
     }
@@ -52,10 +54,8 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
 }
 
 // Where in the pixel sample (sx, sy) of the grid falls: a seeded random point in its stratum.
+// (With one sample, `main` takes the pixel's corner instead, as the lecture does.)
 fn sample_offset(pixel: vec2u, sx: u32, sy: u32) -> vec2f {
-    if SAMPLE_GRID == 1u {
-        return vec2f(0.0);
-    }
     let h = hash(hash(hash(pixel.x ^ frame.seed) ^ pixel.y) ^ (sy * SAMPLE_GRID + sx));
     let jitter = vec2f(f32(h & 0xffffu), f32(h >> 16u)) / 65536.0;
     return (vec2f(f32(sx), f32(sy)) + jitter) / f32(SAMPLE_GRID);

@@ -115,7 +115,8 @@ struct Scene {
 // copies from then on. The materials stay in the uniform: each pixel indexes them with its own
 // hit. On lavapipe a uniform read inside a loop or a branch is made lane by lane, once per pixel
 // of a group of 8; read up front it is made once and stays in registers. Stage 10, which traces
-// in a loop, went about a fifth faster (`combined`: 0.79 of the time, one thread, same images).
+// in a loop, takes 0.73-0.81 of the time, with the same images (one thread:
+// `cargo bench --bench ab -- 4aa6fb5^ 4aa6fb5 stage10:combined stage10:cubes`).
 var<private> spheres: array<Sphere, MAX_SPHERES>;
 var<private> boxes: array<Cuboid, MAX_BOXES>;
 var<private> planes: array<Plane, MAX_PLANES>;

@@ -80,8 +80,9 @@ fn raytrace(primary: Ray) -> vec3f {
             top -= 1u;
             // e = stack[top]. An array indexed by a per-pixel value lives in memory on a SIMD
             // CPU driver, and each access is a gather or scatter lane by lane; with constant
-            // indices the array stays in registers. Stage 10 `combined` went from 104 to 78 ms
-            // and `spheres` from 95 to 68 ms (one thread, 512 x 512), with the same images.
+            // indices the array stays in registers: `combined` takes 0.77 of the time and
+            // `spheres` 0.69, with the same images (one thread, 512 x 512: `cargo bench --bench
+            // ab -- 86a5acf^ 86a5acf stage10:combined stage10:spheres`).
             for (var i = 0u; i < STACK_SIZE; i += 1u) {
                 if i == top {
                     e = stack[i];
