@@ -63,16 +63,8 @@ pub fn probe(
     let mut list: Vec<Module> = modules.iter().copied().filter(|m| *m != shader::MAIN).collect();
     list.push(shader::PROBE);
     let composed = crate::tracer::compose(&list, 1);
-    let uniform = scene.uniform(Frame {
-        max_depth: 1,
-        threshold: 0.0,
-        seed: 0,
-        _pad: 0,
-    });
-    let mut constants = vec![
-        ("ROBUST", f64::from(u8::from(method == Method::Robust))),
-        ("PROBE_KIND", f64::from(kind as u32)),
-    ];
+    let uniform = scene.uniform(Frame::new(1, 0.0, 0));
+    let mut constants = vec![method.constant(), ("PROBE_KIND", f64::from(kind as u32))];
     constants.extend(scene.constants());
     let device = &gpu.device;
     let scene_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -80,7 +72,7 @@ pub fn probe(
         contents: bytemuck::bytes_of(&uniform),
         usage: wgpu::BufferUsages::UNIFORM,
     });
-    let groups = rays.len().div_ceil(64) as u32;
+    let groups = rays.len().div_ceil(PROBE_WORKGROUP) as u32;
     if groups > gpu.device.limits().max_compute_workgroups_per_dimension {
         return Err(Error::usage(format!(
             "{} probe rays are more than one dispatch takes",
@@ -92,7 +84,7 @@ pub fn probe(
         &composed,
         &constants,
         bytemuck::cast_slice(rays),
-        rays.len() * 32,
+        rays.len() * std::mem::size_of::<ProbeHit>(),
         groups,
         Some(&scene_buffer),
     )?;
@@ -117,11 +109,22 @@ pub struct FloatBehaviour {
     pub tiny_compares: bool,
 }
 
+/// `@workgroup_size` of `probe_main` in probe.wgsl.
+const PROBE_WORKGROUP: usize = 64;
+
 pub fn float_behaviour(gpu: &Gpu) -> Result<FloatBehaviour> {
     let source = shader::compose("", &[shader::PROBE_FLOAT]);
     let inputs = [0.0f32, 1.0];
-    let r: Vec<u32> =
-        bytemuck::pod_collect_to_vec(&run(gpu, &source, &[], bytemuck::cast_slice(&inputs), 12 * 4, 1, None)?);
+    // probe_float.wgsl writes 12 words.
+    let r: Vec<u32> = bytemuck::pod_collect_to_vec(&run(
+        gpu,
+        &source,
+        &[],
+        bytemuck::cast_slice(&inputs),
+        12 * std::mem::size_of::<u32>(),
+        1,
+        None,
+    )?);
     let f = |i: usize| f32::from_bits(r[i]);
     Ok(FloatBehaviour {
         one_over_zero_is_inf: f(0) == f32::INFINITY,
@@ -216,7 +219,7 @@ pub struct SweepPoint {
 }
 
 /// A sphere of radius 1 at each distance from the ray origins, against `rays` seeded rays aimed
-/// at a disc 1.2 radii wide around its centre (rays within 0.1% of the silhouette are left out
+/// at a disc of 1.2 radii around its centre (rays within 0.1% of the silhouette are left out
 /// as ambiguous). The truth is exact, in f64, for the very f32 ray the GPU traces.
 pub fn far_sphere_sweep(
     gpu: &Gpu,

@@ -6,7 +6,9 @@
 //! `T_FAR` "no hit", the shadow and secondary-ray offsets, the room's face numbering, the stack
 //! walk with its weights, threshold, depth and size bound, and the seeded antialiasing samples.
 //! Which WGSL a stage composes comes from its module list ([`Features::from_modules`]); both of
-//! the shaders' methods are here ([`Method`], the shaders' `ROBUST`).
+//! the shaders' methods are here ([`Method`], the shaders' `ROBUST`). One step differs by design:
+//! the robust ray offset in f64 is a relative 1e-9 step, not the shader's 256 ulps of f32 (the
+//! f32 port takes the shader's).
 //!
 //! It is generic over the float type ([`Real`]): in `f64` it is the oracle that the GPU's `f32`
 //! renders are measured against; in `f32` it is the same arithmetic as the shaders, a CPU path
@@ -15,7 +17,6 @@
 use std::fmt::Debug;
 use std::ops::{Add, Div, Mul, Neg, Rem, Sub};
 
-use bytemuck::Zeroable;
 use image::RgbaImage;
 use rayon::prelude::*;
 
@@ -395,6 +396,9 @@ pub struct Options {
     /// Antialiasing samples per pixel, rounded down to a square grid as the GPU's
     /// `SAMPLE_GRID` is; 1 is the lecture's single ray at the pixel's corner.
     pub samples: u32,
+    /// Waiting rays the stack holds: None for the GPU's (D − 1)(B − 1) (`Scene::stack_size`),
+    /// or a count of one's own, to show that the GPU's bound drops no ray.
+    pub stack_entries: Option<usize>,
 }
 
 impl From<&RenderOptions> for Options {
@@ -407,6 +411,7 @@ impl From<&RenderOptions> for Options {
             threshold: f64::from(o.threshold),
             method: o.method,
             samples: o.samples,
+            stack_entries: None,
         }
     }
 }
@@ -483,6 +488,7 @@ pub fn closest_hit<T: Real>(
         threshold: 0.0,
         method,
         samples: 1,
+        stack_entries: None,
     };
     let world = World::<T>::new(features, scene, &[], &options);
     let h = world.closest_hit(&Ray {
@@ -629,12 +635,7 @@ impl<'a, T: Real> World<'a, T> {
     fn new(features: Features, scene: &Scene, layers: &'a [RgbaImage], options: &Options) -> World<'a, T> {
         scene.check().unwrap_or_else(|e| panic!("{e}"));
         // Built from the uniform, so that the reference sees what the shader sees.
-        let u = scene.uniform(Frame {
-            max_depth: options.max_depth,
-            threshold: options.threshold as f32,
-            seed: SEED,
-            ..Frame::zeroed()
-        });
+        let u = scene.uniform(Frame::new(options.max_depth, options.threshold as f32, SEED));
         let [spheres, boxes, planes, room] = scene.constants().map(|(_, n)| n as usize);
         let l = u.light;
         World {
@@ -683,10 +684,10 @@ impl<'a, T: Real> World<'a, T> {
             white: RgbaImage::from_pixel(1, 1, image::Rgba([255; 4])),
             max_depth: options.max_depth,
             threshold: T::of(options.threshold),
-            stack_size: if features.walk == Walk::Stack {
-                scene.stack_size(options.max_depth).max(1) as usize
-            } else {
-                1
+            stack_size: match options.stack_entries {
+                Some(entries) => entries,
+                None if features.walk == Walk::Stack => scene.stack_size(options.max_depth).max(1) as usize,
+                None => 1,
             },
             grid: sample_grid(options.samples),
             seed: u.frame.seed,
@@ -858,6 +859,8 @@ impl<'a, T: Real> World<'a, T> {
                 (t_mins.min(t_maxs), t_mins.max(t_maxs))
             }
             Method::Robust => {
+                // Axis by axis; box.wgsl does the same with vector selects (a loop over the axes
+                // is slow there), with the same values.
                 let mut lo = [c::<T>(0.0); 3];
                 let mut hi = [c::<T>(0.0); 3];
                 for axis in 0..3 {
@@ -1132,13 +1135,7 @@ impl<'a, T: Real> World<'a, T> {
             origin: self.offset_origin(h.p, h.n, 0.001),
             dir,
         };
-        let seen = self.trace(&mirror_ray, tally);
-        let color = if seen.object >= 0 {
-            self.shade(&mirror_ray, &seen)
-        } else {
-            V3::splat(c(0.0))
-        };
-        self.lighting(&r, &h) * color
+        self.lighting(&r, &h) * self.raytrace_trace(mirror_ray, tally)
     }
 
     fn raytrace_refract(&self, r: Ray<T>, tally: &mut Tally<T>) -> V3<T> {
@@ -1165,13 +1162,9 @@ impl<'a, T: Real> World<'a, T> {
             origin: self.offset_origin(exit.p, -exit.n, 0.001),
             dir,
         };
-        let seen = self.trace(&out_ray, tally);
-        let color = if seen.object >= 0 {
-            self.shade(&out_ray, &seen)
-        } else {
-            V3::splat(c(0.0))
-        };
-        // m.refract x lighting x m.refract x lighting x color, in the shader's order.
+        let color = self.raytrace_trace(out_ray, tally);
+        // The shader's m.refract x lighting x m.refract x lighting x color, grouped the same way
+        // (a scalar times a vector is the same either way round).
         self.lighting(&r, &h) * m.refract * m.refract * self.lighting(&in_ray, &exit) * color
     }
 

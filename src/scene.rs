@@ -187,6 +187,17 @@ pub struct Frame {
     pub _pad: u32,
 }
 
+impl Frame {
+    pub fn new(max_depth: u32, threshold: f32, seed: u32) -> Frame {
+        Frame {
+            max_depth,
+            threshold,
+            seed,
+            _pad: 0,
+        }
+    }
+}
+
 /// The uniform buffer's contents: `Scene` in `scene.wgsl`.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
@@ -378,6 +389,10 @@ impl Scene {
             if m as usize >= self.materials.len() {
                 return Err(format!("an object uses material {m}, which the scene does not define"));
             }
+        }
+        // texture.wgsl samples for any pattern but 0 and 2; the reference knows only these four.
+        if let Some(m) = self.materials.iter().find(|m| m.pattern > PATTERN_ROOM_FACES) {
+            return Err(format!("a material has pattern {}, which no shader knows", m.pattern));
         }
         Ok(())
     }

@@ -31,6 +31,11 @@ pub enum Method {
 }
 
 impl Method {
+    /// The shaders' `ROBUST` pipeline constant for this method.
+    pub fn constant(self) -> (&'static str, f64) {
+        ("ROBUST", f64::from(u8::from(self == Method::Robust)))
+    }
+
     pub fn name(self) -> &'static str {
         match self {
             Method::Lecture => "lecture",
@@ -306,11 +311,10 @@ impl Tracer {
             }
             let module = &self.shaders[&key.stack_size];
             let [x, y] = key.workgroup;
-            let robust = f64::from(u8::from(key.method == Method::Robust));
             let mut constants = vec![
                 ("WORKGROUP_X", f64::from(x)),
                 ("WORKGROUP_Y", f64::from(y)),
-                ("ROBUST", robust),
+                key.method.constant(),
                 ("COUNT_RAYS", f64::from(u8::from(key.count_rays))),
                 ("SAMPLE_GRID", f64::from(key.sample_grid)),
             ];
@@ -413,12 +417,7 @@ impl Tracer {
     /// Records the pink clear and the ray-tracing dispatch into `encoder`.
     pub fn encode(&mut self, gpu: &Gpu, encoder: &mut wgpu::CommandEncoder, options: &RenderOptions) -> Result<()> {
         self.ensure_target(gpu, options.width, options.height)?;
-        let frame = Frame {
-            max_depth: options.max_depth,
-            threshold: options.threshold,
-            seed: SEED,
-            _pad: 0,
-        };
+        let frame = Frame::new(options.max_depth, options.threshold, SEED);
         gpu.queue
             .write_buffer(&self.uniform, 0, bytemuck::bytes_of(&self.scene.uniform(frame)));
         let [wx, wy] = options.workgroup;
