@@ -198,7 +198,7 @@ fn sphere_hits_are_exact() {
 #[test]
 fn box_hits_are_exact() {
     let mut rng = SplitMix(raystages::rng::SplitMix64(0x5eed_0002));
-    let (mut hits, mut agreed) = (0, 0);
+    let mut hits = 0;
     for i in 0..3000 {
         let half = rng.vec3(0.1, 3.0);
         let mut scene = Scene::lecture();
@@ -262,9 +262,8 @@ fn box_hits_are_exact() {
         );
         let lecture = reference::closest_hit::<f64>(world(), &scene, origin, dir, Method::Lecture);
         assert_eq!(lecture, Some((t, n, object)), "ray {i}: the lecture's slabs differ");
-        agreed += 1;
     }
-    assert!(hits > 1500 && agreed == hits, "too few hits to judge: {hits}");
+    assert!(hits > 1500, "too few hits to judge: {hits}");
 }
 
 /// The robust f32 offset keeps f32 rays off their own surface too (no hit back within 1e-3,
@@ -421,6 +420,7 @@ fn the_gpu_matches_the_f64_reference() {
         let features = Features::from_modules(stage.modules);
         for choice in stage.scenes {
             let (scene, layers) = choice.load(None).unwrap_or_else(|e| panic!("{e}"));
+            let mut tracer = common::tracer(stage, choice.name);
             for (method, samples) in [(Method::Lecture, 1), (Method::Robust, 1), (Method::Lecture, 4)] {
                 let options = RenderOptions {
                     width: 128,
@@ -430,13 +430,7 @@ fn the_gpu_matches_the_f64_reference() {
                     samples,
                     ..RenderOptions::default()
                 };
-                let gpu = if (method, samples) == (Method::Lecture, 1) {
-                    common::render(stage, choice.name, 128, 128)
-                } else {
-                    common::tracer(stage, choice.name)
-                        .render(common::gpu(), &options)
-                        .unwrap_or_else(|e| panic!("{e}"))
-                };
+                let gpu = tracer.render(common::gpu(), &options).unwrap_or_else(|e| panic!("{e}"));
                 let cpu = reference::render::<f64>(features, &scene, &layers, &Options::from(&options));
                 let d = compare(&cpu.image, &gpu.image);
                 let total: u64 = cpu.hits.iter().map(|h| u64::from(h.rays)).sum();
@@ -456,6 +450,10 @@ fn the_gpu_matches_the_f64_reference() {
                     gpu.rays.mean()
                 );
                 if exact {
+                    // Measured equal to the level on lavapipe (see flip_bound).
+                    if matches!(stage.name, "stage2" | "stage3" | "stage4" | "stage5") {
+                        assert_eq!(d.max_channel, 0, "{name}: stages 2-5 match the f64 reference exactly");
+                    }
                     let most = cpu.hits.iter().map(|h| h.rays).max().unwrap_or(0);
                     assert_eq!(
                         (total, most),
@@ -470,8 +468,9 @@ fn the_gpu_matches_the_f64_reference() {
 
 /// Stage 4 in f32 and in f64: the same object in every pixel, the same rays, t and the normal
 /// close, and the colours at most one level apart in at most a few pixels. At 256 x 256 they
-/// differed in one pixel by one level; t by 2e-5 relative and the normal by 6e-5 at most, both
-/// at the sphere's silhouette, where the lecture's quadratic loses half its digits.
+/// differed in one pixel by one level (FLIP mean 2.8e-6); t by 2.1e-5 relative and the normal by
+/// 6.3e-5 at most, both at the sphere's silhouette, where the lecture's quadratic loses half its
+/// digits. The bounds are about twice those: both sides run on the CPU, deterministically.
 #[test]
 fn f32_and_f64_agree() {
     let stage = &stages::stage4::STAGE;
@@ -480,9 +479,9 @@ fn f32_and_f64_agree() {
     for (i, (a, b)) in single.hits.iter().zip(&double.hits).enumerate() {
         assert_eq!((a.object, a.rays), (b.object, b.rays), "pixel {i}");
         if b.object >= 0 {
-            assert!((a.t - b.t).abs() <= 1e-4 * b.t, "pixel {i}: t {} against {}", a.t, b.t);
+            assert!((a.t - b.t).abs() <= 5e-5 * b.t, "pixel {i}: t {} against {}", a.t, b.t);
             assert!(
-                length(sub(a.normal, b.normal)) <= 1e-3,
+                length(sub(a.normal, b.normal)) <= 1.5e-4,
                 "pixel {i}: {:?} against {:?}",
                 a.normal,
                 b.normal
@@ -491,10 +490,10 @@ fn f32_and_f64_agree() {
     }
     let d = compare(&double.image, &single.image);
     assert!(
-        d.max_channel <= 1 && d.pixels_differing <= 16,
+        d.max_channel <= 1 && d.pixels_differing <= 2,
         "{} pixels differ, by up to {}",
         d.pixels_differing,
         d.max_channel
     );
-    assert!(d.flip_mean <= 1e-4, "FLIP mean {}", d.flip_mean);
+    assert!(d.flip_mean <= 1e-5, "FLIP mean {}", d.flip_mean);
 }

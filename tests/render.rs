@@ -49,25 +49,21 @@ fn a_single_pixel_renders() {
 /// mirrors is all mirrors and cyan walls: a black pixel there means a lost ray.
 #[test]
 fn mirrors_are_not_black() {
-    let image = render(&stages::stage10::STAGE, "mirrors", 256, 256).image;
-    let black = image.pixels().filter(|p| p[0] < 8 && p[1] < 8 && p[2] < 8).count();
+    let mut t = tracer(&stages::stage10::STAGE, "mirrors");
+    let mut image = |size, max_depth| {
+        let options = RenderOptions {
+            width: size,
+            height: size,
+            max_depth,
+            ..RenderOptions::default()
+        };
+        t.render(gpu(), &options).expect("renders").image
+    };
+    let black = common::black_pixels(&image(256, 14));
     assert_eq!(black, 0, "{black} black pixels in the hall of mirrors");
     // And the mirrors show more than their own colour: the small front mirror fills about a
     // third of the view, and at depth 14 its pixels differ from depth 1's flat base term.
-    let deep = render(&stages::stage10::STAGE, "mirrors", 64, 64).image;
-    let mut shallow_tracer = tracer(&stages::stage10::STAGE, "mirrors");
-    let shallow = shallow_tracer
-        .render(
-            gpu(),
-            &RenderOptions {
-                width: 64,
-                height: 64,
-                max_depth: 1,
-                ..RenderOptions::default()
-            },
-        )
-        .expect("renders")
-        .image;
+    let (deep, shallow) = (image(64, 14), image(64, 1));
     let changed = deep.pixels().zip(shallow.pixels()).filter(|(a, b)| a != b).count();
     assert!(
         changed > 64 * 64 / 4,

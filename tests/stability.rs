@@ -262,29 +262,38 @@ fn grazing_rays() {
     for method in [Method::Lecture, Method::Robust] {
         let hits = run(modules, &scene, method, ProbeKind::Hit, &rays);
         let nan = hits.iter().filter(|h| h.object >= 0 && !finite(h)).count();
-        let holes = rays[..2000]
-            .iter()
-            .zip(&hits)
-            .filter(|(r, h)| {
-                let truth = reference::closest_hit::<f64>(
-                    features,
-                    &scene,
-                    r.origin.map(f64::from)[..3].try_into().unwrap(),
-                    r.dir.map(f64::from)[..3].try_into().unwrap(),
-                    reference::Method::Robust,
-                );
-                truth.is_some() && h.object < 0
-            })
-            .count();
+        // A hole: the f64 reference hits, the GPU misses.
+        let holes = |range: std::ops::Range<usize>| {
+            rays[range.clone()]
+                .iter()
+                .zip(&hits[range])
+                .filter(|(r, h)| {
+                    let truth = reference::closest_hit::<f64>(
+                        features,
+                        &scene,
+                        r.origin.map(f64::from)[..3].try_into().unwrap(),
+                        r.dir.map(f64::from)[..3].try_into().unwrap(),
+                        reference::Method::Robust,
+                    );
+                    truth.is_some() && h.object < 0
+                })
+                .count()
+        };
+        let (silhouette, edges) = (holes(0..2000), holes(2000..4000));
         let edge_hits = hits[2000..].iter().filter(|h| h.object >= 0).count();
         println!(
-            "{:8}: NaN {nan}, silhouette holes {holes} of 2000, edge rays that hit {edge_hits} of 2000",
+            "{:8}: NaN {nan}, silhouette holes {silhouette} of 2000, edge holes {edges} of 2000 ({edge_hits} edge rays hit)",
             method.name()
         );
         assert_eq!(nan, 0, "{}: no NaN at grazing hits", method.name());
+        // Silhouette holes measured 0 on lavapipe, which is deterministic; 1% elsewhere. The edge
+        // rays are aimed exactly at an edge, where entering and leaving coincide: hit or miss is
+        // decided by the last bit in f32 as in f64 (both methods miss the same 207 of 2000 that
+        // f64 hits), so only NaN is checked there.
+        let allowed = if gpu().is_reference() { 0 } else { 2000 / 100 };
         assert!(
-            holes <= 2000 / 100,
-            "{}: at most 1% holes at the silhouette, got {holes}",
+            silhouette <= allowed,
+            "{}: at most {allowed} holes at the silhouette, got {silhouette}",
             method.name()
         );
     }
@@ -382,7 +391,7 @@ fn refraction_cases() {
                 },
             )
             .expect("renders");
-        let black = r.image.pixels().filter(|p| p[0] < 4 && p[1] < 4 && p[2] < 4).count();
+        let black = common::black_pixels(&r.image);
         println!(
             "{:8} TIR cube: {:.2} rays per pixel (max {}), {black} black pixels",
             method.name(),
@@ -399,9 +408,11 @@ fn refraction_cases() {
     }
 }
 
-/// Stack exhaustion: the facing mirrors of Program 16.13 at depths 1 to 64. The stack never
-/// overflows (the ray count stays within the depth), the energy stays bounded (the image
-/// converges as the depth grows), and no pixel is NaN-black or pink.
+/// Depth exhaustion: the facing mirrors of Program 16.13 at depths 1 to 64. Every hit sends one
+/// ray, so the ray count stays within the depth, the energy stays bounded (the image converges
+/// as the depth grows), and no pixel is NaN-black or pink. (No mirror ray survives more than 13
+/// bounces here, so the depths past 14 check only that a large depth is harmless; the stack
+/// itself is tested by `stack_never_drops_a_ray`.)
 #[test]
 fn facing_mirrors_to_depth_64() {
     let mut t: Tracer = common::tracer(&stages::stage10::STAGE, "mirrors");
@@ -426,7 +437,7 @@ fn facing_mirrors_to_depth_64() {
                 r.rays.max <= depth,
                 "depth {depth}: at most one ray per level in an all-mirror scene"
             );
-            let black = r.image.pixels().filter(|p| p[0] < 4 && p[1] < 4 && p[2] < 4).count();
+            let black = common::black_pixels(&r.image);
             assert_eq!(black, 0, "depth {depth}: no black (lost) pixel");
             if method == Method::Robust {
                 if let Some(prev) = &previous {
@@ -445,6 +456,66 @@ fn facing_mirrors_to_depth_64() {
         last_change <= 1,
         "from depth 63 to 64 the image changes by at most one level (it converges)"
     );
+}
+
+/// Stack exhaustion: stage 10 `combined` with no cut-off, where the glass sphere sends two rays
+/// at every hit, at depths 1 to 12. The stack holds (D - 1)(B - 1) waiting rays. On the GPU and
+/// on the CPU, with that bound, every pixel traces exactly as many rays as the CPU reference with
+/// a stack 16 times deeper: the bound drops no ray. It also prints how many entries each depth
+/// really needs, and asserts that more than one ray does wait.
+#[test]
+fn stack_never_drops_a_ray() {
+    let stage = &stages::stage10::STAGE;
+    let choice = stage.scene("combined").expect("stage 10 has combined");
+    let (scene, layers) = choice.load(None).unwrap_or_else(|e| panic!("{e}"));
+    let mut t = Tracer::new(gpu(), stage.modules, scene.clone(), &layers).expect("a tracer");
+    let features = Features::from_modules(stage.modules);
+    let (mut deepest, mut fullest) = (0, 0);
+    for depth in 1..=12 {
+        let options = RenderOptions {
+            width: 32,
+            height: 32,
+            max_depth: depth,
+            threshold: 0.0,
+            ..RenderOptions::default()
+        };
+        let entries = t.stack_size(&options);
+        let counts = t
+            .render(gpu(), &options)
+            .and_then(|_| t.read_ray_counts(gpu()))
+            .expect("renders");
+        let rays = |stack_entries| {
+            let o = reference::Options {
+                stack_entries,
+                ..reference::Options::from(&options)
+            };
+            reference::render::<f64>(features, &scene, &layers, &o)
+                .hits
+                .iter()
+                .map(|h| h.rays)
+                .collect::<Vec<u32>>()
+        };
+        let bounded = rays(None);
+        let unbounded = rays(Some(16 * entries.max(1) as usize));
+        assert_eq!(
+            bounded, unbounded,
+            "depth {depth}: the CPU's bounded stack dropped a ray"
+        );
+        assert_eq!(counts, unbounded, "depth {depth}: the GPU's stack dropped a ray");
+        // The fewest entries that drop nothing: how full the stack actually gets.
+        let needed = (0..=entries as usize)
+            .find(|&k| rays(Some(k)) == unbounded)
+            .expect("the bound itself drops nothing");
+        let max = counts.iter().copied().max().unwrap_or(0);
+        println!("depth {depth:2}: stack of {entries:2}, {needed} used at most, at most {max:3} rays in a pixel");
+        deepest = deepest.max(max);
+        fullest = fullest.max(needed);
+    }
+    assert!(
+        deepest > 13,
+        "the tree grows past what a single chain of mirrors reaches ({deepest})"
+    );
+    assert!(fullest >= 2, "some pixel keeps more than one ray waiting ({fullest})");
 }
 
 /// The adapter's float behaviour, printed; what the robust methods rely on is asserted.

@@ -84,6 +84,11 @@ pub fn render(stage: &Stage, scene: &str, width: u32, height: u32) -> Rendered {
         .unwrap_or_else(|e| panic!("{e}"))
 }
 
+/// Pixels with every channel below 8 of 255: a lost ray (a stack update gone wrong, a NaN).
+pub fn black_pixels(image: &image::RgbaImage) -> usize {
+    image.pixels().filter(|p| p[0] < 8 && p[1] < 8 && p[2] < 8).count()
+}
+
 /// Pixels still showing the pink clear colour.
 pub fn pink_pixels(image: &image::RgbaImage) -> usize {
     image.pixels().filter(|p| p.0 == raystages::tracer::PINK).count()
