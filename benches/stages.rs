@@ -32,7 +32,7 @@ fn main() {
         .flat_map(|s| s.scenes.iter().map(move |c| (*s, c)))
         .filter(|(s, c)| format!("{} {}", s.name, c.name).contains(&filter))
         .collect();
-    // Each size at 8 x 8, and the other two workgroup sizes at 512 x 512.
+    // Each size at the default workgroups, and the other two workgroup sizes at 512 x 512.
     let total = cases.len() * (SIZES.len() + WORKGROUPS.len() - 1);
     let bar = progress(total as u64, "stages");
     let mut rows = Vec::new();
@@ -102,7 +102,14 @@ fn main() {
     bar.finish_and_clear();
     println!(
         "{:8} {:9} {:>9} {:>5}  {:>24}  {:>22}  {:>9} {:>8}",
-        "stage", "scene", "size", "wg", "render ms (median min-max)", "readback ms (median)", "rays/px", "Mrays/s"
+        "stage",
+        "scene",
+        "size",
+        "wg",
+        "render ms (median min-max)",
+        "readback ms (median min-max)",
+        "rays/px",
+        "Mrays/s"
     );
     for (stage, scene, w, h, wg, render, readback, rpp, mrays) in &rows {
         println!(
@@ -137,19 +144,20 @@ fn main() {
         bar.inc(1);
     }
     bar.finish_and_clear();
+    // The median render at 512 x 512 with workgroups `wg`, if that case ran.
+    let median_at = |stage: &str, scene: &str, wg: [u32; 2]| {
+        rows.iter()
+            .find(|r| r.0 == stage && r.1 == scene && (r.2, r.3) == (512, 512) && r.4 == wg)
+            .map(|r| r.5.median)
+    };
     for (stage, scene, cpu) in &cpu_rows {
-        let gpu_ms = rows
-            .iter()
-            .find(|r| {
-                r.0 == *stage && r.1 == *scene && (r.2, r.3) == (512, 512) && r.4 == RenderOptions::default().workgroup
-            })
-            .map_or(f64::NAN, |r| r.5.median);
+        let gpu_ms = median_at(stage, scene, RenderOptions::default().workgroup).unwrap_or(f64::NAN);
         println!(
-            "{stage:8} {scene:9} GPU {gpu_ms:9.2}  CPU f32 {:9.2} ({:.2}-{:.2})  GPU/CPU {:.2}",
+            "{stage:8} {scene:9} GPU {gpu_ms:9.2}  CPU f32 {:9.2} ({:.2}-{:.2})  CPU/GPU {:.1}x",
             cpu.median,
             cpu.min,
             cpu.max,
-            gpu_ms / cpu.median
+            cpu.median / gpu_ms
         );
         let _ = writeln!(
             csv,
@@ -162,11 +170,7 @@ fn main() {
         "\nworkgroups at 512x512, median render ms (lecture's 1x1 / 8x8 / 16x16, then 1x1 / 8x8 and 1x1 / 16x16):"
     );
     for (stage, choice) in &cases {
-        let pick = |wg: [u32; 2]| {
-            rows.iter()
-                .find(|r| r.0 == stage.name && r.1 == choice.name && (r.2, r.3) == (512, 512) && r.4 == wg)
-                .map(|r| r.5.median)
-        };
+        let pick = |wg| median_at(stage.name, choice.name, wg);
         if let (Some(a), Some(b), Some(c)) = (pick([1, 1]), pick([8, 8]), pick([16, 16])) {
             println!(
                 "{:8} {:9} {a:9.2} {b:9.2} {c:9.2}   {:6.1}x {:6.1}x",

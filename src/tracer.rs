@@ -477,7 +477,8 @@ impl Tracer {
         self.uses_stack
     }
 
-    /// The ray counts of the last render.
+    /// The ray counts of the last render that counted rays (`RenderOptions::count_rays`; a render
+    /// with it off leaves the counts as they were).
     pub fn read_rays(&self, gpu: &Gpu) -> Result<RayStats> {
         let counts = self.read_ray_counts(gpu)?;
         Ok(RayStats {
@@ -487,17 +488,14 @@ impl Tracer {
         })
     }
 
-    /// Rays of the ray tree traced for each pixel of the last render, row by row.
+    /// Rays of the ray tree traced for each pixel of the last render that counted rays, row by row.
     pub fn read_ray_counts(&self, gpu: &Gpu) -> Result<Vec<u32>> {
         let target = self
             .target
             .as_ref()
             .ok_or_else(|| Error::runtime("nothing has been rendered yet"))?;
         let raw = copy_out(gpu, &target.counts, &target.counts_readback)?.into_raw();
-        Ok(raw
-            .chunks_exact(4)
-            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
-            .collect())
+        Ok(bytemuck::pod_collect_to_vec(&raw))
     }
 
     /// Renders one image and reads it back.
