@@ -13,7 +13,7 @@
 //! median, min and max render time of both (dispatch plus wait, 512 x 512 unless `AB_SIZE` says
 //! otherwise, `AB_RUNS` renders each, default 15; `AB_METHOD=robust` for the robust methods) and
 //! the median of the paired ratios after / before. For stable figures run it on one thread:
-//! `LP_NUM_THREADS=1 cargo bench --bench ab -- d6ef0a4^ d6ef0a4 stage7`.
+//! `LP_NUM_THREADS=1 cargo bench --bench ab -- C^ C stage7`.
 
 mod common;
 
@@ -52,17 +52,33 @@ impl Source {
                         Ok(source) => source,
                         Err(_) => return *m,
                     },
-                    Source::Revision(rev) => git_show(rev, m.name),
+                    Source::Revision(rev) => without_prelude_constants(&git_show(rev, m.name)),
                 };
                 // Leaked: a module's source is `&'static`, and this process is short.
                 Module {
-                    name: m.name,
                     source: Box::leak(source.into_boxed_str()),
+                    ..*m
                 }
             })
             .collect();
         Box::leak(replaced.into_boxed_slice())
     }
+}
+
+/// An older revision's module with its own copies of the constants that the framework now
+/// prepends (`scene::wgsl_constants`) left out, since WGSL refuses a second declaration.
+fn without_prelude_constants(source: &str) -> String {
+    let prelude = raystages::scene::wgsl_constants();
+    let declared = |line: &str| {
+        line.strip_prefix("const ")
+            .and_then(|rest| rest.split(':').next())
+            .is_some_and(|name| prelude.contains(&format!("const {name}:")))
+    };
+    source
+        .lines()
+        .filter(|l| !declared(l))
+        .map(|l| format!("{l}\n"))
+        .collect()
 }
 
 fn git_show(rev: &str, module: &str) -> String {
@@ -133,10 +149,10 @@ fn main() {
             .iter_mut()
             .map(|t| t.render(&gpu, &options).unwrap_or_else(|e| panic!("{e}")).image)
             .collect();
-        let timed = RenderOptions {
-            count_rays: false,
-            ..options
-        };
+        let timed = options;
+        for t in &mut tracers {
+            t.gpu_knobs.count_rays = false;
+        }
         for _ in 0..2 {
             for t in &mut tracers {
                 t.dispatch(&gpu, &timed).unwrap_or_else(|e| panic!("{e}"));

@@ -3,36 +3,10 @@
 
 use std::time::{Duration, Instant};
 
-#[path = "../stages/stage10.rs"]
-pub mod stage10;
-#[path = "../stages/stage2.rs"]
-pub mod stage2;
-#[path = "../stages/stage3.rs"]
-pub mod stage3;
-#[path = "../stages/stage4.rs"]
-pub mod stage4;
-#[path = "../stages/stage5.rs"]
-pub mod stage5;
-#[path = "../stages/stage6.rs"]
-pub mod stage6;
-#[path = "../stages/stage7.rs"]
-pub mod stage7;
-#[path = "../stages/stage8.rs"]
-pub mod stage8;
-#[path = "../stages/stage9.rs"]
-pub mod stage9;
+#[path = "../stages/list.rs"]
+mod stages;
 
-pub const RAY_STAGES: [&raystages::Stage; 9] = [
-    &stage2::STAGE,
-    &stage3::STAGE,
-    &stage4::STAGE,
-    &stage5::STAGE,
-    &stage6::STAGE,
-    &stage7::STAGE,
-    &stage8::STAGE,
-    &stage9::STAGE,
-    &stage10::STAGE,
-];
+pub use stages::*;
 
 /// A tracer for one scene of a stage, with the committed assets; also the scene and layers.
 pub fn tracer(

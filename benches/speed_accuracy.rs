@@ -13,24 +13,18 @@
 //! `target/bench/speed_accuracy.png` and `target/bench/sphere_t_error.png` (copied into `docs/`
 //! for the README). Labels need a TrueType font: DejaVu Sans (`apt-get install fonts-dejavu-core`).
 
+mod charts;
 mod common;
 
 use std::fmt::Write as _;
 use std::time::Instant;
 
+use charts::{Point, chart_speed_accuracy, chart_sphere_error, pareto, register_font};
 use common::{progress, summarize, time};
-use plotters::prelude::*;
-use raystages::reference::{self, Features};
 use raystages::{Gpu, Method, RenderOptions};
+use raystages_lab::reference::{self, Features};
 
 const SIZE: u32 = 256;
-
-struct Point {
-    group: &'static str,
-    label: String,
-    ms: f64,
-    flip: f64,
-}
 
 fn main() {
     let gpu = Gpu::headless().unwrap_or_else(|e| panic!("{e}"));
@@ -92,13 +86,11 @@ fn main() {
     let bar = progress(settings.len() as u64 + 2, "settings");
     let mut points = Vec::new();
     for (group, label, options) in settings {
+        tracer.gpu_knobs.count_rays = true;
         let image = tracer.render(&gpu, &options).expect("renders").image;
-        let timed = RenderOptions {
-            count_rays: false,
-            ..options
-        };
-        let ms = summarize(&time(1, 5, || tracer.dispatch(&gpu, &timed).expect("renders"))).median;
-        let flip = f64::from(raystages::compare::compare(&truth, &image).flip_mean);
+        tracer.gpu_knobs.count_rays = false;
+        let ms = summarize(&time(1, 5, || tracer.dispatch(&gpu, &options).expect("renders"))).median;
+        let flip = f64::from(raystages_lab::compare::compare(&truth, &image).flip_mean);
         points.push(Point { group, label, ms, flip });
         bar.inc(1);
     }
@@ -116,7 +108,7 @@ fn main() {
         .median;
         (
             ms,
-            f64::from(raystages::compare::compare(&truth, &image.expect("rendered")).flip_mean),
+            f64::from(raystages_lab::compare::compare(&truth, &image.expect("rendered")).flip_mean),
         )
     };
     for (label, is_f64) in [("CPU f64", true), ("CPU f32", false)] {
@@ -161,176 +153,12 @@ fn main() {
         .map(|d| d.max(2.0))
         .collect();
     let sweep = |m| {
-        raystages::probe::far_sphere_sweep(&gpu, common::stage4::STAGE.modules, &distances, 2000, m)
+        raystages_lab::probe::far_sphere_sweep(&gpu, common::stage4::STAGE.modules, &distances, 2000, m)
             .unwrap_or_else(|e| panic!("{e}"))
     };
     let (lecture, robust) = (sweep(Method::Lecture), sweep(Method::Robust));
     chart_sphere_error(&lecture, &robust, &out.join("sphere_t_error.png"), &adapter);
     println!("wrote {} (adapter: {adapter})", out.display());
-}
-
-/// The settings that no other beats on both time and error.
-fn pareto(points: &[Point]) -> Vec<usize> {
-    (0..points.len())
-        .filter(|&i| {
-            !points.iter().any(|q| {
-                q.ms <= points[i].ms && q.flip <= points[i].flip && (q.ms < points[i].ms || q.flip < points[i].flip)
-            })
-        })
-        .collect()
-}
-
-/// The chart's labels use DejaVu Sans from the system.
-fn register_font() {
-    let path = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-    let bytes = std::fs::read(path)
-        .unwrap_or_else(|e| panic!("{path}: {e}; the charts' labels need it: apt-get install fonts-dejavu-core"));
-    plotters::style::register_font("sans-serif", FontStyle::Normal, Box::leak(bytes.into_boxed_slice()))
-        .unwrap_or_else(|_| panic!("{path} is not a font"));
-}
-
-fn save(buffer: &[u8], w: u32, h: u32, path: &std::path::Path) {
-    let image = image::RgbImage::from_raw(w, h, buffer.to_vec()).expect("a full buffer");
-    raystages::png::save(&image::DynamicImage::ImageRgb8(image).to_rgba8(), path).unwrap_or_else(|e| panic!("{e}"));
-}
-
-fn chart_speed_accuracy(points: &[Point], front: &[usize], path: &std::path::Path, adapter: &str) {
-    let (w, h) = (1000, 700);
-    let mut buffer = vec![0u8; (w * h * 3) as usize];
-    {
-        let root = BitMapBackend::with_buffer(&mut buffer, (w, h)).into_drawing_area();
-        root.fill(&WHITE).expect("draw");
-        let (x0, x1) = bounds(points.iter().map(|p| p.ms));
-        let (y0, y1) = bounds(points.iter().map(|p| p.flip));
-        let mut chart = ChartBuilder::on(&root)
-            .caption(
-                format!("Stage 10 combined, {SIZE}x{SIZE}: error against time ({adapter})"),
-                ("sans-serif", 20),
-            )
-            .margin(15)
-            .x_label_area_size(45)
-            .y_label_area_size(70)
-            .build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())
-            .expect("a chart");
-        chart
-            .configure_mesh()
-            .x_desc("ms per frame (log)")
-            .y_desc("FLIP mean against the converged f64 reference (log)")
-            .x_label_formatter(&|v| format!("{v:.0}"))
-            .y_label_formatter(&|v| format!("{v:.3}"))
-            .label_style(("sans-serif", 14))
-            .draw()
-            .expect("draw");
-        let colors = [
-            ("depth", BLUE),
-            ("threshold", GREEN),
-            ("samples", MAGENTA),
-            ("method", RED),
-            ("cpu", BLACK),
-        ];
-        for (group, color) in colors {
-            let series: Vec<&Point> = points.iter().filter(|p| p.group == group).collect();
-            chart
-                .draw_series(series.iter().map(|p| Circle::new((p.ms, p.flip), 5, color.filled())))
-                .expect("draw")
-                .label(group)
-                .legend(move |(x, y)| Circle::new((x, y), 5, color.filled()));
-            // Labels only where they say something: the front, the CPU and the methods; the
-            // depths and cut-offs past the knee sit on top of each other.
-            let labelled = series.iter().filter(|p| {
-                p.group == "cpu" || p.group == "method" || front.iter().any(|&i| std::ptr::eq(&points[i], **p))
-            });
-            chart
-                .draw_series(labelled.map(|p| {
-                    Text::new(
-                        format!(" {}", p.label),
-                        (p.ms, p.flip),
-                        ("sans-serif", 13).into_font().color(&color),
-                    )
-                }))
-                .expect("draw");
-        }
-        let mut front: Vec<(f64, f64)> = front.iter().map(|&i| (points[i].ms, points[i].flip)).collect();
-        front.sort_by(|a, b| a.0.total_cmp(&b.0));
-        chart
-            .draw_series(LineSeries::new(
-                front,
-                ShapeStyle::from(&BLACK.mix(0.5)).stroke_width(2),
-            ))
-            .expect("draw")
-            .label("Pareto front")
-            .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], BLACK));
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()
-            .expect("draw");
-        root.present().expect("draw");
-    }
-    save(&buffer, w, h, path);
-}
-
-fn chart_sphere_error(
-    lecture: &[raystages::probe::SweepPoint],
-    robust: &[raystages::probe::SweepPoint],
-    path: &std::path::Path,
-    adapter: &str,
-) {
-    let (w, h) = (900, 600);
-    let mut buffer = vec![0u8; (w * h * 3) as usize];
-    // A wrong hit or miss counts as the worst error, 1, so that breakage shows on the chart.
-    let error = |p: &raystages::probe::SweepPoint| if p.wrong > 0.01 { 1.0 } else { p.t_error.max(1e-9) };
-    {
-        let root = BitMapBackend::with_buffer(&mut buffer, (w, h)).into_drawing_area();
-        root.fill(&WHITE).expect("draw");
-        let mut chart = ChartBuilder::on(&root)
-            .caption(
-                format!("Ray/sphere: relative t error against distance ({adapter})"),
-                ("sans-serif", 20),
-            )
-            .margin(15)
-            .x_label_area_size(45)
-            .y_label_area_size(70)
-            .build_cartesian_2d((1.0..2e6f64).log_scale(), (1e-9..2.0f64).log_scale())
-            .expect("a chart");
-        chart
-            .configure_mesh()
-            .x_label_formatter(&|v| format!("{v:.0e}"))
-            .y_label_formatter(&|v| format!("{v:.0e}"))
-            .x_desc("distance / radius (log)")
-            .y_desc("median relative t error; 1 = over 1% of hits wrong (log)")
-            .label_style(("sans-serif", 14))
-            .draw()
-            .expect("draw");
-        for (name, sweep, color) in [
-            ("lecture: b^2 - 4ac", lecture, RED),
-            ("robust: RTG ch. 7", robust, BLUE),
-        ] {
-            chart
-                .draw_series(LineSeries::new(
-                    sweep.iter().map(|p| (p.distance, error(p))),
-                    color.stroke_width(2),
-                ))
-                .expect("draw")
-                .label(name)
-                .legend(move |(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], color));
-        }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()
-            .expect("draw");
-        root.present().expect("draw");
-    }
-    save(&buffer, w, h, path);
-}
-
-/// Log-scale bounds with a margin.
-fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
-    let (lo, hi) = values.fold((f64::MAX, f64::MIN), |(lo, hi), v| (lo.min(v), hi.max(v)));
-    (lo / 1.5, hi * 1.5)
 }
 
 /// Time per pixel across sizes (stage 4 and stage 10 combined), and stage 10's time and rays
@@ -341,12 +169,12 @@ fn cost_growth(gpu: &Gpu, out: &std::path::Path) {
     for stage in [&common::stage4::STAGE, &common::stage10::STAGE] {
         let choice = &stage.scenes[0];
         let (_, _, mut tracer) = common::tracer(gpu, stage, choice);
+        tracer.gpu_knobs.count_rays = false;
         for side in [128, 256, 512, 1024, 2048] {
             let options = RenderOptions {
                 width: side,
                 height: side,
                 max_depth: choice.depth,
-                count_rays: false,
                 ..Default::default()
             };
             let ms = summarize(&time(1, 5, || tracer.dispatch(gpu, &options).expect("renders"))).median;
@@ -364,18 +192,16 @@ fn cost_growth(gpu: &Gpu, out: &std::path::Path) {
     let (_, _, mut tracer) = common::tracer(gpu, stage, &stage.scenes[0]);
     for depth in [1, 2, 4, 6, 8, 12, 16] {
         let mut line = format!("depth {depth:>2}:");
-        for (name, threshold) in [("none", 0.0), ("default", raystages::tracer::DEFAULT_THRESHOLD)] {
+        for (name, threshold) in [("none", 0.0), ("default", raystages::settings::DEFAULT_THRESHOLD)] {
             let options = RenderOptions {
                 max_depth: depth,
                 threshold,
                 ..Default::default()
             };
+            tracer.gpu_knobs.count_rays = true;
             let rays = tracer.render(gpu, &options).expect("renders").rays;
-            let timed = RenderOptions {
-                count_rays: false,
-                ..options
-            };
-            let ms = summarize(&time(1, 5, || tracer.dispatch(gpu, &timed).expect("renders"))).median;
+            tracer.gpu_knobs.count_rays = false;
+            let ms = summarize(&time(1, 5, || tracer.dispatch(gpu, &options).expect("renders"))).median;
             line += &format!("  {name}: {ms:>7.2} ms, {:.2} rays/px (max {})", rays.mean(), rays.max);
             let _ = writeln!(csv, "depth,stage10,{name} {depth},512,512,{ms:.3},,{:.3}", rays.mean());
         }

@@ -10,6 +10,7 @@ mod common;
 use std::fmt::Write as _;
 
 use common::{RAY_STAGES, progress, summarize, time};
+use raystages::tracer::GpuKnobs;
 use raystages::{Gpu, RenderOptions};
 
 const SIZES: [(u32, u32); 3] = [(512, 512), (1280, 720), (1920, 1080)];
@@ -41,7 +42,7 @@ fn main() {
     for (stage, choice) in &cases {
         let (scene, layers, mut tracer) = common::tracer(&gpu, stage, choice);
         let mut runs = Vec::new();
-        let default = RenderOptions::default().workgroup;
+        let default = GpuKnobs::default().workgroup;
         for (width, height) in SIZES {
             runs.push((width, height, default));
         }
@@ -52,18 +53,18 @@ fn main() {
         }
         for (width, height, workgroup) in runs {
             // Rays are counted in a render of their own, so the timed renders do not pay for it.
-            let counted = RenderOptions {
+            let options = RenderOptions {
                 width,
                 height,
                 max_depth: choice.depth,
-                workgroup,
                 ..RenderOptions::default()
             };
-            let rays = tracer.render(&gpu, &counted).expect("renders").rays;
-            let options = RenderOptions {
-                count_rays: false,
-                ..counted
+            tracer.gpu_knobs = GpuKnobs {
+                workgroup,
+                count_rays: true,
             };
+            let rays = tracer.render(&gpu, &options).expect("renders").rays;
+            tracer.gpu_knobs.count_rays = false;
             let render = summarize(&time(2, RUNS, || tracer.dispatch(&gpu, &options).expect("renders")));
             let readback = summarize(&time(1, RUNS, || {
                 tracer.read_back(&gpu).expect("reads");
@@ -131,14 +132,14 @@ fn main() {
     let bar = progress(cases.len() as u64, "cpu");
     let mut cpu_rows = Vec::new();
     for ((stage, choice), (scene, layers)) in cases.iter().zip(&loaded) {
-        let features = raystages::reference::Features::from_modules(stage.modules);
-        let options: raystages::reference::Options = (&RenderOptions {
+        let features = raystages_lab::reference::Features::from_modules(stage.modules);
+        let options: raystages_lab::reference::Options = (&RenderOptions {
             max_depth: choice.depth,
             ..RenderOptions::default()
         })
             .into();
         let cpu = summarize(&time(0, 3, || {
-            raystages::reference::render::<f32>(features, scene, layers, &options);
+            raystages_lab::reference::render::<f32>(features, scene, layers, &options);
         }));
         cpu_rows.push((stage.name, choice.name, cpu));
         bar.inc(1);
@@ -151,7 +152,7 @@ fn main() {
             .map(|r| r.5.median)
     };
     for (stage, scene, cpu) in &cpu_rows {
-        let gpu_ms = median_at(stage, scene, RenderOptions::default().workgroup).unwrap_or(f64::NAN);
+        let gpu_ms = median_at(stage, scene, GpuKnobs::default().workgroup).unwrap_or(f64::NAN);
         println!(
             "{stage:8} {scene:9} GPU {gpu_ms:9.2}  CPU f32 {:9.2} ({:.2}-{:.2})  CPU/GPU {:.1}x",
             cpu.median,

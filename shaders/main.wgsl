@@ -19,13 +19,11 @@ override WORKGROUP_Y: u32 = 16u;
 
 @compute @workgroup_size(WORKGROUP_X, WORKGROUP_Y)
 fn main(@builtin(global_invocation_id) id: vec3u) {
-    load_scene();
+    copy_scene();
     let size = textureDimensions(output);
     // The single sample is traced outside any loop. lavapipe's compiler unrolls a loop only when
     // its body is small; a whole ray tracer is not, and straight-line code inside a loop that
-    // is left as a loop ran 2-3x slower there, even with one pass. Stage 7 takes 0.37 of the
-    // time it did, stage 10 `combined` 0.53, with the same images (one thread, 512 x 512:
-    // `cargo bench --bench ab -- d6ef0a4^ d6ef0a4 stage7 stage10:combined`).
+    // is left as a loop runs slower there, even with one pass (docs/speed.md, rule 1).
     var color = vec3f(0.0);
     if SAMPLE_GRID == 1u {
         color = raytrace(primary_ray(id.xy, size, vec2f(0.0)));
@@ -40,9 +38,7 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
     // The grid is rounded up to whole workgroups; the invocations past the edge draw nothing.
     // They still trace (a ray from outside the image, never stored) rather than return early:
     // after an early return every later instruction runs under a per-lane mask, and lavapipe
-    // then reads each uniform value lane by lane instead of once. Stage 2 takes 0.67 of the
-    // time, stage 5 0.74, with the same images (`cargo bench --bench ab -- 072d3e0^ 072d3e0
-    // stage2 stage5`, one thread).
+    // then reads each uniform value lane by lane instead of once (docs/speed.md, rule 3).
     if any(id.xy >= size) {
         return;
     }

@@ -24,7 +24,7 @@ override PROBE_KIND: u32 = 0u;
 
 @compute @workgroup_size(64)
 fn probe_main(@builtin(global_invocation_id) id: vec3u) {
-    load_scene();
+    copy_scene();
     let i = id.x;
     if i >= arrayLength(&probe_rays) {
         return;

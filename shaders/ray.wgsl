@@ -21,13 +21,9 @@ struct Hit {
     inside: bool,
 }
 
-const OBJECT_SPHERE: i32 = 0;
-const OBJECT_BOX: i32 = 4;
-const OBJECT_PLANE: i32 = 8;
-const OBJECT_ROOM: i32 = 12;
-
-// Further than anything in a scene, and finite: lavapipe compiles with fast math, so no inf.
-const T_FAR: f32 = 1.0e30;
+// OBJECT_SPHERE, OBJECT_BOX, OBJECT_PLANE, OBJECT_ROOM and T_FAR (further than anything in a
+// scene, and finite: lavapipe compiles with fast math, so no inf) are constants of
+// `framework/scene.rs`, prepended to the shader.
 
 fn no_hit() -> Hit {
     var h: Hit;

@@ -1,4 +1,4 @@
-// The scene uniform. Mirrored field for field by `src/scene.rs` (`#[repr(C)]`); a test checks
+// The scene uniform. Mirrored field for field by `framework/scene.rs` (`#[repr(C)]`); a test checks
 // every size and offset against naga's layouter, so the two cannot drift apart.
 
 struct Camera {
@@ -15,8 +15,8 @@ struct Light {
     _pad: f32,
 }
 
-// How a surface looks. `pattern`: 0 flat colour, 1 texture layer, 2 checkerboard,
-// 3 one texture layer per room face. The weights say what a hit adds to its pixel:
+// How a surface looks. `pattern`: PATTERN_COLOR, PATTERN_TEXTURE (one layer), PATTERN_CHECKER or
+// PATTERN_ROOM_FACES (one layer per room face), constants of the prelude. The weights say what a hit adds to its pixel:
 // base x albedo, plus reflect x (what the mirror ray sees), plus refract x (what the
 // refracted ray sees), all times the lighting.
 struct Material {
@@ -46,9 +46,9 @@ struct Sphere {
     _pad2: u32,
 }
 
-// A box (cuboid) given by its corners in its own space. For an axis-aligned box that space is world space
+// A box given by its corners in its own space. For an axis-aligned box that space is world space
 // and the two transforms are the identity.
-struct Cuboid {
+struct OrientedBox {
     world_from_box: mat4x4f,
     box_from_world: mat4x4f,
     mins: vec3f,
@@ -84,14 +84,12 @@ struct Frame {
     _pad: u32,
 }
 
-const MAX_MATERIALS: u32 = 8u;
-const MAX_SPHERES: u32 = 3u;
-const MAX_BOXES: u32 = 2u;
-const MAX_PLANES: u32 = 2u;
+// The arrays' capacities, MAX_MATERIALS, MAX_SPHERES, MAX_BOXES and MAX_PLANES, are constants of
+// `framework/scene.rs`, which the framework prepends to the shader (the prelude).
 
 // How many spheres, boxes and planes are live, and whether there is a room: pipeline constants
-// from the scene, not uniform values, so that the driver compiles loops of known length (on
-// lavapipe that alone makes stage 2 a third faster).
+// from the scene, not uniform values, so that the driver compiles loops of known length
+// (docs/speed.md, rule 5).
 override SPHERES: u32 = 0u;
 override BOXES: u32 = 0u;
 override PLANES: u32 = 0u;
@@ -104,28 +102,26 @@ struct Scene {
     room: Room,
     materials: array<Material, MAX_MATERIALS>,
     spheres: array<Sphere, MAX_SPHERES>,
-    boxes: array<Cuboid, MAX_BOXES>,
+    boxes: array<OrientedBox, MAX_BOXES>,
     planes: array<Plane, MAX_PLANES>,
 }
 
 @group(0) @binding(1) var<uniform> scene: Scene;
 
 // The objects, the room, the light and the frame knobs, copied out of the uniform by
-// `load_scene` at the very start of each invocation, before any branch, and read from these
+// `copy_scene` at the very start of each invocation, before any branch, and read from these
 // copies from then on. The materials stay in the uniform: each pixel indexes them with its own
 // hit. On lavapipe a uniform read inside a loop or a branch is made lane by lane, once per pixel
-// of a group of 8; read up front it is made once and stays in registers. Stage 10, which traces
-// in a loop, takes 0.73-0.81 of the time, with the same images (one thread:
-// `cargo bench --bench ab -- 4aa6fb5^ 4aa6fb5 stage10:combined stage10:cubes`).
+// of a group of 8; read up front it is made once and stays in registers (docs/speed.md, rule 3).
 var<private> spheres: array<Sphere, MAX_SPHERES>;
-var<private> boxes: array<Cuboid, MAX_BOXES>;
+var<private> boxes: array<OrientedBox, MAX_BOXES>;
 var<private> planes: array<Plane, MAX_PLANES>;
 var<private> room: Room;
 var<private> light: Light;
 var<private> frame: Frame;
 
 // Only the live objects: the counts are pipeline constants, so these loops unroll.
-fn load_scene() {
+fn copy_scene() {
     for (var i = 0u; i < SPHERES; i += 1u) {
         spheres[i] = scene.spheres[i];
     }

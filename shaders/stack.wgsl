@@ -23,9 +23,8 @@ struct Pending {
 fn raytrace(primary: Ray) -> vec3f {
     var stack: array<Pending, STACK_SIZE>;
     var top = 0u;
-    // The ray being traced. Keeping it out of the array matters on lavapipe: with every ray
-    // going through the array, stage 10 at depth 4 took 138 ms instead of 94 (512 x 512, one
-    // thread).
+    // The ray being traced. Keeping it out of the array matters on lavapipe, where the array's
+    // traffic was a third of the stage's time (docs/speed.md, rule 2).
     var e = Pending(primary, vec3f(1.0), 1u);
     var color = vec3f(0.0);
     loop {
@@ -80,9 +79,7 @@ fn raytrace(primary: Ray) -> vec3f {
             top -= 1u;
             // e = stack[top]. An array indexed by a per-pixel value lives in memory on a SIMD
             // CPU driver, and each access is a gather or scatter lane by lane; with constant
-            // indices the array stays in registers: `combined` takes 0.77 of the time and
-            // `spheres` 0.69, with the same images (one thread, 512 x 512: `cargo bench --bench
-            // ab -- 86a5acf^ 86a5acf stage10:combined stage10:spheres`).
+            // indices the array stays in registers (docs/speed.md, rule 2).
             for (var i = 0u; i < STACK_SIZE; i += 1u) {
                 if i == top {
                     e = stack[i];

@@ -9,17 +9,17 @@
 
 fn albedo(h: Hit) -> vec3f {
     let m = scene.materials[h.material];
-    if m.pattern == 0u {
+    if m.pattern == PATTERN_COLOR {
         return m.color;
     }
-    if m.pattern == 2u {
+    if m.pattern == PATTERN_CHECKER {
         // The lecture's procedural checkerboard: 24 squares across.
         let cell = floor(24.0 * h.uv);
         return vec3f(1.0 - (cell.x + cell.y) % 2.0);
     }
     // One image, or one per room face. A single sampling site: on a SIMD CPU driver every
     // sampling call a group of pixels reaches is paid by all of them.
-    return texel(h.uv, m.texture + select(0, i32(h.face), m.pattern == 3u));
+    return texel(h.uv, m.texture + select(0, i32(h.face), m.pattern == PATTERN_ROOM_FACES));
 }
 
 fn texel(uv: vec2f, layer: i32) -> vec3f {

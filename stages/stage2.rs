@@ -6,7 +6,7 @@
 //! first, so a pixel the shader never wrote shows; a miss is black.
 
 use raystages::shader::*;
-use raystages::{SceneChoice, Stage, scenes};
+use raystages::{Stage, scenes};
 
 pub const STAGE: Stage = Stage {
     name: "stage2",
@@ -15,12 +15,7 @@ pub const STAGE: Stage = Stage {
     modules: &[
         SCENE, RAY, CAMERA, SPHERE, BOX, ALIGNED, WORLD, COLOR, FLAT, TRACE, MAIN,
     ],
-    scenes: &[SceneChoice {
-        name: "lecture",
-        about: "a red sphere and a green box",
-        build: scenes::program_16_2,
-        depth: 1,
-    }],
+    scenes: &[scenes::SPHERE_AND_BOX],
 };
 
 fn main() {

@@ -5,7 +5,7 @@
 //! light (`UNSHADOWED`, which stage 4 replaces).
 
 use raystages::shader::*;
-use raystages::{SceneChoice, Stage, scenes};
+use raystages::{Stage, scenes};
 
 pub const STAGE: Stage = Stage {
     name: "stage3",
@@ -14,12 +14,7 @@ pub const STAGE: Stage = Stage {
     modules: &[
         SCENE, RAY, CAMERA, SPHERE, BOX, ALIGNED, WORLD, COLOR, PHONG, UNSHADOWED, TRACE, MAIN,
     ],
-    scenes: &[SceneChoice {
-        name: "lecture",
-        about: "a red sphere and a green box",
-        build: scenes::program_16_2,
-        depth: 1,
-    }],
+    scenes: &[scenes::SPHERE_AND_BOX],
 };
 
 fn main() {

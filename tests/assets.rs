@@ -5,7 +5,7 @@
 fn committed_assets_match_the_generator() {
     let dir = raystages::assets::dir();
     let mut names = Vec::new();
-    for (name, generated) in raystages::asset_gen::generate() {
+    for (name, generated) in raystages_lab::asset_gen::generate() {
         let committed = image::open(dir.join(name))
             .unwrap_or_else(|e| panic!("assets/{name}: {e}"))
             .into_rgba8();

@@ -325,11 +325,14 @@ fn help_explains_the_knobs() {
         "mirrors",
         "--headless",
         "--width",
-        "Esc quits",
+        "Esc          quit",
+        "[ / ]        one level shallower / deeper",
     ] {
         assert!(help.contains(words), "--help lacks {words}:\n{help}");
     }
     let stage4 =
         String::from_utf8_lossy(&Command::new(bin("stage4")).arg("--help").output().expect("runs").stdout).into_owned();
     assert!(!stage4.contains("--depth"), "stage 4 has no ray stack, so no --depth");
+    assert!(!stage4.contains("[ / ]"), "nor the window's depth keys");
+    assert!(stage4.contains("M            switch between"), "{stage4}");
 }

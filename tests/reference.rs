@@ -1,13 +1,13 @@
-//! The CPU reference tracer (`raystages::reference`): its geometry checked against closed forms
+//! The CPU reference tracer (`raystages_lab::reference`): its geometry checked against closed forms
 //! on seeded random rays, its renders against the GPU's, and its f32 form against its f64 form.
 
 mod common;
 
 use common::{RAY_STAGES, stages};
 use glam::{Mat4, Vec3, vec3};
-use raystages::compare::compare;
-use raystages::reference::{self, Features, Method, Options, Reference};
 use raystages::{Material, RenderOptions, Scene};
+use raystages_lab::compare::compare;
+use raystages_lab::reference::{self, Features, Method, Options, Reference};
 
 /// The library's splitmix64, with the draws these tests need, so that every run draws the same rays.
 struct SplitMix(raystages::rng::SplitMix64);
@@ -369,15 +369,13 @@ fn primary_rays_follow_the_lecture() {
 fn reference_render<T: reference::Real>(stage: &raystages::Stage, scene: &str, size: u32, method: Method) -> Reference {
     let choice = stage.scene(scene).expect("the stage has the scene");
     let (built, layers) = choice.load(None).unwrap_or_else(|e| panic!("{e}"));
-    let options = Options {
+    let options = Options::from(&RenderOptions {
+        width: size,
+        height: size,
+        max_depth: choice.depth,
         method,
-        ..Options::from(&RenderOptions {
-            width: size,
-            height: size,
-            max_depth: choice.depth,
-            ..RenderOptions::default()
-        })
-    };
+        ..RenderOptions::default()
+    });
     reference::render::<T>(Features::from_modules(stage.modules), &built, &layers, &options)
 }
 

@@ -1,11 +1,12 @@
-//! Shader checks that need no device: every stage's composed shader validates with naga, and
-//! the Rust mirror of the scene uniform has exactly WGSL's layout.
+//! Shader checks that need no device: every stage's composed shader validates with naga, the
+//! Rust mirror of the scene uniform has exactly WGSL's layout, the bindings and workgroup sizes
+//! that Rust names are the WGSL's, and each module fills the slot it declares.
 
 mod common;
 
 use common::{RAY_STAGES, stages};
 use naga::proc::Layouter;
-use raystages::scene::{Camera, Cuboid, Frame, Light, Material, Plane, Room, SceneUniform, Sphere};
+use raystages::scene::{Camera, Frame, Light, Material, OrientedBox, Plane, Room, SceneUniform, Sphere};
 use raystages::shader;
 
 #[test]
@@ -18,13 +19,13 @@ fn every_stage_validates() {
                 .map(|s| (s.build)().stack_size(depth))
                 .max()
                 .unwrap_or(1);
-            let composed = raystages::tracer::compose(stage.modules, stack);
+            let composed = raystages::tracer::shader_source(stage.modules, stack);
             if let Err(e) = composed.validate() {
                 panic!("{} (stack {stack}): {e}", stage.name);
             }
         }
     }
-    shader::compose("", &[shader::ADD])
+    raystages::add::shader_source(&[shader::ADD])
         .validate()
         .expect("stage 1's shader");
     shader::compose("", &[shader::DISPLAY])
@@ -63,8 +64,9 @@ fn errors_name_the_module_and_line() {
     const BROKEN: shader::Module = shader::Module {
         name: "broken",
         source: "fn f() -> f32 {\n    return undefined_thing;\n}\n",
+        role: shader::Role::Entry,
     };
-    let err = shader::compose("const A: u32 = 1u;\n", &[shader::SCENE, BROKEN])
+    let err = shader::compose(&raystages::scene::wgsl_constants(), &[shader::SCENE, BROKEN])
         .validate()
         .unwrap_err()
         .to_string();
@@ -104,7 +106,7 @@ macro_rules! rust_layout {
 
 #[test]
 fn the_uniform_matches_wgsl_layout() {
-    let composed = shader::compose("", &[shader::SCENE]);
+    let composed = shader::compose(&raystages::scene::wgsl_constants(), &[shader::SCENE]);
     let (module, _) = composed.validate().expect("scene.wgsl validates");
     let mut layouter = Layouter::default();
     layouter.update(module.to_ctx()).expect("layouts");
@@ -139,7 +141,7 @@ fn the_uniform_matches_wgsl_layout() {
             material,
             _pad
         }),
-        rust_layout!(Cuboid {
+        rust_layout!(OrientedBox {
             world_from_box,
             box_from_world,
             mins,
@@ -199,5 +201,77 @@ fn the_uniform_matches_wgsl_layout() {
                 .collect::<Vec<_>>()
         };
         assert_eq!(names(&rust), names(&wgsl), "{name}: fields and offsets");
+    }
+}
+
+/// The resources' `@binding`s in the tracer's shader are `tracer::binding`'s, and stage 1's
+/// workgroup is `add::WORKGROUP`: both sides of each pair are read, not typed twice.
+#[test]
+fn bindings_and_workgroups_match_rust() {
+    use raystages::tracer::binding;
+    let stage = &stages::stage10::STAGE;
+    let (module, _) = raystages::tracer::shader_source(stage.modules, 1)
+        .validate()
+        .expect("stage 10 validates");
+    let bound = |name: &str| {
+        module
+            .global_variables
+            .iter()
+            .find(|(_, v)| v.name.as_deref() == Some(name))
+            .and_then(|(_, v)| v.binding.as_ref())
+            .map(|b| (b.group, b.binding))
+            .unwrap_or_else(|| panic!("stage 10's shader binds no {name}"))
+    };
+    for (name, expected) in [
+        ("output", binding::OUTPUT),
+        ("scene", binding::SCENE),
+        ("textures", binding::TEXTURES),
+        ("linear_repeat", binding::SAMPLER),
+        ("ray_counts", binding::RAY_COUNTS),
+    ] {
+        assert_eq!(bound(name), (0, expected), "{name}");
+    }
+    let (add, _) = raystages::add::shader_source(&[shader::ADD])
+        .validate()
+        .expect("stage 1 validates");
+    let main = add
+        .entry_points
+        .iter()
+        .find(|e| e.name == "main")
+        .expect("add.wgsl has main");
+    assert_eq!(main.workgroup_size, [raystages::add::WORKGROUP, 1, 1]);
+}
+
+/// A module that declares a slot defines that slot's function, and no stage fills a slot twice.
+#[test]
+fn modules_fill_the_slots_they_declare() {
+    for module in shader::ALL {
+        if let Some(slot) = module.role.slot() {
+            assert!(
+                module.source.contains(&format!("fn {slot}(")),
+                "{}.wgsl declares it fills `{slot}` but does not define it",
+                module.name
+            );
+        }
+    }
+    for stage in RAY_STAGES {
+        let slots: Vec<&str> = stage.modules.iter().filter_map(|m| m.role.slot()).collect();
+        for slot in &slots {
+            assert_eq!(
+                slots.iter().filter(|s| *s == slot).count(),
+                1,
+                "{} fills `{slot}` twice",
+                stage.name
+            );
+        }
+        // The knobs follow from the roles: a stack brings a depth, textures bring --texture.
+        let knobs = stage.knobs();
+        assert_eq!(knobs.stack, stage.modules.contains(&shader::STACK), "{}", stage.name);
+        assert_eq!(
+            knobs.textures,
+            stage.modules.contains(&shader::TEXTURE),
+            "{}",
+            stage.name
+        );
     }
 }

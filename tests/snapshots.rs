@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::{gpu, pink_pixels, render, stages};
+use common::{RAY_STAGES, gpu, pink_pixels, render};
 use raystages::Stage;
 
 /// The mean FLIP error allowed on adapters other than lavapipe. Not yet measured on a GPU:
@@ -38,7 +38,7 @@ fn check(stage: &Stage, scene: &str, name: &str) {
     let expected = image::open(&committed)
         .unwrap_or_else(|e| panic!("{committed}: {e}"))
         .into_rgba8();
-    let d = raystages::compare::compare(&expected, &rendered.image);
+    let d = raystages_lab::compare::compare(&expected, &rendered.image);
     let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/snapshot-diffs");
     std::fs::create_dir_all(&out).expect("target/ is writable");
     raystages::png::save(&rendered.image, &out.join(format!("{name}-actual.png"))).expect("write actual");
@@ -57,62 +57,30 @@ fn check(stage: &Stage, scene: &str, name: &str) {
     );
 }
 
-#[test]
-fn stage2() {
-    check(&stages::stage2::STAGE, "lecture", "stage2");
+/// The snapshot of a stage's scene: `stage4`, or `stage10-mirrors` for a scene other than the
+/// first, as the stage's default output file is named.
+fn snapshot_name(stage: &Stage, scene: &str) -> String {
+    stage.default_output(scene).trim_end_matches(".png").to_string()
 }
 
+/// Every scene of every stage in the list, and nothing else, has a locked image.
 #[test]
-fn stage3() {
-    check(&stages::stage3::STAGE, "lecture", "stage3");
-}
-
-#[test]
-fn stage4() {
-    check(&stages::stage4::STAGE, "lecture", "stage4");
-}
-
-#[test]
-fn stage5() {
-    check(&stages::stage5::STAGE, "lecture", "stage5");
-}
-
-#[test]
-fn stage6() {
-    check(&stages::stage6::STAGE, "lecture", "stage6");
-}
-
-#[test]
-fn stage7() {
-    check(&stages::stage7::STAGE, "lecture", "stage7");
-}
-
-#[test]
-fn stage8() {
-    check(&stages::stage8::STAGE, "lecture", "stage8");
-}
-
-#[test]
-fn stage9() {
-    check(&stages::stage9::STAGE, "lecture", "stage9");
-}
-
-#[test]
-fn stage10_combined() {
-    check(&stages::stage10::STAGE, "combined", "stage10");
-}
-
-#[test]
-fn stage10_mirrors() {
-    check(&stages::stage10::STAGE, "mirrors", "stage10-mirrors");
-}
-
-#[test]
-fn stage10_spheres() {
-    check(&stages::stage10::STAGE, "spheres", "stage10-spheres");
-}
-
-#[test]
-fn stage10_cubes() {
-    check(&stages::stage10::STAGE, "cubes", "stage10-cubes");
+fn every_scene_matches_its_snapshot() {
+    let mut expected = vec!["stage1.snap".to_string()];
+    for stage in RAY_STAGES {
+        for choice in stage.scenes {
+            let name = snapshot_name(stage, choice.name);
+            check(stage, choice.name, &name);
+            expected.extend([format!("{name}.snap"), format!("{name}.snap.png")]);
+        }
+    }
+    let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("snapshots");
+    let mut committed: Vec<String> = std::fs::read_dir(&folder)
+        .expect("snapshots/")
+        .map(|f| f.expect("an entry").file_name().to_string_lossy().into_owned())
+        .filter(|f| f.ends_with(".snap") || f.ends_with(".snap.png"))
+        .collect();
+    committed.sort();
+    expected.sort();
+    assert_eq!(committed, expected, "snapshots/ against the stage list");
 }

@@ -6,9 +6,9 @@ mod common;
 
 use common::{gpu, stages};
 use glam::{Vec3, vec3};
-use raystages::probe::{ProbeHit, ProbeKind, ProbeRay, SweepPoint, far_sphere_sweep, float_behaviour, probe};
-use raystages::reference::{self, Features};
 use raystages::{Material, Method, RenderOptions, Scene, Tracer};
+use raystages_lab::probe::{ProbeHit, ProbeKind, ProbeRay, SweepPoint, far_sphere_sweep, float_behaviour, probe};
+use raystages_lab::reference::{self, Features};
 
 fn run(
     modules: &[raystages::shader::Module],
@@ -351,7 +351,7 @@ fn refraction_cases() {
         .expect("renders")
     };
     let (lecture, robust) = (render(Method::Lecture), render(Method::Robust));
-    let d = raystages::compare::compare(&lecture.image, &robust.image);
+    let d = raystages_lab::compare::compare(&lecture.image, &robust.image);
     println!(
         "stage 9, lecture against robust: FLIP {:.4}, {} pixels differ",
         d.flip_mean, d.pixels_differing
@@ -441,7 +441,7 @@ fn facing_mirrors_to_depth_64() {
             assert_eq!(black, 0, "depth {depth}: no black (lost) pixel");
             if method == Method::Robust {
                 if let Some(prev) = &previous {
-                    last_change = raystages::compare::compare(prev, &r.image).max_channel;
+                    last_change = raystages_lab::compare::compare(prev, &r.image).max_channel;
                 }
                 println!(
                     "depth {depth:2}: {:.2} rays per pixel (max {}), change from the depth before {last_change}",

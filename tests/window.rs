@@ -41,7 +41,7 @@ fn window_frames_match_the_headless_render() {
             "the window shows something other than the headless render"
         );
     } else {
-        let d = raystages::compare::compare(&headless, &shown);
+        let d = raystages_lab::compare::compare(&headless, &shown);
         assert!(d.flip_mean < 0.01, "window against headless: FLIP {}", d.flip_mean);
     }
     let _ = std::fs::remove_dir_all(&dir);

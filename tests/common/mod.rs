@@ -6,43 +6,13 @@ use std::sync::OnceLock;
 
 use raystages::{Gpu, RenderOptions, Rendered, Stage, Tracer};
 
-#[path = "../../stages/stage10.rs"]
-pub mod stage10;
-#[path = "../../stages/stage2.rs"]
-pub mod stage2;
-#[path = "../../stages/stage3.rs"]
-pub mod stage3;
-#[path = "../../stages/stage4.rs"]
-pub mod stage4;
-#[path = "../../stages/stage5.rs"]
-pub mod stage5;
-#[path = "../../stages/stage6.rs"]
-pub mod stage6;
-#[path = "../../stages/stage7.rs"]
-pub mod stage7;
-#[path = "../../stages/stage8.rs"]
-pub mod stage8;
-#[path = "../../stages/stage9.rs"]
-pub mod stage9;
-
 /// The stage files, compiled into the tests (a stage file's `main` is its binary's; the tests
-/// use its `STAGE`).
-pub mod stages {
-    pub use super::{stage2, stage3, stage4, stage5, stage6, stage7, stage8, stage9, stage10};
-}
+/// use its `STAGE`), and the list of them.
+#[path = "../../stages/list.rs"]
+pub mod stages;
 
-/// Every ray stage, in order.
-pub const RAY_STAGES: [&Stage; 9] = [
-    &stages::stage2::STAGE,
-    &stages::stage3::STAGE,
-    &stages::stage4::STAGE,
-    &stages::stage5::STAGE,
-    &stages::stage6::STAGE,
-    &stages::stage7::STAGE,
-    &stages::stage8::STAGE,
-    &stages::stage9::STAGE,
-    &stages::stage10::STAGE,
-];
+#[allow(unused_imports, reason = "not every test binary walks the list")]
+pub use stages::RAY_STAGES;
 
 /// The device, made once per test binary.
 pub fn gpu() -> &'static Gpu {

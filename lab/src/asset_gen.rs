@@ -9,7 +9,7 @@
 use image::{Rgba, RgbaImage};
 
 /// Width and height of every asset, in pixels.
-pub const SIZE: u32 = 512;
+pub const SIZE: u32 = raystages::assets::LAYER_SIZE;
 
 type Rgb = [f32; 3];
 
@@ -30,7 +30,7 @@ pub fn generate() -> Vec<(&'static str, RgbaImage)> {
 
 // ---------------------------------------------------------------- randomness
 
-use crate::rng::{SplitMix64, mix64};
+use raystages::rng::{SplitMix64, mix64};
 
 /// Hash of a lattice point under a seed.
 fn hash2(x: i32, y: i32, seed: u64) -> u64 {

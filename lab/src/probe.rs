@@ -4,11 +4,11 @@
 
 use wgpu::util::DeviceExt;
 
-use crate::error::{Error, Result};
-use crate::gpu::Gpu;
-use crate::scene::{Frame, Scene};
-use crate::shader::{self, Module};
-use crate::tracer::Method;
+use raystages::error::{Error, Result};
+use raystages::gpu::Gpu;
+use raystages::scene::{Frame, Scene};
+use raystages::settings::Method;
+use raystages::shader::{self, Module};
 
 /// A ray in, as `ProbeRay` in `probe.wgsl` (w unused).
 #[repr(C)]
@@ -62,17 +62,18 @@ pub fn probe(
     scene.check().map_err(Error::runtime)?;
     let mut list: Vec<Module> = modules.iter().copied().filter(|m| *m != shader::MAIN).collect();
     list.push(shader::PROBE);
-    let composed = crate::tracer::compose(&list, 1);
+    let composed = raystages::tracer::shader_source(&list, 1);
     let uniform = scene.uniform(Frame::new(1, 0.0, 0));
     let mut constants = vec![method.constant(), ("PROBE_KIND", f64::from(kind as u32))];
-    constants.extend(scene.constants());
+    constants.extend(scene.counts().constants());
     let device = &gpu.device;
     let scene_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
         label: Some("probe scene"),
         contents: bytemuck::bytes_of(&uniform),
         usage: wgpu::BufferUsages::UNIFORM,
     });
-    let groups = rays.len().div_ceil(PROBE_WORKGROUP) as u32;
+    let workgroup = Layout::of(&composed)?.workgroup;
+    let groups = rays.len().div_ceil(workgroup as usize) as u32;
     if groups > gpu.device.limits().max_compute_workgroups_per_dimension {
         return Err(Error::usage(format!(
             "{} probe rays are more than one dispatch takes",
@@ -109,19 +110,18 @@ pub struct FloatBehaviour {
     pub tiny_compares: bool,
 }
 
-/// `@workgroup_size` of `probe_main` in probe.wgsl.
-const PROBE_WORKGROUP: usize = 64;
+/// Words that `probe_float.wgsl` writes (a unit test counts its `results[N]`).
+const FLOAT_WORDS: usize = 12;
 
 pub fn float_behaviour(gpu: &Gpu) -> Result<FloatBehaviour> {
     let source = shader::compose("", &[shader::PROBE_FLOAT]);
     let inputs = [0.0f32, 1.0];
-    // probe_float.wgsl writes 12 words.
     let r: Vec<u32> = bytemuck::pod_collect_to_vec(&run(
         gpu,
         &source,
         &[],
         bytemuck::cast_slice(&inputs),
-        12 * std::mem::size_of::<u32>(),
+        FLOAT_WORDS * std::mem::size_of::<u32>(),
         1,
         None,
     )?);
@@ -141,10 +141,45 @@ pub fn float_behaviour(gpu: &Gpu) -> Result<FloatBehaviour> {
     })
 }
 
+/// What the host needs of a probe shader, read from the shader itself rather than typed again:
+/// where its input and output buffers are bound, and its workgroup's width.
+struct Layout {
+    input: u32,
+    output: u32,
+    workgroup: u32,
+}
+
+impl Layout {
+    fn of(composed: &raystages::shader::Composed) -> Result<Layout> {
+        let (module, _) = composed.validate()?;
+        let entry = module
+            .entry_points
+            .iter()
+            .find(|e| e.name == "probe_main")
+            .ok_or_else(|| Error::runtime("a probe shader has no probe_main"))?;
+        // The storage buffers, read-only input first, as probe.wgsl and probe_float.wgsl
+        // declare them; the scene uniform (binding 1) is the tracer's.
+        let mut storage = module.global_variables.iter().filter_map(|(_, v)| match v.space {
+            naga::AddressSpace::Storage { .. } => v.binding.as_ref().map(|b| b.binding),
+            _ => None,
+        });
+        let mut next = || {
+            storage
+                .next()
+                .ok_or_else(|| Error::runtime("a probe shader binds two storage buffers"))
+        };
+        Ok(Layout {
+            input: next()?,
+            output: next()?,
+            workgroup: entry.workgroup_size[0],
+        })
+    }
+}
+
 /// One dispatch of `probe_main` over `input`, with `output_len` bytes of results.
 fn run(
     gpu: &Gpu,
-    composed: &crate::shader::Composed,
+    composed: &raystages::shader::Composed,
     constants: &[(&str, f64)],
     input: &[u8],
     output_len: usize,
@@ -152,6 +187,7 @@ fn run(
     scene: Option<&wgpu::Buffer>,
 ) -> Result<Vec<u8>> {
     let device = &gpu.device;
+    let layout = Layout::of(composed)?;
     let module = gpu.shader("probe", composed)?;
     let pipeline = gpu.compute_pipeline("probe", &module, None, "probe_main", constants)?;
     let input = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -174,17 +210,17 @@ fn run(
     });
     let mut entries = vec![
         wgpu::BindGroupEntry {
-            binding: 5,
+            binding: layout.input,
             resource: input.as_entire_binding(),
         },
         wgpu::BindGroupEntry {
-            binding: 6,
+            binding: layout.output,
             resource: output.as_entire_binding(),
         },
     ];
     if let Some(scene) = scene {
         entries.push(wgpu::BindGroupEntry {
-            binding: 1,
+            binding: raystages::tracer::binding::SCENE,
             resource: scene.as_entire_binding(),
         });
     }
@@ -231,9 +267,9 @@ pub fn far_sphere_sweep(
     let mut points = Vec::new();
     for &d in distances {
         let mut scene = Scene::lecture();
-        let m = scene.material(crate::Material::lecture(glam::Vec3::ONE));
+        let m = scene.material(raystages::Material::lecture(glam::Vec3::ONE));
         scene.sphere(glam::vec3(0.0, 0.0, -(d as f32)), 1.0, m);
-        let mut rng = crate::rng::SplitMix64(42);
+        let mut rng = raystages::rng::SplitMix64(42);
         let mut next = || rng.next_f64();
         let (mut probes, mut truth) = (Vec::new(), Vec::new());
         while probes.len() < rays {
@@ -271,4 +307,16 @@ pub fn far_sphere_sweep(
         });
     }
     Ok(points)
+}
+
+#[cfg(test)]
+mod tests {
+    /// `FLOAT_WORDS` is the number of words `probe_float.wgsl` writes, `results[0]` on.
+    #[test]
+    fn float_words_is_what_the_shader_writes() {
+        let source = raystages::shader::PROBE_FLOAT.source;
+        let written = (0..64).filter(|i| source.contains(&format!("results[{i}] ="))).count();
+        assert_eq!(written, super::FLOAT_WORDS);
+        assert!(source.contains(&format!("results[{}] =", super::FLOAT_WORDS - 1)));
+    }
 }

@@ -5,9 +5,9 @@ use std::path::Path;
 
 use image::RgbaImage;
 
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::scene::Scene;
-use crate::shader::Module;
+use crate::shader::{Knobs, Module};
 
 /// One scene a stage can trace.
 #[derive(Clone, Copy, Debug)]
@@ -49,9 +49,21 @@ impl Stage {
         self.scenes.iter().find(|s| s.name == name)
     }
 
+    /// The knobs its modules bring: a stack (and so a depth and a threshold), textures.
+    pub fn knobs(&self) -> Knobs {
+        Knobs::of(self.modules)
+    }
+
     /// Whether the stage walks a ray tree with a stack, and so has a depth and threshold.
     pub fn has_stack(&self) -> bool {
-        crate::shader::uses_stack(self.modules)
+        self.knobs().stack
+    }
+
+    /// The scene called `scene` and its texture layers; `texture` replaces the first layer.
+    pub fn load(&self, scene: &str, texture: Option<&Path>) -> Result<(Scene, Vec<RgbaImage>)> {
+        self.scene(scene)
+            .ok_or_else(|| Error::usage(format!("unknown scene {scene:?}")))?
+            .load(texture)
     }
 
     /// The file a render is written to by default: `stage4.png`, or `stage10-mirrors.png` for

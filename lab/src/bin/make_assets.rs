@@ -1,5 +1,5 @@
 //! Writes the committed textures into `assets/` (or the folder given), from the deterministic
-//! generator in `raystages::asset_gen`. Run it after changing the generator; a test checks that
+//! generator in `raystages_lab::asset_gen`. Run it after changing the generator; a test checks that
 //! the committed files match what it makes.
 
 use std::path::PathBuf;
@@ -12,7 +12,7 @@ fn main() {
     let result = (|| {
         std::fs::create_dir_all(&dir)
             .map_err(|e| raystages::Error::runtime(format!("cannot create {}: {e}", dir.display())))?;
-        for (name, image) in raystages::asset_gen::generate() {
+        for (name, image) in raystages_lab::asset_gen::generate() {
             let path = dir.join(name);
             raystages::png::save(&image, &path)?;
             println!("wrote {}", path.display());

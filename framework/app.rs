@@ -1,37 +1,15 @@
-//! raystages: GPU ray tracing in compute shaders, stage by stage, after chapter 16 of Gordon &
-//! Clevenger's *Computer Graphics Programming in OpenGL with C++*.
-//!
-//! This crate is the framework that every stage shares: the device ([`gpu`]), shader
-//! composition ([`shader`]), the scene ([`scene`], [`scenes`]), the compute ray tracer
-//! ([`tracer`]), PNG output ([`png`]), the window ([`window`]) and the command line ([`cli`]).
-//! A stage (`stages/stageN.rs`) names its shader modules and its scene, and calls [`run`].
-
-pub mod add;
-pub mod asset_gen;
-pub mod assets;
-pub mod cli;
-pub mod compare;
-pub mod error;
-pub mod gpu;
-pub mod png;
-pub mod probe;
-pub mod reference;
-pub mod rng;
-pub mod scene;
-pub mod scenes;
-pub mod shader;
-pub mod stage;
-pub mod tracer;
-pub mod window;
+//! How a stage's binary runs: the command line, then the window, or a headless render to a PNG
+//! when asked or when there is no display; every error ends as one line and an exit code.
 
 use std::path::PathBuf;
 use std::time::Instant;
 
-pub use error::{Error, Result};
-pub use gpu::Gpu;
-pub use scene::{Material, Scene};
-pub use stage::{SceneChoice, Stage};
-pub use tracer::{Method, RenderOptions, Rendered, Tracer};
+use crate::error::Result;
+use crate::gpu::{self, Gpu};
+use crate::settings::RenderOptions;
+use crate::stage::Stage;
+use crate::tracer::Tracer;
+use crate::{cli, png, window};
 
 /// A stage's `main`: runs it and exits with 0, 1 (runtime error) or 2 (usage error).
 pub fn run(stage: &Stage) -> ! {
@@ -75,24 +53,16 @@ where
     headless(stage, &args)
 }
 
-/// The scene and texture layers that `args` choose.
-pub fn load_scene(stage: &Stage, args: &cli::Args) -> Result<(Scene, Vec<image::RgbaImage>)> {
-    let choice = stage
-        .scene(&args.scene)
-        .ok_or_else(|| Error::usage(format!("unknown scene {:?}", args.scene)))?;
-    choice.load(args.texture.as_deref())
-}
-
 fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
-    let (scene, layers) = load_scene(stage, args)?;
+    let (scene, layers) = stage.load(&args.scene, args.texture.as_deref())?;
     let gpu = Gpu::headless()?;
     let mut tracer = Tracer::new(&gpu, stage.modules, scene, &layers)?;
     let options = args.render_options();
     // A size over the device's limits is refused before anything is compiled.
     Tracer::check_size(&gpu, options.width, options.height)?;
-    // The pipeline is made, and lavapipe compiles its shader, at the first dispatch (100-400 ms
-    // here): a 1 x 1 render first keeps that out of the render time printed (dispatch, wait and
-    // readback), and it is printed on its own.
+    // The pipeline is made, and lavapipe compiles its shader, at the first dispatch: a 1 x 1
+    // render first keeps that out of the render time printed (dispatch, wait and readback), and
+    // it is printed on its own.
     let start = Instant::now();
     tracer.dispatch(
         &gpu,
@@ -121,14 +91,9 @@ fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
         format_args!("{ms:.1}"),
         gpu.describe(),
         format_args!("{compile_ms:.0}"),
-        rays_line(&rendered.rays)
+        rendered.rays
     );
     Ok(())
-}
-
-/// "1.00 rays per pixel (max 1)".
-pub fn rays_line(rays: &tracer::RayStats) -> String {
-    format!("{:.2} rays per pixel (max {})", rays.mean(), rays.max)
 }
 
 /// A panic is a bug, but even then the user sees one line, not a backtrace.
@@ -142,18 +107,4 @@ fn quiet_panics(name: &'static str) {
             .unwrap_or_default();
         eprintln!("{name}: internal error: {}", gpu::one_line(&what));
     }));
-}
-
-impl cli::Args {
-    pub fn render_options(&self) -> RenderOptions {
-        RenderOptions {
-            width: self.width,
-            height: self.height,
-            max_depth: self.depth,
-            threshold: self.threshold,
-            method: self.method,
-            samples: self.samples,
-            ..RenderOptions::default()
-        }
-    }
 }

@@ -1,10 +1,13 @@
-//! The GPU context: instance, adapter, device and queue, headless or for a window.
+//! The GPU context: instance, adapter, device and queue, headless or for a window, and reading
+//! buffers and textures back to the CPU.
 //!
 //! It honours `WGPU_BACKEND` (vulkan, gl, metal, dx12; comma-separated), `WGPU_ADAPTER_NAME`
 //! (a substring of the adapter's name) and `WGPU_POWER_PREF` (low or high), and turns every
 //! failure, validation errors included, into an [`Error`] rather than a panic.
 
 use std::sync::{Arc, Mutex};
+
+use image::RgbaImage;
 
 use crate::error::{Error, Result};
 
@@ -154,6 +157,60 @@ impl Gpu {
         Ok(value)
     }
 
+    /// Reads any texture of 4 bytes per texel (RGBA8, BGRA8, R32) with COPY_SRC usage back to the
+    /// CPU, as it is stored.
+    pub fn read_texture(&self, texture: &wgpu::Texture) -> Result<RgbaImage> {
+        let buffer = self.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("texture readback"),
+            size: u64::from(padded_row(texture.width())) * u64::from(texture.height()),
+            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        self.copy_out(texture, &buffer)
+    }
+
+    /// Copies `texture` (4 bytes per texel, COPY_SRC) into `buffer` (MAP_READ, at least
+    /// [`padded_row`] x height bytes) and reads it back, without the rows' padding.
+    pub fn copy_out(&self, texture: &wgpu::Texture, buffer: &wgpu::Buffer) -> Result<RgbaImage> {
+        let (width, height) = (texture.width(), texture.height());
+        let padded = padded_row(width);
+        let mut encoder = self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("readback"),
+        });
+        encoder.copy_texture_to_buffer(
+            wgpu::TexelCopyTextureInfo {
+                texture,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            wgpu::TexelCopyBufferInfo {
+                buffer,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(padded),
+                    rows_per_image: None,
+                },
+            },
+            wgpu::Extent3d {
+                width,
+                height,
+                depth_or_array_layers: 1,
+            },
+        );
+        self.queue.submit([encoder.finish()]);
+        let pixels = self.read_buffer(buffer, |bytes| {
+            let row = width as usize * 4;
+            let mut pixels = Vec::with_capacity(row * height as usize);
+            for padded in bytes.chunks_exact(padded as usize).take(height as usize) {
+                pixels.extend_from_slice(&padded[..row]);
+            }
+            pixels
+        })?;
+        self.check()?;
+        Ok(RgbaImage::from_raw(width, height, pixels).expect("the readback holds width x height pixels"))
+    }
+
     /// Waits for all submitted work.
     pub fn wait(&self) -> Result<()> {
         self.device
@@ -161,6 +218,11 @@ impl Gpu {
             .map(|_| ())
             .map_err(|e| Error::runtime(format!("waiting for the GPU failed: {e}")))
     }
+}
+
+/// Rows of a texture-to-buffer copy start at multiples of 256 bytes.
+pub fn padded_row(width: u32) -> u32 {
+    (width * 4).next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
 }
 
 /// The instance settings, from the environment; `WGPU_BACKEND` is checked here so that a typo

@@ -1,15 +1,37 @@
 //! The lecture's scenes, one function per book program, with the values read from the book's
-//! chapter-16 programs (see `shared/DESIGN.md`). Several stages trace the same scene with a new
+//! chapter-16 programs. Several stages trace the same scene with a new
 //! shader, so the scenes live here, where the stages, tests, benchmarks and the reference tracer
 //! all reach them.
 
 use glam::{Vec3, vec3};
 
 use crate::scene::{Material, Scene};
+use crate::stage::SceneChoice;
 
 const RED: Vec3 = vec3(1.0, 0.0, 0.0);
 const GREEN: Vec3 = vec3(0.0, 1.0, 0.0);
 const CYAN: Vec3 = vec3(0.25, 1.0, 1.0);
+
+/// The sphere of Programs 16.2-16.6: radius 2.5 at (1, 0, -3).
+pub const LECTURE_SPHERE: (Vec3, f32) = (vec3(1.0, 0.0, -3.0), 2.5);
+
+/// Half the side of the room (sky box) of Programs 16.7-16.13: it spans -20..20 on each axis.
+pub const ROOM_HALF: f32 = 20.0;
+
+/// n1/n2 going from air into the book's glass (n = 1.5), as the book writes it.
+pub const GLASS_IOR_RATIO: f32 = 0.66667;
+
+/// A white glass surface showing `reflect` x the mirror ray and `refract` x the refracted ray.
+fn glass_material(reflect: f32, refract: f32) -> Material {
+    Material::lecture(Vec3::ONE)
+        .weights(0.0, reflect, refract)
+        .ior_ratio(GLASS_IOR_RATIO)
+}
+
+fn lecture_sphere(s: &mut Scene, material: u32) {
+    let (center, radius) = LECTURE_SPHERE;
+    s.sphere(center, radius, material);
+}
 
 /// The six sky-box images, in the layer order of the room's faces: face 0 (the -x wall) shows
 /// the -x image, 1 the +x, 2 (floor) the -y, 3 (ceiling) the +y, 4 (in front) the -z, 5 the +z.
@@ -22,13 +44,21 @@ pub const SKY_FACES: [&str; 6] = [
     "sky_pos_z.png",
 ];
 
+/// Program 16.2's scene, as stages 2-4 offer it.
+pub const SPHERE_AND_BOX: SceneChoice = SceneChoice {
+    name: "lecture",
+    about: "a red sphere and a green box",
+    build: program_16_2,
+    depth: 1,
+};
+
 /// Program 16.2: a red sphere and a green axis-aligned box. Stages 3 and 4 light and shadow
 /// the same scene; flat shading ignores the materials' lighting terms.
 pub fn program_16_2() -> Scene {
     let mut s = Scene::lecture();
     let red = s.material(Material::lecture(RED));
     let green = s.material(Material::lecture(GREEN));
-    s.sphere(vec3(1.0, 0.0, -3.0), 2.5, red);
+    lecture_sphere(&mut s, red);
     s.aabb(vec3(-2.0, -2.0, 0.0), vec3(-0.5, 1.0, 2.0), green);
     s
 }
@@ -38,7 +68,7 @@ pub fn program_16_5() -> Scene {
     let mut s = Scene::lecture();
     let red = s.material(Material::lecture(RED));
     let green = s.material(Material::lecture(GREEN));
-    s.sphere(vec3(1.0, 0.0, -3.0), 2.5, red);
+    lecture_sphere(&mut s, red);
     oriented_box(&mut s, green);
     s
 }
@@ -60,7 +90,7 @@ pub fn program_16_6() -> Scene {
     let brick = s.texture("brick.png");
     let earth = s.material(Material::lecture(RED).textured(earth));
     let brick = s.material(Material::lecture(GREEN).textured(brick));
-    s.sphere(vec3(1.0, 0.0, -3.0), 2.5, earth);
+    lecture_sphere(&mut s, earth);
     oriented_box(&mut s, brick);
     s
 }
@@ -72,7 +102,7 @@ fn sky_and_floor(s: &mut Scene, floor_y: f32) {
         s.texture(face);
     }
     let sky = s.material(Material::sky(first));
-    s.room(20.0, sky);
+    s.room(ROOM_HALF, sky);
     let checker = s.material(Material::lecture(Vec3::ONE).checker());
     s.plane(vec3(0.0, floor_y, -2.0), Vec3::ZERO, 12.0, 8.0, checker);
 }
@@ -102,12 +132,12 @@ pub fn program_16_9() -> Scene {
     s
 }
 
-/// Program 16.10: a glass sphere (in at ratio 0.66667, out at 1.5, each interface 2 x its
+/// Program 16.10: a glass sphere (in at [`GLASS_IOR_RATIO`], out at its reciprocal, each interface 2 x its
 /// lighting) in front of a brick box; every material's diffuse is 0.9.
 pub fn program_16_10() -> Scene {
     let mut s = Scene::lecture();
     let brick = s.texture("brick.png");
-    let glass = s.material(Material::lecture(Vec3::ONE).weights(0.0, 0.0, 2.0).ior_ratio(0.66667));
+    let glass = s.material(glass_material(0.0, 2.0));
     let brick = s.material(Material::lecture(GREEN).textured(brick));
     s.sphere(vec3(0.5, 0.1, 3.2), 0.8, glass);
     s.oriented_box(
@@ -131,7 +161,7 @@ pub fn program_16_12() -> Scene {
     let mut s = Scene::lecture();
     s.light.position = vec3(-3.0, 4.0, 3.5);
     let ice = s.texture("ice.png");
-    let glass = s.material(Material::lecture(Vec3::ONE).weights(0.0, 0.3, 2.0).ior_ratio(0.66667));
+    let glass = s.material(glass_material(0.3, 2.0));
     let ice = s.material(Material::lecture(Vec3::ONE).textured(ice).weights(1.0, 0.5, 0.0));
     let room = s.material(Material::lecture(CYAN));
     let checker = s.material(Material::lecture(Vec3::ONE).checker());
@@ -143,7 +173,7 @@ pub fn program_16_12() -> Scene {
         vec3(0.0, 70.0, 0.0),
         ice,
     );
-    s.room(20.0, room);
+    s.room(ROOM_HALF, room);
     s.plane(vec3(0.0, -1.0, -2.0), Vec3::ZERO, 12.0, 16.0, checker);
     for m in &mut s.materials {
         *m = m.diffuse(0.9);
@@ -170,7 +200,7 @@ pub fn program_16_13() -> Scene {
     s.sphere(vec3(0.0, -0.33, 3.3), 0.25, red);
     s.plane(vec3(0.0, 0.0, 3.8), vec3(90.0, -1.0, 0.0), 4.0, 4.0, mirror);
     s.plane(vec3(0.0, 0.0, 3.1), vec3(92.0, 0.0, 0.0), 0.8, 0.8, mirror);
-    s.room(20.0, room);
+    s.room(ROOM_HALF, room);
     s
 }
 
@@ -179,8 +209,8 @@ pub fn program_16_13() -> Scene {
 pub fn three_spheres() -> Scene {
     let mut s = Scene::lecture();
     let mirror = s.material(Material::lecture(Vec3::ONE).weights(0.0, 1.0, 0.0));
-    let glass = s.material(Material::lecture(Vec3::ONE).weights(0.0, 0.0, 2.0).ior_ratio(0.66667));
-    let both = s.material(Material::lecture(Vec3::ONE).weights(0.0, 0.3, 2.0).ior_ratio(0.66667));
+    let glass = s.material(glass_material(0.0, 2.0));
+    let both = s.material(glass_material(0.3, 2.0));
     for (x, m) in [(-1.6, mirror), (0.0, glass), (1.6, both)] {
         s.sphere(vec3(x, 0.0, 1.5), 0.7, m);
     }
@@ -202,7 +232,9 @@ pub fn two_cubes() -> Scene {
     let tint = vec3(0.3, 0.5, 1.0);
     let clear = s.material(Material {
         unlit: 1,
-        ..Material::lecture(tint).weights(0.06, 0.0, 0.9).ior_ratio(0.66667)
+        ..Material::lecture(tint)
+            .weights(0.06, 0.0, 0.9)
+            .ior_ratio(GLASS_IOR_RATIO)
     });
     s.oriented_box(
         Vec3::splat(-0.6),
@@ -218,6 +250,6 @@ pub fn two_cubes() -> Scene {
         vec3(-20.0, -25.0, 10.0),
         clear,
     );
-    s.room(20.0, sky);
+    s.room(ROOM_HALF, sky);
     s
 }

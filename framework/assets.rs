@@ -1,6 +1,6 @@
 //! The images in `assets/`, loaded at run time as texture layers.
 //!
-//! They are made by `cargo run --bin make-assets` from [`crate::asset_gen`], deterministic code
+//! They are made by `cargo run --bin make-assets` from `raystages_lab::asset_gen` (in `lab/`), deterministic code
 //! (nothing can be downloaded), and committed. The folder is found from any working directory:
 //! `RAYSTAGES_ASSETS` if set, else the `assets/` beside this crate's `Cargo.toml`.
 
@@ -11,7 +11,7 @@ use image::RgbaImage;
 use crate::error::{Error, Result};
 
 /// Every layer of a texture array has this size; other images are resized to it.
-pub const LAYER_SIZE: u32 = crate::asset_gen::SIZE;
+pub const LAYER_SIZE: u32 = 512;
 
 pub fn dir() -> PathBuf {
     std::env::var_os("RAYSTAGES_ASSETS")

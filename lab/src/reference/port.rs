@@ -1,547 +1,37 @@
-//! A CPU reference tracer: the ray stages' shaders ported to Rust, function by function.
-//!
-//! Each function below is named after, and follows, the WGSL function it ports (the file is
-//! named in a `// ---- file.wgsl ----` line above it), with the same constants, the same order
-//! of operations where it matters and the same edge cases: the lecture's pixel mapping, the
-//! `T_FAR` "no hit", the shadow and secondary-ray offsets, the room's face numbering, the stack
-//! walk with its weights, threshold, depth and size bound, and the seeded antialiasing samples.
-//! Which WGSL a stage composes comes from its module list ([`Features::from_modules`]); both of
-//! the shaders' methods are here ([`Method`], the shaders' `ROBUST`). One step differs by design:
-//! the robust ray offset in f64 is a relative 1e-9 step, not the shader's 256 ulps of f32 (the
-//! f32 port takes the shader's).
-//!
-//! It is generic over the float type ([`Real`]): in `f64` it is the oracle that the GPU's `f32`
-//! renders are measured against; in `f32` it is the same arithmetic as the shaders, a CPU path
-//! for speed comparisons. Rows are rendered in parallel with rayon.
-
-use std::fmt::Debug;
-use std::ops::{Add, Div, Mul, Neg, Rem, Sub};
+//! The port itself: each function is named after, and follows, the WGSL function it ports, under
+//! a `// ---- file.wgsl ----` line naming its file.
 
 use image::RgbaImage;
-use rayon::prelude::*;
+use raystages::scene::{self, Frame, OBJECT_BOX, OBJECT_PLANE, OBJECT_ROOM, OBJECT_SPHERE, Scene, T_FAR};
+use raystages::settings::{SEED, sample_grid};
 
-use crate::scene::{self, Frame, Scene};
-use crate::shader::{self, Module};
-use crate::tracer::{RenderOptions, SEED, sample_grid};
-
-/// The float type the reference computes in: `f32` (as the shaders) or `f64` (the oracle).
-pub trait Real:
-    Copy
-    + Send
-    + Sync
-    + Debug
-    + PartialOrd
-    + Add<Output = Self>
-    + Sub<Output = Self>
-    + Mul<Output = Self>
-    + Div<Output = Self>
-    + Rem<Output = Self>
-    + Neg<Output = Self>
-{
-    /// A constant or an `f64` input, rounded to this type.
-    fn of(x: f64) -> Self;
-    /// Scene data, which is `f32` as in the uniform.
-    fn of_f32(x: f32) -> Self;
-    fn to_f64(self) -> f64;
-    fn sqrt(self) -> Self;
-    fn abs(self) -> Self;
-    fn floor(self) -> Self;
-    fn min(self, other: Self) -> Self;
-    fn max(self, other: Self) -> Self;
-    fn atan2(self, x: Self) -> Self;
-    fn asin(self) -> Self;
-    fn powf(self, e: Self) -> Self;
-    /// [`Method::Robust`]'s origin for a ray leaving a surface at `p` on the side `n` points to.
-    /// It depends on the format's precision, hence one per type.
-    fn offset(p: V3<Self>, n: V3<Self>) -> V3<Self>;
-}
-
-macro_rules! real_ops {
-    ($t:ty) => {
-        fn to_f64(self) -> f64 {
-            f64::from(self)
-        }
-        fn sqrt(self) -> Self {
-            <$t>::sqrt(self)
-        }
-        fn abs(self) -> Self {
-            <$t>::abs(self)
-        }
-        fn floor(self) -> Self {
-            <$t>::floor(self)
-        }
-        fn min(self, other: Self) -> Self {
-            <$t>::min(self, other)
-        }
-        fn max(self, other: Self) -> Self {
-            <$t>::max(self, other)
-        }
-        fn atan2(self, x: Self) -> Self {
-            <$t>::atan2(self, x)
-        }
-        fn asin(self) -> Self {
-            <$t>::asin(self)
-        }
-        fn powf(self, e: Self) -> Self {
-            <$t>::powf(self, e)
-        }
-    };
-}
-
-impl Real for f32 {
-    fn of(x: f64) -> f32 {
-        x as f32
-    }
-    fn of_f32(x: f32) -> f32 {
-        x
-    }
-    real_ops!(f32);
-
-    /// Wächter & Binder: a fixed number of ulps away from the surface, or a fixed distance near
-    /// the origin, where ulps are too small to matter.
-    fn offset(p: V3<f32>, n: V3<f32>) -> V3<f32> {
-        const ORIGIN: f32 = 1.0 / 32.0;
-        const FLOAT_SCALE: f32 = 1.0 / 65536.0;
-        const INT_SCALE: f32 = 256.0;
-        let one = |p: f32, n: f32| {
-            let of = (INT_SCALE * n) as i32;
-            // Stepping the bits away from zero grows |p| for either sign of p.
-            let p_i = f32::from_bits((p.to_bits() as i32).wrapping_add(if p < 0.0 { -of } else { of }) as u32);
-            if p.abs() < ORIGIN { p + FLOAT_SCALE * n } else { p_i }
-        };
-        V3::new(one(p.x, n.x), one(p.y, n.y), one(p.z, n.z))
-    }
-}
-
-impl Real for f64 {
-    fn of(x: f64) -> f64 {
-        x
-    }
-    fn of_f32(x: f32) -> f64 {
-        f64::from(x)
-    }
-    real_ops!(f64);
-
-    /// f64 rounding errors are far below 1e-9 of the scene's scale, so a relative step does.
-    fn offset(p: V3<f64>, n: V3<f64>) -> V3<f64> {
-        let scale = 1.0f64.max(p.x.abs().max(p.y.abs()).max(p.z.abs()));
-        p + n * (1e-9 * scale)
-    }
-}
-
-fn c<T: Real>(x: f64) -> T {
-    T::of(x)
-}
-
-/// A 3-vector of [`Real`]s: `vec3f` with the few operations the shaders use.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct V3<T> {
-    pub x: T,
-    pub y: T,
-    pub z: T,
-}
-
-impl<T: Real> V3<T> {
-    pub fn new(x: T, y: T, z: T) -> V3<T> {
-        V3 { x, y, z }
-    }
-
-    pub fn splat(v: T) -> V3<T> {
-        V3::new(v, v, v)
-    }
-
-    pub fn from_f64(a: [f64; 3]) -> V3<T> {
-        V3::new(T::of(a[0]), T::of(a[1]), T::of(a[2]))
-    }
-
-    fn from_vec3(v: glam::Vec3) -> V3<T> {
-        V3::new(T::of_f32(v.x), T::of_f32(v.y), T::of_f32(v.z))
-    }
-
-    pub fn to_f64(self) -> [f64; 3] {
-        [self.x.to_f64(), self.y.to_f64(), self.z.to_f64()]
-    }
-
-    pub fn dot(self, o: V3<T>) -> T {
-        self.x * o.x + self.y * o.y + self.z * o.z
-    }
-
-    pub fn length(self) -> T {
-        self.dot(self).sqrt()
-    }
-
-    pub fn normalize(self) -> V3<T> {
-        self / self.length()
-    }
-
-    fn get(self, axis: u32) -> T {
-        match axis {
-            0 => self.x,
-            1 => self.y,
-            _ => self.z,
-        }
-    }
-
-    fn zip(self, o: V3<T>, f: impl Fn(T, T) -> T) -> V3<T> {
-        V3::new(f(self.x, o.x), f(self.y, o.y), f(self.z, o.z))
-    }
-
-    fn min(self, o: V3<T>) -> V3<T> {
-        self.zip(o, T::min)
-    }
-
-    fn max(self, o: V3<T>) -> V3<T> {
-        self.zip(o, T::max)
-    }
-}
-
-impl<T: Real> Add for V3<T> {
-    type Output = V3<T>;
-    fn add(self, o: V3<T>) -> V3<T> {
-        self.zip(o, |a, b| a + b)
-    }
-}
-
-impl<T: Real> Sub for V3<T> {
-    type Output = V3<T>;
-    fn sub(self, o: V3<T>) -> V3<T> {
-        self.zip(o, |a, b| a - b)
-    }
-}
-
-/// Component by component, as WGSL's `vec3f * vec3f`.
-impl<T: Real> Mul for V3<T> {
-    type Output = V3<T>;
-    fn mul(self, o: V3<T>) -> V3<T> {
-        self.zip(o, |a, b| a * b)
-    }
-}
-
-impl<T: Real> Mul<T> for V3<T> {
-    type Output = V3<T>;
-    fn mul(self, s: T) -> V3<T> {
-        V3::new(self.x * s, self.y * s, self.z * s)
-    }
-}
-
-/// Component by component, as WGSL's `vec3f / vec3f`.
-impl<T: Real> Div for V3<T> {
-    type Output = V3<T>;
-    fn div(self, o: V3<T>) -> V3<T> {
-        self.zip(o, |a, b| a / b)
-    }
-}
-
-impl<T: Real> Div<T> for V3<T> {
-    type Output = V3<T>;
-    fn div(self, s: T) -> V3<T> {
-        V3::new(self.x / s, self.y / s, self.z / s)
-    }
-}
-
-impl<T: Real> Neg for V3<T> {
-    type Output = V3<T>;
-    fn neg(self) -> V3<T> {
-        V3::new(-self.x, -self.y, -self.z)
-    }
-}
-
-/// WGSL's `sign`: 0 at 0 (Rust's `signum` gives 1).
-fn sign<T: Real>(x: T) -> T {
-    if x > c(0.0) {
-        c(1.0)
-    } else if x < c(0.0) {
-        c(-1.0)
-    } else {
-        c(0.0)
-    }
-}
-
-/// WGSL's `reflect`.
-fn reflect<T: Real>(d: V3<T>, n: V3<T>) -> V3<T> {
-    d - n * (c::<T>(2.0) * n.dot(d))
-}
-
-/// WGSL's `refract`: the zero vector under total internal reflection.
-fn refract<T: Real>(d: V3<T>, n: V3<T>, ratio: T) -> V3<T> {
-    let cos = n.dot(d);
-    let k = c::<T>(1.0) - ratio * ratio * (c::<T>(1.0) - cos * cos);
-    if k < c(0.0) {
-        return V3::splat(c(0.0));
-    }
-    d * ratio - n * (ratio * cos + k.sqrt())
-}
-
-/// A `mat4x4f`, column-major as glam and WGSL store it.
-#[derive(Clone, Copy, Debug)]
-struct M4<T> {
-    cols: [[T; 4]; 4],
-}
-
-impl<T: Real> M4<T> {
-    fn from_mat4(m: glam::Mat4) -> M4<T> {
-        M4 {
-            cols: m.to_cols_array_2d().map(|col| col.map(T::of_f32)),
-        }
-    }
-
-    /// `(m * vec4f(v, w)).xyz`.
-    fn mul(&self, v: V3<T>, w: T) -> V3<T> {
-        let c = &self.cols;
-        let row = |r: usize| c[0][r] * v.x + c[1][r] * v.y + c[2][r] * v.z + c[3][r] * w;
-        V3::new(row(0), row(1), row(2))
-    }
-
-    /// `(transpose(m) * vec4f(v, 0.0)).xyz`.
-    fn transpose_mul(&self, v: V3<T>) -> V3<T> {
-        let dot = |col: &[T; 4]| col[0] * v.x + col[1] * v.y + col[2] * v.z + col[3] * c(0.0);
-        V3::new(dot(&self.cols[0]), dot(&self.cols[1]), dot(&self.cols[2]))
-    }
-}
-
-/// Which version of the ray math to run: the GPU's own switch (`ROBUST` in the shaders), so
-/// that a render's options carry over unchanged. `Lecture` is the course's formulas and fixed
-/// offsets; `Robust` the RTG ch. 7 sphere roots, inf-free slabs, RTG ch. 6 origins, and
-/// `|d.y| < 1e-30` for a plane's parallel test.
-pub use crate::tracer::Method;
-
-/// How the ray tree is walked: the stage's `raytrace` module.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Walk {
-    /// `trace.wgsl`: one ray per pixel.
-    Trace,
-    /// `reflect.wgsl`: one mirror bounce.
-    Reflect,
-    /// `refract.wgsl`: in and out of a glass object.
-    Refract,
-    /// `stack.wgsl`: the whole weighted tree.
-    Stack,
-}
-
-/// Which WGSL a stage composes, where the modules differ in what they compute.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Features {
-    /// `PHONG` rather than `FLAT`.
-    pub phong: bool,
-    /// `SHADOW` rather than `UNSHADOWED`.
-    pub shadow: bool,
-    /// `ORIENTED` rather than `ALIGNED`.
-    pub oriented: bool,
-    /// `TEXTURE` rather than `COLOR`.
-    pub texture: bool,
-    /// `WORLD_ROOM` (planes and the room too) rather than `WORLD`.
-    pub room: bool,
-    pub walk: Walk,
-}
-
-impl Features {
-    /// Reads a stage's module list.
-    ///
-    /// # Panics
-    /// If the list names both or neither of a pair the shader needs one of, or `FLAT` with a
-    /// walk that calls `lighting` (which only `phong.wgsl` defines): such a shader would not
-    /// compile either.
-    pub fn from_modules(modules: &[Module]) -> Features {
-        let has = |m: Module| modules.contains(&m);
-        let one_of = |no: Module, yes: Module| match (has(no), has(yes)) {
-            (true, false) => false,
-            (false, true) => true,
-            _ => panic!(
-                "the module list must name one of {}.wgsl and {}.wgsl",
-                no.name, yes.name
-            ),
-        };
-        let walks = [
-            (shader::TRACE, Walk::Trace),
-            (shader::REFLECT, Walk::Reflect),
-            (shader::REFRACT, Walk::Refract),
-            (shader::STACK, Walk::Stack),
-        ];
-        let mut named = walks.iter().filter(|(m, _)| has(*m)).map(|&(_, w)| w);
-        let walk = match (named.next(), named.next()) {
-            (Some(w), None) => w,
-            _ => panic!("the module list must name one of trace, reflect, refract and stack"),
-        };
-        let phong = one_of(shader::FLAT, shader::PHONG);
-        assert!(
-            phong || walk == Walk::Trace,
-            "{walk:?} calls lighting, which flat.wgsl does not define"
-        );
-        Features {
-            phong,
-            // flat.wgsl never asks whether the light is visible.
-            shadow: if phong {
-                one_of(shader::UNSHADOWED, shader::SHADOW)
-            } else {
-                has(shader::SHADOW)
-            },
-            oriented: one_of(shader::ALIGNED, shader::ORIENTED),
-            texture: one_of(shader::COLOR, shader::TEXTURE),
-            room: one_of(shader::WORLD, shader::WORLD_ROOM),
-            walk,
-        }
-    }
-}
-
-/// What one reference render is asked for.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Options {
-    pub width: u32,
-    pub height: u32,
-    /// The deepest ray of the tree (`stack.wgsl`; the primary ray is depth 1).
-    pub max_depth: u32,
-    /// Secondary rays whose largest weight is at most this are not traced.
-    pub threshold: f64,
-    pub method: Method,
-    /// Antialiasing samples per pixel, rounded down to a square grid as the GPU's
-    /// `SAMPLE_GRID` is; 1 is the lecture's single ray at the pixel's corner.
-    pub samples: u32,
-    /// Waiting rays the stack holds: None for the GPU's (D − 1)(B − 1) (`Scene::stack_size`),
-    /// or a count of one's own, to show that the GPU's bound drops no ray.
-    pub stack_entries: Option<usize>,
-}
-
-impl From<&RenderOptions> for Options {
-    /// The same render as the GPU's with these options.
-    fn from(o: &RenderOptions) -> Options {
-        Options {
-            width: o.width,
-            height: o.height,
-            max_depth: o.max_depth,
-            threshold: f64::from(o.threshold),
-            method: o.method,
-            samples: o.samples,
-            stack_entries: None,
-        }
-    }
-}
-
-/// One pixel's primary ray (its first sample's, when antialiased), as traced.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PixelHit {
-    /// As in `ray.wgsl`: -1 for a miss, else `OBJECT_*` + the object's index.
-    pub object: i32,
-    /// `T_FAR` for a miss.
-    pub t: f64,
-    /// The unit normal, facing the ray; zero for a miss.
-    pub normal: [f64; 3],
-    /// Rays of the ray tree traced for the pixel, all samples, counted as `trace()` in
-    /// `ray.wgsl` counts them (shadow rays are not).
-    pub rays: u32,
-}
-
-/// A reference render.
-pub struct Reference {
-    pub image: RgbaImage,
-    /// One per pixel, row by row from the top.
-    pub hits: Vec<PixelHit>,
-}
-
-/// Renders `scene` as the stage with `features` does on the GPU, rows in parallel.
-///
-/// # Panics
-/// If the scene breaks the uniform's capacities ([`Scene::check`]), as `Tracer::new` refuses it.
-pub fn render<T: Real>(features: Features, scene: &Scene, layers: &[RgbaImage], options: &Options) -> Reference {
-    let world = World::<T>::new(features, scene, layers, options);
-    let (width, height) = (options.width, options.height);
-    let row = width.max(1) as usize;
-    let mut pixels = vec![0u8; 4 * width as usize * height as usize];
-    let mut hits = vec![
-        PixelHit {
-            object: -1,
-            t: 0.0,
-            normal: [0.0; 3],
-            rays: 0
-        };
-        width as usize * height as usize
-    ];
-    pixels
-        .par_chunks_mut(4 * row)
-        .zip(hits.par_chunks_mut(row))
-        .enumerate()
-        .for_each(|(py, (out, hits))| {
-            for (px, (rgba, hit)) in out.chunks_exact_mut(4).zip(hits).enumerate() {
-                let (color, h) = world.pixel(px as u32, py as u32, width, height);
-                rgba.copy_from_slice(&color);
-                *hit = h;
-            }
-        });
-    Reference {
-        image: RgbaImage::from_raw(width, height, pixels).expect("width x height pixels"),
-        hits,
-    }
-}
-
-/// One ray against the scene, for probes: the closest hit (among the planes and the room too
-/// if `features.room`), as (t, normal, object id as in `ray.wgsl`).
-pub fn closest_hit<T: Real>(
-    features: Features,
-    scene: &Scene,
-    origin: [f64; 3],
-    dir: [f64; 3],
-    method: Method,
-) -> Option<(f64, [f64; 3], i32)> {
-    let options = Options {
-        width: 1,
-        height: 1,
-        max_depth: 1,
-        threshold: 0.0,
-        method,
-        samples: 1,
-        stack_entries: None,
-    };
-    let world = World::<T>::new(features, scene, &[], &options);
-    let h = world.closest_hit(&Ray {
-        origin: V3::from_f64(origin),
-        dir: V3::from_f64(dir),
-    });
-    (h.object >= 0).then(|| (h.t.to_f64(), h.n.to_f64(), h.object))
-}
-
-/// The primary ray through a pixel, as `camera.wgsl` makes it: (origin, unit direction).
-pub fn primary_ray(scene: &Scene, px: u32, py: u32, width: u32, height: u32) -> ([f64; 3], [f64; 3]) {
-    let camera = M4::<f64>::from_mat4(scene.camera.world_from_camera);
-    let r = camera_ray(&camera, px, py, width, height, (0.0, 0.0));
-    (r.origin.to_f64(), r.dir.to_f64())
-}
-
-/// [`Method::Robust`]'s origin for a ray leaving a surface at `p`, with `n` the unit normal on
-/// the side the ray leaves from, computed in `T`.
-pub fn robust_offset<T: Real>(p: [f64; 3], n: [f64; 3]) -> [f64; 3] {
-    T::offset(V3::<T>::from_f64(p), V3::from_f64(n)).to_f64()
-}
+use super::real::{M4, Real, V3, c, reflect, refract, sign};
+use super::{Features, Method, Options, PixelHit, Walk};
 
 // ---- ray.wgsl ----
 
 #[derive(Clone, Copy, Debug)]
-struct Ray<T> {
-    origin: V3<T>,
-    dir: V3<T>,
+pub(super) struct Ray<T> {
+    pub(super) origin: V3<T>,
+    pub(super) dir: V3<T>,
 }
 
 #[derive(Clone, Copy, Debug)]
-struct Hit<T> {
-    t: T,
+pub(super) struct Hit<T> {
+    pub(super) t: T,
     p: V3<T>,
-    n: V3<T>,
+    pub(super) n: V3<T>,
     uv: (T, T),
     material: u32,
     face: u32,
-    object: i32,
+    pub(super) object: i32,
     inside: bool,
 }
-
-const OBJECT_SPHERE: i32 = 0;
-const OBJECT_BOX: i32 = 4;
-const OBJECT_PLANE: i32 = 8;
-const OBJECT_ROOM: i32 = 12;
-
-const T_FAR: f64 = 1.0e30;
 
 fn no_hit<T: Real>() -> Hit<T> {
     let zero = V3::splat(c(0.0));
     Hit {
-        t: c(T_FAR),
+        t: T::of_f32(T_FAR),
         p: zero,
         n: zero,
         uv: (c(0.0), c(0.0)),
@@ -589,7 +79,7 @@ struct Sphere<T> {
     material: u32,
 }
 
-struct Cuboid<T> {
+struct OrientedBox<T> {
     box_from_world: M4<T>,
     mins: V3<T>,
     maxs: V3<T>,
@@ -609,14 +99,15 @@ struct Room<T> {
 }
 
 /// The uniform's contents in `T`, the texture layers and the stage's features.
-struct World<'a, T> {
+/// The scene in `T`, as the shader reads its uniform, and the render's settings.
+pub(super) struct CpuTracer<'a, T> {
     features: Features,
     method: Method,
     camera: M4<T>,
     light: Light<T>,
     materials: Vec<Material<T>>,
     spheres: Vec<Sphere<T>>,
-    boxes: Vec<Cuboid<T>>,
+    boxes: Vec<OrientedBox<T>>,
     planes: Vec<Plane<T>>,
     room: Option<Room<T>>,
     layers: &'a [RgbaImage],
@@ -631,16 +122,22 @@ struct World<'a, T> {
     seed: u32,
 }
 
-impl<'a, T: Real> World<'a, T> {
-    fn new(features: Features, scene: &Scene, layers: &'a [RgbaImage], options: &Options) -> World<'a, T> {
+impl<'a, T: Real> CpuTracer<'a, T> {
+    pub(super) fn new(
+        features: Features,
+        scene: &Scene,
+        layers: &'a [RgbaImage],
+        options: &Options,
+    ) -> CpuTracer<'a, T> {
+        let (o, stack_entries) = (&options.render, options.stack_entries);
         scene.check().unwrap_or_else(|e| panic!("{e}"));
         // Built from the uniform, so that the reference sees what the shader sees.
-        let u = scene.uniform(Frame::new(options.max_depth, options.threshold as f32, SEED));
-        let [spheres, boxes, planes, room] = scene.constants().map(|(_, n)| n as usize);
+        let u = scene.uniform(Frame::new(o.max_depth, o.threshold, SEED));
+        let counts = scene.counts();
         let l = u.light;
-        World {
+        CpuTracer {
             features,
-            method: options.method,
+            method: o.method,
             camera: M4::from_mat4(u.camera.world_from_camera),
             light: Light {
                 position: V3::from_vec3(l.position),
@@ -650,7 +147,7 @@ impl<'a, T: Real> World<'a, T> {
                 global_ambient: T::of_f32(l.global_ambient),
             },
             materials: u.materials.iter().map(material).collect(),
-            spheres: u.spheres[..spheres]
+            spheres: u.spheres[..counts.spheres as usize]
                 .iter()
                 .map(|s| Sphere {
                     center: V3::from_vec3(s.center),
@@ -658,16 +155,16 @@ impl<'a, T: Real> World<'a, T> {
                     material: s.material,
                 })
                 .collect(),
-            boxes: u.boxes[..boxes]
+            boxes: u.boxes[..counts.boxes as usize]
                 .iter()
-                .map(|b| Cuboid {
+                .map(|b| OrientedBox {
                     box_from_world: M4::from_mat4(b.box_from_world),
                     mins: V3::from_vec3(b.mins),
                     maxs: V3::from_vec3(b.maxs),
                     material: b.material,
                 })
                 .collect(),
-            planes: u.planes[..planes]
+            planes: u.planes[..counts.planes as usize]
                 .iter()
                 .map(|p| Plane {
                     plane_from_world: M4::from_mat4(p.plane_from_world),
@@ -676,20 +173,20 @@ impl<'a, T: Real> World<'a, T> {
                     material: p.material,
                 })
                 .collect(),
-            room: (room != 0).then(|| Room {
+            room: counts.room.then(|| Room {
                 half: T::of_f32(u.room.half),
                 material: u.room.material,
             }),
             layers,
             white: RgbaImage::from_pixel(1, 1, image::Rgba([255; 4])),
-            max_depth: options.max_depth,
-            threshold: T::of(options.threshold),
-            stack_size: match options.stack_entries {
+            max_depth: o.max_depth,
+            threshold: T::of_f32(o.threshold),
+            stack_size: match stack_entries {
                 Some(entries) => entries,
-                None if features.walk == Walk::Stack => scene.stack_size(options.max_depth).max(1) as usize,
+                None if features.walk == Walk::Stack => scene.stack_size(o.max_depth).max(1) as usize,
                 None => 1,
             },
-            grid: sample_grid(options.samples),
+            grid: sample_grid(o.samples),
             seed: u.frame.seed,
         }
     }
@@ -702,7 +199,7 @@ impl<'a, T: Real> World<'a, T> {
 
     /// One pixel: its samples' mean as the unorm store writes it, and the first sample's
     /// primary hit, with the rays of all its samples.
-    fn pixel(&self, px: u32, py: u32, width: u32, height: u32) -> ([u8; 4], PixelHit) {
+    pub(super) fn pixel(&self, px: u32, py: u32, width: u32, height: u32) -> ([u8; 4], PixelHit) {
         let mut tally = Tally {
             rays: 0,
             primary: no_hit(),
@@ -763,7 +260,7 @@ impl<'a, T: Real> World<'a, T> {
 
     // ---- world.wgsl, world_room.wgsl ----
 
-    fn closest_hit(&self, r: &Ray<T>) -> Hit<T> {
+    pub(super) fn closest_hit(&self, r: &Ray<T>) -> Hit<T> {
         let mut best = no_hit();
         self.hit_spheres(r, &mut best);
         self.hit_boxes(r, &mut best);
@@ -872,7 +369,7 @@ impl<'a, T: Real> World<'a, T> {
                         if o < min || o > max {
                             return (c(MISS.0), MISS.1, MISS.2);
                         }
-                        (lo[i], hi[i]) = (c(-T_FAR), c(T_FAR));
+                        (lo[i], hi[i]) = (T::of_f32(-T_FAR), T::of_f32(T_FAR));
                     } else {
                         let (a, b) = ((min - o) / d, (max - o) / d);
                         (lo[i], hi[i]) = (a.min(b), a.max(b));
@@ -1263,7 +760,7 @@ fn hash(x: u32) -> u32 {
 // ---- camera.wgsl ----
 
 /// `primary_ray`, `offset` in pixels from the pixel's corner.
-fn camera_ray<T: Real>(m: &M4<T>, px: u32, py: u32, width: u32, height: u32, offset: (T, T)) -> Ray<T> {
+pub(super) fn camera_ray<T: Real>(m: &M4<T>, px: u32, py: u32, width: u32, height: u32, offset: (T, T)) -> Ray<T> {
     let w = c::<T>(f64::from(width));
     let h = c::<T>(f64::from(height));
     // The lecture's mapping has no half-pixel offset; row 0 is the top, so y counts up from the

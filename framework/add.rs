@@ -15,8 +15,14 @@ use crate::shader::{self, Module};
 pub const LECTURE_LHS: [i32; 6] = [10, 12, 16, 18, 50, 17];
 pub const LECTURE_RHS: [i32; 6] = [30, 14, 80, 20, 51, 12];
 
-/// Invocations per workgroup; `WORKGROUP` in `add.wgsl`.
-const WORKGROUP: u32 = 64;
+/// Invocations per workgroup, `WORKGROUP` in `add.wgsl`: 64 rather than the lecture's 1, since a
+/// workgroup of one wastes most of a SIMD lane set.
+pub const WORKGROUP: u32 = 64;
+
+/// Stage 1's whole shader: `WORKGROUP` from Rust, then `modules`.
+pub fn shader_source(modules: &[Module]) -> shader::Composed {
+    shader::compose(&format!("const WORKGROUP: u32 = {WORKGROUP}u;\n"), modules)
+}
 
 /// The shader, validated and compiled once.
 pub struct Adder {
@@ -25,7 +31,7 @@ pub struct Adder {
 
 impl Adder {
     pub fn new(gpu: &Gpu, modules: &[Module]) -> Result<Adder> {
-        let module = gpu.shader("add", &shader::compose("", modules))?;
+        let module = gpu.shader("add", &shader_source(modules))?;
         let pipeline = gpu.compute_pipeline("add", &module, None, "main", &[])?;
         Ok(Adder { pipeline })
     }

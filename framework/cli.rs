@@ -7,11 +7,9 @@ use std::path::PathBuf;
 use clap::{Arg, ArgAction, ArgMatches, Command, value_parser};
 
 use crate::error::{Error, Result};
+use crate::settings::{DEFAULT_THRESHOLD, MAX_DEPTH, MAX_SAMPLES, Method, RenderOptions, sample_grid};
 use crate::stage::Stage;
-use crate::tracer::{DEFAULT_THRESHOLD, Method};
-
-/// The largest `--depth`: a ray tree deeper than this is a mistake, not a wish.
-pub const MAX_DEPTH: u32 = 64;
+use crate::window::input::KEYS;
 /// The largest `--frames` for the window's test hook.
 pub const MAX_FRAMES: u64 = 100_000;
 
@@ -44,11 +42,16 @@ pub fn command(stage: &Stage) -> Command {
         ))
         .long_about(format!(
             "raystages {}: {} (the book's Program {}).\n\n\
-             Opens a window showing the ray-traced image: Esc quits, S saves a PNG, dragging orbits the \
-             camera, scrolling zooms, R resets the camera, the arrow keys move the light, M switches \
-             between the lecture's and the robust methods, and [ / ] change the depth (stage 10). \
-             With --headless, or when there is no display, it writes a PNG instead and prints its path.",
-            stage.name, stage.title, stage.program
+             Opens a window showing the ray-traced image. With --headless, or when there is no display, \
+             it writes a PNG instead and prints its path.\n\nIn the window:\n{}",
+            stage.name,
+            stage.title,
+            stage.program,
+            KEYS.iter()
+                .filter(|k| stage.has_stack() || !k.stack_only)
+                .map(|k| format!("  {:<12} {}", k.keys, k.does))
+                .collect::<Vec<_>>()
+                .join("\n")
         ))
         .arg(
             Arg::new("width")
@@ -93,7 +96,7 @@ pub fn command(stage: &Stage) -> Command {
                     "lecture: the lecture's formulas, as in the course's images; robust: stable sphere roots, \
                      slabs without inf or NaN, ray offsets scaled to the hit point",
                 )
-                .value_parser(["lecture", "robust"])
+                .value_parser(Method::ALL.map(Method::name))
                 .default_value("lecture"),
         )
         .arg(
@@ -173,7 +176,7 @@ pub fn command(stage: &Stage) -> Command {
                     .value_parser(parse_threshold),
             );
     }
-    if stage.scenes.iter().any(|s| !(s.build)().textures.is_empty()) {
+    if stage.knobs().textures {
         cmd = cmd.arg(
             Arg::new("texture")
                 .long("texture")
@@ -187,7 +190,7 @@ pub fn command(stage: &Stage) -> Command {
 
 fn parse_samples(s: &str) -> std::result::Result<u32, String> {
     let n: u32 = s.parse().map_err(|_| format!("{s:?} is not a whole number"))?;
-    let side = crate::tracer::sample_grid(crate::tracer::MAX_SAMPLES);
+    let side = sample_grid(MAX_SAMPLES);
     let squares: Vec<String> = (1..=side).map(|k| (k * k).to_string()).collect();
     if !squares.contains(&n.to_string()) {
         return Err(format!("{n} is not one of {}", squares.join(", ")));
@@ -208,6 +211,20 @@ fn parse_size(s: &str) -> std::result::Result<(u32, u32), String> {
     let bad = || format!("{s:?} is not a size like 640x480");
     let (w, h) = s.split_once('x').ok_or_else(bad)?;
     Ok((w.parse().map_err(|_| bad())?, h.parse().map_err(|_| bad())?))
+}
+
+impl Args {
+    /// What a render is asked for, as the tracer and the reference take it.
+    pub fn render_options(&self) -> RenderOptions {
+        RenderOptions {
+            width: self.width,
+            height: self.height,
+            max_depth: self.depth,
+            threshold: self.threshold,
+            method: self.method,
+            samples: self.samples,
+        }
+    }
 }
 
 /// Parses `args` (the program name first). `--help` and `--version` come back as `Ok(None)`
@@ -262,10 +279,10 @@ fn args_from(stage: &Stage, m: &ArgMatches) -> Args {
             .flatten()
             .copied()
             .unwrap_or(DEFAULT_THRESHOLD),
-        method: match m.get_one::<String>("method").map(String::as_str) {
-            Some("robust") => Method::Robust,
-            _ => Method::Lecture,
-        },
+        method: Method::ALL
+            .into_iter()
+            .find(|method| m.get_one::<String>("method").is_some_and(|name| name == method.name()))
+            .unwrap_or_default(),
         samples: *m.get_one::<u32>("samples").expect("has a default"),
         texture: get("texture"),
         frames: m.get_one::<u64>("frames").copied(),

@@ -5,11 +5,22 @@
 use bytemuck::{Pod, Zeroable};
 use glam::{Mat4, Vec3};
 
-/// Capacities of the uniform's arrays; the same constants stand in `scene.wgsl`.
+/// Capacities of the uniform's arrays (the shaders read them from [`wgsl_constants`]).
 pub const MAX_MATERIALS: usize = 8;
 pub const MAX_SPHERES: usize = 3;
 pub const MAX_BOXES: usize = 2;
 pub const MAX_PLANES: usize = 2;
+
+/// How a hit names its object (`Hit.object` in `ray.wgsl`): the kind's first id plus the
+/// object's index; -1 is a miss.
+pub const OBJECT_SPHERE: i32 = 0;
+pub const OBJECT_BOX: i32 = 4;
+pub const OBJECT_PLANE: i32 = 8;
+pub const OBJECT_ROOM: i32 = 12;
+
+/// A miss's distance: further than anything in a scene, and finite, because lavapipe compiles
+/// with fast math and WGSL may assume there is no inf.
+pub const T_FAR: f32 = 1.0e30;
 
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
@@ -30,7 +41,7 @@ pub struct Light {
     pub _pad: f32,
 }
 
-/// `pattern` values.
+/// `Material::pattern` values.
 pub const PATTERN_COLOR: u32 = 0;
 pub const PATTERN_TEXTURE: u32 = 1;
 pub const PATTERN_CHECKER: u32 = 2;
@@ -145,7 +156,7 @@ pub struct Sphere {
 
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
-pub struct Cuboid {
+pub struct OrientedBox {
     pub world_from_box: Mat4,
     pub box_from_world: Mat4,
     /// Corners in box space.
@@ -208,8 +219,40 @@ pub struct SceneUniform {
     pub room: Room,
     pub materials: [Material; MAX_MATERIALS],
     pub spheres: [Sphere; MAX_SPHERES],
-    pub boxes: [Cuboid; MAX_BOXES],
+    pub boxes: [OrientedBox; MAX_BOXES],
     pub planes: [Plane; MAX_PLANES],
+}
+
+/// The constants above that the shaders read, as WGSL declarations: the framework prepends them
+/// to every ray-stage shader (`tracer::shader_source`), so that each value is written once.
+pub fn wgsl_constants() -> String {
+    let mut wgsl = String::from("// The scene's constants, from framework/scene.rs.\n");
+    for (name, value) in [
+        ("MAX_MATERIALS", MAX_MATERIALS),
+        ("MAX_SPHERES", MAX_SPHERES),
+        ("MAX_BOXES", MAX_BOXES),
+        ("MAX_PLANES", MAX_PLANES),
+    ] {
+        wgsl += &format!("const {name}: u32 = {value}u;\n");
+    }
+    for (name, value) in [
+        ("PATTERN_COLOR", PATTERN_COLOR),
+        ("PATTERN_TEXTURE", PATTERN_TEXTURE),
+        ("PATTERN_CHECKER", PATTERN_CHECKER),
+        ("PATTERN_ROOM_FACES", PATTERN_ROOM_FACES),
+    ] {
+        wgsl += &format!("const {name}: u32 = {value}u;\n");
+    }
+    for (name, value) in [
+        ("OBJECT_SPHERE", OBJECT_SPHERE),
+        ("OBJECT_BOX", OBJECT_BOX),
+        ("OBJECT_PLANE", OBJECT_PLANE),
+        ("OBJECT_ROOM", OBJECT_ROOM),
+    ] {
+        wgsl += &format!("const {name}: i32 = {value};\n");
+    }
+    wgsl += &format!("const T_FAR: f32 = {T_FAR:e};\n");
+    wgsl
 }
 
 /// `world_from_object = T(position) Ry Rx Rz`, the lecture's order, with angles in degrees;
@@ -233,6 +276,28 @@ fn fill<T: Copy>(dst: &mut [T], src: &[T]) {
     dst[..n].copy_from_slice(&src[..n]);
 }
 
+/// How many of each object a scene has: the shaders are specialised for it, through the pipeline
+/// constants `SPHERES`, `BOXES`, `PLANES` and `ROOM` of `scene.wgsl`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct ObjectCounts {
+    pub spheres: u32,
+    pub boxes: u32,
+    pub planes: u32,
+    pub room: bool,
+}
+
+impl ObjectCounts {
+    /// The pipeline constants.
+    pub fn constants(self) -> [(&'static str, f64); 4] {
+        [
+            ("SPHERES", f64::from(self.spheres)),
+            ("BOXES", f64::from(self.boxes)),
+            ("PLANES", f64::from(self.planes)),
+            ("ROOM", f64::from(u8::from(self.room))),
+        ]
+    }
+}
+
 /// A scene as the stages build it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
@@ -240,7 +305,7 @@ pub struct Scene {
     pub light: Light,
     pub materials: Vec<Material>,
     pub spheres: Vec<Sphere>,
-    pub boxes: Vec<Cuboid>,
+    pub boxes: Vec<OrientedBox>,
     pub planes: Vec<Plane>,
     pub room: Option<Room>,
     /// Image files in `assets/`, one texture layer each, in layer order.
@@ -295,7 +360,7 @@ impl Scene {
 
     /// A box aligned with the world axes, by its corners.
     pub fn aabb(&mut self, mins: Vec3, maxs: Vec3, material: u32) {
-        self.boxes.push(Cuboid {
+        self.boxes.push(OrientedBox {
             world_from_box: Mat4::IDENTITY,
             box_from_world: Mat4::IDENTITY,
             mins,
@@ -308,7 +373,7 @@ impl Scene {
     /// A box with corners `mins`, `maxs` in its own space, rotated by `degrees` and moved to `position`.
     pub fn oriented_box(&mut self, mins: Vec3, maxs: Vec3, position: Vec3, degrees: Vec3, material: u32) {
         let (world_from_box, box_from_world) = placement(position, degrees);
-        self.boxes.push(Cuboid {
+        self.boxes.push(OrientedBox {
             world_from_box,
             box_from_world,
             mins,
@@ -340,15 +405,15 @@ impl Scene {
         });
     }
 
-    /// The shaders' pipeline constants for this scene: how many of each object it has.
-    pub fn constants(&self) -> [(&'static str, f64); 4] {
-        let n = |len: usize, max: usize| len.min(max) as f64;
-        [
-            ("SPHERES", n(self.spheres.len(), MAX_SPHERES)),
-            ("BOXES", n(self.boxes.len(), MAX_BOXES)),
-            ("PLANES", n(self.planes.len(), MAX_PLANES)),
-            ("ROOM", f64::from(u8::from(self.room.is_some()))),
-        ]
+    /// How many of each object the uniform carries (what fits).
+    pub fn counts(&self) -> ObjectCounts {
+        let n = |len: usize, max: usize| len.min(max) as u32;
+        ObjectCounts {
+            spheres: n(self.spheres.len(), MAX_SPHERES),
+            boxes: n(self.boxes.len(), MAX_BOXES),
+            planes: n(self.planes.len(), MAX_PLANES),
+            room: self.room.is_some(),
+        }
     }
 
     /// The most secondary rays one hit can spawn, over the materials in use.
@@ -390,7 +455,8 @@ impl Scene {
                 return Err(format!("an object uses material {m}, which the scene does not define"));
             }
         }
-        // texture.wgsl samples for any pattern but 0 and 2; the reference knows only these four.
+        // texture.wgsl samples for any pattern but colour and checker; the reference knows only
+        // these four.
         if let Some(m) = self.materials.iter().find(|m| m.pattern > PATTERN_ROOM_FACES) {
             return Err(format!("a material has pattern {}, which no shader knows", m.pattern));
         }

@@ -1,6 +1,7 @@
-//! The compute ray tracer: the storage texture, the scene uniform, the pipelines and the
-//! dispatch, and the readback. [`Tracer::render`] is the one call that the window, the headless
-//! run, the tests and the benchmarks all make.
+//! The compute ray tracer: the stage's whole shader (the constants Rust owns, then its modules),
+//! the pipelines it is specialised into and their cache, the image it traces into, and the
+//! dispatch. [`Tracer::render`] is the one call that the window, the headless run, the tests and
+//! the benchmarks all make; the readback itself is the device's ([`Gpu::copy_out`]).
 
 use std::collections::HashMap;
 
@@ -8,9 +9,10 @@ use image::RgbaImage;
 use wgpu::util::DeviceExt;
 
 use crate::error::{Error, Result};
-use crate::gpu::Gpu;
-use crate::scene::{Frame, Scene, SceneUniform};
-use crate::shader::{self, Composed, Module};
+use crate::gpu::{self, Gpu};
+use crate::scene::{Frame, ObjectCounts, Scene, SceneUniform};
+use crate::settings::{Method, RenderOptions, SEED, sample_grid};
+use crate::shader::{self, Composed, Knobs, Module};
 
 /// The lecture's clear colour, so that a pixel the shader never wrote shows.
 pub const PINK: [u8; 4] = [250, 128, 255, 255];
@@ -18,75 +20,40 @@ pub const PINK: [u8; 4] = [250, 128, 255, 255];
 /// The storage texture's format.
 pub const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
-/// The numerical methods a render uses: the lecture's, or the robust ones beside them
-/// (`ROBUST` in the shaders).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
-pub enum Method {
-    /// The lecture's formulas and fixed ray offsets: the course's images.
-    #[default]
-    Lecture,
-    /// The stable ray/sphere roots, the slab test without inf or NaN, and ray offsets scaled to
-    /// the hit point.
-    Robust,
+/// Where the tracer's shader finds each resource: `@binding(N)` in `main.wgsl`, `scene.wgsl`
+/// and `texture.wgsl` (a test checks the WGSL against these).
+pub mod binding {
+    /// The storage texture the image is traced into.
+    pub const OUTPUT: u32 = 0;
+    /// The scene uniform.
+    pub const SCENE: u32 = 1;
+    /// The texture layers.
+    pub const TEXTURES: u32 = 2;
+    /// Their sampler.
+    pub const SAMPLER: u32 = 3;
+    /// Rays traced per pixel.
+    pub const RAY_COUNTS: u32 = 4;
 }
 
-impl Method {
-    /// The shaders' `ROBUST` pipeline constant for this method.
-    pub fn constant(self) -> (&'static str, f64) {
-        ("ROBUST", f64::from(u8::from(self == Method::Robust)))
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Method::Lecture => "lecture",
-            Method::Robust => "robust",
-        }
-    }
-}
-
-/// What one render is asked for.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct RenderOptions {
-    pub width: u32,
-    pub height: u32,
-    /// The deepest ray of the tree (stage 10; the primary ray is depth 1).
-    pub max_depth: u32,
-    /// Secondary rays whose weight is at most this are not traced (stage 10).
-    pub threshold: f32,
+/// How the GPU runs a render, apart from what is rendered ([`RenderOptions`]): the benchmarks
+/// change these, nothing else does.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct GpuKnobs {
     /// Invocations per workgroup, x by y: 16 x 16 unless a benchmark says otherwise.
     pub workgroup: [u32; 2],
-    pub method: Method,
     /// Record the rays traced per pixel (`COUNT_RAYS`); the speed benchmarks turn it off.
     pub count_rays: bool,
-    /// Antialiasing samples per pixel: a square, 1 to 64, stratified and seeded.
-    pub samples: u32,
 }
 
-impl Default for RenderOptions {
+impl Default for GpuKnobs {
     fn default() -> Self {
-        RenderOptions {
-            width: 512,
-            height: 512,
-            max_depth: 4,
-            threshold: DEFAULT_THRESHOLD,
+        GpuKnobs {
             // Measured best or level with 8 x 8 for most stages on lavapipe (benches/stages.rs).
             workgroup: [16, 16],
-            method: Method::Lecture,
             count_rays: true,
-            samples: 1,
         }
     }
 }
-
-/// The antialiasing jitter's seed: fixed, so that every render is the same.
-pub const SEED: u32 = 0x5eed_2026;
-
-/// The most antialiasing samples per pixel (an 8 x 8 grid).
-pub const MAX_SAMPLES: u32 = 64;
-
-/// Half of one 8-bit step: a ray weighted less cannot move a pixel by a full step unless what it
-/// sees is brighter than white.
-pub const DEFAULT_THRESHOLD: f32 = 0.5 / 255.0;
 
 /// How many rays of the ray tree were traced.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -100,6 +67,13 @@ pub struct RayStats {
 impl RayStats {
     pub fn mean(&self) -> f64 {
         self.total as f64 / self.pixels.max(1) as f64
+    }
+}
+
+impl std::fmt::Display for RayStats {
+    /// "1.00 rays per pixel (max 1)".
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{:.2} rays per pixel (max {})", self.mean(), self.max)
     }
 }
 
@@ -131,13 +105,15 @@ struct PipelineKey {
     count_rays: bool,
     sample_grid: u32,
     /// The scene's object counts, which the pipeline is specialised for.
-    objects: [u32; 4],
+    objects: ObjectCounts,
 }
 
 pub struct Tracer {
     modules: &'static [Module],
     scene: Scene,
-    uses_stack: bool,
+    knobs: Knobs,
+    /// How the GPU runs each render; the benchmarks set it.
+    pub gpu_knobs: GpuKnobs,
     bind_layout: wgpu::BindGroupLayout,
     pipeline_layout: wgpu::PipelineLayout,
     shaders: HashMap<u32, wgpu::ShaderModule>,
@@ -148,10 +124,16 @@ pub struct Tracer {
     target: Option<Target>,
 }
 
-/// The composed shader for `modules`, with the stack sized for `stack_size` waiting rays (at
-/// least 1: WGSL has no empty arrays).
-pub fn compose(modules: &[Module], stack_size: u32) -> Composed {
-    shader::compose(&format!("const STACK_SIZE: u32 = {}u;\n", stack_size.max(1)), modules)
+/// The whole shader for `modules`: the prelude of the constants that Rust owns (the scene's, and
+/// the stack sized for `stack_size` waiting rays, at least 1 since WGSL has no empty arrays),
+/// then the modules.
+pub fn shader_source(modules: &[Module], stack_size: u32) -> Composed {
+    let prelude = format!(
+        "{}// The ray stack's size, from the scene and the depth (framework/tracer.rs).\nconst STACK_SIZE: u32 = {}u;\n",
+        crate::scene::wgsl_constants(),
+        stack_size.max(1)
+    );
+    shader::compose(&prelude, modules)
 }
 
 impl Tracer {
@@ -169,7 +151,7 @@ impl Tracer {
             label: Some("tracer"),
             entries: &[
                 entry(
-                    0,
+                    binding::OUTPUT,
                     wgpu::BindingType::StorageTexture {
                         access: wgpu::StorageTextureAccess::WriteOnly,
                         format: FORMAT,
@@ -177,7 +159,7 @@ impl Tracer {
                     },
                 ),
                 entry(
-                    1,
+                    binding::SCENE,
                     wgpu::BindingType::Buffer {
                         ty: wgpu::BufferBindingType::Uniform,
                         has_dynamic_offset: false,
@@ -185,16 +167,19 @@ impl Tracer {
                     },
                 ),
                 entry(
-                    2,
+                    binding::TEXTURES,
                     wgpu::BindingType::Texture {
                         sample_type: wgpu::TextureSampleType::Float { filterable: true },
                         view_dimension: wgpu::TextureViewDimension::D2Array,
                         multisampled: false,
                     },
                 ),
-                entry(3, wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering)),
                 entry(
-                    4,
+                    binding::SAMPLER,
+                    wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                ),
+                entry(
+                    binding::RAY_COUNTS,
                     wgpu::BindingType::StorageTexture {
                         access: wgpu::StorageTextureAccess::WriteOnly,
                         format: wgpu::TextureFormat::R32Uint,
@@ -224,11 +209,11 @@ impl Tracer {
             min_filter: wgpu::FilterMode::Linear,
             ..Default::default()
         });
-        let uses_stack = shader::uses_stack(modules);
         Ok(Tracer {
             modules,
             scene,
-            uses_stack,
+            knobs: Knobs::of(modules),
+            gpu_knobs: GpuKnobs::default(),
             bind_layout,
             pipeline_layout,
             shaders: HashMap::new(),
@@ -259,7 +244,7 @@ impl Tracer {
 
     /// The stack entries a render with `options` needs (1 for stages without a stack).
     pub fn stack_size(&self, options: &RenderOptions) -> u32 {
-        if self.uses_stack {
+        if self.knobs.stack {
             self.scene.stack_size(options.max_depth)
         } else {
             1
@@ -280,7 +265,7 @@ impl Tracer {
                 "the image size {width}x{height} is above this adapter's largest texture side, {max}; use --width and --height up to {max}"
             )));
         }
-        let bytes = u64::from(padded_row(width)) * u64::from(height);
+        let bytes = u64::from(gpu::padded_row(width)) * u64::from(height);
         if bytes > limits.max_buffer_size {
             return Err(Error::usage(format!(
                 "the image size {width}x{height} needs a {} MiB readback buffer, above this device's limit of {} MiB; use a smaller size",
@@ -294,11 +279,11 @@ impl Tracer {
     fn key(&self, options: &RenderOptions) -> PipelineKey {
         PipelineKey {
             stack_size: self.stack_size(options),
-            workgroup: options.workgroup,
+            workgroup: self.gpu_knobs.workgroup,
             method: options.method,
-            count_rays: options.count_rays,
+            count_rays: self.gpu_knobs.count_rays,
             sample_grid: sample_grid(options.samples),
-            objects: self.scene.constants().map(|(_, n)| n as u32),
+            objects: self.scene.counts(),
         }
     }
 
@@ -306,7 +291,7 @@ impl Tracer {
         let key = self.key(options);
         if !self.pipelines.contains_key(&key) {
             if !self.shaders.contains_key(&key.stack_size) {
-                let module = gpu.shader("tracer", &compose(self.modules, key.stack_size))?;
+                let module = gpu.shader("tracer", &shader_source(self.modules, key.stack_size))?;
                 self.shaders.insert(key.stack_size, module);
             }
             let module = &self.shaders[&key.stack_size];
@@ -318,7 +303,7 @@ impl Tracer {
                 ("COUNT_RAYS", f64::from(u8::from(key.count_rays))),
                 ("SAMPLE_GRID", f64::from(key.sample_grid)),
             ];
-            constants.extend(self.scene.constants());
+            constants.extend(key.objects.constants());
             let pipeline = gpu.compute_pipeline("tracer", module, Some(&self.pipeline_layout), "main", &constants)?;
             self.pipelines.insert(key, pipeline);
         }
@@ -358,7 +343,7 @@ impl Tracer {
         let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
         let readback = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("image readback"),
-            size: u64::from(padded_row(width)) * u64::from(height),
+            size: u64::from(gpu::padded_row(width)) * u64::from(height),
             usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
@@ -371,7 +356,7 @@ impl Tracer {
         let counts_view = counts.create_view(&wgpu::TextureViewDescriptor::default());
         let counts_readback = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("rays per pixel readback"),
-            size: u64::from(padded_row(width)) * u64::from(height),
+            size: u64::from(gpu::padded_row(width)) * u64::from(height),
             usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
@@ -380,23 +365,23 @@ impl Tracer {
             layout: &self.bind_layout,
             entries: &[
                 wgpu::BindGroupEntry {
-                    binding: 0,
+                    binding: binding::OUTPUT,
                     resource: wgpu::BindingResource::TextureView(&view),
                 },
                 wgpu::BindGroupEntry {
-                    binding: 1,
+                    binding: binding::SCENE,
                     resource: self.uniform.as_entire_binding(),
                 },
                 wgpu::BindGroupEntry {
-                    binding: 2,
+                    binding: binding::TEXTURES,
                     resource: wgpu::BindingResource::TextureView(&self.textures),
                 },
                 wgpu::BindGroupEntry {
-                    binding: 3,
+                    binding: binding::SAMPLER,
                     resource: wgpu::BindingResource::Sampler(&self.sampler),
                 },
                 wgpu::BindGroupEntry {
-                    binding: 4,
+                    binding: binding::RAY_COUNTS,
                     resource: wgpu::BindingResource::TextureView(&counts_view),
                 },
             ],
@@ -420,7 +405,7 @@ impl Tracer {
         let frame = Frame::new(options.max_depth, options.threshold, SEED);
         gpu.queue
             .write_buffer(&self.uniform, 0, bytemuck::bytes_of(&self.scene.uniform(frame)));
-        let [wx, wy] = options.workgroup;
+        let [wx, wy] = self.gpu_knobs.workgroup;
         // A handle (wgpu pipelines are reference-counted), so that `self` is free again.
         let pipeline = self.pipeline(gpu, options)?.clone();
         let target = self.target.as_ref().expect("ensure_target made it");
@@ -469,15 +454,15 @@ impl Tracer {
             .target
             .as_ref()
             .ok_or_else(|| Error::runtime("nothing has been rendered yet"))?;
-        copy_out(gpu, &target.texture, &target.readback)
+        gpu.copy_out(&target.texture, &target.readback)
     }
 
     /// Whether the shader walks a ray tree with a stack (and so has a depth).
     pub fn uses_stack(&self) -> bool {
-        self.uses_stack
+        self.knobs.stack
     }
 
-    /// The ray counts of the last render that counted rays (`RenderOptions::count_rays`; a render
+    /// The ray counts of the last render that counted rays (`GpuKnobs::count_rays`; a render
     /// with it off leaves the counts as they were).
     pub fn read_rays(&self, gpu: &Gpu) -> Result<RayStats> {
         let counts = self.read_ray_counts(gpu)?;
@@ -494,14 +479,14 @@ impl Tracer {
             .target
             .as_ref()
             .ok_or_else(|| Error::runtime("nothing has been rendered yet"))?;
-        let raw = copy_out(gpu, &target.counts, &target.counts_readback)?.into_raw();
+        let raw = gpu.copy_out(&target.counts, &target.counts_readback)?.into_raw();
         Ok(bytemuck::pod_collect_to_vec(&raw))
     }
 
     /// Renders one image and reads it back.
     pub fn render(&mut self, gpu: &Gpu, options: &RenderOptions) -> Result<Rendered> {
         self.dispatch(gpu, options)?;
-        let rays = if options.count_rays {
+        let rays = if self.gpu_knobs.count_rays {
             self.read_rays(gpu)?
         } else {
             RayStats::default()
@@ -511,69 +496,6 @@ impl Tracer {
             rays,
         })
     }
-}
-
-/// Reads any texture of 4 bytes per texel (RGBA8, BGRA8, R32) with COPY_SRC usage back to the
-/// CPU, as it is stored.
-pub fn read_texture(gpu: &Gpu, texture: &wgpu::Texture) -> Result<RgbaImage> {
-    let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("texture readback"),
-        size: u64::from(padded_row(texture.width())) * u64::from(texture.height()),
-        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    });
-    copy_out(gpu, texture, &buffer)
-}
-
-fn copy_out(gpu: &Gpu, texture: &wgpu::Texture, buffer: &wgpu::Buffer) -> Result<RgbaImage> {
-    let (width, height) = (texture.width(), texture.height());
-    let padded = padded_row(width);
-    let mut encoder = gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
-        label: Some("readback"),
-    });
-    encoder.copy_texture_to_buffer(
-        wgpu::TexelCopyTextureInfo {
-            texture,
-            mip_level: 0,
-            origin: wgpu::Origin3d::ZERO,
-            aspect: wgpu::TextureAspect::All,
-        },
-        wgpu::TexelCopyBufferInfo {
-            buffer,
-            layout: wgpu::TexelCopyBufferLayout {
-                offset: 0,
-                bytes_per_row: Some(padded),
-                rows_per_image: None,
-            },
-        },
-        wgpu::Extent3d {
-            width,
-            height,
-            depth_or_array_layers: 1,
-        },
-    );
-    gpu.queue.submit([encoder.finish()]);
-    let pixels = gpu.read_buffer(buffer, |bytes| {
-        let row = width as usize * 4;
-        let mut pixels = Vec::with_capacity(row * height as usize);
-        for padded in bytes.chunks_exact(padded as usize).take(height as usize) {
-            pixels.extend_from_slice(&padded[..row]);
-        }
-        pixels
-    })?;
-    gpu.check()?;
-    Ok(RgbaImage::from_raw(width, height, pixels).expect("the readback holds width x height pixels"))
-}
-
-/// The side of the sample grid for `samples` per pixel (rounded down to a square, at most
-/// `MAX_SAMPLES`).
-pub fn sample_grid(samples: u32) -> u32 {
-    samples.clamp(1, MAX_SAMPLES).isqrt()
-}
-
-/// Rows of a texture-to-buffer copy start at multiples of 256 bytes.
-fn padded_row(width: u32) -> u32 {
-    (width * 4).next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
 }
 
 /// The scene's images as one texture array (a 1 x 1 white layer when it has none).

@@ -1,32 +1,32 @@
-//! The window: winit shows the compute texture on a full-screen triangle, as the lecture's
-//! display program does.
-//!
-//! Keys: Esc quits, S saves a PNG, R resets the camera, the arrow keys move the light, M switches
-//! between the lecture's and the robust methods, and [ / ] change the ray depth where the stage
-//! has a stack. Drag with the mouse to orbit and
-//! scroll to zoom. The title shows the size, the ms per frame and the rays per pixel. A frame
-//! is traced only when something changed.
+//! The window: winit shows the compute texture through [`display`], and the keys and mouse
+//! ([`input`], whose table `--help` prints) move the camera and the light and change the
+//! methods and the depth. The title shows the size, the ms per frame and the rays per pixel. A
+//! frame is traced only when something changed.
+
+pub mod display;
+pub mod input;
 
 use std::collections::VecDeque;
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;
 
-use glam::{Mat4, Vec3};
 use winit::application::ApplicationHandler;
 use winit::dpi::PhysicalSize;
 use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
-use winit::keyboard::{Key, NamedKey};
 use winit::window::{Window, WindowId};
 
-use crate::cli::{Args, MAX_DEPTH};
+use self::display::Display;
+use self::input::{Action, Orbit};
+use crate::cli::Args;
 use crate::error::{Error, Result};
 use crate::gpu::{self, Gpu};
-use crate::shader;
+use crate::scene::Scene;
+use crate::settings::{MAX_DEPTH, RenderOptions};
 use crate::stage::Stage;
-use crate::tracer::{Method, RenderOptions, Tracer};
-use crate::{Scene, png};
+use crate::tracer::Tracer;
+use crate::{png, scenes};
 
 pub enum WindowError {
     /// No display to open a window on: the caller writes a PNG instead.
@@ -55,7 +55,7 @@ pub fn run(stage: &Stage, args: &Args) -> Result<(), WindowError> {
         )
     })?;
     // Only once there is a display: the headless fallback loads the scene itself.
-    let (scene, layers) = crate::load_scene(stage, args)?;
+    let (scene, layers) = stage.load(&args.scene, args.texture.as_deref())?;
     event_loop.set_control_flow(ControlFlow::Wait);
     let mut app = App {
         stage,
@@ -84,22 +84,6 @@ struct App<'a> {
     error: Option<Error>,
     /// Test hook: sizes still to resize to.
     resizes: VecDeque<(u32, u32)>,
-}
-
-/// An orbit around the origin: the lecture's camera is yaw 0, pitch 0 at its distance.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Orbit {
-    yaw: f32,
-    pitch: f32,
-    distance: f32,
-}
-
-impl Orbit {
-    fn world_from_camera(&self) -> Mat4 {
-        Mat4::from_rotation_y(self.yaw)
-            * Mat4::from_rotation_x(self.pitch)
-            * Mat4::from_translation(Vec3::Z * self.distance)
-    }
 }
 
 struct State {
@@ -200,11 +184,9 @@ impl App<'_> {
         let tracer = Tracer::new(&gpu, self.stage.modules, self.scene.clone(), &self.layers)?;
         let display = Display::new(&gpu, format)?;
         let distance = self.scene.camera.world_from_camera.w_axis.truncate().length();
-        let orbit = Orbit {
-            yaw: 0.0,
-            pitch: 0.0,
-            distance,
-        };
+        // Zoomed out no further than a unit inside the room (the lecture's room where there is none).
+        let half = self.scene.room.map_or(scenes::ROOM_HALF, |r| r.half);
+        let orbit = Orbit::new(distance, half - 1.0);
         Ok(State {
             window,
             surface,
@@ -242,10 +224,15 @@ impl App<'_> {
                 self.after_frame(event_loop)?;
             }
             WindowEvent::KeyboardInput { event, .. } if event.state == ElementState::Pressed => {
-                let light = &mut state.home.light.position;
-                match event.logical_key.as_ref() {
-                    Key::Named(NamedKey::Escape) => event_loop.exit(),
-                    Key::Character("s" | "S") => {
+                let Some(action) = input::action(event.logical_key.as_ref(), has_stack) else {
+                    return Ok(());
+                };
+                match action {
+                    Action::Quit => {
+                        event_loop.exit();
+                        return Ok(());
+                    }
+                    Action::Save => {
                         let path = self
                             .args
                             .output
@@ -253,23 +240,14 @@ impl App<'_> {
                             .unwrap_or_else(|| PathBuf::from(self.stage.default_output(&self.args.scene)));
                         png::save(&state.tracer.read_back(&state.gpu)?, &path)?;
                         println!("{}: saved {}", self.stage.name, path.display());
+                        return Ok(());
                     }
-                    Key::Character("r" | "R") => state.orbit = state.home_orbit,
-                    Key::Character("m" | "M") => {
-                        state.options.method = match state.options.method {
-                            Method::Lecture => Method::Robust,
-                            Method::Robust => Method::Lecture,
-                        }
+                    Action::ResetCamera => state.orbit = state.home_orbit,
+                    Action::ToggleMethod => state.options.method = state.options.method.toggled(),
+                    Action::MoveLight(by) => state.home.light.position += by,
+                    Action::Depth(by) => {
+                        state.options.max_depth = state.options.max_depth.saturating_add_signed(by).clamp(1, MAX_DEPTH)
                     }
-                    Key::Named(NamedKey::ArrowLeft) => light.x -= 0.5,
-                    Key::Named(NamedKey::ArrowRight) => light.x += 0.5,
-                    Key::Named(NamedKey::ArrowUp) => light.y += 0.5,
-                    Key::Named(NamedKey::ArrowDown) => light.y -= 0.5,
-                    Key::Character("[") if has_stack => state.options.max_depth = (state.options.max_depth - 1).max(1),
-                    Key::Character("]") if has_stack => {
-                        state.options.max_depth = (state.options.max_depth + 1).min(MAX_DEPTH)
-                    }
-                    _ => return Ok(()),
                 }
                 state.changed()?;
             }
@@ -284,8 +262,7 @@ impl App<'_> {
                 state.cursor = (position.x, position.y);
                 if let Some((x, y)) = state.drag_from {
                     state.drag_from = Some(state.cursor);
-                    state.orbit.yaw -= ((position.x - x) * 0.01) as f32;
-                    state.orbit.pitch = (state.orbit.pitch - ((position.y - y) * 0.01) as f32).clamp(-1.5, 1.5);
+                    state.orbit.drag(position.x - x, position.y - y);
                     state.changed()?;
                 }
             }
@@ -294,7 +271,7 @@ impl App<'_> {
                     MouseScrollDelta::LineDelta(_, y) => y,
                     MouseScrollDelta::PixelDelta(p) => (p.y / 40.0) as f32,
                 };
-                state.orbit.distance = (state.orbit.distance * 0.9f32.powf(lines)).clamp(0.5, 19.0);
+                state.orbit.zoom(lines);
                 state.changed()?;
             }
             _ => {}
@@ -410,7 +387,7 @@ impl State {
             self.options.width,
             self.options.height,
             self.options.method.name(),
-            crate::rays_line(&rays),
+            rays,
             if self.tracer.uses_stack() {
                 format!("  depth {}", self.options.max_depth)
             } else {
@@ -427,7 +404,7 @@ impl State {
         if !self.config.usage.contains(wgpu::TextureUsages::COPY_SRC) {
             return self.tracer.read_back(&self.gpu);
         }
-        let mut image = crate::tracer::read_texture(&self.gpu, frame)?;
+        let mut image = self.gpu.read_texture(frame)?;
         if matches!(
             self.config.format,
             wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb
@@ -437,78 +414,5 @@ impl State {
             }
         }
         Ok(image)
-    }
-}
-
-/// The render pipeline that shows the traced texture.
-struct Display {
-    pipeline: wgpu::RenderPipeline,
-    layout: wgpu::BindGroupLayout,
-}
-
-impl Display {
-    fn new(gpu: &Gpu, format: wgpu::TextureFormat) -> Result<Display> {
-        let module = gpu.shader("display", &shader::compose("", &[shader::DISPLAY]))?;
-        let pipeline = gpu.scoped("the display pipeline could not be made", |d| {
-            d.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some("display"),
-                layout: None,
-                vertex: wgpu::VertexState {
-                    module: &module,
-                    entry_point: Some("vs_main"),
-                    compilation_options: Default::default(),
-                    buffers: &[],
-                },
-                primitive: wgpu::PrimitiveState::default(),
-                depth_stencil: None,
-                multisample: wgpu::MultisampleState::default(),
-                fragment: Some(wgpu::FragmentState {
-                    module: &module,
-                    entry_point: Some("fs_main"),
-                    compilation_options: Default::default(),
-                    targets: &[Some(format.into())],
-                }),
-                multiview_mask: None,
-                cache: None,
-            })
-        })?;
-        let layout = pipeline.get_bind_group_layout(0);
-        Ok(Display { pipeline, layout })
-    }
-
-    fn draw(
-        &self,
-        gpu: &Gpu,
-        encoder: &mut wgpu::CommandEncoder,
-        image: &wgpu::TextureView,
-        target: &wgpu::TextureView,
-    ) {
-        let bind_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("display"),
-            layout: &self.layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: wgpu::BindingResource::TextureView(image),
-            }],
-        });
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("display"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: target,
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                    store: wgpu::StoreOp::Store,
-                },
-            })],
-            depth_stencil_attachment: None,
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
-        pass.set_pipeline(&self.pipeline);
-        pass.set_bind_group(0, &bind_group, &[]);
-        pass.draw(0..3, 0..1);
     }
 }

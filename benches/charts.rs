@@ -1,0 +1,177 @@
+//! The speed_accuracy bench's charts, drawn with plotters.
+
+use plotters::prelude::*;
+
+use crate::SIZE;
+
+/// One setting of the speed/accuracy study: its time and its error.
+pub struct Point {
+    pub group: &'static str,
+    pub label: String,
+    pub ms: f64,
+    pub flip: f64,
+}
+
+/// The settings that no other beats on both time and error.
+pub fn pareto(points: &[Point]) -> Vec<usize> {
+    (0..points.len())
+        .filter(|&i| {
+            !points.iter().any(|q| {
+                q.ms <= points[i].ms && q.flip <= points[i].flip && (q.ms < points[i].ms || q.flip < points[i].flip)
+            })
+        })
+        .collect()
+}
+
+/// The chart's labels use DejaVu Sans from the system.
+pub fn register_font() {
+    let path = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+    let bytes = std::fs::read(path)
+        .unwrap_or_else(|e| panic!("{path}: {e}; the charts' labels need it: apt-get install fonts-dejavu-core"));
+    plotters::style::register_font("sans-serif", FontStyle::Normal, Box::leak(bytes.into_boxed_slice()))
+        .unwrap_or_else(|_| panic!("{path} is not a font"));
+}
+
+fn save(buffer: &[u8], w: u32, h: u32, path: &std::path::Path) {
+    let image = image::RgbImage::from_raw(w, h, buffer.to_vec()).expect("a full buffer");
+    raystages::png::save(&image::DynamicImage::ImageRgb8(image).to_rgba8(), path).unwrap_or_else(|e| panic!("{e}"));
+}
+
+pub fn chart_speed_accuracy(points: &[Point], front: &[usize], path: &std::path::Path, adapter: &str) {
+    let (w, h) = (1000, 700);
+    let mut buffer = vec![0u8; (w * h * 3) as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut buffer, (w, h)).into_drawing_area();
+        root.fill(&WHITE).expect("draw");
+        let (x0, x1) = bounds(points.iter().map(|p| p.ms));
+        let (y0, y1) = bounds(points.iter().map(|p| p.flip));
+        let mut chart = ChartBuilder::on(&root)
+            .caption(
+                format!("Stage 10 combined, {SIZE}x{SIZE}: error against time ({adapter})"),
+                ("sans-serif", 20),
+            )
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(70)
+            .build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())
+            .expect("a chart");
+        chart
+            .configure_mesh()
+            .x_desc("ms per frame (log)")
+            .y_desc("FLIP mean against the converged f64 reference (log)")
+            .x_label_formatter(&|v| format!("{v:.0}"))
+            .y_label_formatter(&|v| format!("{v:.3}"))
+            .label_style(("sans-serif", 14))
+            .draw()
+            .expect("draw");
+        let colors = [
+            ("depth", BLUE),
+            ("threshold", GREEN),
+            ("samples", MAGENTA),
+            ("method", RED),
+            ("cpu", BLACK),
+        ];
+        for (group, color) in colors {
+            let series: Vec<&Point> = points.iter().filter(|p| p.group == group).collect();
+            chart
+                .draw_series(series.iter().map(|p| Circle::new((p.ms, p.flip), 5, color.filled())))
+                .expect("draw")
+                .label(group)
+                .legend(move |(x, y)| Circle::new((x, y), 5, color.filled()));
+            // Labels only where they say something: the front, the CPU and the methods; the
+            // depths and cut-offs past the knee sit on top of each other.
+            let labelled = series.iter().filter(|p| {
+                p.group == "cpu" || p.group == "method" || front.iter().any(|&i| std::ptr::eq(&points[i], **p))
+            });
+            chart
+                .draw_series(labelled.map(|p| {
+                    Text::new(
+                        format!(" {}", p.label),
+                        (p.ms, p.flip),
+                        ("sans-serif", 13).into_font().color(&color),
+                    )
+                }))
+                .expect("draw");
+        }
+        let mut front: Vec<(f64, f64)> = front.iter().map(|&i| (points[i].ms, points[i].flip)).collect();
+        front.sort_by(|a, b| a.0.total_cmp(&b.0));
+        chart
+            .draw_series(LineSeries::new(
+                front,
+                ShapeStyle::from(&BLACK.mix(0.5)).stroke_width(2),
+            ))
+            .expect("draw")
+            .label("Pareto front")
+            .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], BLACK));
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .expect("draw");
+        root.present().expect("draw");
+    }
+    save(&buffer, w, h, path);
+}
+
+pub fn chart_sphere_error(
+    lecture: &[raystages_lab::probe::SweepPoint],
+    robust: &[raystages_lab::probe::SweepPoint],
+    path: &std::path::Path,
+    adapter: &str,
+) {
+    let (w, h) = (900, 600);
+    let mut buffer = vec![0u8; (w * h * 3) as usize];
+    // A wrong hit or miss counts as the worst error, 1, so that breakage shows on the chart.
+    let error = |p: &raystages_lab::probe::SweepPoint| if p.wrong > 0.01 { 1.0 } else { p.t_error.max(1e-9) };
+    {
+        let root = BitMapBackend::with_buffer(&mut buffer, (w, h)).into_drawing_area();
+        root.fill(&WHITE).expect("draw");
+        let mut chart = ChartBuilder::on(&root)
+            .caption(
+                format!("Ray/sphere: relative t error against distance ({adapter})"),
+                ("sans-serif", 20),
+            )
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(70)
+            .build_cartesian_2d((1.0..2e6f64).log_scale(), (1e-9..2.0f64).log_scale())
+            .expect("a chart");
+        chart
+            .configure_mesh()
+            .x_label_formatter(&|v| format!("{v:.0e}"))
+            .y_label_formatter(&|v| format!("{v:.0e}"))
+            .x_desc("distance / radius (log)")
+            .y_desc("median relative t error; 1 = over 1% of hits wrong (log)")
+            .label_style(("sans-serif", 14))
+            .draw()
+            .expect("draw");
+        for (name, sweep, color) in [
+            ("lecture: b^2 - 4ac", lecture, RED),
+            ("robust: RTG ch. 7", robust, BLUE),
+        ] {
+            chart
+                .draw_series(LineSeries::new(
+                    sweep.iter().map(|p| (p.distance, error(p))),
+                    color.stroke_width(2),
+                ))
+                .expect("draw")
+                .label(name)
+                .legend(move |(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], color));
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .expect("draw");
+        root.present().expect("draw");
+    }
+    save(&buffer, w, h, path);
+}
+
+/// Log-scale bounds with a margin.
+fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (lo, hi) = values.fold((f64::MAX, f64::MIN), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    (lo / 1.5, hi * 1.5)
+}

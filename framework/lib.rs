@@ -1,0 +1,37 @@
+//! raystages: GPU ray tracing in compute shaders, stage by stage, after chapter 16 of Gordon &
+//! Clevenger's *Computer Graphics Programming in OpenGL with C++*.
+//!
+//! This crate is the framework that every stage shares. A stage (`stages/stageN.rs`) names its
+//! shader modules and its scene, and calls [`run`].
+//!
+//! - What a stage is: [`stage`], its shader modules ([`shader`]) and its scenes ([`scene`],
+//!   [`scenes`]).
+//! - What a render is asked for: [`settings`], shared with the command line ([`cli`]) and the
+//!   CPU reference tracer (in the `raystages-lab` crate, `lab/`).
+//! - The GPU: the device and readback ([`gpu`]), the compute ray tracer ([`tracer`]).
+//! - The ways a stage runs: [`app`] (headless or in the [`window`]), and stage 1's [`add`].
+//! - Files: [`png`] output, the textures in `assets/` ([`assets`]).
+
+pub mod add;
+pub mod app;
+pub mod assets;
+pub mod cli;
+pub mod error;
+pub mod gpu;
+pub mod png;
+pub mod rng;
+pub mod scene;
+pub mod scenes;
+pub mod settings;
+pub mod shader;
+pub mod stage;
+pub mod tracer;
+pub mod window;
+
+pub use app::{exit_on_error, run, run_with_args};
+pub use error::{Error, Result};
+pub use gpu::Gpu;
+pub use scene::{Material, Scene};
+pub use settings::{Method, RenderOptions};
+pub use stage::{SceneChoice, Stage};
+pub use tracer::{Rendered, Tracer};

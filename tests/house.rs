@@ -1,0 +1,211 @@
+//! The house's rules, checked: the stage list in `stages/list.rs` is the one that `Cargo.toml`,
+//! the README's stage table and the guide follow; the stage binaries link none of the lab; and
+//! no timing or commit hash stands outside `docs/speed.md` and the README, where measurements
+//! live.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+
+use common::{RAY_STAGES, stages};
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn read(path: &str) -> String {
+    std::fs::read_to_string(root().join(path)).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// The `[[bin]]` targets of `Cargo.toml`, as (name, path).
+fn binaries() -> Vec<(String, String)> {
+    let manifest = read("Cargo.toml");
+    let value = |block: &str, key: &str| {
+        block.lines().find_map(|l| {
+            l.strip_prefix(key)?
+                .trim()
+                .strip_prefix('=')
+                .map(|v| v.trim().trim_matches('"').to_string())
+        })
+    };
+    manifest
+        .split("[[bin]]")
+        .skip(1)
+        .map(|block| {
+            let block = block.split("\n[").next().unwrap_or(block);
+            (
+                value(block, "name").expect("a [[bin]] has a name"),
+                value(block, "path").expect("a [[bin]] has a path"),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn the_binaries_are_the_stage_list() {
+    let expected: Vec<(String, String)> = stages::names()
+        .into_iter()
+        .map(|n| (n.to_string(), format!("stages/{n}.rs")))
+        .collect();
+    assert_eq!(binaries(), expected, "Cargo.toml's [[bin]]s against stages/list.rs");
+}
+
+/// The README's stage table: a row per stage in the list's order, each with the stage's book
+/// program and its module-list change, which is computed here from the module lists.
+#[test]
+fn the_readme_table_follows_the_stage_list() {
+    let readme = read("README.md");
+    let rows: Vec<Vec<&str>> = readme
+        .lines()
+        .filter(|l| l.starts_with("| [") && l.contains("](docs/stage"))
+        .map(|l| l.split('|').map(str::trim).collect())
+        .collect();
+    let names: Vec<String> = rows
+        .iter()
+        .map(|cells| {
+            let n = cells[1].trim_start_matches('[').split(']').next().expect("[N]");
+            format!("stage{n}")
+        })
+        .collect();
+    assert_eq!(names, stages::names(), "the README's stage table");
+    let mut before: &[raystages::shader::Module] = &[];
+    for (stage, cells) in RAY_STAGES.iter().zip(&rows[1..]) {
+        assert_eq!(
+            cells[3].replace('–', "-"),
+            stage.program,
+            "{}'s book program",
+            stage.name
+        );
+        let change = cells[4];
+        let named = |m: &raystages::shader::Module| {
+            change
+                .split('`')
+                .skip(1)
+                .step_by(2)
+                .flat_map(str::split_whitespace)
+                .any(|w| w == m.name)
+        };
+        let removed = before.iter().filter(|m| !stage.modules.contains(m));
+        let added = stage.modules.iter().filter(|m| !before.contains(m));
+        for m in removed.chain(added) {
+            assert!(named(m), "{}'s row does not name {} in {change:?}", stage.name, m.name);
+        }
+        before = stage.modules;
+    }
+}
+
+#[test]
+fn every_stage_has_a_guide_page() {
+    let guide = read("docs/README.md");
+    for name in stages::names() {
+        let page = format!("{name}.md");
+        assert!(root().join("docs").join(&page).is_file(), "docs/{page} is missing");
+        assert!(
+            guide.contains(&format!("]({page})")),
+            "docs/README.md does not link {page}"
+        );
+    }
+}
+
+/// The stage binaries are this package's; the lab's dependencies are only the lab's (and so
+/// reach the tests and the benches, never a stage).
+#[test]
+fn the_stages_link_none_of_the_lab() {
+    let manifest = read("Cargo.toml");
+    let dependencies = manifest
+        .split("[dependencies]")
+        .nth(1)
+        .and_then(|rest| rest.split("\n[").next())
+        .expect("Cargo.toml has [dependencies]");
+    let lab = read("lab/Cargo.toml");
+    for krate in ["nv-flip", "rayon"] {
+        assert!(lab.contains(&format!("\n{krate} =")), "the lab depends on {krate}");
+        assert!(
+            !dependencies.contains(&format!("\n{krate} =")),
+            "a stage binary would link {krate}"
+        );
+    }
+    assert!(
+        !dependencies.contains("raystages-lab"),
+        "a stage binary would link the lab"
+    );
+}
+
+/// Every tracked source and page but the two that hold measurements.
+fn sources() -> Vec<PathBuf> {
+    let mut files = Vec::new();
+    let mut folders: Vec<PathBuf> = ["framework", "lab", "stages", "shaders", "tests", "benches", "docs"]
+        .iter()
+        .map(|f| root().join(f))
+        .collect();
+    while let Some(folder) = folders.pop() {
+        for entry in std::fs::read_dir(&folder).unwrap_or_else(|e| panic!("{}: {e}", folder.display())) {
+            let path = entry.expect("an entry").path();
+            if path.is_dir() {
+                folders.push(path);
+            } else if path.extension().is_some_and(|e| e == "rs" || e == "wgsl" || e == "md") {
+                files.push(path);
+            }
+        }
+    }
+    files.retain(|p| !p.ends_with("docs/speed.md"));
+    files.sort();
+    files
+}
+
+/// A number of milliseconds ("94 ms", "2.5ms"), where the text around it says one.
+fn timing(line: &str) -> Option<&str> {
+    let bytes = line.as_bytes();
+    line.match_indices("ms").find_map(|(at, _)| {
+        let after = bytes.get(at + 2).copied();
+        if after.is_some_and(|b| b.is_ascii_alphanumeric() || b == b'_') {
+            return None;
+        }
+        let before = line[..at].trim_end_matches(' ');
+        before
+            .as_bytes()
+            .last()
+            .is_some_and(u8::is_ascii_digit)
+            .then(|| &line[at.saturating_sub(8)..(at + 2).min(line.len())])
+    })
+}
+
+/// A word that looks like an abbreviated commit hash: 7 to 40 hex digits, with both a digit and
+/// a letter, and no `0x` or `0b` in front.
+fn commit(line: &str) -> Option<&str> {
+    line.split(|c: char| !c.is_ascii_alphanumeric()).find(|w| {
+        (7..=40).contains(&w.len())
+            && w.bytes().all(|b| b.is_ascii_digit() || (b'a'..=b'f').contains(&b))
+            && w.bytes().any(|b| b.is_ascii_digit())
+            && w.bytes().any(|b| b.is_ascii_lowercase())
+            && !w.starts_with("0x")
+            && !w.starts_with("0b")
+    })
+}
+
+#[test]
+fn measurements_live_in_speed_md_and_the_readme() {
+    // The finders themselves, on what they must and must not find.
+    assert_eq!(timing("took 138 ms against"), Some("ook 138 ms"));
+    assert_eq!(timing("{ms:.1} ms"), None);
+    assert_eq!(timing("params"), None);
+    assert!(commit("cargo bench --bench ab -- 86a5acf^ 86a5acf").is_some());
+    assert!(commit("0b10000 and 0x7feb352d, 1073741824, defaced").is_none());
+    let mut found = Vec::new();
+    for path in sources() {
+        let text = std::fs::read_to_string(&path).expect("readable");
+        for (n, line) in text.lines().enumerate() {
+            if let Some(what) = timing(line).or_else(|| commit(line)) {
+                let name = path.strip_prefix(root()).unwrap_or(&path).display().to_string();
+                found.push(format!("{name}:{}: {what:?}", n + 1));
+            }
+        }
+    }
+    // This file's own examples above are the finders' test cases.
+    found.retain(|f| !f.starts_with("tests/house.rs"));
+    assert!(
+        found.is_empty(),
+        "measurements belong in docs/speed.md or the README:\n{}",
+        found.join("\n")
+    );
+}
