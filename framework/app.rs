@@ -56,6 +56,9 @@ where
 fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
     let (scene, layers) = stage.load(&args.scene, args.texture.as_deref())?;
     let gpu = Gpu::headless()?;
+    if let Some(note) = gpu.backend_note() {
+        println!("{}: {note}", stage.name);
+    }
     let mut tracer = Tracer::new(&gpu, stage.modules, scene, &layers)?;
     let options = args.render_options();
     // A size over the device's limits is refused before anything is compiled.

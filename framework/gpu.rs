@@ -31,6 +31,13 @@ impl Gpu {
         pollster::block_on(Self::with_instance(instance, None))
     }
 
+    /// A device with no window on one of `backends` (the environment's other settings apply).
+    pub fn headless_on(backends: wgpu::Backends) -> Result<Gpu> {
+        let mut desc = instance_descriptor(None)?;
+        desc.backends = backends;
+        pollster::block_on(Self::with_instance(wgpu::Instance::new(desc), None))
+    }
+
     /// A device on `instance` that can present to `surface`, if one is given.
     pub async fn with_instance(instance: wgpu::Instance, surface: Option<&wgpu::Surface<'_>>) -> Result<Gpu> {
         let adapter = choose_adapter(&instance, surface).await?;
@@ -75,6 +82,17 @@ impl Gpu {
     pub fn is_reference(&self) -> bool {
         let info = self.info();
         info.backend == wgpu::Backend::Vulkan && info.name.contains("llvmpipe")
+    }
+
+    /// A line to print when the adapter is not the one the course's images were made on: on
+    /// OpenGL the images differ a little (the README says how much), and Vulkan is one install away.
+    pub fn backend_note(&self) -> Option<String> {
+        (self.info().backend == wgpu::Backend::Gl).then(|| {
+            format!(
+                "note: running on OpenGL ({}); images differ slightly from the course's, which are made on Vulkan ({NO_ADAPTER_HINT})",
+                self.info().name
+            )
+        })
     }
 
     /// Fails with the first validation error that no error scope caught since the last check.

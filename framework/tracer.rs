@@ -498,18 +498,29 @@ impl Tracer {
     }
 }
 
-/// The scene's images as one texture array (a 1 x 1 white layer when it has none).
+/// How many layers the texture array holds for `images` of them: at least one, and never 1 or a
+/// multiple of 6. wgpu's OpenGL backend cannot be told a texture's view type and guesses it
+/// from the layer count: one layer becomes a plain 2D texture and a multiple of 6 (of square
+/// layers) a cube map, which then sample black through the shader's `texture_2d_array`. The
+/// layers past the images are white and never read.
+pub fn texture_layers(images: usize) -> usize {
+    match images {
+        0 | 1 => 2,
+        n if n % 6 == 0 => n + 1,
+        n => n,
+    }
+}
+
+/// The scene's images as one texture array, padded with white layers ([`texture_layers`]; 1 x 1
+/// when the scene has no images).
 fn upload_layers(gpu: &Gpu, layers: &[RgbaImage]) -> Result<wgpu::TextureView> {
-    let white = RgbaImage::from_pixel(1, 1, image::Rgba([255; 4]));
-    let layers: Vec<&RgbaImage> = if layers.is_empty() {
-        vec![&white]
-    } else {
-        layers.iter().collect()
-    };
-    let (width, height) = layers[0].dimensions();
+    let (width, height) = layers.first().map_or((1, 1), RgbaImage::dimensions);
     if layers.iter().any(|l| l.dimensions() != (width, height)) {
         return Err(Error::runtime("texture layers differ in size"));
     }
+    let white = RgbaImage::from_pixel(width, height, image::Rgba([255; 4]));
+    let mut layers: Vec<&RgbaImage> = layers.iter().collect();
+    layers.resize(texture_layers(layers.len()), &white);
     let data: Vec<u8> = layers.iter().flat_map(|l| l.as_raw().iter().copied()).collect();
     let texture = gpu.device.create_texture_with_data(
         &gpu.queue,

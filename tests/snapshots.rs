@@ -7,22 +7,69 @@
 
 mod common;
 
-use common::{RAY_STAGES, gpu, pink_pixels, render};
-use raystages::Stage;
+use common::{RAY_STAGES, gpu, pink_pixels};
+use raystages::{Gpu, RenderOptions, Stage, Tracer};
 
-/// The mean FLIP error allowed on adapters other than lavapipe. Not yet measured on a GPU:
-/// a first guess, to be set from the first real-GPU run (wgpu's own examples use 0.01-0.05).
-const FLIP_TOLERANCE: f32 = 0.02;
+/// How far a render may be from its snapshot off the reference adapter: the FLIP mean, the
+/// pixels with a channel more than 10% off ([`pixels_off`]) and the largest channel difference.
+#[derive(Clone, Copy, Debug)]
+struct Tolerance {
+    flip: f32,
+    pixels: usize,
+    channel: u8,
+}
+
+/// OpenGL on llvmpipe (Mesa 22.3.6, LLVM 15), the backend wgpu falls back to without a Vulkan
+/// driver, per snapshot: about twice what `cargo test --test snapshots -- --nocapture` measured
+/// (the README quotes the measurements). Stages 2-5 are identical; where a scene has the
+/// checkerboard floor, a few dozen pixels on the squares' edges take the neighbouring square's
+/// colour, since a last-bit difference in the floor's texture coordinate crosses the edge.
+fn opengl_tolerance(name: &str) -> Tolerance {
+    let (flip, pixels, channel) = match name {
+        "stage2" | "stage3" | "stage4" | "stage5" => (0.0, 0, 0),
+        "stage6" | "stage10-mirrors" | "stage10-cubes" => (0.0001, 0, 2),
+        "stage7" => (0.0011, 90, 255),
+        "stage8" => (0.0011, 80, 255),
+        "stage9" => (0.0010, 70, 255),
+        "stage10" => (0.0007, 50, 255),
+        "stage10-spheres" => (0.0007, 62, 255),
+        _ => panic!("no OpenGL tolerance measured for {name}"),
+    };
+    Tolerance { flip, pixels, channel }
+}
+
+/// Any other adapter (a learner's GPU). Not yet measured on one: a first guess, to be set from
+/// the first real-GPU run (wgpu's own examples allow a FLIP mean of 0.01-0.05).
+const OTHER_TOLERANCE: Tolerance = Tolerance {
+    flip: 0.02,
+    pixels: usize::MAX,
+    channel: u8::MAX,
+};
+
+fn is_llvmpipe_gl(gpu: &Gpu) -> bool {
+    gpu.info().backend == wgpu::Backend::Gl && gpu.info().name.contains("llvmpipe")
+}
 
 fn check(stage: &Stage, scene: &str, name: &str) {
-    let rendered = render(stage, scene, 512, 512);
+    check_on(gpu(), stage, scene, name);
+}
+
+fn check_on(gpu: &Gpu, stage: &Stage, scene: &str, name: &str) {
+    let choice = stage.scene(scene).expect("the stage has the scene");
+    let (built, layers) = choice.load(None).unwrap_or_else(|e| panic!("{e}"));
+    let options = RenderOptions {
+        max_depth: choice.depth,
+        ..RenderOptions::default()
+    };
+    let rendered = Tracer::new(gpu, stage.modules, built, &layers)
+        .and_then(|mut t| t.render(gpu, &options))
+        .unwrap_or_else(|e| panic!("{name}: {e}"));
     assert_eq!(
         pink_pixels(&rendered.image),
         0,
         "{name}: some pixels were never written"
     );
     let png = raystages::png::encode(&rendered.image);
-    let gpu = gpu();
     if gpu.is_reference() {
         insta::with_settings!({
             snapshot_path => "../snapshots",
@@ -34,6 +81,11 @@ fn check(stage: &Stage, scene: &str, name: &str) {
         });
         return;
     }
+    let tolerance = if is_llvmpipe_gl(gpu) {
+        opengl_tolerance(name)
+    } else {
+        OTHER_TOLERANCE
+    };
     let committed = format!("{}/snapshots/{name}.snap.png", env!("CARGO_MANIFEST_DIR"));
     let expected = image::open(&committed)
         .unwrap_or_else(|e| panic!("{committed}: {e}"))
@@ -43,18 +95,30 @@ fn check(stage: &Stage, scene: &str, name: &str) {
     std::fs::create_dir_all(&out).expect("target/ is writable");
     raystages::png::save(&rendered.image, &out.join(format!("{name}-actual.png"))).expect("write actual");
     raystages::png::save(&d.error_map, &out.join(format!("{name}-diff.png"))).expect("write diff");
+    let off = pixels_off(&expected, &rendered.image);
     println!(
-        "{name} on {}: FLIP mean {:.4}, max channel difference {}",
+        "{name} on {}: FLIP mean {:.6}, {off} pixels more than 10% off, max channel difference {}",
         gpu.describe(),
         d.flip_mean,
         d.max_channel
     );
     assert!(
-        d.flip_mean <= FLIP_TOLERANCE,
-        "{name}: FLIP mean {} above {FLIP_TOLERANCE}; see {}",
+        d.flip_mean <= tolerance.flip && off <= tolerance.pixels && d.max_channel <= tolerance.channel,
+        "{name} on {}: FLIP mean {}, {off} pixels off, channel {} against {tolerance:?}; see {}",
+        gpu.describe(),
         d.flip_mean,
+        d.max_channel,
         out.display()
     );
+}
+
+/// Pixels with a channel more than 10% of full scale (25 of 255) away from the snapshot's.
+fn pixels_off(expected: &image::RgbaImage, actual: &image::RgbaImage) -> usize {
+    expected
+        .pixels()
+        .zip(actual.pixels())
+        .filter(|(a, b)| a.0.iter().zip(b.0).any(|(&x, y)| x.abs_diff(y) > 25))
+        .count()
 }
 
 /// The snapshot of a stage's scene: `stage4`, or `stage10-mirrors` for a scene other than the
@@ -83,4 +147,27 @@ fn every_scene_matches_its_snapshot() {
     committed.sort();
     expected.sort();
     assert_eq!(committed, expected, "snapshots/ against the stage list");
+}
+
+/// Every scene on wgpu's OpenGL backend as well, where the machine has it (llvmpipe GL here): a
+/// machine without a Vulkan driver falls back to it. In CI it must be there.
+#[test]
+fn every_scene_on_opengl_is_within_its_tolerance() {
+    let gl = match Gpu::headless_on(wgpu::Backends::GL) {
+        Ok(gl) if is_llvmpipe_gl(&gl) => gl,
+        found => {
+            let what = found.map_or_else(|e| e.to_string(), |g| g.describe());
+            assert!(
+                std::env::var_os("CI").is_none(),
+                "CI must have llvmpipe's OpenGL, found {what}"
+            );
+            common::note_once(&format!("the OpenGL snapshot test is skipped: no llvmpipe GL ({what})"));
+            return;
+        }
+    };
+    for stage in RAY_STAGES {
+        for choice in stage.scenes {
+            check_on(&gl, stage, choice.name, &snapshot_name(stage, choice.name));
+        }
+    }
 }

@@ -151,6 +151,9 @@ impl App<'_> {
             .create_surface(Arc::clone(&window))
             .map_err(|e| Error::runtime(format!("could not draw into the window: {e}")))?;
         let gpu = pollster::block_on(Gpu::with_instance(instance, Some(&surface)))?;
+        if let Some(note) = gpu.backend_note() {
+            println!("{}: {note}", self.stage.name);
+        }
         let caps = surface.get_capabilities(&gpu.adapter);
         // The image is stored as it is, with no gamma: show it that way, through a format that
         // is not sRGB-encoded, or it would look brighter than its PNG.

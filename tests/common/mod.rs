@@ -15,20 +15,74 @@ pub mod stages;
 pub use stages::RAY_STAGES;
 
 /// The device, made once per test binary.
+///
+/// In CI it must be the adapter asked for: lavapipe through Vulkan, or llvmpipe through OpenGL
+/// where `WGPU_BACKEND=gl` asks for it, so that a missing driver cannot pass as a clean run.
+/// Elsewhere any adapter will do: the images are then compared under tolerances, and one line
+/// says that the exact lock needs lavapipe.
 pub fn gpu() -> &'static Gpu {
     static GPU: OnceLock<Gpu> = OnceLock::new();
     GPU.get_or_init(|| {
         let gpu = Gpu::headless().unwrap_or_else(|e| panic!("{e}"));
-        // In CI a missing Vulkan driver must not pass as a regression-free GL run.
         if std::env::var_os("CI").is_some() {
-            assert!(
-                gpu.is_reference(),
-                "CI must run on lavapipe through Vulkan, not {}",
-                gpu.describe()
-            );
+            if std::env::var("WGPU_BACKEND").is_ok_and(|b| b == "gl") {
+                assert_eq!(
+                    gpu.info().backend,
+                    wgpu::Backend::Gl,
+                    "WGPU_BACKEND=gl, but {}",
+                    gpu.describe()
+                );
+            } else {
+                assert!(
+                    gpu.is_reference(),
+                    "CI must run on lavapipe through Vulkan, not {}",
+                    gpu.describe()
+                );
+            }
+        } else if !gpu.is_reference() {
+            note_once(&format!(
+                "the tests run on {}, so images are compared under tolerances; the exact lock needs \
+                 lavapipe through Vulkan ({})",
+                gpu.describe(),
+                raystages::gpu::NO_ADAPTER_HINT
+            ));
         }
         gpu
     })
+}
+
+/// Prints `line` on the terminal once per `cargo test` run, however many test binaries meet
+/// it: the first to create a marker file named after the cargo process prints. It writes to the
+/// terminal directly, since the test harness holds back what tests print.
+pub fn note_once(line: &str) {
+    use std::io::Write as _;
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/test-notes");
+    let _ = std::fs::create_dir_all(&dir);
+    let key: String = line.chars().filter(char::is_ascii_alphanumeric).take(40).collect();
+    let marker = dir.join(format!("{}-{key}", std::os::unix::process::parent_id()));
+    if std::fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .open(marker)
+        .is_ok()
+    {
+        let _ = writeln!(std::io::stderr(), "note: {line}");
+    }
+}
+
+/// Whether `xvfb-run` is on PATH. In CI it must be; elsewhere its absence is said in one line
+/// and the window tests skip.
+pub fn has_xvfb() -> bool {
+    let found = std::env::var_os("PATH")
+        .is_some_and(|path| std::env::split_paths(&path).any(|dir| dir.join("xvfb-run").is_file()));
+    if !found {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "CI must have xvfb-run for the window tests (apt-get install xvfb xauth)"
+        );
+        note_once("the window tests are skipped: no xvfb-run on PATH (apt-get install xvfb xauth)");
+    }
+    found
 }
 
 /// A tracer for one scene of a stage, with the committed assets.
