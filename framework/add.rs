@@ -4,7 +4,7 @@
 
 use std::time::Instant;
 
-use clap::{Arg, Command, value_parser};
+use clap::{Arg, Command};
 use wgpu::util::DeviceExt;
 
 use crate::error::{Error, Result};
@@ -41,18 +41,9 @@ impl Adder {
         if lhs.len() != rhs.len() || lhs.is_empty() {
             return Err(Error::usage("the arrays must have the same, non-zero length"));
         }
+        check_len(gpu, lhs.len())?;
         let bytes = (lhs.len() * 4) as u64;
         let limits = gpu.device.limits();
-        let max = limits.max_storage_buffer_binding_size.min(limits.max_buffer_size);
-        if bytes > max {
-            return Err(Error::usage(format!(
-                "--len {} needs {} MiB per array, above this device's {} MiB per buffer; use --len up to {}",
-                lhs.len(),
-                bytes >> 20,
-                max >> 20,
-                max / 4
-            )));
-        }
         let device = &gpu.device;
         let input = |label, data: &[i32]| {
             device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -110,6 +101,23 @@ impl Adder {
     }
 }
 
+/// Refuses `len` elements if one array of them would not fit in one of the device's buffers:
+/// checked before any array is made.
+pub fn check_len(gpu: &Gpu, len: usize) -> Result<()> {
+    let bytes = len as u64 * 4;
+    let limits = gpu.device.limits();
+    let max = limits.max_storage_buffer_binding_size.min(limits.max_buffer_size);
+    if bytes > max {
+        return Err(Error::usage(format!(
+            "--len {len} needs {} MiB per array, above this device's {} MiB per buffer; use --len up to {}",
+            bytes >> 20,
+            max >> 20,
+            max / 4
+        )));
+    }
+    Ok(())
+}
+
 /// Workgroups for `n` items: as many as one row of the grid allows, then more rows.
 pub fn grid(n: u64, per_group: u32, max_per_dimension: u32) -> (u32, u32) {
     let groups = n.div_ceil(u64::from(per_group));
@@ -142,6 +150,7 @@ pub fn report(gpu: &Gpu, adder: &Adder, len: Option<usize>, seed: u64) -> Result
         let sum = adder.add(gpu, &LECTURE_LHS, &LECTURE_RHS)?;
         return Ok(format!("  {LECTURE_LHS:?}\n+ {LECTURE_RHS:?}\n= {sum:?}\n"));
     };
+    check_len(gpu, len)?;
     let (lhs, rhs) = seeded_arrays(len, seed);
     let start = Instant::now();
     let sum = adder.add(gpu, &lhs, &rhs)?;
@@ -161,6 +170,18 @@ pub fn report(gpu: &Gpu, adder: &Adder, len: Option<usize>, seed: u64) -> Result
     ))
 }
 
+/// The largest `--len`.
+pub const MAX_LEN: u64 = 1 << 30;
+
+/// A whole number from `min` to `max`, or a message that says which numbers are.
+fn whole(s: &str, min: u64, max: u64) -> std::result::Result<u64, String> {
+    match s.parse::<i128>() {
+        Ok(n) if (i128::from(min)..=i128::from(max)).contains(&n) => Ok(n as u64),
+        Ok(n) => Err(format!("{n} is not in {min}..={max}")),
+        Err(_) => Err(format!("{s:?} is not a whole number")),
+    }
+}
+
 /// Stage 1's `main`.
 pub fn run(name: &'static str, modules: &[Module]) -> ! {
     crate::exit_on_error(name, run_with_args(name, modules, std::env::args_os()))
@@ -178,14 +199,16 @@ where
                 .long("len")
                 .value_name("N")
                 .help("Add two seeded random arrays of N elements and check the sum against the CPU")
-                .value_parser(value_parser!(u64).range(1..=1 << 30)),
+                .allow_negative_numbers(true)
+                .value_parser(|s: &str| whole(s, 1, MAX_LEN)),
         )
         .arg(
             Arg::new("seed")
                 .long("seed")
                 .value_name("SEED")
                 .help("Seed for --len's arrays")
-                .value_parser(value_parser!(u64))
+                .allow_negative_numbers(true)
+                .value_parser(|s: &str| whole(s, 0, u64::MAX))
                 .default_value("1"),
         );
     let Some(matches) = crate::cli::matches(cmd, args)? else {

@@ -13,6 +13,9 @@ use crate::error::{Error, Result};
 /// Every layer of a texture array has this size; other images are resized to it.
 pub const LAYER_SIZE: u32 = 512;
 
+/// The most memory a texture may take to decode (RGBA8): the image crate's default limit.
+pub const MAX_DECODE_BYTES: u64 = 512 << 20;
+
 pub fn dir() -> PathBuf {
     std::env::var_os("RAYSTAGES_ASSETS")
         .map(PathBuf::from)
@@ -22,14 +25,26 @@ pub fn dir() -> PathBuf {
 /// Loads any image file as RGBA at the layer size.
 pub fn load_image(path: &Path) -> Result<RgbaImage> {
     let shown = path.display();
-    let reader = image::ImageReader::open(path)
-        .map_err(|e| Error::runtime(format!("cannot open texture {shown}: {e}")))?
-        .with_guessed_format()
-        .map_err(|e| Error::runtime(format!("cannot read texture {shown}: {e}")))?;
-    let image = reader
-        .decode()
-        .map_err(|e| Error::runtime(format!("texture {shown} is not a readable image: {e}")))?
-        .into_rgba8();
+    let open = || {
+        image::ImageReader::open(path)
+            .map_err(|e| Error::runtime(format!("cannot open texture {shown}: {e}")))?
+            .with_guessed_format()
+            .map_err(|e| Error::runtime(format!("cannot read texture {shown}: {e}")))
+    };
+    let unreadable = |e: image::ImageError| Error::runtime(format!("texture {shown} is not a readable image: {e}"));
+    // The size first, from the header, so that a huge image is refused before it is decoded.
+    let (w, h) = open()?.into_dimensions().map_err(unreadable)?;
+    let bytes = u64::from(w) * u64::from(h) * 4;
+    if bytes > MAX_DECODE_BYTES {
+        // The largest square that fits, to say what size works.
+        let side = ((MAX_DECODE_BYTES / 4) as f64).sqrt() as u64;
+        return Err(Error::runtime(format!(
+            "texture {shown} is {w}x{h}, which needs {} MiB to decode, above the {} MiB limit; use an image of at most {side}x{side} pixels (it is resized to {LAYER_SIZE}x{LAYER_SIZE} anyway)",
+            bytes >> 20,
+            MAX_DECODE_BYTES >> 20
+        )));
+    }
+    let image = open()?.decode().map_err(unreadable)?.into_rgba8();
     Ok(if image.dimensions() == (LAYER_SIZE, LAYER_SIZE) {
         image
     } else {
@@ -41,12 +56,23 @@ pub fn load_image(path: &Path) -> Result<RgbaImage> {
 /// stage's `--texture`).
 pub fn load_layers(files: &[&str], first_override: Option<&Path>) -> Result<Vec<RgbaImage>> {
     let dir = dir();
+    // Where the folder came from, so that a wrong RAYSTAGES_ASSETS is named.
+    let from_env = std::env::var_os("RAYSTAGES_ASSETS").is_some();
     files
         .iter()
         .enumerate()
         .map(|(i, file)| match (i, first_override) {
             (0, Some(path)) => load_image(path),
-            _ => load_image(&dir.join(file)),
+            _ => load_image(&dir.join(file)).map_err(|e| {
+                if from_env {
+                    Error::runtime(format!(
+                        "{e} (RAYSTAGES_ASSETS={} names the textures' folder; unset it to use this checkout's assets/)",
+                        dir.display()
+                    ))
+                } else {
+                    e
+                }
+            }),
         })
         .collect()
 }

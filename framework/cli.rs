@@ -123,8 +123,7 @@ pub fn command(stage: &Stage) -> Command {
             Arg::new("screenshot")
                 .long("screenshot")
                 .value_name("FILE.png")
-                .help("Save the window's last frame here (for tests)")
-                .requires("frames")
+                .help("Save the window's last frame here, with --frames (for tests)")
                 .value_parser(value_parser!(PathBuf))
                 .hide_short_help(true),
         )
@@ -234,11 +233,50 @@ where
     I: IntoIterator<Item = T>,
     T: Into<std::ffi::OsString> + Clone,
 {
-    Ok(matches(command(stage), args)?.map(|m| args_from(stage, &m)))
+    let Some(matched) = explained(command(stage), args, |e| elsewhere(stage, e))? else {
+        return Ok(None);
+    };
+    let args = args_from(stage, &matched);
+    if args.screenshot.is_some() && args.frames.is_none() {
+        return Err(Error::usage(
+            "--screenshot saves the window's frame after --frames N frames; give --frames too",
+        ));
+    }
+    if args.headless && (args.frames.is_some() || !args.resize.is_empty()) {
+        return Err(Error::usage(
+            "--frames, --resize and --screenshot drive the window, and --headless opens none; drop one or the other",
+        ));
+    }
+    Ok(Some(args))
+}
+
+/// For an option that this stage lacks but others have, which stages take it.
+fn elsewhere(stage: &Stage, e: &clap::Error) -> Option<String> {
+    if e.kind() != clap::error::ErrorKind::UnknownArgument {
+        return None;
+    }
+    let given = e.get(clap::error::ContextKind::InvalidArg)?.to_string();
+    let option = given.split('=').next().unwrap_or(&given);
+    let which = match option {
+        "--texture" => "the textured stages, 6 to 10 (texture.wgsl), take --texture; this stage's scene has no textures",
+        "--depth" | "--threshold" => "only stage 10, which walks the ray tree with a stack, takes --depth and --threshold",
+        "--scene" => "only stage 10 has more than one scene",
+        _ => return None,
+    };
+    Some(format!("{} has no {option}: {which} (see --help)", stage.name))
 }
 
 /// Runs clap: `Ok(None)` after printing `--help`; a mistake becomes one line, exit code 2.
 pub fn matches<I, T>(command: Command, args: I) -> Result<Option<ArgMatches>>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    explained(command, args, |_| None)
+}
+
+/// [`matches`], with `explain` given the first say on a mistake.
+fn explained<I, T>(command: Command, args: I, explain: impl Fn(&clap::Error) -> Option<String>) -> Result<Option<ArgMatches>>
 where
     I: IntoIterator<Item = T>,
     T: Into<std::ffi::OsString> + Clone,
@@ -249,7 +287,7 @@ where
             let _ = e.print();
             Ok(None)
         }
-        Err(e) => Err(Error::usage(first_line(&e.to_string()))),
+        Err(e) => Err(Error::usage(explain(&e).unwrap_or_else(|| first_line(&e.to_string())))),
     }
 }
 
@@ -294,9 +332,13 @@ fn args_from(stage: &Stage, m: &ArgMatches) -> Args {
     }
 }
 
-/// clap's messages end with usage lines and a pointer to --help; we keep the first line and
-/// say where help is.
+/// clap's messages end with usage lines and a pointer to --help; we keep the first line, and
+/// the valid values where clap lists them, and say where help is.
 fn first_line(message: &str) -> String {
     let line = message.lines().next().unwrap_or("invalid arguments").trim();
-    format!("{} (see --help)", line.strip_prefix("error: ").unwrap_or(line))
+    let line = line.strip_prefix("error: ").unwrap_or(line);
+    match message.lines().map(str::trim).find(|l| l.starts_with("[possible values:")) {
+        Some(values) => format!("{line} {values} (see --help)"),
+        None => format!("{line} (see --help)"),
+    }
 }

@@ -47,6 +47,12 @@ pub fn check_writable(path: &Path) -> Result<()> {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),
     };
+    if let Some(file) = parent.ancestors().find(|a| a.is_file()) {
+        return Err(Error::usage(format!(
+            "--output {shown}: {} is a file, not a folder; give a path inside a folder",
+            file.display()
+        )));
+    }
     if !parent.is_dir() {
         return Err(Error::usage(format!(
             "--output {shown}: the folder {} does not exist; create it first",

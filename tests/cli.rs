@@ -180,7 +180,79 @@ const CASES: &[Case] = &[
         args: &[],
         env: &[("RAYSTAGES_ASSETS", "{dir}/no-assets")],
         code: 1,
-        says: "no-assets/earth.png",
+        says: "(RAYSTAGES_ASSETS={dir}/no-assets names the textures' folder",
+    },
+    Case {
+        what: "--screenshot without --frames",
+        bin: "stage4",
+        args: &["--screenshot", "{dir}/shot.png"],
+        env: &[],
+        code: 2,
+        says: "--screenshot saves the window's frame after --frames N frames; give --frames too",
+    },
+    Case {
+        what: "--frames without a window",
+        bin: "stage4",
+        args: &["--frames", "3"],
+        env: &[],
+        code: 2,
+        says: "--headless opens none",
+    },
+    Case {
+        what: "output below a file",
+        bin: "stage4",
+        args: &["--output", "{dir}/readonly.png/x.png"],
+        env: &[],
+        code: 2,
+        says: "readonly.png is a file, not a folder",
+    },
+    Case {
+        what: "unknown method",
+        bin: "stage4",
+        args: &["--method", "fast"],
+        env: &[],
+        code: 2,
+        says: "[possible values: lecture, robust]",
+    },
+    Case {
+        what: "negative length",
+        bin: "stage1",
+        args: &["--len", "-3"],
+        env: &[],
+        code: 2,
+        says: "invalid value '-3' for '--len <N>': -3 is not in 1..=1073741824",
+    },
+    Case {
+        what: "negative seed",
+        bin: "stage1",
+        args: &["--seed", "-1"],
+        env: &[],
+        code: 2,
+        says: "invalid value '-1' for '--seed <SEED>': -1 is not in 0..",
+    },
+    Case {
+        what: "texture too large to decode",
+        bin: "stage6",
+        args: &["--texture", "{dir}/huge.png"],
+        env: &[],
+        code: 1,
+        says: "is 20000x20000, which needs 1525 MiB to decode, above the 512 MiB limit; use an image of at most 11585x11585",
+    },
+    Case {
+        what: "--texture before stage 6",
+        bin: "stage2",
+        args: &["--texture", "{dir}/corrupt.png"],
+        env: &[],
+        code: 2,
+        says: "stage2 has no --texture: the textured stages, 6 to 10",
+    },
+    Case {
+        what: "--depth without a stack",
+        bin: "stage4",
+        args: &["--depth", "3"],
+        env: &[],
+        code: 2,
+        says: "stage4 has no --depth: only stage 10",
     },
     Case {
         what: "bogus backend",
@@ -215,6 +287,7 @@ const CASES: &[Case] = &[
 fn bin(name: &str) -> &'static str {
     match name {
         "stage1" => env!("CARGO_BIN_EXE_stage1"),
+        "stage2" => env!("CARGO_BIN_EXE_stage2"),
         "stage4" => env!("CARGO_BIN_EXE_stage4"),
         "stage6" => env!("CARGO_BIN_EXE_stage6"),
         "stage10" => env!("CARGO_BIN_EXE_stage10"),
@@ -233,6 +306,36 @@ fn stage(name: &str, dir: &Path) -> Command {
     cmd
 }
 
+/// A PNG that says it is `width` x `height` and holds almost nothing: enough for a reader of the
+/// header, which is all a size check before decoding may read.
+fn png_header(width: u32, height: u32) -> Vec<u8> {
+    fn crc32(bytes: &[u8]) -> u32 {
+        let mut crc = !0u32;
+        for &b in bytes {
+            crc ^= u32::from(b);
+            for _ in 0..8 {
+                crc = if crc & 1 == 1 { 0xedb8_8320 ^ (crc >> 1) } else { crc >> 1 };
+            }
+        }
+        !crc
+    }
+    let chunk = |kind: &[u8], data: &[u8]| {
+        let mut c = (data.len() as u32).to_be_bytes().to_vec();
+        let body: Vec<u8> = kind.iter().chain(data).copied().collect();
+        c.extend(&body);
+        c.extend(crc32(&body).to_be_bytes());
+        c
+    };
+    let mut ihdr = width.to_be_bytes().to_vec();
+    ihdr.extend(height.to_be_bytes());
+    ihdr.extend([8, 6, 0, 0, 0]); // 8-bit RGBA, no interlace
+    let mut png = b"\x89PNG\r\n\x1a\n".to_vec();
+    png.extend(chunk(b"IHDR", &ihdr));
+    png.extend(chunk(b"IDAT", &[0x78, 0x9c, 0x03, 0x00, 0x00, 0x00, 0x00, 0x01]));
+    png.extend(chunk(b"IEND", &[]));
+    png
+}
+
 fn listing(dir: &Path) -> Vec<String> {
     let mut names: Vec<String> = std::fs::read_dir(dir)
         .expect("readable")
@@ -249,6 +352,7 @@ fn bad_input_is_one_clear_line() {
     std::fs::create_dir_all(dir.join("folder.png")).expect("make the test folder");
     std::fs::write(dir.join("corrupt.png"), b"\x89PNG\r\n\x1a\nthis is not a PNG").expect("write");
     std::fs::write(dir.join("readonly.png"), b"keep me").expect("write");
+    std::fs::write(dir.join("huge.png"), png_header(20_000, 20_000)).expect("write");
     let mut perms = std::fs::metadata(dir.join("readonly.png")).expect("stat").permissions();
     perms.set_readonly(true);
     std::fs::set_permissions(dir.join("readonly.png"), perms).expect("chmod");
@@ -270,7 +374,7 @@ fn bad_input_is_one_clear_line() {
         println!("{:32} exit {:?}: {}", case.what, out.status.code(), stderr.trim());
         let ok = out.status.code() == Some(case.code)
             && lines.len() == 1
-            && lines[0].contains(case.says)
+            && lines[0].contains(&case.says.replace("{dir}", &d))
             && !stderr.contains("panicked")
             && !stderr.contains("backtrace");
         if !ok {
