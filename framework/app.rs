@@ -63,6 +63,16 @@ fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
     let options = args.render_options();
     // A size over the device's limits is refused before anything is compiled.
     Tracer::check_size(&gpu, options.width, options.height)?;
+    let bytes = Tracer::memory_needed(options.width, options.height);
+    if bytes > BIG_RENDER_BYTES {
+        println!(
+            "{}: a {}x{} render needs about {:.1} GiB of memory",
+            stage.name,
+            options.width,
+            options.height,
+            bytes as f64 / f64::from(1u32 << 30)
+        );
+    }
     // The pipeline is made, and lavapipe compiles its shader, at the first dispatch: a 1 x 1
     // render first keeps that out of the render time printed (dispatch, wait and readback), and
     // it is printed on its own.
@@ -77,7 +87,8 @@ fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
     )?;
     let compile_ms = start.elapsed().as_secs_f64() * 1e3;
     let start = Instant::now();
-    let rendered = tracer.render(&gpu, &options)?;
+    trace_in_bands(stage.name, &gpu, &mut tracer, &options)?;
+    let rendered = tracer.finish(&gpu)?;
     let ms = start.elapsed().as_secs_f64() * 1e3;
     let path = args
         .output
@@ -96,6 +107,58 @@ fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
         format_args!("{compile_ms:.0}"),
         rendered.rays
     );
+    Ok(())
+}
+
+/// Past this much memory a render says how much it needs before it starts.
+const BIG_RENDER_BYTES: u64 = 1 << 30;
+
+/// A render expected to take longer than this is traced in bands of rows, with a progress bar.
+const LONG_RENDER_SECONDS: f64 = 1.0;
+
+/// How long each band of a long render takes, about.
+const BAND_SECONDS: f64 = 0.25;
+
+/// Traces the whole image, timing a first band of rows to tell how long the rest will take. A
+/// render that will take long goes on in bands, with a progress bar (on a terminal) and a line
+/// that says how long; the image is the same either way, since each pixel is traced alike.
+fn trace_in_bands(name: &str, gpu: &Gpu, tracer: &mut Tracer, options: &RenderOptions) -> Result<()> {
+    let height = options.height;
+    let group = tracer.gpu_knobs.workgroup[1].max(1);
+    let first = group.min(height);
+    let start = Instant::now();
+    tracer.dispatch_rows(gpu, options, 0..first)?;
+    let per_row = start.elapsed().as_secs_f64() / f64::from(first);
+    let estimate = per_row * f64::from(height);
+    if estimate < LONG_RENDER_SECONDS {
+        return if first < height {
+            tracer.dispatch_rows(gpu, options, first..height)
+        } else {
+            Ok(())
+        };
+    }
+    println!(
+        "{name}: tracing {}x{} takes about {estimate:.0} s; in bands of rows",
+        options.width, height
+    );
+    // Whole workgroups per band, so that no invocation traces a row of the next band.
+    let rows = ((BAND_SECONDS / per_row.max(1e-9)) as u32).max(1).div_ceil(group) * group;
+    let bar = indicatif::ProgressBar::new(u64::from(height));
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} rows, {elapsed} of about {duration}")
+            .expect("a valid template")
+            .progress_chars("=> "),
+    );
+    bar.set_message(name.to_string());
+    bar.set_position(u64::from(first));
+    let mut row = first;
+    while row < height {
+        let end = (row + rows).min(height);
+        tracer.dispatch_rows(gpu, options, row..end)?;
+        bar.set_position(u64::from(end));
+        row = end;
+    }
+    bar.finish_and_clear();
     Ok(())
 }
 

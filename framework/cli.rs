@@ -258,8 +258,12 @@ fn elsewhere(stage: &Stage, e: &clap::Error) -> Option<String> {
     let given = e.get(clap::error::ContextKind::InvalidArg)?.to_string();
     let option = given.split('=').next().unwrap_or(&given);
     let which = match option {
-        "--texture" => "the textured stages, 6 to 10 (texture.wgsl), take --texture; this stage's scene has no textures",
-        "--depth" | "--threshold" => "only stage 10, which walks the ray tree with a stack, takes --depth and --threshold",
+        "--texture" => {
+            "the textured stages, 6 to 10 (texture.wgsl), take --texture; this stage's scene has no textures"
+        }
+        "--depth" | "--threshold" => {
+            "only stage 10, which walks the ray tree with a stack, takes --depth and --threshold"
+        }
         "--scene" => "only stage 10 has more than one scene",
         _ => return None,
     };
@@ -276,7 +280,11 @@ where
 }
 
 /// [`matches`], with `explain` given the first say on a mistake.
-fn explained<I, T>(command: Command, args: I, explain: impl Fn(&clap::Error) -> Option<String>) -> Result<Option<ArgMatches>>
+fn explained<I, T>(
+    command: Command,
+    args: I,
+    explain: impl Fn(&clap::Error) -> Option<String>,
+) -> Result<Option<ArgMatches>>
 where
     I: IntoIterator<Item = T>,
     T: Into<std::ffi::OsString> + Clone,
@@ -337,7 +345,11 @@ fn args_from(stage: &Stage, m: &ArgMatches) -> Args {
 fn first_line(message: &str) -> String {
     let line = message.lines().next().unwrap_or("invalid arguments").trim();
     let line = line.strip_prefix("error: ").unwrap_or(line);
-    match message.lines().map(str::trim).find(|l| l.starts_with("[possible values:")) {
+    match message
+        .lines()
+        .map(str::trim)
+        .find(|l| l.starts_with("[possible values:"))
+    {
         Some(values) => format!("{line} {values} (see --help)"),
         None => format!("{line} (see --help)"),
     }

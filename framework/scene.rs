@@ -195,7 +195,9 @@ pub struct Frame {
     pub threshold: f32,
     /// Seeds the antialiasing jitter.
     pub seed: u32,
-    pub _pad: u32,
+    /// The image row that the dispatch's first row of invocations traces: 0, except when a long
+    /// render is traced in bands of rows.
+    pub first_row: u32,
 }
 
 impl Frame {
@@ -204,7 +206,7 @@ impl Frame {
             max_depth,
             threshold,
             seed,
-            _pad: 0,
+            first_row: 0,
         }
     }
 }

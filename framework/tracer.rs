@@ -401,8 +401,24 @@ impl Tracer {
 
     /// Records the pink clear and the ray-tracing dispatch into `encoder`.
     pub fn encode(&mut self, gpu: &Gpu, encoder: &mut wgpu::CommandEncoder, options: &RenderOptions) -> Result<()> {
+        self.encode_rows(gpu, encoder, options, 0..options.height)
+    }
+
+    /// Records the dispatch that traces image rows `rows` only, after the pink clear if they
+    /// start at row 0, so that a long render can go band by band. The uniform is written for
+    /// these rows: submit each band before encoding the next.
+    pub fn encode_rows(
+        &mut self,
+        gpu: &Gpu,
+        encoder: &mut wgpu::CommandEncoder,
+        options: &RenderOptions,
+        rows: std::ops::Range<u32>,
+    ) -> Result<()> {
         self.ensure_target(gpu, options.width, options.height)?;
-        let frame = Frame::new(options.max_depth, options.threshold, SEED);
+        let frame = Frame {
+            first_row: rows.start,
+            ..Frame::new(options.max_depth, options.threshold, SEED)
+        };
         gpu.queue
             .write_buffer(&self.uniform, 0, bytemuck::bytes_of(&self.scene.uniform(frame)));
         let [wx, wy] = self.gpu_knobs.workgroup;
@@ -410,22 +426,24 @@ impl Tracer {
         let pipeline = self.pipeline(gpu, options)?.clone();
         let target = self.target.as_ref().expect("ensure_target made it");
         let [r, g, b, a] = PINK.map(|c| f64::from(c) / 255.0);
-        encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("pink clear"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &target.view,
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
-                    store: wgpu::StoreOp::Store,
-                },
-            })],
-            depth_stencil_attachment: None,
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
+        if rows.start == 0 {
+            encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("pink clear"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &target.view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+        }
         let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
             label: Some("ray trace"),
             timestamp_writes: None,
@@ -433,8 +451,28 @@ impl Tracer {
         pass.set_pipeline(&pipeline);
         pass.set_bind_group(0, &target.bind_group, &[]);
         // Round up to whole workgroups; the shader skips the invocations past the edge.
-        pass.dispatch_workgroups(target.width.div_ceil(wx), target.height.div_ceil(wy), 1);
+        let height = rows.end.min(target.height).saturating_sub(rows.start);
+        pass.dispatch_workgroups(target.width.div_ceil(wx), height.div_ceil(wy), 1);
         Ok(())
+    }
+
+    /// [`Tracer::dispatch`] for image rows `rows` only ([`Tracer::encode_rows`]).
+    pub fn dispatch_rows(&mut self, gpu: &Gpu, options: &RenderOptions, rows: std::ops::Range<u32>) -> Result<()> {
+        let mut encoder = gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("render rows"),
+        });
+        self.encode_rows(gpu, &mut encoder, options, rows)?;
+        gpu.queue.submit([encoder.finish()]);
+        gpu.wait()?;
+        gpu.check()
+    }
+
+    /// Bytes of memory a render of `width` x `height` takes, GPU and CPU together: the image
+    /// and the ray counts, each on the device, in its readback buffer and on the CPU.
+    pub fn memory_needed(width: u32, height: u32) -> u64 {
+        let texels = u64::from(width) * u64::from(height) * 4;
+        let readback = u64::from(gpu::padded_row(width)) * u64::from(height);
+        2 * (texels + readback + texels)
     }
 
     /// Traces the image and waits for the device: the render time, without the readback.
@@ -486,6 +524,12 @@ impl Tracer {
     /// Renders one image and reads it back.
     pub fn render(&mut self, gpu: &Gpu, options: &RenderOptions) -> Result<Rendered> {
         self.dispatch(gpu, options)?;
+        self.finish(gpu)
+    }
+
+    /// Reads back the image, and the ray counts where they were counted, of a render already
+    /// dispatched (whole, or band by band).
+    pub fn finish(&self, gpu: &Gpu) -> Result<Rendered> {
         let rays = if self.gpu_knobs.count_rays {
             self.read_rays(gpu)?
         } else {

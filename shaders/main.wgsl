@@ -21,17 +21,19 @@ override WORKGROUP_Y: u32 = 16u;
 fn main(@builtin(global_invocation_id) id: vec3u) {
     copy_scene();
     let size = textureDimensions(output);
+    // A long render is traced in bands of rows, each dispatch starting at `frame.first_row`.
+    let pixel = vec2u(id.x, id.y + frame.first_row);
     // The single sample is traced outside any loop. lavapipe's compiler unrolls a loop only when
     // its body is small; a whole ray tracer is not, and straight-line code inside a loop that
     // is left as a loop runs slower there, even with one pass (docs/speed.md, rule 1).
     var color = vec3f(0.0);
     if SAMPLE_GRID == 1u {
-        color = raytrace(primary_ray(id.xy, size, vec2f(0.0)));
+        color = raytrace(primary_ray(pixel, size, vec2f(0.0)));
     } else {
         // One loop over the grid rather than one per axis: nested loops cost more again.
         let samples = SAMPLE_GRID * SAMPLE_GRID;
         for (var i = 0u; i < samples; i += 1u) {
-            color += raytrace(primary_ray(id.xy, size, sample_offset(id.xy, i % SAMPLE_GRID, i / SAMPLE_GRID)));
+            color += raytrace(primary_ray(pixel, size, sample_offset(pixel, i % SAMPLE_GRID, i / SAMPLE_GRID)));
         }
         color /= f32(samples);
     }
@@ -39,13 +41,13 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
     // They still trace (a ray from outside the image, never stored) rather than return early:
     // after an early return every later instruction runs under a per-lane mask, and lavapipe
     // then reads each uniform value lane by lane instead of once (docs/speed.md, rule 3).
-    if any(id.xy >= size) {
+    if any(pixel >= size) {
         return;
     }
     // No gamma and no tone mapping, as in the lecture; colours above 1 clamp here.
-    textureStore(output, id.xy, vec4f(clamp(color, vec3f(0.0), vec3f(1.0)), 1.0));
+    textureStore(output, pixel, vec4f(clamp(color, vec3f(0.0), vec3f(1.0)), 1.0));
     if COUNT_RAYS {
-        textureStore(ray_counts, id.xy, vec4u(rays_traced));
+        textureStore(ray_counts, pixel, vec4u(rays_traced));
     }
 }
 

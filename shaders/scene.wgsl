@@ -81,7 +81,8 @@ struct Frame {
     threshold: f32,
     // Seeds the antialiasing jitter.
     seed: u32,
-    _pad: u32,
+    // The image row of the dispatch's first row: 0 but for a long render traced in bands.
+    first_row: u32,
 }
 
 // The arrays' capacities, MAX_MATERIALS, MAX_SPHERES, MAX_BOXES and MAX_PLANES, are constants of

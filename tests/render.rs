@@ -115,3 +115,43 @@ fn depth_and_threshold_bound_the_rays() {
     }
     assert_eq!(rays(1, 0.0).max, 1);
 }
+
+/// A long render is traced in bands of rows (`Tracer::dispatch_rows`); band by band, with bands
+/// that end inside a workgroup and a band that leaves the pink clear in place, the image and the
+/// ray counts are those of one dispatch, antialiased too.
+#[test]
+fn bands_trace_the_same_image() {
+    for (stage, scene) in [
+        (&stages::stage10::STAGE, "combined"),
+        (&stages::stage7::STAGE, "lecture"),
+    ] {
+        let mut t = tracer(stage, scene);
+        let options = RenderOptions {
+            width: 96,
+            height: 80,
+            samples: 4,
+            ..RenderOptions::default()
+        };
+        let whole = t.render(gpu(), &options).expect("renders");
+        for band in [0..7, 7..40, 40..41, 41..80] {
+            t.dispatch_rows(gpu(), &options, band).expect("renders");
+        }
+        let banded = t.finish(gpu()).expect("reads back");
+        assert!(
+            banded.image == whole.image,
+            "{} {scene}: the bands' image differs",
+            stage.name
+        );
+        assert_eq!(banded.rays, whole.rays, "{} {scene}", stage.name);
+        // The first band clears; a later band alone leaves the rows it does not trace pink.
+        t.dispatch_rows(gpu(), &options, 0..16).expect("renders");
+        t.dispatch_rows(gpu(), &options, 64..80).expect("renders");
+        let partial = t.finish(gpu()).expect("reads back").image;
+        assert_eq!(
+            pink_pixels(&partial),
+            96 * 48,
+            "{} {scene}: rows 16..64 untouched",
+            stage.name
+        );
+    }
+}

@@ -162,7 +162,7 @@ fn the_uniform_matches_wgsl_layout() {
             max_depth,
             threshold,
             seed,
-            _pad
+            first_row
         }),
         rust_layout!(SceneUniform {
             camera,
