@@ -130,6 +130,10 @@ impl Material {
         Material { ior_ratio, ..self }
     }
 
+    pub fn ambient(self, ambient: f32) -> Material {
+        Material { ambient, ..self }
+    }
+
     pub fn diffuse(self, diffuse: f32) -> Material {
         Material { diffuse, ..self }
     }

@@ -181,22 +181,26 @@ pub fn program_16_12() -> Scene {
     s
 }
 
-/// Program 16.13: the hall of mirrors. Two facing mirrors (reflectivity 0.9, shininess 100)
-/// around a small red sphere, in a cyan room: a mirror shows 1.5 x mix(its colour, reflected,
-/// 0.9) x lighting. The camera is at z 3.7, between the mirrors; the book traces 14 deep.
-/// The book gives the mirrors no colour of their own; we use white.
+/// Program 16.13: the hall of mirrors, with the values of the book's code. Two facing white
+/// mirrors (reflectivity 0.9, shininess 100) around a small red sphere, in a cyan room. Every
+/// object but the room shows 1.5 x mix(its colour, reflected, reflectivity) x lighting: the
+/// mirrors 1.5 x (0.1 colour + 0.9 reflected), the sphere (reflectivity 0) 1.5 x its colour.
+/// The light at (-2, 2, 3) has ambient 0.4; the sphere and mirrors have ambient 0.5 and diffuse
+/// 0.9, the room ambient 0.2 and diffuse 0.9. The camera is at z 3.7, between the mirrors; the
+/// book traces 14 deep.
 pub fn program_16_13() -> Scene {
     let mut s = Scene::lecture();
     s.camera.world_from_camera = glam::Mat4::from_translation(vec3(0.0, 0.0, 3.7));
     s.light.position = vec3(-2.0, 2.0, 3.0);
     s.light.ambient = 0.4;
-    let red = s.material(Material::lecture(RED));
+    let shown = |m: Material| m.ambient(0.5).diffuse(0.9);
+    let red = s.material(shown(Material::lecture(RED)).weights(1.5, 0.0, 0.0));
     let mirror = s.material(
-        Material::lecture(Vec3::ONE)
+        shown(Material::lecture(Vec3::ONE))
             .shininess(100.0)
             .weights(1.5 * 0.1, 1.5 * 0.9, 0.0),
     );
-    let room = s.material(Material::lecture(CYAN));
+    let room = s.material(Material::lecture(CYAN).diffuse(0.9));
     s.sphere(vec3(0.0, -0.33, 3.3), 0.25, red);
     s.plane(vec3(0.0, 0.0, 3.8), vec3(90.0, -1.0, 0.0), 4.0, 4.0, mirror);
     s.plane(vec3(0.0, 0.0, 3.1), vec3(92.0, 0.0, 0.0), 0.8, 0.8, mirror);

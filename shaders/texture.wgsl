@@ -13,9 +13,10 @@ fn albedo(h: Hit) -> vec3f {
         return m.color;
     }
     if m.pattern == PATTERN_CHECKER {
-        // The lecture's procedural checkerboard: 24 squares across.
+        // The book's procedural checkerboard: 24 squares across, white where the square's
+        // column and row add up to an odd number.
         let cell = floor(24.0 * h.uv);
-        return vec3f(1.0 - (cell.x + cell.y) % 2.0);
+        return vec3f((cell.x + cell.y) % 2.0);
     }
     // One image, or one per room face. A single sampling site: on a SIMD CPU driver every
     // sampling call a group of pixels reaches is paid by all of them.

@@ -521,7 +521,7 @@ impl<'a, T: Real> CpuTracer<'a, T> {
             scene::PATTERN_CHECKER => {
                 let cell = ((c::<T>(24.0) * h.uv.0).floor(), (c::<T>(24.0) * h.uv.1).floor());
                 // WGSL's float % truncates, as Rust's does.
-                V3::splat(c::<T>(1.0) - (cell.0 + cell.1) % c(2.0))
+                V3::splat((cell.0 + cell.1) % c(2.0))
             }
             scene::PATTERN_ROOM_FACES => self.texel(h.uv, m.texture + h.face as i32),
             _ => m.color,
