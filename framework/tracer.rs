@@ -287,6 +287,12 @@ impl Tracer {
         }
     }
 
+    /// Whether the pipeline a render with `options` needs is made already (the first dispatch
+    /// with a new one compiles it, which can take a while).
+    pub fn is_compiled(&self, options: &RenderOptions) -> bool {
+        self.pipelines.contains_key(&self.key(options))
+    }
+
     fn pipeline(&mut self, gpu: &Gpu, options: &RenderOptions) -> Result<&wgpu::ComputePipeline> {
         let key = self.key(options);
         if !self.pipelines.contains_key(&key) {

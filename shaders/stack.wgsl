@@ -14,6 +14,12 @@
 // STACK_SIZE from the scene's materials (B) and the maximum depth (D): 3 for `combined` at depth 4,
 // none (an array of 1) where no material sends two rays.
 
+// Up to this many entries the push and the pop are written over every entry with constant
+// indices, which keeps the stack in registers (docs/speed.md, rule 2). Past it they index the
+// array directly: the unrolled form's code grows with the stack, and so does the time the driver
+// takes to compile it, which at the deepest `--depth` would be many seconds.
+const REGISTER_STACK: u32 = 16u;
+
 struct Pending {
     ray: Ray,
     weight: vec3f,
@@ -60,10 +66,14 @@ fn raytrace(primary: Ray) -> vec3f {
                     if has_refracted && top < STACK_SIZE {
                         // stack[top] = refracted, written so that every index is a constant
                         // once the loop is unrolled (see the pop below).
-                        for (var i = 0u; i < STACK_SIZE; i += 1u) {
-                            if i == top {
-                                stack[i] = refracted;
+                        if STACK_SIZE <= REGISTER_STACK {
+                            for (var i = 0u; i < STACK_SIZE; i += 1u) {
+                                if i == top {
+                                    stack[i] = refracted;
+                                }
                             }
+                        } else {
+                            stack[top] = refracted;
                         }
                         top += 1u;
                     }
@@ -80,10 +90,14 @@ fn raytrace(primary: Ray) -> vec3f {
             // e = stack[top]. An array indexed by a per-pixel value lives in memory on a SIMD
             // CPU driver, and each access is a gather or scatter lane by lane; with constant
             // indices the array stays in registers (docs/speed.md, rule 2).
-            for (var i = 0u; i < STACK_SIZE; i += 1u) {
-                if i == top {
-                    e = stack[i];
+            if STACK_SIZE <= REGISTER_STACK {
+                for (var i = 0u; i < STACK_SIZE; i += 1u) {
+                    if i == top {
+                        e = stack[i];
+                    }
                 }
+            } else {
+                e = stack[top];
             }
         } else {
             break;

@@ -1,6 +1,7 @@
 //! The window, under Xvfb: a stage shows frames through the test hook through a storm of resizes
 //! (1 x 1 and 0 x 0 included), and its last presented frame must equal the headless render at
-//! that size.
+//! that size; and a window unmapped and mapped again (minimised and restored), then covered and
+//! uncovered, shows the image again.
 
 mod common;
 
@@ -42,6 +43,73 @@ fn window_frames_match_the_headless_render() {
         assert!(
             shown == headless,
             "the window shows something other than the headless render"
+        );
+    } else {
+        let d = raystages_lab::compare::compare(&headless, &shown);
+        assert!(d.flip_mean < 0.01, "window against headless: FLIP {}", d.flip_mean);
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Minimise and restore (unmap and map, since Xvfb has no window manager), then cover with
+/// another window and uncover: each must present the image again, so the frame count reaches 3
+/// without anything changing, and the third frame is the headless render. A window that stays
+/// black after an expose never presents again, and the run times out.
+#[test]
+fn the_window_repaints_after_restore_and_uncover() {
+    if !common::has_xvfb() || !common::has_tools(&["xdotool", "xlogo", "timeout"], "apt-get install xdotool x11-apps") {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("raystages-expose-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("make the test folder");
+    let (shot, log) = (dir.join("shot.png"), dir.join("frames.log"));
+    // Each step waits for the frame before it, so that no two exposes merge into one redraw.
+    let script = r#"
+        "$1" --width 320 --height 240 --frames 3 --screenshot "$2" > "$3" &
+        app=$!
+        until grep -q "frame 1 presented" "$3"; do sleep 0.1; done
+        win=$(xdotool search --name stage4 | head -n 1)
+        xdotool windowunmap --sync "$win"
+        xdotool windowmap --sync "$win"
+        until grep -q "frame 2 presented" "$3"; do sleep 0.1; done
+        xlogo -geometry 400x400+0+0 2>/dev/null &
+        cover=$!
+        xdotool search --sync --onlyvisible --name xlogo > /dev/null
+        kill "$cover"
+        wait "$app"
+    "#;
+    let out = Command::new("timeout")
+        .args([
+            "60",
+            "xvfb-run",
+            "-a",
+            "-s",
+            "-screen 0 1024x768x24",
+            "sh",
+            "-c",
+            script,
+            "sh",
+        ])
+        .arg(env!("CARGO_BIN_EXE_stage4"))
+        .arg(&shot)
+        .arg(&log)
+        .env("XDG_RUNTIME_DIR", &dir)
+        .output()
+        .expect("timeout runs");
+    let frames = std::fs::read_to_string(&log).unwrap_or_default();
+    assert!(
+        out.status.success(),
+        "the window did not present again after an expose (exit {:?}); frames: {frames:?}; {}",
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(frames.contains("frame 3 presented"), "{frames}");
+    let shown = image::open(&shot).expect("a screenshot").into_rgba8();
+    let headless = common::render(&common::stages::stage4::STAGE, "lecture", 320, 240).image;
+    if common::gpu().is_reference() {
+        assert!(
+            shown == headless,
+            "the repainted window shows something other than the image"
         );
     } else {
         let d = raystages_lab::compare::compare(&headless, &shown);

@@ -100,8 +100,15 @@ struct State {
     home_orbit: Orbit,
     drag_from: Option<(f64, f64)>,
     cursor: (f64, f64),
+    /// Something changed since the last trace: the next frame traces again. A frame that is not
+    /// dirty presents the last traced image again (after an expose, a restore or a cover).
     dirty: bool,
     frames: u64,
+    /// "stage4 (shadows)", the title's start.
+    heading: String,
+    /// The title after the last trace, and what the last save said, if anything.
+    title: String,
+    status: Option<String>,
     /// Test hook: keep a copy of each presented frame, for --screenshot.
     capture: bool,
     captured: Option<image::RgbaImage>,
@@ -209,6 +216,9 @@ impl App<'_> {
             cursor: (0.0, 0.0),
             dirty: true,
             frames: 0,
+            heading: format!("{} ({})", self.stage.name, self.stage.title),
+            title: self.stage.name.to_string(),
+            status: None,
             capture: self.args.screenshot.is_some(),
             captured: None,
         })
@@ -236,13 +246,12 @@ impl App<'_> {
                         return Ok(());
                     }
                     Action::Save => {
-                        let path = self
+                        let base = self
                             .args
                             .output
                             .clone()
                             .unwrap_or_else(|| PathBuf::from(self.stage.default_output(&self.args.scene)));
-                        png::save(&state.tracer.read_back(&state.gpu)?, &path)?;
-                        println!("{}: saved {}", self.stage.name, path.display());
+                        state.save(self.stage.name, &base);
                         return Ok(());
                     }
                     Action::ResetCamera => state.orbit = state.home_orbit,
@@ -290,6 +299,8 @@ impl App<'_> {
         let Some(frames) = self.args.frames else {
             return Ok(());
         };
+        // For a test driving the window from outside, which waits for each frame.
+        println!("{}: frame {} presented", self.stage.name, state.frames);
         if let Some((w, h)) = self.resizes.pop_front() {
             if let Some(size) = state.window.request_inner_size(PhysicalSize::new(w, h)) {
                 state.resize(size);
@@ -311,9 +322,13 @@ impl App<'_> {
             event_loop.exit();
             return Ok(());
         }
-        // Keep drawing, so the count advances even if the window manager ignores a resize.
-        state.dirty = true;
-        state.window.request_redraw();
+        // Through the resizes, keep tracing, so that the count advances even if the window
+        // manager ignores a resize. Without resizes the frames come from the window's own events
+        // (an expose, a restore), which show the last image again.
+        if !self.args.resize.is_empty() {
+            state.dirty = true;
+            state.window.request_redraw();
+        }
         Ok(())
     }
 }
@@ -341,11 +356,14 @@ impl State {
         }
     }
 
-    /// Traces and presents a frame if anything changed; false if nothing was presented.
+    /// Presents a frame: traced again if anything changed, else the last traced image again, so
+    /// that an exposed, restored or uncovered window shows it rather than black. False if nothing
+    /// was presented.
     fn draw(&mut self) -> Result<bool> {
-        if !self.dirty || self.config.width == 0 || self.config.height == 0 {
+        if self.config.width == 0 || self.config.height == 0 {
             return Ok(false);
         }
+        let retrace = self.dirty || self.tracer.output_view().is_none();
         let frame = match self.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(f) | wgpu::CurrentSurfaceTexture::Suboptimal(f) => f,
             wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => return Ok(false),
@@ -368,37 +386,90 @@ impl State {
                 return Err(Error::runtime("the window's surface reported a validation error"));
             }
         };
+        // A new pipeline (the first frame, another depth or method) is compiled at its first
+        // dispatch: a 1 x 1 one first keeps that out of the frame time, and it is shown apart.
+        let compile_ms = if retrace && !self.tracer.is_compiled(&self.options) {
+            let start = Instant::now();
+            self.tracer.dispatch(
+                &self.gpu,
+                &RenderOptions {
+                    width: 1,
+                    height: 1,
+                    ..self.options
+                },
+            )?;
+            Some(start.elapsed().as_secs_f64() * 1e3)
+        } else {
+            None
+        };
         let start = Instant::now();
         let mut encoder = self
             .gpu
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
-        self.tracer.encode(&self.gpu, &mut encoder, &self.options)?;
-        let image = self.tracer.output_view().expect("encode made the target");
+        if retrace {
+            self.tracer.encode(&self.gpu, &mut encoder, &self.options)?;
+        }
+        let image = self.tracer.output_view().expect("a frame was traced");
         let view = frame.texture.create_view(&wgpu::TextureViewDescriptor::default());
         self.display.draw(&self.gpu, &mut encoder, image, &view);
         self.gpu.queue.submit([encoder.finish()]);
         self.gpu.wait()?;
-        let ms = start.elapsed().as_secs_f64() * 1e3;
-        let rays = self.tracer.read_rays(&self.gpu)?;
+        if retrace {
+            let ms = start.elapsed().as_secs_f64() * 1e3;
+            let rays = self.tracer.read_rays(&self.gpu)?;
+            self.title = format!(
+                "{}  {}x{}  {ms:.1} ms{}  {}  {}{}",
+                self.heading,
+                self.options.width,
+                self.options.height,
+                compile_ms.map_or(String::new(), |c| format!(" (after {c:.0} ms compiling)")),
+                self.options.method.name(),
+                rays,
+                if self.tracer.uses_stack() {
+                    format!("  depth {}", self.options.max_depth)
+                } else {
+                    String::new()
+                }
+            );
+            self.status = None;
+            self.show_title();
+        }
         if self.capture {
             self.captured = Some(self.screenshot(&frame.texture)?);
         }
         self.gpu.queue.present(frame);
-        self.window.set_title(&format!(
-            "{}x{}  {ms:.1} ms  {}  {}{}",
-            self.options.width,
-            self.options.height,
-            self.options.method.name(),
-            rays,
-            if self.tracer.uses_stack() {
-                format!("  depth {}", self.options.max_depth)
-            } else {
-                String::new()
-            }
-        ));
         self.dirty = false;
         Ok(true)
+    }
+
+    fn show_title(&self) {
+        match &self.status {
+            Some(status) => self.window.set_title(&format!("{}  |  {status}", self.title)),
+            None => self.window.set_title(&self.title),
+        }
+    }
+
+    /// S: the last traced image to a fresh file named after `base` (`stage10-1.png`, then
+    /// `stage10-2.png`, ...), said on the terminal and in the title. A failure is said the same
+    /// way, and the window stays.
+    fn save(&mut self, name: &str, base: &std::path::Path) {
+        let path = fresh_name(base);
+        let saved = self
+            .tracer
+            .read_back(&self.gpu)
+            .and_then(|image| png::save(&image, &path));
+        self.status = Some(match saved {
+            Ok(()) => {
+                println!("{name}: saved {}", path.display());
+                format!("saved {}", path.display())
+            }
+            Err(e) => {
+                eprintln!("{name}: could not save {}: {e}", path.display());
+                format!("could not save {}: {e}", path.display())
+            }
+        });
+        self.show_title();
     }
 
     /// The frame about to be presented, read back from the surface where it allows that, or
@@ -418,4 +489,16 @@ impl State {
         }
         Ok(image)
     }
+}
+
+/// The first of `stem-1.png`, `stem-2.png`, ... beside `base` that does not exist yet, so that S
+/// never overwrites a file.
+fn fresh_name(base: &std::path::Path) -> PathBuf {
+    let stem = base
+        .file_stem()
+        .map_or_else(|| "image".into(), |s| s.to_string_lossy().into_owned());
+    (1u64..)
+        .map(|n| base.with_file_name(format!("{stem}-{n}.png")))
+        .find(|p| !p.exists())
+        .expect("a free name")
 }

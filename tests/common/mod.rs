@@ -70,19 +70,31 @@ pub fn note_once(line: &str) {
     }
 }
 
-/// Whether `xvfb-run` is on PATH. In CI it must be; elsewhere its absence is said in one line
-/// and the window tests skip.
-pub fn has_xvfb() -> bool {
-    let found = std::env::var_os("PATH")
-        .is_some_and(|path| std::env::split_paths(&path).any(|dir| dir.join("xvfb-run").is_file()));
-    if !found {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "CI must have xvfb-run for the window tests (apt-get install xvfb xauth)"
-        );
-        note_once("the window tests are skipped: no xvfb-run on PATH (apt-get install xvfb xauth)");
+/// Whether every one of `tools` is on PATH. In CI they must be; elsewhere a missing one is said
+/// in one line (with `install`, how to get them) and the test skips.
+pub fn has_tools(tools: &[&str], install: &str) -> bool {
+    let on_path = |tool: &str| {
+        std::env::var_os("PATH").is_some_and(|path| std::env::split_paths(&path).any(|dir| dir.join(tool).is_file()))
+    };
+    let missing: Vec<&str> = tools.iter().copied().filter(|t| !on_path(t)).collect();
+    if missing.is_empty() {
+        return true;
     }
-    found
+    assert!(
+        std::env::var_os("CI").is_none(),
+        "CI must have {} ({install})",
+        missing.join(", ")
+    );
+    note_once(&format!(
+        "a window test is skipped: no {} on PATH ({install})",
+        missing.join(", ")
+    ));
+    false
+}
+
+/// Whether `xvfb-run` is on PATH (see [`has_tools`]).
+pub fn has_xvfb() -> bool {
+    has_tools(&["xvfb-run"], "apt-get install xvfb xauth")
 }
 
 /// A tracer for one scene of a stage, with the committed assets.
