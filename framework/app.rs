@@ -125,10 +125,20 @@ const BAND_SECONDS: f64 = 0.25;
 fn trace_in_bands(name: &str, gpu: &Gpu, tracer: &mut Tracer, options: &RenderOptions) -> Result<()> {
     let height = options.height;
     let group = tracer.gpu_knobs.workgroup[1].max(1);
-    let first = group.min(height);
-    let start = Instant::now();
-    tracer.dispatch_rows(gpu, options, 0..first)?;
-    let per_row = start.elapsed().as_secs_f64() / f64::from(first);
+    let mut first = 0;
+    let mut per_row = 0.0;
+    // The first dispatch at a new size can carry a one-off cost on lavapipe: a render that the
+    // first band says is long is timed again on the second.
+    for _ in 0..2 {
+        let end = (first + group).min(height);
+        let start = Instant::now();
+        tracer.dispatch_rows(gpu, options, first..end)?;
+        per_row = start.elapsed().as_secs_f64() / f64::from(end - first);
+        first = end;
+        if per_row * f64::from(height) < LONG_RENDER_SECONDS || first == height {
+            break;
+        }
+    }
     let estimate = per_row * f64::from(height);
     if estimate < LONG_RENDER_SECONDS {
         return if first < height {
@@ -137,15 +147,16 @@ fn trace_in_bands(name: &str, gpu: &Gpu, tracer: &mut Tracer, options: &RenderOp
             Ok(())
         };
     }
+    // Rows differ in cost (the sky is cheap, glass is not), so this is a guess from the top.
     println!(
-        "{name}: tracing {}x{} takes about {estimate:.0} s; in bands of rows",
+        "{name}: tracing {}x{} takes over a second (about {estimate:.0} s at the rate of its first rows); going in bands of rows",
         options.width, height
     );
     // Whole workgroups per band, so that no invocation traces a row of the next band.
     let rows = ((BAND_SECONDS / per_row.max(1e-9)) as u32).max(1).div_ceil(group) * group;
     let bar = indicatif::ProgressBar::new(u64::from(height));
     bar.set_style(
-        indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} rows, {elapsed} of about {duration}")
+        indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} rows, {elapsed}, about {eta} to go")
             .expect("a valid template")
             .progress_chars("=> "),
     );

@@ -301,19 +301,31 @@ impl Tracer {
                 self.shaders.insert(key.stack_size, module);
             }
             let module = &self.shaders[&key.stack_size];
-            let [x, y] = key.workgroup;
-            let mut constants = vec![
-                ("WORKGROUP_X", f64::from(x)),
-                ("WORKGROUP_Y", f64::from(y)),
-                key.method.constant(),
-                ("COUNT_RAYS", f64::from(u8::from(key.count_rays))),
-                ("SAMPLE_GRID", f64::from(key.sample_grid)),
-            ];
-            constants.extend(key.objects.constants());
-            let pipeline = gpu.compute_pipeline("tracer", module, Some(&self.pipeline_layout), "main", &constants)?;
+            let pipeline = make_pipeline(gpu, module, &self.pipeline_layout, &key)?;
             self.pipelines.insert(key, pipeline);
         }
         Ok(&self.pipelines[&key])
+    }
+
+    /// The work of compiling the pipeline that a render with `options` needs, to be run away
+    /// from the render loop (the window runs it on another thread, and keeps showing the last
+    /// image meanwhile); None if it is compiled already. Hand the result to [`Tracer::adopt`].
+    pub fn compile_job(&self, options: &RenderOptions) -> Option<CompileJob> {
+        let key = self.key(options);
+        (!self.pipelines.contains_key(&key)).then(|| CompileJob {
+            key,
+            source: shader_source(self.modules, key.stack_size),
+            layout: self.pipeline_layout.clone(),
+            bind_layout: self.bind_layout.clone(),
+            uniform: self.uniform.clone(),
+            textures: self.textures.clone(),
+            sampler: self.sampler.clone(),
+        })
+    }
+
+    /// Takes a pipeline that a [`CompileJob`] made into the cache.
+    pub fn adopt(&mut self, compiled: Compiled) {
+        self.pipelines.insert(compiled.key, compiled.pipeline);
     }
 
     fn ensure_target(&mut self, gpu: &Gpu, width: u32, height: u32) -> Result<()> {
@@ -544,6 +556,116 @@ impl Tracer {
         Ok(Rendered {
             image: self.read_back(gpu)?,
             rays,
+        })
+    }
+}
+
+/// The compute pipeline for `key`, from the stage's shader `module`.
+fn make_pipeline(
+    gpu: &Gpu,
+    module: &wgpu::ShaderModule,
+    layout: &wgpu::PipelineLayout,
+    key: &PipelineKey,
+) -> Result<wgpu::ComputePipeline> {
+    let [x, y] = key.workgroup;
+    let mut constants = vec![
+        ("WORKGROUP_X", f64::from(x)),
+        ("WORKGROUP_Y", f64::from(y)),
+        key.method.constant(),
+        ("COUNT_RAYS", f64::from(u8::from(key.count_rays))),
+        ("SAMPLE_GRID", f64::from(key.sample_grid)),
+    ];
+    constants.extend(key.objects.constants());
+    gpu.compute_pipeline("tracer", module, Some(layout), "main", &constants)
+}
+
+/// A pipeline to compile away from the render loop ([`Tracer::compile_job`]).
+pub struct CompileJob {
+    key: PipelineKey,
+    source: Composed,
+    layout: wgpu::PipelineLayout,
+    bind_layout: wgpu::BindGroupLayout,
+    uniform: wgpu::Buffer,
+    textures: wgpu::TextureView,
+    sampler: wgpu::Sampler,
+}
+
+/// A pipeline compiled by a [`CompileJob`], for [`Tracer::adopt`].
+pub struct Compiled {
+    key: PipelineKey,
+    pipeline: wgpu::ComputePipeline,
+}
+
+impl CompileJob {
+    /// Makes the pipeline and dispatches it once over a 1 x 1 image of its own: a driver such
+    /// as lavapipe compiles the shader at its first dispatch, and keeps the result with the
+    /// pipeline.
+    pub fn run(self, gpu: &Gpu) -> Result<Compiled> {
+        let module = gpu.shader("tracer", &self.source)?;
+        let pipeline = make_pipeline(gpu, &module, &self.layout, &self.key)?;
+        let texture = |format| {
+            gpu.device
+                .create_texture(&wgpu::TextureDescriptor {
+                    label: Some("compile-only target"),
+                    size: wgpu::Extent3d {
+                        width: 1,
+                        height: 1,
+                        depth_or_array_layers: 1,
+                    },
+                    mip_level_count: 1,
+                    sample_count: 1,
+                    dimension: wgpu::TextureDimension::D2,
+                    format,
+                    usage: wgpu::TextureUsages::STORAGE_BINDING,
+                    view_formats: &[],
+                })
+                .create_view(&wgpu::TextureViewDescriptor::default())
+        };
+        let (output, counts) = (texture(FORMAT), texture(wgpu::TextureFormat::R32Uint));
+        let bind_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("compile only"),
+            layout: &self.bind_layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: binding::OUTPUT,
+                    resource: wgpu::BindingResource::TextureView(&output),
+                },
+                wgpu::BindGroupEntry {
+                    binding: binding::SCENE,
+                    resource: self.uniform.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: binding::TEXTURES,
+                    resource: wgpu::BindingResource::TextureView(&self.textures),
+                },
+                wgpu::BindGroupEntry {
+                    binding: binding::SAMPLER,
+                    resource: wgpu::BindingResource::Sampler(&self.sampler),
+                },
+                wgpu::BindGroupEntry {
+                    binding: binding::RAY_COUNTS,
+                    resource: wgpu::BindingResource::TextureView(&counts),
+                },
+            ],
+        });
+        let mut encoder = gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("compile only"),
+        });
+        {
+            let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                label: Some("compile only"),
+                timestamp_writes: None,
+            });
+            pass.set_pipeline(&pipeline);
+            pass.set_bind_group(0, &bind_group, &[]);
+            pass.dispatch_workgroups(1, 1, 1);
+        }
+        gpu.queue.submit([encoder.finish()]);
+        gpu.wait()?;
+        gpu.check()?;
+        Ok(Compiled {
+            key: self.key,
+            pipeline,
         })
     }
 }

@@ -117,3 +117,71 @@ fn the_window_repaints_after_restore_and_uncover() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A deeper stack needs a new shader, which can take seconds to compile at the deepest depths:
+/// `]` in the window compiles it on another thread and keeps presenting the last image
+/// meanwhile ("while compiling"), then traces the new depth, which must be the headless render
+/// at that depth. A window that compiled on its own thread would present the new depth as its
+/// second frame and never a third, and the run would time out.
+#[test]
+fn a_new_depth_compiles_without_freezing_the_window() {
+    if !common::has_xvfb() || !common::has_tools(&["xdotool", "timeout"], "apt-get install xdotool") {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("raystages-depth-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("make the test folder");
+    let (shot, log) = (dir.join("shot.png"), dir.join("frames.log"));
+    let script = r#"
+        "$1" --width 160 --height 120 --depth 6 --threshold 0 --frames 3 --screenshot "$2" > "$3" &
+        app=$!
+        until grep -q "frame 1 presented" "$3"; do sleep 0.1; done
+        win=$(xdotool search --name stage10 | head -n 1)
+        xdotool windowfocus --sync "$win"
+        xdotool key bracketright
+        wait "$app"
+    "#;
+    let out = Command::new("timeout")
+        .args([
+            "60",
+            "xvfb-run",
+            "-a",
+            "-s",
+            "-screen 0 1024x768x24",
+            "sh",
+            "-c",
+            script,
+            "sh",
+        ])
+        .arg(env!("CARGO_BIN_EXE_stage10"))
+        .arg(&shot)
+        .arg(&log)
+        .env("XDG_RUNTIME_DIR", &dir)
+        .output()
+        .expect("timeout runs");
+    let frames = std::fs::read_to_string(&log).unwrap_or_default();
+    assert!(
+        out.status.success(),
+        "the window did not trace the new depth after showing the old image (exit {:?}); frames: {frames:?}; {}",
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(frames.contains("frame 2 presented while compiling"), "{frames}");
+    let stage = &common::stages::stage10::STAGE;
+    let mut tracer = common::tracer(stage, "combined");
+    let options = raystages::RenderOptions {
+        width: 160,
+        height: 120,
+        max_depth: 7,
+        threshold: 0.0,
+        ..raystages::RenderOptions::default()
+    };
+    let headless = tracer.render(common::gpu(), &options).expect("renders").image;
+    let shown = image::open(&shot).expect("a screenshot").into_rgba8();
+    if common::gpu().is_reference() {
+        assert!(shown == headless, "the window's depth 7 is not the headless depth 7");
+    } else {
+        let d = raystages_lab::compare::compare(&headless, &shown);
+        assert!(d.flip_mean < 0.01, "window against headless: FLIP {}", d.flip_mean);
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

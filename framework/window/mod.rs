@@ -14,7 +14,7 @@ use std::time::Instant;
 use winit::application::ApplicationHandler;
 use winit::dpi::PhysicalSize;
 use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
-use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
+use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop, EventLoopProxy};
 use winit::window::{Window, WindowId};
 
 use self::display::Display;
@@ -25,7 +25,7 @@ use crate::gpu::{self, Gpu};
 use crate::scene::Scene;
 use crate::settings::{MAX_DEPTH, RenderOptions};
 use crate::stage::Stage;
-use crate::tracer::Tracer;
+use crate::tracer::{self, Tracer};
 use crate::{png, scenes};
 
 pub enum WindowError {
@@ -43,7 +43,7 @@ impl From<Error> for WindowError {
 /// Opens the stage's window and runs until it is closed.
 pub fn run(stage: &Stage, args: &Args) -> Result<(), WindowError> {
     // winit prefixes the reason with its source location; the reason is the last part.
-    let event_loop = EventLoop::new().map_err(|e| {
+    let event_loop = EventLoop::<Compiled>::with_user_event().build().map_err(|e| {
         let message = gpu::one_line(&e.to_string());
         WindowError::NoDisplay(
             message
@@ -62,6 +62,7 @@ pub fn run(stage: &Stage, args: &Args) -> Result<(), WindowError> {
         args,
         scene,
         layers,
+        proxy: event_loop.create_proxy(),
         state: None,
         error: None,
         resizes: args.resize.iter().copied().collect(),
@@ -75,9 +76,14 @@ pub fn run(stage: &Stage, args: &Args) -> Result<(), WindowError> {
     }
 }
 
+/// A pipeline compiled on another thread, and how long that took (or why it failed).
+type Compiled = (Result<tracer::Compiled>, f64);
+
 struct App<'a> {
     stage: &'a Stage,
     args: &'a Args,
+    /// Wakes the event loop when a pipeline compiled on another thread is ready.
+    proxy: EventLoopProxy<Compiled>,
     scene: Scene,
     layers: Vec<image::RgbaImage>,
     state: Option<State>,
@@ -90,7 +96,13 @@ struct State {
     window: Arc<Window>,
     surface: wgpu::Surface<'static>,
     config: wgpu::SurfaceConfiguration,
-    gpu: Gpu,
+    /// Shared with the thread that compiles a new pipeline.
+    gpu: Arc<Gpu>,
+    proxy: EventLoopProxy<Compiled>,
+    /// A pipeline is being compiled on another thread; the window shows the last image.
+    compiling: bool,
+    /// How long the last pipeline compiled off the loop took, for the next title.
+    compile_ms: Option<f64>,
     tracer: Tracer,
     display: Display,
     options: RenderOptions,
@@ -114,7 +126,24 @@ struct State {
     captured: Option<image::RgbaImage>,
 }
 
-impl ApplicationHandler for App<'_> {
+impl ApplicationHandler<Compiled> for App<'_> {
+    /// A pipeline compiled away from the loop: into the cache, and the frame traced with it.
+    fn user_event(&mut self, event_loop: &ActiveEventLoop, (compiled, ms): Compiled) {
+        let Some(state) = self.state.as_mut() else {
+            return;
+        };
+        state.compiling = false;
+        match compiled {
+            Ok(compiled) => {
+                state.tracer.adopt(compiled);
+                state.compile_ms = Some(ms);
+                state.dirty = true;
+                state.window.request_redraw();
+            }
+            Err(e) => self.fail(event_loop, e),
+        }
+    }
+
     fn resumed(&mut self, event_loop: &ActiveEventLoop) {
         if self.state.is_some() {
             return;
@@ -201,7 +230,10 @@ impl App<'_> {
             window,
             surface,
             config,
-            gpu,
+            gpu: Arc::new(gpu),
+            proxy: self.proxy.clone(),
+            compiling: false,
+            compile_ms: None,
             tracer,
             display,
             options: RenderOptions {
@@ -300,7 +332,12 @@ impl App<'_> {
             return Ok(());
         };
         // For a test driving the window from outside, which waits for each frame.
-        println!("{}: frame {} presented", self.stage.name, state.frames);
+        println!(
+            "{}: frame {} presented{}",
+            self.stage.name,
+            state.frames,
+            if state.compiling { " while compiling" } else { "" }
+        );
         if let Some((w, h)) = self.resizes.pop_front() {
             if let Some(size) = state.window.request_inner_size(PhysicalSize::new(w, h)) {
                 state.resize(size);
@@ -363,7 +400,13 @@ impl State {
         if self.config.width == 0 || self.config.height == 0 {
             return Ok(false);
         }
-        let retrace = self.dirty || self.tracer.output_view().is_none();
+        let mut retrace = self.dirty || self.tracer.output_view().is_none();
+        // A new pipeline (another depth, method or sample count) compiles on another thread,
+        // which can take seconds at the deepest stacks: meanwhile the last image stays.
+        if retrace && self.tracer.output_view().is_some() && !self.tracer.is_compiled(&self.options) {
+            self.compile_in_background();
+            retrace = false;
+        }
         let frame = match self.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(f) | wgpu::CurrentSurfaceTexture::Suboptimal(f) => f,
             wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => return Ok(false),
@@ -388,6 +431,7 @@ impl State {
         };
         // A new pipeline (the first frame, another depth or method) is compiled at its first
         // dispatch: a 1 x 1 one first keeps that out of the frame time, and it is shown apart.
+        // The first frame's pipeline is compiled here, with nothing to show before it.
         let compile_ms = if retrace && !self.tracer.is_compiled(&self.options) {
             let start = Instant::now();
             self.tracer.dispatch(
@@ -400,7 +444,7 @@ impl State {
             )?;
             Some(start.elapsed().as_secs_f64() * 1e3)
         } else {
-            None
+            self.compile_ms.take()
         };
         let start = Instant::now();
         let mut encoder = self
@@ -439,8 +483,29 @@ impl State {
             self.captured = Some(self.screenshot(&frame.texture)?);
         }
         self.gpu.queue.present(frame);
-        self.dirty = false;
+        // A change waiting for its pipeline is still to be traced.
+        self.dirty &= !retrace;
         Ok(true)
+    }
+
+    /// Starts compiling the pipeline the current options need on another thread, unless one is
+    /// being compiled already (the next frame after it starts the next one, if still needed).
+    fn compile_in_background(&mut self) {
+        if self.compiling {
+            return;
+        }
+        let Some(job) = self.tracer.compile_job(&self.options) else {
+            return;
+        };
+        self.compiling = true;
+        self.window
+            .set_title(&format!("{}  |  compiling a new shader...", self.title));
+        let (gpu, proxy) = (Arc::clone(&self.gpu), self.proxy.clone());
+        std::thread::spawn(move || {
+            let start = Instant::now();
+            let compiled = job.run(&gpu);
+            let _ = proxy.send_event((compiled, start.elapsed().as_secs_f64() * 1e3));
+        });
     }
 
     fn show_title(&self) {
