@@ -104,6 +104,8 @@ struct PipelineKey {
     method: Method,
     count_rays: bool,
     sample_grid: u32,
+    /// Bands of rows past the first (`BANDED`).
+    banded: bool,
     /// The scene's object counts, which the pipeline is specialised for.
     objects: ObjectCounts,
 }
@@ -277,7 +279,12 @@ impl Tracer {
     }
 
     fn key(&self, options: &RenderOptions) -> PipelineKey {
+        self.key_for_rows(options, 0)
+    }
+
+    fn key_for_rows(&self, options: &RenderOptions, first_row: u32) -> PipelineKey {
         PipelineKey {
+            banded: first_row > 0,
             stack_size: self.stack_size(options),
             workgroup: self.gpu_knobs.workgroup,
             method: options.method,
@@ -293,8 +300,8 @@ impl Tracer {
         self.pipelines.contains_key(&self.key(options))
     }
 
-    fn pipeline(&mut self, gpu: &Gpu, options: &RenderOptions) -> Result<&wgpu::ComputePipeline> {
-        let key = self.key(options);
+    fn pipeline(&mut self, gpu: &Gpu, options: &RenderOptions, first_row: u32) -> Result<&wgpu::ComputePipeline> {
+        let key = self.key_for_rows(options, first_row);
         if !self.pipelines.contains_key(&key) {
             if !self.shaders.contains_key(&key.stack_size) {
                 let module = gpu.shader("tracer", &shader_source(self.modules, key.stack_size))?;
@@ -441,7 +448,7 @@ impl Tracer {
             .write_buffer(&self.uniform, 0, bytemuck::bytes_of(&self.scene.uniform(frame)));
         let [wx, wy] = self.gpu_knobs.workgroup;
         // A handle (wgpu pipelines are reference-counted), so that `self` is free again.
-        let pipeline = self.pipeline(gpu, options)?.clone();
+        let pipeline = self.pipeline(gpu, options, rows.start)?.clone();
         let target = self.target.as_ref().expect("ensure_target made it");
         let [r, g, b, a] = PINK.map(|c| f64::from(c) / 255.0);
         if rows.start == 0 {
@@ -575,6 +582,11 @@ fn make_pipeline(
         ("COUNT_RAYS", f64::from(u8::from(key.count_rays))),
         ("SAMPLE_GRID", f64::from(key.sample_grid)),
     ];
+    // Only where it is on, so that a shader from before bands (the `ab` bench's older
+    // revisions) still takes the constants of an ordinary render.
+    if key.banded {
+        constants.push(("BANDED", 1.0));
+    }
     constants.extend(key.objects.constants());
     gpu.compute_pipeline("tracer", module, Some(layout), "main", &constants)
 }

@@ -13,6 +13,9 @@ override COUNT_RAYS: bool = true;
 // single sample is the lecture's, at the pixel's corner with no offset.
 override SAMPLE_GRID: u32 = 1u;
 
+// On for the pipeline that traces the bands of a long render after its first.
+override BANDED: bool = false;
+
 // Overridable so that the benchmark can run the lecture's 1 x 1 beside 8 x 8 and 16 x 16.
 override WORKGROUP_X: u32 = 16u;
 override WORKGROUP_Y: u32 = 16u;
@@ -21,8 +24,12 @@ override WORKGROUP_Y: u32 = 16u;
 fn main(@builtin(global_invocation_id) id: vec3u) {
     copy_scene();
     let size = textureDimensions(output);
-    // A long render is traced in bands of rows, each dispatch starting at `frame.first_row`.
-    let pixel = vec2u(id.x, id.y + frame.first_row);
+    // A long render is traced in bands of rows, each dispatch starting at `frame.first_row`
+    // (BANDED); other renders leave the offset out of their pipeline altogether.
+    var pixel = id.xy;
+    if BANDED {
+        pixel.y += frame.first_row;
+    }
     // The single sample is traced outside any loop. lavapipe's compiler unrolls a loop only when
     // its body is small; a whole ray tracer is not, and straight-line code inside a loop that
     // is left as a loop runs slower there, even with one pass (docs/speed.md, rule 1).
