@@ -385,32 +385,13 @@ impl Tracer {
             usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("tracer"),
+        let resources = Resources {
             layout: &self.bind_layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: binding::OUTPUT,
-                    resource: wgpu::BindingResource::TextureView(&view),
-                },
-                wgpu::BindGroupEntry {
-                    binding: binding::SCENE,
-                    resource: self.uniform.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: binding::TEXTURES,
-                    resource: wgpu::BindingResource::TextureView(&self.textures),
-                },
-                wgpu::BindGroupEntry {
-                    binding: binding::SAMPLER,
-                    resource: wgpu::BindingResource::Sampler(&self.sampler),
-                },
-                wgpu::BindGroupEntry {
-                    binding: binding::RAY_COUNTS,
-                    resource: wgpu::BindingResource::TextureView(&counts_view),
-                },
-            ],
-        });
+            uniform: &self.uniform,
+            textures: &self.textures,
+            sampler: &self.sampler,
+        };
+        let bind_group = resources.bind_group(gpu, &view, &counts_view);
         self.target = Some(Target {
             width,
             height,
@@ -591,6 +572,46 @@ fn make_pipeline(
     gpu.compute_pipeline("tracer", module, Some(layout), "main", &constants)
 }
 
+/// What the tracer's bind group holds besides the two images it writes.
+struct Resources<'a> {
+    layout: &'a wgpu::BindGroupLayout,
+    uniform: &'a wgpu::Buffer,
+    textures: &'a wgpu::TextureView,
+    sampler: &'a wgpu::Sampler,
+}
+
+impl Resources<'_> {
+    /// The bind group for tracing into `output`, counting rays into `counts`.
+    fn bind_group(&self, gpu: &Gpu, output: &wgpu::TextureView, counts: &wgpu::TextureView) -> wgpu::BindGroup {
+        gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("tracer"),
+            layout: self.layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: binding::OUTPUT,
+                    resource: wgpu::BindingResource::TextureView(output),
+                },
+                wgpu::BindGroupEntry {
+                    binding: binding::SCENE,
+                    resource: self.uniform.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: binding::TEXTURES,
+                    resource: wgpu::BindingResource::TextureView(self.textures),
+                },
+                wgpu::BindGroupEntry {
+                    binding: binding::SAMPLER,
+                    resource: wgpu::BindingResource::Sampler(self.sampler),
+                },
+                wgpu::BindGroupEntry {
+                    binding: binding::RAY_COUNTS,
+                    resource: wgpu::BindingResource::TextureView(counts),
+                },
+            ],
+        })
+    }
+}
+
 /// A pipeline to compile away from the render loop ([`Tracer::compile_job`]).
 pub struct CompileJob {
     key: PipelineKey,
@@ -634,32 +655,13 @@ impl CompileJob {
                 .create_view(&wgpu::TextureViewDescriptor::default())
         };
         let (output, counts) = (texture(FORMAT), texture(wgpu::TextureFormat::R32Uint));
-        let bind_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("compile only"),
+        let resources = Resources {
             layout: &self.bind_layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: binding::OUTPUT,
-                    resource: wgpu::BindingResource::TextureView(&output),
-                },
-                wgpu::BindGroupEntry {
-                    binding: binding::SCENE,
-                    resource: self.uniform.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: binding::TEXTURES,
-                    resource: wgpu::BindingResource::TextureView(&self.textures),
-                },
-                wgpu::BindGroupEntry {
-                    binding: binding::SAMPLER,
-                    resource: wgpu::BindingResource::Sampler(&self.sampler),
-                },
-                wgpu::BindGroupEntry {
-                    binding: binding::RAY_COUNTS,
-                    resource: wgpu::BindingResource::TextureView(&counts),
-                },
-            ],
-        });
+            uniform: &self.uniform,
+            textures: &self.textures,
+            sampler: &self.sampler,
+        };
+        let bind_group = resources.bind_group(gpu, &output, &counts);
         let mut encoder = gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("compile only"),
         });

@@ -62,7 +62,7 @@ fn the_window_repaints_after_restore_and_uncover() {
     }
     let dir = std::env::temp_dir().join(format!("raystages-expose-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("make the test folder");
-    let (shot, log) = (dir.join("shot.png"), dir.join("frames.log"));
+    let shot = dir.join("shot.png");
     // Each step waits for the frame before it, so that no two exposes merge into one redraw.
     let script = r#"
         "$1" --width 320 --height 240 --frames 3 --screenshot "$2" > "$3" &
@@ -78,25 +78,7 @@ fn the_window_repaints_after_restore_and_uncover() {
         kill "$cover"
         wait "$app"
     "#;
-    let out = Command::new("timeout")
-        .args([
-            "60",
-            "xvfb-run",
-            "-a",
-            "-s",
-            "-screen 0 1024x768x24",
-            "sh",
-            "-c",
-            script,
-            "sh",
-        ])
-        .arg(env!("CARGO_BIN_EXE_stage4"))
-        .arg(&shot)
-        .arg(&log)
-        .env("XDG_RUNTIME_DIR", &dir)
-        .output()
-        .expect("timeout runs");
-    let frames = std::fs::read_to_string(&log).unwrap_or_default();
+    let (out, frames) = drive(script, env!("CARGO_BIN_EXE_stage4"), &dir);
     assert!(
         out.status.success(),
         "the window did not present again after an expose (exit {:?}); frames: {frames:?}; {}",
@@ -130,7 +112,7 @@ fn a_new_depth_compiles_without_freezing_the_window() {
     }
     let dir = std::env::temp_dir().join(format!("raystages-depth-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("make the test folder");
-    let (shot, log) = (dir.join("shot.png"), dir.join("frames.log"));
+    let shot = dir.join("shot.png");
     let script = r#"
         "$1" --width 160 --height 120 --depth 6 --threshold 0 --frames 3 --screenshot "$2" > "$3" &
         app=$!
@@ -140,25 +122,7 @@ fn a_new_depth_compiles_without_freezing_the_window() {
         xdotool key bracketright
         wait "$app"
     "#;
-    let out = Command::new("timeout")
-        .args([
-            "60",
-            "xvfb-run",
-            "-a",
-            "-s",
-            "-screen 0 1024x768x24",
-            "sh",
-            "-c",
-            script,
-            "sh",
-        ])
-        .arg(env!("CARGO_BIN_EXE_stage10"))
-        .arg(&shot)
-        .arg(&log)
-        .env("XDG_RUNTIME_DIR", &dir)
-        .output()
-        .expect("timeout runs");
-    let frames = std::fs::read_to_string(&log).unwrap_or_default();
+    let (out, frames) = drive(script, env!("CARGO_BIN_EXE_stage10"), &dir);
     assert!(
         out.status.success(),
         "the window did not trace the new depth after showing the old image (exit {:?}); frames: {frames:?}; {}",
@@ -184,4 +148,29 @@ fn a_new_depth_compiles_without_freezing_the_window() {
         assert!(d.flip_mean < 0.01, "window against headless: FLIP {}", d.flip_mean);
     }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Runs `script` under Xvfb, at most a minute, as `sh -c script sh STAGE SHOT LOG` with the
+/// screenshot and the stage's frame log in `dir`: how it exited, and the log.
+fn drive(script: &str, stage: &str, dir: &std::path::Path) -> (std::process::Output, String) {
+    let log = dir.join("frames.log");
+    let out = Command::new("timeout")
+        .args([
+            "60",
+            "xvfb-run",
+            "-a",
+            "-s",
+            "-screen 0 1024x768x24",
+            "sh",
+            "-c",
+            script,
+            "sh",
+            stage,
+        ])
+        .arg(dir.join("shot.png"))
+        .arg(&log)
+        .env("XDG_RUNTIME_DIR", dir)
+        .output()
+        .expect("timeout runs");
+    (out, std::fs::read_to_string(&log).unwrap_or_default())
 }
