@@ -8,7 +8,7 @@ use crate::error::Result;
 use crate::gpu::{self, Gpu};
 use crate::settings::RenderOptions;
 use crate::stage::Stage;
-use crate::tracer::Tracer;
+use crate::tracer::{self, Tracer};
 use crate::{cli, png, window};
 
 /// A stage's `main`: runs it and exits with 0, 1 (runtime error) or 2 (usage error).
@@ -73,15 +73,16 @@ fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
             bytes as f64 / f64::from(1u32 << 30)
         );
     }
-    // The pipeline is made, and lavapipe compiles its shader, at the first dispatch: a 1 x 1
+    // The pipeline is made, and lavapipe compiles its shader, at the first dispatch: a tiny
     // render first keeps that out of the render time printed (dispatch, wait and readback), and
     // it is printed on its own.
     let start = Instant::now();
+    let (width, height) = tracer::warm_up_size(options.width, options.height);
     tracer.dispatch(
         &gpu,
         &RenderOptions {
-            width: 1,
-            height: 1,
+            width,
+            height,
             ..options
         },
     )?;
@@ -125,20 +126,10 @@ const BAND_SECONDS: f64 = 0.25;
 fn trace_in_bands(name: &str, gpu: &Gpu, tracer: &mut Tracer, options: &RenderOptions) -> Result<()> {
     let height = options.height;
     let group = tracer.gpu_knobs.workgroup[1].max(1);
-    let mut first = 0;
-    let mut per_row = 0.0;
-    // The first dispatch at a new size can carry a one-off cost on lavapipe: a render that the
-    // first band says is long is timed again on the second.
-    for _ in 0..2 {
-        let end = (first + group).min(height);
-        let start = Instant::now();
-        tracer.dispatch_rows(gpu, options, first..end)?;
-        per_row = start.elapsed().as_secs_f64() / f64::from(end - first);
-        first = end;
-        if per_row * f64::from(height) < LONG_RENDER_SECONDS || first == height {
-            break;
-        }
-    }
+    let first = group.min(height);
+    let start = Instant::now();
+    tracer.dispatch_rows(gpu, options, 0..first)?;
+    let per_row = start.elapsed().as_secs_f64() / f64::from(first);
     let estimate = per_row * f64::from(height);
     if estimate < LONG_RENDER_SECONDS {
         return if first < height {

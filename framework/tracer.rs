@@ -321,6 +321,7 @@ impl Tracer {
         let key = self.key(options);
         (!self.pipelines.contains_key(&key)).then(|| CompileJob {
             key,
+            size: warm_up_size(options.width, options.height),
             source: shader_source(self.modules, key.stack_size),
             layout: self.pipeline_layout.clone(),
             bind_layout: self.bind_layout.clone(),
@@ -612,9 +613,20 @@ impl Resources<'_> {
     }
 }
 
+/// The size of a dispatch that compiles a pipeline for renders of `width` x `height`: as small
+/// as can be, but a power of two on the same sides as the render. llvmpipe compiles a shader's
+/// image code apart for power-of-two and other sizes, so a 1 x 1 warm-up leaves a 320 x 240
+/// render to compile again at its first dispatch.
+pub fn warm_up_size(width: u32, height: u32) -> (u32, u32) {
+    let side = |n: u32| if n.is_power_of_two() { 1 } else { 3 };
+    (side(width), side(height))
+}
+
 /// A pipeline to compile away from the render loop ([`Tracer::compile_job`]).
 pub struct CompileJob {
     key: PipelineKey,
+    /// The warm-up dispatch's size ([`warm_up_size`]).
+    size: (u32, u32),
     source: Composed,
     layout: wgpu::PipelineLayout,
     bind_layout: wgpu::BindGroupLayout,
@@ -630,8 +642,8 @@ pub struct Compiled {
 }
 
 impl CompileJob {
-    /// Makes the pipeline and dispatches it once over a 1 x 1 image of its own: a driver such
-    /// as lavapipe compiles the shader at its first dispatch, and keeps the result with the
+    /// Makes the pipeline and dispatches it once over a tiny image of its own: a driver such as
+    /// lavapipe compiles the shader at its first dispatch, and keeps the result with the
     /// pipeline.
     pub fn run(self, gpu: &Gpu) -> Result<Compiled> {
         let module = gpu.shader("tracer", &self.source)?;
@@ -641,8 +653,8 @@ impl CompileJob {
                 .create_texture(&wgpu::TextureDescriptor {
                     label: Some("compile-only target"),
                     size: wgpu::Extent3d {
-                        width: 1,
-                        height: 1,
+                        width: self.size.0,
+                        height: self.size.1,
                         depth_or_array_layers: 1,
                     },
                     mip_level_count: 1,

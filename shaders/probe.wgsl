@@ -15,6 +15,8 @@ struct ProbeHit {
     lit: u32,
     _pad: u32,
     n: vec4f,
+    // The hit point, as the stage computes it.
+    p: vec4f,
 }
 
 @group(0) @binding(5) var<storage, read> probe_rays: array<ProbeRay>;
@@ -35,5 +37,5 @@ fn probe_main(@builtin(global_invocation_id) id: vec3u) {
     if PROBE_KIND == 1u && h.object >= 0 && light_visible(h) {
         lit = 1u;
     }
-    probe_hits[i] = ProbeHit(h.t, h.object, lit, 0u, vec4f(h.n, 0.0));
+    probe_hits[i] = ProbeHit(h.t, h.object, lit, 0u, vec4f(h.n, 0.0), vec4f(h.p, 0.0));
 }

@@ -299,6 +299,11 @@ fn grazing_rays() {
     }
 }
 
+/// The FLIP mean allowed between stage 9's render of the TIR cube and the f64 reference's:
+/// twice the largest that lavapipe gave, 0.0051 with the robust methods (`cargo test --test
+/// stability refraction -- --nocapture`).
+const TIR_CUBE_FLIP: f32 = 0.0102;
+
 /// Refraction's hard cases, in the stage's own `bend` and intersection code: a ray that starts
 /// inside the sphere finds the far side with the normal facing it; entering and leaving use
 /// reciprocal ratios; past the critical angle `refract` returns zero and `bend` mirrors instead.
@@ -377,6 +382,39 @@ fn refraction_cases() {
         clear,
     );
     scene.room(20.0, wall);
+    // Stage 9's own `bend` meets the same edge: past the critical angle it must mirror the ray,
+    // as the f64 reference does, not pass it straight on or hand back a zero direction.
+    let stage9 = &stages::stage9::STAGE;
+    let mut t9 = Tracer::new(gpu(), stage9.modules, scene.clone(), &[]).expect("a tracer");
+    for method in [Method::Lecture, Method::Robust] {
+        let options = RenderOptions {
+            width: 96,
+            height: 96,
+            method,
+            ..RenderOptions::default()
+        };
+        let gpu_image = t9.render(gpu(), &options).expect("renders").image;
+        let cpu = reference::render::<f64>(
+            Features::from_modules(stage9.modules),
+            &scene,
+            &[],
+            &reference::Options::from(&options),
+        );
+        let d = raystages_lab::compare::compare(&cpu.image, &gpu_image);
+        println!(
+            "{:8} stage 9 TIR cube against the f64 reference: FLIP {:.5}, {} pixels differ, max {}",
+            method.name(),
+            d.flip_mean,
+            d.pixels_differing,
+            d.max_channel
+        );
+        assert_eq!(common::pink_pixels(&gpu_image), 0);
+        assert!(
+            d.flip_mean < TIR_CUBE_FLIP,
+            "stage 9's TIR differs from the reference: FLIP {}",
+            d.flip_mean
+        );
+    }
     let mut t = Tracer::new(gpu(), stages::stage10::STAGE.modules, scene, &[]).expect("a tracer");
     for method in [Method::Lecture, Method::Robust] {
         let r = t
@@ -532,5 +570,154 @@ fn float_behaviour_of_the_adapter() {
         // Measured on lavapipe (DESIGN.md); the lecture's slabs need 1/0 = inf, and the robust
         // methods never produce inf or NaN at all.
         assert!(f.one_over_zero_is_inf && !f.nan_ne_nan && f.nan_bit_test && f.inf_minus_inf_is_zero);
+    }
+}
+
+/// The robust method puts a sphere's hit point back on the sphere. Seen from 1e4 radii away,
+/// o + t d carries an error of about t ulps, a ten-thousandth of the radius; the point put
+/// back, c + r n, is within a few ulps of r of the surface. (The shadow and secondary rays start
+/// from this point, so its error is what their offset must beat.)
+#[test]
+fn robust_sphere_hits_lie_on_the_sphere() {
+    let modules = stages::stage4::STAGE.modules;
+    let mut scene = Scene::lecture();
+    let m = scene.material(Material::lecture(Vec3::ONE));
+    let center = vec3(0.3, -0.2, 0.1);
+    scene.sphere(center, 1.0, m);
+    let origin = [6000.0f32, 4000.0, 6500.0];
+    let mut rng = raystages::rng::SplitMix64(5);
+    let rays: Vec<ProbeRay> = (0..1000)
+        .map(|_| {
+            let aim = [0.0, 1.0, 2.0].map(|_| 0.7 * (2.0 * rng.next_f64() - 1.0));
+            let to = [0, 1, 2].map(|k| f64::from(center[k]) + aim[k] - f64::from(origin[k]));
+            ProbeRay::new(origin, normalize(to).map(|c| c as f32))
+        })
+        .collect();
+    let off_surface = |method| {
+        let hits = run(modules, &scene, method, ProbeKind::Hit, &rays);
+        let off: Vec<f64> = hits
+            .iter()
+            .filter(|h| h.object >= 0)
+            .map(|h| {
+                let d = [0, 1, 2].map(|k| f64::from(h.p[k]) - f64::from(center[k]));
+                ((d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt() - 1.0).abs()
+            })
+            .collect();
+        (off.len(), off.into_iter().fold(0.0, f64::max))
+    };
+    let ((n_lecture, lecture), (n_robust, robust)) = (off_surface(Method::Lecture), off_surface(Method::Robust));
+    println!(
+        "hit points' distance from a unit sphere seen from 1e4 away: lecture {lecture:.1e} ({n_lecture} hits), robust {robust:.1e} ({n_robust} hits)"
+    );
+    assert!(n_robust > 500, "most rays hit ({n_robust})");
+    assert!(
+        robust < 8.0 * f64::from(f32::EPSILON),
+        "robust points are {robust:e} off the sphere"
+    );
+    assert!(lecture > 1e-5, "the case is hard for o + t d ({lecture:e})");
+}
+
+/// The (D - 1)(B - 1) bound is reached, so it is the smallest that drops nothing: from the
+/// centre of a glass sphere every ray meets the glass square on (so never past the critical
+/// angle), and every hit sends a mirror ray, traced next, and a refracted one, which waits. At
+/// depth D a pixel keeps D - 1 rays waiting at once. On the GPU and the CPU the bound traces every
+/// ray a much deeper stack does, and one entry fewer drops one.
+#[test]
+fn the_stack_bound_is_reached() {
+    let stage = &stages::stage10::STAGE;
+    let mut scene = Scene::lecture();
+    scene.camera.world_from_camera = glam::Mat4::IDENTITY;
+    let glass = scene.material(Material::lecture(Vec3::ONE).weights(0.0, 0.5, 0.5).ior_ratio(0.66667));
+    scene.sphere(Vec3::ZERO, 2.0, glass);
+    let mut t = Tracer::new(gpu(), stage.modules, scene.clone(), &[]).expect("a tracer");
+    let features = Features::from_modules(stage.modules);
+    for depth in 2..=8 {
+        let options = RenderOptions {
+            width: 16,
+            height: 16,
+            max_depth: depth,
+            threshold: 0.0,
+            ..RenderOptions::default()
+        };
+        let entries = t.stack_size(&options) as usize;
+        assert_eq!(entries, depth as usize - 1, "(D - 1)(B - 1) with B = 2");
+        let counts = t
+            .render(gpu(), &options)
+            .and_then(|_| t.read_ray_counts(gpu()))
+            .expect("renders");
+        let rays = |stack_entries| {
+            let o = reference::Options {
+                stack_entries: Some(stack_entries),
+                ..reference::Options::from(&options)
+            };
+            reference::render::<f64>(features, &scene, &[], &o)
+                .hits
+                .iter()
+                .map(|h| h.rays)
+                .collect::<Vec<u32>>()
+        };
+        let unbounded = rays(16 * entries);
+        println!(
+            "depth {depth}: a stack of {entries}, {} rays in a pixel",
+            unbounded.iter().max().unwrap_or(&0)
+        );
+        assert_eq!(rays(entries), unbounded, "depth {depth}: the CPU's bound dropped a ray");
+        assert_eq!(counts, unbounded, "depth {depth}: the GPU's stack dropped a ray");
+        assert_ne!(rays(entries - 1), unbounded, "depth {depth}: a smaller stack would do");
+        // Every ray of the chain and each one that waits: 2 (D - 1) + 1 in every pixel.
+        assert!(
+            unbounded.iter().all(|&n| n == 2 * depth - 1),
+            "depth {depth}: {unbounded:?}"
+        );
+    }
+}
+
+/// The f32 reference is the shaders' arithmetic, robust sphere roots included: where the
+/// lecture's formula is already broken (a sphere 1e4 radii away), the reference's f32 path and
+/// the GPU agree ray for ray on hit or miss, and on t to a few ulps. (The f64 reference cannot
+/// tell the two formulas apart, so a wrong robust path there would pass every other test.)
+#[test]
+fn the_f32_reference_has_the_shaders_robust_roots() {
+    let modules = stages::stage4::STAGE.modules;
+    let features = Features::from_modules(modules);
+    for distance in [1e4f32, 1e5] {
+        let mut scene = Scene::lecture();
+        let m = scene.material(Material::lecture(Vec3::ONE));
+        scene.sphere(vec3(0.0, 0.0, -distance), 1.0, m);
+        let mut rng = raystages::rng::SplitMix64(11);
+        let rays: Vec<ProbeRay> = (0..2000)
+            .map(|_| {
+                let (a, rho) = (rng.next_f64() * std::f64::consts::TAU, 1.2 * rng.next_f64().sqrt());
+                let d = normalize([rho * a.cos(), rho * a.sin(), -f64::from(distance)]);
+                ProbeRay::new([0.0; 3], d.map(|c| c as f32))
+            })
+            .collect();
+        let hits = run(modules, &scene, Method::Robust, ProbeKind::Hit, &rays);
+        let (mut disagree, mut worst) = (0, 0.0f64);
+        let mut lecture_wrong = 0;
+        for (r, h) in rays.iter().zip(&hits) {
+            let dir = [r.dir[0], r.dir[1], r.dir[2]].map(f64::from);
+            let cpu = reference::closest_hit::<f32>(features, &scene, [0.0; 3], dir, Method::Robust);
+            let lecture = reference::closest_hit::<f32>(features, &scene, [0.0; 3], dir, Method::Lecture);
+            if cpu.is_some() != (h.object >= 0) {
+                disagree += 1;
+            }
+            if lecture.is_some() != cpu.is_some() {
+                lecture_wrong += 1;
+            }
+            if let Some((t, _, _)) = cpu.filter(|_| h.object >= 0) {
+                worst = worst.max(((t - f64::from(h.t)) / t).abs());
+            }
+        }
+        println!(
+            "sphere at {distance:e}: f32 reference against the GPU, robust: {disagree} of 2000 disagree, \
+             worst t {worst:.1e}; the lecture's formula differs on {lecture_wrong}"
+        );
+        assert_eq!(disagree, 0, "the f32 reference's robust roots are not the shader's");
+        assert!(worst < 4.0 * f64::from(f32::EPSILON), "t differs by {worst:e}");
+        assert!(
+            lecture_wrong > 100,
+            "the case must be one the lecture's formula gets wrong"
+        );
     }
 }

@@ -430,15 +430,16 @@ impl State {
             }
         };
         // A new pipeline (the first frame, another depth or method) is compiled at its first
-        // dispatch: a 1 x 1 one first keeps that out of the frame time, and it is shown apart.
+        // dispatch: a tiny one first keeps that out of the frame time, and it is shown apart.
         // The first frame's pipeline is compiled here, with nothing to show before it.
         let compile_ms = if retrace && !self.tracer.is_compiled(&self.options) {
             let start = Instant::now();
+            let (width, height) = tracer::warm_up_size(self.options.width, self.options.height);
             self.tracer.dispatch(
                 &self.gpu,
                 &RenderOptions {
-                    width: 1,
-                    height: 1,
+                    width,
+                    height,
                     ..self.options
                 },
             )?;

@@ -38,6 +38,8 @@ pub struct ProbeHit {
     pub lit: u32,
     pub _pad: u32,
     pub n: [f32; 4],
+    /// The hit point, as the stage computes it (w unused).
+    pub p: [f32; 4],
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -818,3 +818,35 @@ fn material<T: Real>(m: &scene::Material) -> Material<T> {
         unlit: m.unlit,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Past the critical angle (41.8 degrees out of glass of n = 1.5) `refract` gives the zero
+    /// vector, and `bend`, as refract.wgsl's, mirrors the ray instead: a finite unit direction
+    /// leaving on the side it came from. Below it, the ray is bent, not mirrored.
+    #[test]
+    fn bend_mirrors_past_the_critical_angle() {
+        let n = V3::<f64>::new(0.0, 0.0, 1.0);
+        let at = |degrees: f64| {
+            let a = degrees.to_radians();
+            V3::<f64>::new(a.sin(), 0.0, -a.cos())
+        };
+        let out_of_glass = 1.0 / 0.66667;
+        let past = bend(at(50.0), n, out_of_glass);
+        assert_eq!(
+            refract(at(50.0), n, out_of_glass).dot(refract(at(50.0), n, out_of_glass)),
+            0.0
+        );
+        assert!((past.length() - 1.0).abs() < 1e-12, "a unit direction: {past:?}");
+        let mirrored = reflect(at(50.0), n);
+        assert!((past - mirrored).length() < 1e-12, "mirrored: {past:?}");
+        assert!(past.z > 0.0, "it leaves on the side it came from");
+        let below = bend(at(30.0), n, out_of_glass);
+        assert!(
+            below.z < 0.0 && (below.length() - 1.0).abs() < 1e-12,
+            "bent through: {below:?}"
+        );
+    }
+}

@@ -1,0 +1,148 @@
+#!/usr/bin/env python3
+"""Mutation check of the numerical methods: each change below breaks one step that a test must
+guard. The script copies the checkout's tracked files to a scratch folder, applies the changes
+one at a time, runs the tests named for each, and prints which changes the tests caught.
+
+    python3 lab/mutants.py            # every change
+    python3 lab/mutants.py stack tir  # the changes whose name contains one of these words
+
+The scratch copy builds into this checkout's target/ folder, so the dependencies are built once.
+A change is caught when its tests fail; the script exits 1 if any change survives.
+"""
+
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+# (name, file, the text to change, what it becomes, the test binaries that must catch it)
+MUTANTS = [
+    (
+        "robust sphere roots: the discriminant from b^2 - c, as the lecture's cancels",
+        "shaders/sphere.wgsl",
+        "let disc = s.radius * s.radius - dot(perp, perp);",
+        "let disc = b * b - c;",
+        ["stability"],
+    ),
+    (
+        "robust sphere: the hit point not put back on the sphere",
+        "shaders/sphere.wgsl",
+        "p = s.center + s.radius * n;",
+        "p = p;",
+        ["stability"],
+    ),
+    (
+        "robust slabs: a ray parallel to a slab no longer handled apart",
+        "shaders/box.wgsl",
+        "let parallel = abs(r.dir) < vec3f(1.0e-30);",
+        "let parallel = abs(r.dir) < vec3f(0.0);",
+        ["stability"],
+    ),
+    (
+        "stage 9 TIR: the ray passes straight on",
+        "shaders/refract.wgsl",
+        "        return reflect(d, n);",
+        "        return d;",
+        ["stability"],
+    ),
+    (
+        "stage 9 TIR: a zero direction",
+        "shaders/refract.wgsl",
+        "        return reflect(d, n);",
+        "        return t;",
+        ["stability"],
+    ),
+    (
+        "stage 10 TIR: the refracted share is dropped, not given to the mirror ray",
+        "shaders/stack.wgsl",
+        "reflect_weight += w * m.refract;",
+        "reflect_weight += vec3f(0.0);",
+        ["stability"],
+    ),
+    (
+        "stack: one entry fewer than (D - 1)(B - 1)",
+        "framework/scene.rs",
+        "max_depth.saturating_sub(1) * self.branching().saturating_sub(1)",
+        "(max_depth.saturating_sub(1) * self.branching().saturating_sub(1)).saturating_sub(1)",
+        ["stability"],
+    ),
+    (
+        "reference: its robust sphere takes the lecture's discriminant",
+        "lab/src/reference/port.rs",
+        "let disc = s.radius * s.radius - g.dot(g);",
+        "let disc = b * b - cc;",
+        ["stability", "reference"],
+    ),
+    (
+        "reference: its bend passes a ray straight on past the critical angle",
+        "lab/src/reference/port.rs",
+        "    if t.dot(t) == c(0.0) {\n        return reflect(d, n);",
+        "    if t.dot(t) == c(0.0) {\n        return d;",
+        ["stability", "lib"],
+    ),
+]
+
+
+def tracked_files(root):
+    out = subprocess.run(["git", "ls-files"], cwd=root, check=True, capture_output=True, text=True)
+    return out.stdout.splitlines()
+
+
+def copy_checkout(root, scratch):
+    shutil.rmtree(scratch, ignore_errors=True)
+    for path in tracked_files(root):
+        dest = os.path.join(scratch, path)
+        os.makedirs(os.path.dirname(dest), exist_ok=True)
+        shutil.copy2(os.path.join(root, path), dest)
+
+
+def run_tests(scratch, target, tests):
+    args = ["cargo", "test", "--quiet"]
+    for t in tests:
+        if t == "lib":
+            args += ["-p", "raystages-lab", "--lib"]
+        else:
+            args += ["-p", "raystages", "--test", t]
+    env = dict(os.environ, CARGO_TARGET_DIR=target)
+    env.pop("CI", None)
+    result = subprocess.run(args, cwd=scratch, env=env, capture_output=True, text=True)
+    return result.returncode
+
+
+def main():
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    words = sys.argv[1:]
+    chosen = [m for m in MUTANTS if not words or any(w in m[0] for w in words)]
+    scratch = os.path.join(root, "target", "mutants-checkout")
+    target = os.path.join(root, "target")
+    copy_checkout(root, scratch)
+    # Every change must apply to exactly one place, or the list has gone stale.
+    for name, path, old, _, _ in chosen:
+        text = open(os.path.join(scratch, path)).read()
+        if text.count(old) != 1:
+            sys.exit(f"mutants.py: {name!r}: {path} has {text.count(old)} copies of the text to change")
+    print(f"{'change':78} {'tests':22} {'caught':>6} {'s':>5}")
+    survived = 0
+    for name, path, old, new, tests in chosen:
+        file = os.path.join(scratch, path)
+        original = open(file).read()
+        open(file, "w").write(original.replace(old, new))
+        start = time.time()
+        code = run_tests(scratch, target, tests)
+        open(file, "w").write(original)
+        caught = code != 0
+        survived += not caught
+        print(f"{name:78} {','.join(tests):22} {'yes' if caught else 'NO':>6} {time.time() - start:5.0f}", flush=True)
+    # The unchanged copy must pass, or "caught" means nothing.
+    start = time.time()
+    code = run_tests(scratch, target, sorted({t for m in chosen for t in m[4]}))
+    print(f"{'(no change)':78} {'':22} {'fails' if code else 'passes':>6} {time.time() - start:5.0f}")
+    if code:
+        sys.exit("mutants.py: the tests fail without any change")
+    print(f"{len(chosen) - survived} of {len(chosen)} changes caught")
+    sys.exit(1 if survived else 0)
+
+
+if __name__ == "__main__":
+    main()
