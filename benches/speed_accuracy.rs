@@ -153,8 +153,15 @@ fn main() {
         .map(|d| d.max(2.0))
         .collect();
     let sweep = |m| {
-        raystages_lab::probe::far_sphere_sweep(&gpu, common::stage4::STAGE.modules, &distances, 2000, m)
-            .unwrap_or_else(|e| panic!("{e}"))
+        raystages_lab::probe::far_sphere_sweep(
+            &gpu,
+            common::stage4::STAGE.modules,
+            &distances,
+            2000,
+            m,
+            raystages_lab::probe::Layout::OnAxis,
+        )
+        .unwrap_or_else(|e| panic!("{e}"))
     };
     let (lecture, robust) = (sweep(Method::Lecture), sweep(Method::Robust));
     chart_sphere_error(&lecture, &robust, &out.join("sphere_t_error.png"), &adapter);

@@ -6,8 +6,10 @@ one at a time, runs the tests named for each, and prints which changes the tests
     python3 lab/mutants.py            # every change
     python3 lab/mutants.py stack tir  # the changes whose name contains one of these words
 
-The scratch copy builds into this checkout's target/ folder, so the dependencies are built once.
-A change is caught when its tests fail; the script exits 1 if any change survives.
+The scratch copy builds into a target folder of its own, target/mutants/ (cargo would otherwise
+take the copy's build for the checkout's, whose packages have the same names): the first run
+builds everything once, about as long as a first `cargo test`. A change is caught when its tests
+fail; the script exits 1 if any change survives.
 """
 
 import os
@@ -114,8 +116,8 @@ def main():
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     words = sys.argv[1:]
     chosen = [m for m in MUTANTS if not words or any(w in m[0] for w in words)]
-    scratch = os.path.join(root, "target", "mutants-checkout")
-    target = os.path.join(root, "target")
+    scratch = os.path.join(root, "target", "mutants", "checkout")
+    target = os.path.join(root, "target", "mutants")
     copy_checkout(root, scratch)
     # Every change must apply to exactly one place, or the list has gone stale.
     for name, path, old, _, _ in chosen:

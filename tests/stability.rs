@@ -7,7 +7,9 @@ mod common;
 use common::{gpu, stages};
 use glam::{Vec3, vec3};
 use raystages::{Material, Method, RenderOptions, Scene, Tracer};
-use raystages_lab::probe::{ProbeHit, ProbeKind, ProbeRay, SweepPoint, far_sphere_sweep, float_behaviour, probe};
+use raystages_lab::probe::{
+    Layout, ProbeHit, ProbeKind, ProbeRay, SweepPoint, far_sphere_sweep, float_behaviour, probe,
+};
 use raystages_lab::reference::{self, Features};
 
 fn run(
@@ -29,44 +31,79 @@ fn normalize(v: [f64; 3]) -> [f64; 3] {
     [v[0] / l, v[1] / l, v[2] / l]
 }
 
-/// A sphere of radius 1 at distance D from the ray origins, for D from 2 to 1e6 (see
-/// [`far_sphere_sweep`]: the truth is exact, in f64, for the very f32 ray the GPU traces). The
-/// lecture's b^2 - 4ac loses the discriminant to cancellation as D^2 grows; the
-/// perpendicular-distance form keeps it until f32 cannot place the ray itself.
+/// A sphere of radius 1 at distance D from the rays' origin, for D from 2 to 1e6, in three
+/// layouts (see [`far_sphere_sweep`]: the truth is exact, in f64, for the very f32 origin,
+/// direction and centre the GPU has). The lecture's b^2 - 4ac loses the discriminant to
+/// cancellation as D^2 grows; the perpendicular-distance form keeps it until f32 cannot place
+/// the ray itself. On the axis, from the world origin, the robust form is right to 1e6; off the
+/// axes, and away from the origin, `o - c` and the direction are rounded too, and it breaks later
+/// than the lecture's by a factor of 1000, not never.
 #[test]
 fn far_spheres() {
     let modules = stages::stage4::STAGE.modules;
     let distances = [2.0, 10.0, 100.0, 1e3, 3e3, 1e4, 3e4, 1e5, 3e5, 1e6];
-    let sweep = |method| far_sphere_sweep(gpu(), modules, &distances, 4000, method).unwrap_or_else(|e| panic!("{e}"));
-    let (lecture, robust) = (sweep(Method::Lecture), sweep(Method::Robust));
-    println!(
-        "{:>9} {:>22} {:>22}",
-        "D/r", "lecture: wrong, t err", "robust: wrong, t err"
-    );
-    for (l, r) in lecture.iter().zip(&robust) {
+    for layout in Layout::ALL {
+        let sweep = |method| {
+            far_sphere_sweep(gpu(), modules, &distances, 4000, method, layout).unwrap_or_else(|e| panic!("{e}"))
+        };
+        let (lecture, robust) = (sweep(Method::Lecture), sweep(Method::Robust));
+        println!("sphere {}:", layout.name());
         println!(
-            "{:>9.0e}   {:>8.3}%, {:>9.2e}   {:>8.3}%, {:>9.2e}",
-            l.distance,
-            100.0 * l.wrong,
-            l.t_error,
-            100.0 * r.wrong,
-            r.t_error
+            "{:>9} {:>22} {:>22}",
+            "D/r", "lecture: wrong, t err", "robust: wrong, t err"
         );
+        for (l, r) in lecture.iter().zip(&robust) {
+            println!(
+                "{:>9.0e}   {:>8.3}%, {:>9.2e}   {:>8.3}%, {:>9.2e}",
+                l.distance,
+                100.0 * l.wrong,
+                l.t_error,
+                100.0 * r.wrong,
+                r.t_error
+            );
+        }
+        // Broken: over 1% of rays hit where they miss or the reverse, or t off by 1e-3.
+        let breaks = |s: &[SweepPoint]| {
+            s.iter()
+                .find(|p| p.wrong > 0.01 || p.t_error > 1e-3)
+                .map(|p| p.distance)
+        };
+        let (lb, rb) = (breaks(&lecture), breaks(&robust));
+        println!("breaks at D/r = lecture {lb:?}, robust {rb:?}");
+        let lb = lb.expect("the lecture's quadratic breaks somewhere in 2..1e6");
+        assert!(
+            lb <= 3e3,
+            "{}: the lecture's discriminant breaks by D/r = 3e3 (got {lb})",
+            layout.name()
+        );
+        for (l, r) in lecture.iter().zip(&robust) {
+            // The robust form is never worse than the lecture's, and exact until 1e4.
+            assert!(
+                r.wrong <= l.wrong,
+                "{} at {:e}: robust worse",
+                layout.name(),
+                r.distance
+            );
+            if r.distance <= 1e4 {
+                assert_eq!(r.wrong, 0.0, "{} at {:e}: robust wrong", layout.name(), r.distance);
+                assert!(
+                    r.t_error < 1e-6,
+                    "{} at {:e}: t error {}",
+                    layout.name(),
+                    r.distance,
+                    r.t_error
+                );
+            }
+        }
+        match layout {
+            Layout::OnAxis => assert!(rb.is_none(), "on the axis the robust form holds to 1e6 ({rb:?})"),
+            _ => assert!(
+                rb.is_none_or(|d| d >= 1000.0 * lb),
+                "{}: the robust form breaks 1000 times later than the lecture's at least ({rb:?} against {lb})",
+                layout.name()
+            ),
+        }
     }
-    // Broken: over 1% of rays hit where they miss or the reverse, or t off by 1e-3.
-    let breaks = |s: &[SweepPoint]| {
-        s.iter()
-            .find(|p| p.wrong > 0.01 || p.t_error > 1e-3)
-            .map(|p| p.distance)
-    };
-    let (lb, rb) = (breaks(&lecture), breaks(&robust));
-    println!("breaks at D/r = lecture {lb:?}, robust {rb:?}");
-    let lb = lb.expect("the lecture's quadratic breaks somewhere in 2..1e6");
-    assert!(lb <= 1e4, "the lecture's discriminant breaks by D/r = 1e4 (got {lb})");
-    assert!(
-        rb.is_none_or(|d| d >= 1e5),
-        "the robust form holds to D/r = 1e5 at least (broke at {rb:?})"
-    );
 }
 
 /// Rays with zero direction components and origins exactly on a box's planes, edges and

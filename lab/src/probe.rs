@@ -74,7 +74,7 @@ pub fn probe(
         contents: bytemuck::bytes_of(&uniform),
         usage: wgpu::BufferUsages::UNIFORM,
     });
-    let workgroup = Layout::of(&composed)?.workgroup;
+    let workgroup = Bindings::of(&composed)?.workgroup;
     let groups = rays.len().div_ceil(workgroup as usize) as u32;
     if groups > gpu.device.limits().max_compute_workgroups_per_dimension {
         return Err(Error::usage(format!(
@@ -145,14 +145,14 @@ pub fn float_behaviour(gpu: &Gpu) -> Result<FloatBehaviour> {
 
 /// What the host needs of a probe shader, read from the shader itself rather than typed again:
 /// where its input and output buffers are bound, and its workgroup's width.
-struct Layout {
+struct Bindings {
     input: u32,
     output: u32,
     workgroup: u32,
 }
 
-impl Layout {
-    fn of(composed: &raystages::shader::Composed) -> Result<Layout> {
+impl Bindings {
+    fn of(composed: &raystages::shader::Composed) -> Result<Bindings> {
         let (module, _) = composed.validate()?;
         let entry = module
             .entry_points
@@ -170,7 +170,7 @@ impl Layout {
                 .next()
                 .ok_or_else(|| Error::runtime("a probe shader binds two storage buffers"))
         };
-        Ok(Layout {
+        Ok(Bindings {
             input: next()?,
             output: next()?,
             workgroup: entry.workgroup_size[0],
@@ -189,7 +189,7 @@ fn run(
     scene: Option<&wgpu::Buffer>,
 ) -> Result<Vec<u8>> {
     let device = &gpu.device;
-    let layout = Layout::of(composed)?;
+    let layout = Bindings::of(composed)?;
     let module = gpu.shader("probe", composed)?;
     let pipeline = gpu.compute_pipeline("probe", &module, None, "probe_main", constants)?;
     let input = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -256,39 +256,113 @@ pub struct SweepPoint {
     pub t_error: f64,
 }
 
-/// A sphere of radius 1 at each distance from the ray origins, against `rays` seeded rays aimed
-/// at a disc of 1.2 radii around its centre (rays within 0.1% of the silhouette are left out
-/// as ambiguous). The truth is exact, in f64, for the very f32 ray the GPU traces.
+/// Where [`far_sphere_sweep`] puts the rays' origin and the sphere.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Layout {
+    /// Rays from the world origin, the sphere on the -z axis: the easy case, where `o - c` and
+    /// most of the direction are exact.
+    OnAxis,
+    /// Rays from the world origin, the sphere along (0.48, -0.6, -0.64), off every axis.
+    OffAxis,
+    /// As `OffAxis`, with the rays' origin at (3.7, -1.3, 2.1), away from the world origin.
+    Translated,
+}
+
+impl Layout {
+    pub const ALL: [Layout; 3] = [Layout::OnAxis, Layout::OffAxis, Layout::Translated];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Layout::OnAxis => "on the axis",
+            Layout::OffAxis => "off the axes",
+            Layout::Translated => "off the axes, moved",
+        }
+    }
+
+    fn origin(self) -> [f64; 3] {
+        match self {
+            Layout::Translated => [3.7, -1.3, 2.1],
+            _ => [0.0; 3],
+        }
+    }
+
+    /// The unit direction from the origin to the sphere's centre.
+    fn axis(self) -> [f64; 3] {
+        match self {
+            Layout::OnAxis => [0.0, 0.0, -1.0],
+            _ => [0.48, -0.6, -0.64],
+        }
+    }
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// A sphere of radius 1 at each distance from the rays' origin, in `layout`, against `rays`
+/// seeded rays aimed at a disc of 1.2 radii around its centre (rays within 0.1% of the
+/// silhouette are left out as ambiguous). The truth is exact, in f64, for the very f32 origin,
+/// direction and centre the GPU has: the centre's squared distance from the ray as
+/// |oc x d|^2 / |d|^2, which does not cancel, and the near root from it.
 pub fn far_sphere_sweep(
     gpu: &Gpu,
     modules: &[Module],
     distances: &[f64],
     rays: usize,
     method: Method,
+    layout: Layout,
 ) -> Result<Vec<SweepPoint>> {
+    let (origin, axis) = (layout.origin(), layout.axis());
+    // Two unit vectors across the axis, for the disc the rays aim at.
+    let u = {
+        let c = cross(
+            axis,
+            if axis[2].abs() < 0.9 {
+                [0.0, 0.0, 1.0]
+            } else {
+                [1.0, 0.0, 0.0]
+            },
+        );
+        let l = dot(c, c).sqrt();
+        c.map(|x| x / l)
+    };
+    let v = cross(axis, u);
+    let o32 = origin.map(|x| x as f32);
+    let o = o32.map(f64::from);
     let mut points = Vec::new();
     for &d in distances {
+        let c32 = [0, 1, 2].map(|k| (origin[k] + d * axis[k]) as f32);
+        let c = c32.map(f64::from);
         let mut scene = Scene::lecture();
         let m = scene.material(raystages::Material::lecture(glam::Vec3::ONE));
-        scene.sphere(glam::vec3(0.0, 0.0, -(d as f32)), 1.0, m);
+        scene.sphere(glam::Vec3::from_array(c32), 1.0, m);
         let mut rng = raystages::rng::SplitMix64(42);
         let mut next = || rng.next_f64();
         let (mut probes, mut truth) = (Vec::new(), Vec::new());
+        let oc = [0, 1, 2].map(|k| o[k] - c[k]);
         while probes.len() < rays {
             let (a, rho) = (next() * std::f64::consts::TAU, 1.2 * next().sqrt());
-            let len = (rho * rho + d * d).sqrt();
-            let dir32 = [rho * a.cos() / len, rho * a.sin() / len, -d / len].map(|c| c as f32);
-            let [x, y, z] = dir32.map(f64::from);
-            // With oc = (0, 0, d): the squared distance of the centre from the ray is
-            // |oc x dir|^2 / |dir|^2 (no cancellation), and the near root of
-            // |dir|^2 t^2 + 2 (oc . dir) t + |oc|^2 - 1 = 0 follows from it.
-            let a2 = x * x + y * y + z * z;
-            let perp2 = d * d * (x * x + y * y) / a2;
+            let aim = [0, 1, 2].map(|k| c[k] + rho * (a.cos() * u[k] + a.sin() * v[k]) - o[k]);
+            let len = dot(aim, aim).sqrt();
+            let dir32 = aim.map(|x| (x / len) as f32);
+            let dir = dir32.map(f64::from);
+            let a2 = dot(dir, dir);
+            let perp = cross(oc, dir);
+            let perp2 = dot(perp, perp) / a2;
             if (perp2.sqrt() - 1.0).abs() < 1e-3 {
                 continue;
             }
-            truth.push((perp2 < 1.0).then(|| (-d * z - (a2 * (1.0 - perp2)).sqrt()) / a2));
-            probes.push(ProbeRay::new([0.0; 3], dir32));
+            let b = dot(oc, dir);
+            truth.push((perp2 < 1.0 && b < 0.0).then(|| (-b - (a2 * (1.0 - perp2)).sqrt()) / a2));
+            probes.push(ProbeRay::new(o32, dir32));
         }
         let hits = probe(gpu, modules, &scene, method, ProbeKind::Hit, &probes)?;
         let wrong = hits
