@@ -176,15 +176,104 @@ fn rays_along_box_planes() {
     }
 }
 
-/// Shadow acne: of the surface points the f64 reference sees lit, the share the GPU puts in
-/// shadow, for each offset method, with stage 4's scene at scale 1 and scaled up. A fixed 0.01
-/// step stops clearing the surface once the hit point's own rounding error outgrows it.
+/// The acne study's oracle, which shares no code with the shaders or the reference tracer: the
+/// exact closest hit of a ray on the scene's spheres and axis-aligned boxes, in f64, for the f32
+/// ray the GPU traces with its direction renormalised, and the hit point put back on the
+/// surface. It returns (t, the point, the unit outward normal, the object as `ray.wgsl` numbers
+/// it).
+fn oracle_hit(scene: &Scene, o: [f64; 3], d: [f64; 3]) -> Option<(f64, [f64; 3], [f64; 3], i32)> {
+    let d = normalize(d);
+    let mut best: Option<(f64, [f64; 3], [f64; 3], i32)> = None;
+    let mut keep = |t: f64, p: [f64; 3], n: [f64; 3], id: i32| {
+        if t > 0.0 && best.is_none_or(|b| t < b.0) {
+            best = Some((t, p, n, id));
+        }
+    };
+    for (i, s) in scene.spheres.iter().enumerate() {
+        let (c, r) = (s.center.as_dvec3().to_array(), f64::from(s.radius));
+        let oc = [o[0] - c[0], o[1] - c[1], o[2] - c[2]];
+        let b = oc[0] * d[0] + oc[1] * d[1] + oc[2] * d[2];
+        let perp = [oc[0] - b * d[0], oc[1] - b * d[1], oc[2] - b * d[2]];
+        let disc = r * r - (perp[0] * perp[0] + perp[1] * perp[1] + perp[2] * perp[2]);
+        if disc < 0.0 {
+            continue;
+        }
+        let q = -(b + disc.sqrt().copysign(b));
+        let cc = oc[0] * oc[0] + oc[1] * oc[1] + oc[2] * oc[2] - r * r;
+        for t in [cc / q, q] {
+            let n = normalize([o[0] + t * d[0] - c[0], o[1] + t * d[1] - c[1], o[2] + t * d[2] - c[2]]);
+            keep(t, [c[0] + r * n[0], c[1] + r * n[1], c[2] + r * n[2]], n, i as i32);
+        }
+    }
+    for (i, b) in scene.boxes.iter().enumerate() {
+        let (lo, hi) = (b.mins.as_dvec3().to_array(), b.maxs.as_dvec3().to_array());
+        // Each face plane in turn: where the ray crosses it, inside the face's rectangle.
+        for axis in 0..3 {
+            if d[axis] == 0.0 {
+                continue;
+            }
+            for (plane, outward) in [(lo[axis], -1.0), (hi[axis], 1.0)] {
+                let t = (plane - o[axis]) / d[axis];
+                let mut p = [o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]];
+                p[axis] = plane;
+                if (0..3).all(|k| k == axis || (lo[k]..=hi[k]).contains(&p[k])) {
+                    let mut n = [0.0; 3];
+                    n[axis] = outward;
+                    keep(t, p, n, raystages::scene::OBJECT_BOX + i as i32);
+                }
+            }
+        }
+    }
+    best
+}
+
+/// Whether the light reaches `p` (on a surface with outward normal `n`), by the oracle, or None
+/// where the answer changes when the light moves by 1e-4 of its distance: a shadow ray that
+/// grazes an edge, which f32 inputs cannot settle either way.
+fn oracle_lit(scene: &Scene, p: [f64; 3], n: [f64; 3]) -> Option<bool> {
+    let light = scene.light.position.as_dvec3().to_array();
+    let dist = ((0..3).map(|k| (light[k] - p[k]).powi(2)).sum::<f64>()).sqrt();
+    let nudge = 1e-4 * dist;
+    let mut answers = [[0.0; 3]; 7].into_iter().enumerate().map(|(i, mut by)| {
+        if i > 0 {
+            by[(i - 1) / 2] = if i % 2 == 0 { nudge } else { -nudge };
+        }
+        lit_from(scene, p, n, [light[0] + by[0], light[1] + by[1], light[2] + by[2]])
+    });
+    let first = answers.next()?;
+    answers.all(|a| a == first).then_some(first)
+}
+
+/// A ray from a negligible step off the surface at `p`, towards `light`, meets nothing nearer.
+fn lit_from(scene: &Scene, p: [f64; 3], n: [f64; 3], light: [f64; 3]) -> bool {
+    let to_light = [light[0] - p[0], light[1] - p[1], light[2] - p[2]];
+    let dist = (to_light.iter().map(|c| c * c).sum::<f64>()).sqrt();
+    let facing = n[0] * to_light[0] + n[1] * to_light[1] + n[2] * to_light[2];
+    if facing <= 0.0 {
+        // The light is behind the surface: the surface itself shadows the point.
+        return false;
+    }
+    let step = 1e-9 * dist.max(p.iter().fold(0.0f64, |m, c| m.max(c.abs())));
+    let start = [p[0] + step * n[0], p[1] + step * n[1], p[2] + step * n[2]];
+    oracle_hit(scene, start, to_light).is_none_or(|(t, ..)| t >= dist - step)
+}
+
+/// Shadow rays, both ways, against the independent oracle above: acne (a lit point shown in
+/// shadow, the shadow ray hitting the surface it leaves) and lost shadows (a shadowed point shown
+/// lit, the shadow ray starting past what shadows it), in stage 4's scene scaled from 1e-4 to
+/// 1e7. Points where the GPU and the oracle see different objects (silhouettes), and points on a
+/// box's edge or whose shadow ray grazes one (which f32 inputs cannot settle), are left out and
+/// counted. The lecture's fixed step of 0.01 is too short far from the origin and too long at
+/// small scales; the robust step of 256 ulps, a fixed 1/65536 near the origin, fails at small
+/// scales too, which the error-bound offsets of issue 11 are to mend.
 #[test]
 fn shadow_acne() {
     let modules = stages::stage4::STAGE.modules;
-    let features = Features::from_modules(modules);
-    println!("{:>7} {:>16} {:>16}", "scale", "lecture: acne", "robust: acne");
-    let acne_at = |scale: f32| {
+    println!(
+        "{:>7} {:>6} {:>8} {:>22} {:>22}",
+        "scale", "lit", "shadowed", "lecture: acne, lost", "robust: acne, lost"
+    );
+    let study = |scale: f32| {
         let mut scene = raystages::scenes::program_16_2();
         scene.camera.world_from_camera = glam::Mat4::from_translation(vec3(0.0, 0.0, 5.0 * scale));
         scene.light.position *= scale;
@@ -203,58 +292,107 @@ fn shadow_acne() {
                 ProbeRay::new(o.map(|c| c as f32), d.map(|c| c as f32))
             })
             .collect();
-        // The truth: exact hit points, and an f64 shadow ray from a negligible offset.
-        let truth: Vec<Option<bool>> = rays
+        let truth: Vec<Option<(i32, Option<bool>)>> = rays
             .iter()
             .map(|r| {
-                let (o, d) = (r.origin.map(f64::from), r.dir.map(f64::from));
-                let (o, d) = ([o[0], o[1], o[2]], [d[0], d[1], d[2]]);
-                let (t, n, _) = reference::closest_hit::<f64>(features, &scene, o, d, reference::Method::Robust)?;
-                let p = [o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]];
-                let light = scene.light.position.as_dvec3().to_array();
-                let to_light = [light[0] - p[0], light[1] - p[1], light[2] - p[2]];
-                let dist = (to_light.iter().map(|c| c * c).sum::<f64>()).sqrt();
-                let start = reference::robust_offset::<f64>(p, n);
-                let blocker = reference::closest_hit::<f64>(
-                    features,
-                    &scene,
-                    start,
-                    normalize(to_light),
-                    reference::Method::Robust,
+                let (o, d) = (
+                    [0, 1, 2].map(|k| f64::from(r.origin[k])),
+                    [0, 1, 2].map(|k| f64::from(r.dir[k])),
                 );
-                Some(blocker.is_none_or(|(bt, _, _)| bt >= dist))
+                let (_, p, n, id) = oracle_hit(&scene, o, d)?;
+                // On a box's edge the point belongs to two faces, lit and unlit alike.
+                let on_edge = scene.boxes.iter().any(|b| {
+                    let (lo, hi) = (b.mins.as_dvec3().to_array(), b.maxs.as_dvec3().to_array());
+                    let near = |a: f64, b: f64| (a - b).abs() <= 1e-6 * f64::from(scale);
+                    (0..3).filter(|&k| near(p[k], lo[k]) || near(p[k], hi[k])).count() >= 2
+                });
+                Some((id, if on_edge { None } else { oracle_lit(&scene, p, n) }))
             })
             .collect();
-        let lit = truth.iter().filter(|t| **t == Some(true)).count();
-        let acne = |method| {
+        let lit = truth.iter().flatten().filter(|t| t.1 == Some(true)).count();
+        let shadowed = truth.iter().flatten().filter(|t| t.1 == Some(false)).count();
+        let unsettled = truth.iter().flatten().filter(|t| t.1.is_none()).count();
+        let errors = |method| {
             let hits = run(modules, &scene, method, ProbeKind::Shadow, &rays);
-            let wrong = hits
-                .iter()
-                .zip(&truth)
-                .filter(|(h, t)| **t == Some(true) && h.object >= 0 && h.lit == 0)
-                .count();
-            wrong as f64 / lit.max(1) as f64
+            let (mut acne, mut lost, mut other) = (0, 0, 0);
+            for (h, t) in hits.iter().zip(&truth) {
+                match t {
+                    Some((id, _)) if *id != h.object => other += 1,
+                    None if h.object >= 0 => other += 1,
+                    Some((_, Some(true))) if h.lit == 0 => acne += 1,
+                    Some((_, Some(false))) if h.lit == 1 => lost += 1,
+                    _ => {}
+                }
+            }
+            (
+                acne as f64 / lit.max(1) as f64,
+                lost as f64 / shadowed.max(1) as f64,
+                other,
+            )
         };
-        let (l, r) = (acne(Method::Lecture), acne(Method::Robust));
-        println!("{scale:>7} {:>15.2}% {:>15.2}%", 100.0 * l, 100.0 * r);
-        (l, r)
-    };
-    let (l1, r1) = acne_at(1.0);
-    let (l1k, r1k) = acne_at(1000.0);
-    let (l100k, r100k) = acne_at(100_000.0);
-    assert!(l1 < 0.001 && r1 < 0.001, "at scale 1 neither method shows acne");
-    assert!(
-        l100k > 0.05,
-        "at scale 1e5 the lecture's fixed offset leaves acne on over 5% of lit points ({l100k})"
-    );
-    for (scale, r) in [(1000.0, r1k), (100_000.0, r100k)] {
-        assert!(
-            r < 0.002,
-            "at scale {scale} the robust offset leaves acne on {r} of lit points"
+        let ((la, ll, lo), (ra, rl, ro)) = (errors(Method::Lecture), errors(Method::Robust));
+        println!(
+            "{scale:>7.0e} {lit:>6} {shadowed:>8} {:>10.2}%, {:>8.2}% {:>10.2}%, {:>8.2}%   (on an edge or grazing: {unsettled}; other object: {lo}, {ro})",
+            100.0 * la,
+            100.0 * ll,
+            100.0 * ra,
+            100.0 * rl
         );
+        assert!(
+            lit > 1000 && shadowed > 300,
+            "both kinds of point are there ({lit}, {shadowed})"
+        );
+        assert!(
+            lo < 150 && ro < 150,
+            "the GPU and the oracle see the same objects ({lo}, {ro})"
+        );
+        ((la, ll), (ra, rl))
+    };
+    let rows: Vec<(f32, Shares, Shares)> = [1e-4, 1e-3, 1.0, 1e3, 1e5, 1e7]
+        .into_iter()
+        .map(|scale| {
+            let (l, r) = study(scale);
+            (scale, l, r)
+        })
+        .collect();
+    for &(scale, (la, ll), (ra, rl)) in &rows {
+        let expect = SHADOW_FIGURES
+            .iter()
+            .find(|f| f.0 == scale)
+            .expect("a figure for every scale");
+        let (_, lecture, robust) = *expect;
+        for (what, got, want) in [
+            ("lecture acne", la, lecture.0),
+            ("lecture lost", ll, lecture.1),
+            ("robust acne", ra, robust.0),
+            ("robust lost", rl, robust.1),
+        ] {
+            // Each share within a percentage point and a fifth of what was measured.
+            assert!(
+                (got - want).abs() <= 0.01 + 0.2 * want,
+                "scale {scale:e}: {what} is {:.2}%, measured {:.2}%",
+                100.0 * got,
+                100.0 * want
+            );
+        }
     }
-    println!("(lecture at scale 1000: {:.2}%)", 100.0 * l1k);
 }
+
+/// The shares of lit points shown in shadow (acne) and of shadowed points shown lit (lost).
+type Shares = (f64, f64);
+
+/// What `shadow_acne` measured on lavapipe: (scale, (lecture acne, lost), (robust acne, lost)).
+/// The lecture's 0.01 loses every shadow at 1e-4 and 1e-3 and puts lit points in shadow from 1e5
+/// on; the robust step loses shadows at small scales (its fixed 1/65536 near the origin is long
+/// there) and one point of 556 at every scale from 1 on.
+const SHADOW_FIGURES: [(f32, Shares, Shares); 6] = [
+    (1e-4, (0.0, 1.0), (0.0, 0.0432)),
+    (1e-3, (0.0, 1.0), (0.0, 0.018)),
+    (1.0, (0.0, 0.0162), (0.0, 0.0018)),
+    (1e3, (0.0, 0.0018), (0.0, 0.0018)),
+    (1e5, (0.1294, 0.0), (0.0, 0.0018)),
+    (1e7, (0.8647, 0.0), (0.0, 0.0018)),
+];
 
 /// Grazing rays at a sphere's silhouette and along a rotated box's edges: no NaN anywhere, and
 /// no holes (a miss where the exact answer is a clear hit).
