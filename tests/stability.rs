@@ -398,6 +398,9 @@ const SHADOW_FIGURES: [(f32, Shares, Shares); 6] = [
 /// no holes (a miss where the exact answer is a clear hit).
 #[test]
 fn grazing_rays() {
+    // Rays aimed exactly at the box's edges that f64 hits and f32 misses, on lavapipe, with
+    // either method.
+    const EDGE_HOLES: usize = 207;
     let modules = stages::stage5::STAGE.modules;
     let scene = raystages::scenes::program_16_5();
     let features = Features::from_modules(modules);
@@ -463,14 +466,21 @@ fn grazing_rays() {
         assert_eq!(nan, 0, "{}: no NaN at grazing hits", method.name());
         // Silhouette holes measured 0 on lavapipe, which is deterministic; 1% elsewhere. The edge
         // rays are aimed exactly at an edge, where entering and leaving coincide: hit or miss is
-        // decided by the last bit in f32 as in f64 (both methods miss the same 207 of 2000 that
-        // f64 hits), so only NaN is checked there.
+        // decided by the last bit in f32 as in f64, and on lavapipe both methods miss the same
+        // 207 of 2000 that f64 hits.
         let allowed = if gpu().is_reference() { 0 } else { 2000 / 100 };
         assert!(
             silhouette <= allowed,
             "{}: at most {allowed} holes at the silhouette, got {silhouette}",
             method.name()
         );
+        if gpu().is_reference() {
+            assert!(
+                edges.abs_diff(EDGE_HOLES) <= EDGE_HOLES / 20,
+                "{}: {edges} edge holes, measured {EDGE_HOLES}",
+                method.name()
+            );
+        }
     }
 }
 
