@@ -270,20 +270,27 @@ fn lit_from(scene: &Scene, p: [f64; 3], n: [f64; 3], light: [f64; 3]) -> bool {
 fn shadow_acne() {
     let modules = stages::stage4::STAGE.modules;
     println!(
-        "{:>7} {:>6} {:>8} {:>22} {:>22}",
-        "scale", "lit", "shadowed", "lecture: acne, lost", "robust: acne, lost"
+        "{:>11} {:>7} {:>6} {:>8} {:>22} {:>22}",
+        "layout", "scale", "lit", "shadowed", "lecture: acne, lost", "robust: acne, lost"
     );
-    let study = |scale: f32| {
+    let study = |layout: ShadowLayout, scale: f32| {
+        // The whole scene moved: not at all, a hundred times its size off the axes, or so that
+        // the box's top face lies in the plane y = 0.
+        let shift = match layout {
+            ShadowLayout::AsIs => Vec3::ZERO,
+            ShadowLayout::Moved => vec3(370.0, -130.0, 210.0),
+            ShadowLayout::TopAtZero => vec3(0.0, -1.0, 0.0),
+        } * scale;
         let mut scene = raystages::scenes::program_16_2();
-        scene.camera.world_from_camera = glam::Mat4::from_translation(vec3(0.0, 0.0, 5.0 * scale));
-        scene.light.position *= scale;
+        scene.camera.world_from_camera = glam::Mat4::from_translation(vec3(0.0, 0.0, 5.0 * scale) + shift);
+        scene.light.position = scene.light.position * scale + shift;
         for s in &mut scene.spheres {
-            s.center *= scale;
+            s.center = s.center * scale + shift;
             s.radius *= scale;
         }
         for b in &mut scene.boxes {
-            b.mins *= scale;
-            b.maxs *= scale;
+            b.mins = b.mins * scale + shift;
+            b.maxs = b.maxs * scale + shift;
         }
         let n = 96;
         let rays: Vec<ProbeRay> = (0..n * n)
@@ -332,7 +339,8 @@ fn shadow_acne() {
         };
         let ((la, ll, lo), (ra, rl, ro)) = (errors(Method::Lecture), errors(Method::Robust));
         println!(
-            "{scale:>7.0e} {lit:>6} {shadowed:>8} {:>10.2}%, {:>8.2}% {:>10.2}%, {:>8.2}%   (on an edge or grazing: {unsettled}; other object: {lo}, {ro})",
+            "{:>11} {scale:>7.0e} {lit:>6} {shadowed:>8} {:>10.2}%, {:>8.2}% {:>10.2}%, {:>8.2}%   (on an edge or grazing: {unsettled}; other object: {lo}, {ro})",
+            layout.name(),
             100.0 * la,
             100.0 * ll,
             100.0 * ra,
@@ -348,19 +356,19 @@ fn shadow_acne() {
         );
         ((la, ll), (ra, rl))
     };
-    let rows: Vec<(f32, Shares, Shares)> = [1e-4, 1e-3, 1.0, 1e3, 1e5, 1e7]
-        .into_iter()
-        .map(|scale| {
-            let (l, r) = study(scale);
-            (scale, l, r)
-        })
-        .collect();
-    for &(scale, (la, ll), (ra, rl)) in &rows {
+    let mut rows = Vec::new();
+    for layout in [ShadowLayout::AsIs, ShadowLayout::Moved, ShadowLayout::TopAtZero] {
+        for scale in [1e-4, 1e-3, 1.0, 1e3, 1e5, 1e7] {
+            let (l, r) = study(layout, scale);
+            rows.push((layout, scale, l, r));
+        }
+    }
+    for &(layout, scale, (la, ll), (ra, rl)) in &rows {
         let expect = SHADOW_FIGURES
             .iter()
-            .find(|f| f.0 == scale)
-            .expect("a figure for every scale");
-        let (_, lecture, robust) = *expect;
+            .find(|f| f.0 == layout && f.1 == scale)
+            .expect("a figure for every layout and scale");
+        let (_, _, lecture, robust) = *expect;
         for (what, got, want) in [
             ("lecture acne", la, lecture.0),
             ("lecture lost", ll, lecture.1),
@@ -370,7 +378,8 @@ fn shadow_acne() {
             // Each share within a percentage point and a fifth of what was measured.
             assert!(
                 (got - want).abs() <= 0.01 + 0.2 * want,
-                "scale {scale:e}: {what} is {:.2}%, measured {:.2}%",
+                "{} at scale {scale:e}: {what} is {:.2}%, measured {:.2}%",
+                layout.name(),
                 100.0 * got,
                 100.0 * want
             );
@@ -381,17 +390,52 @@ fn shadow_acne() {
 /// The shares of lit points shown in shadow (acne) and of shadowed points shown lit (lost).
 type Shares = (f64, f64);
 
+/// Where `shadow_acne` puts stage 4's scene.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum ShadowLayout {
+    /// As the lecture has it, scaled about the world origin.
+    AsIs,
+    /// Moved off the axes by a hundred times its size.
+    Moved,
+    /// Moved down so that the box's top face is the plane y = 0.
+    TopAtZero,
+}
+
+impl ShadowLayout {
+    fn name(self) -> &'static str {
+        match self {
+            ShadowLayout::AsIs => "as is",
+            ShadowLayout::Moved => "moved",
+            ShadowLayout::TopAtZero => "top at y=0",
+        }
+    }
+}
+
 /// What `shadow_acne` measured on lavapipe: (scale, (lecture acne, lost), (robust acne, lost)).
 /// The lecture's 0.01 loses every shadow at 1e-4 and 1e-3 and puts lit points in shadow from 1e5
-/// on; the robust step loses shadows at small scales (its fixed 1/65536 near the origin is long
-/// there) and one point of 556 at every scale from 1 on.
-const SHADOW_FIGURES: [(f32, Shares, Shares); 6] = [
-    (1e-4, (0.0, 1.0), (0.0, 0.0432)),
-    (1e-3, (0.0, 1.0), (0.0, 0.018)),
-    (1.0, (0.0, 0.0162), (0.0, 0.0018)),
-    (1e3, (0.0, 0.0018), (0.0, 0.0018)),
-    (1e5, (0.1294, 0.0), (0.0, 0.0018)),
-    (1e7, (0.8647, 0.0), (0.0, 0.0018)),
+/// on (from 1e3 when the scene is moved). The robust step loses shadows at small scales (its
+/// fixed 1/65536 near the origin is long there), one point of 556 at every scale from 1 on, and
+/// more when the scene is moved away from the origin, where 256 ulps of |p| are long: the
+/// error-bound offsets are to bring every cell to 0.
+const SHADOW_FIGURES: [(ShadowLayout, f32, Shares, Shares); 18] = [
+    (ShadowLayout::AsIs, 1e-4, (0.0, 1.0), (0.0, 0.0432)),
+    (ShadowLayout::AsIs, 1e-3, (0.0, 1.0), (0.0, 0.018)),
+    (ShadowLayout::AsIs, 1.0, (0.0, 0.0162), (0.0, 0.0018)),
+    (ShadowLayout::AsIs, 1e3, (0.0, 0.0018), (0.0, 0.0018)),
+    (ShadowLayout::AsIs, 1e5, (0.1294, 0.0), (0.0, 0.0018)),
+    (ShadowLayout::AsIs, 1e7, (0.8647, 0.0), (0.0, 0.0018)),
+    (ShadowLayout::Moved, 1e-4, (0.0, 1.0), (0.0007, 0.1111)),
+    (ShadowLayout::Moved, 1e-3, (0.0, 1.0), (0.0, 0.0196)),
+    (ShadowLayout::Moved, 1.0, (0.0, 0.0162), (0.0, 0.0144)),
+    (ShadowLayout::Moved, 1e3, (0.0126, 0.0), (0.0, 0.0126)),
+    (ShadowLayout::Moved, 1e5, (0.916, 0.0), (0.0, 0.0144)),
+    (ShadowLayout::Moved, 1e7, (0.8657, 0.0), (0.0, 0.0178)),
+    (ShadowLayout::TopAtZero, 1e-4, (0.0, 1.0), (0.0, 0.0432)),
+    (ShadowLayout::TopAtZero, 1e-3, (0.0, 1.0), (0.0, 0.018)),
+    (ShadowLayout::TopAtZero, 1.0, (0.0, 0.0162), (0.0, 0.0018)),
+    (ShadowLayout::TopAtZero, 1e3, (0.0, 0.0018), (0.0, 0.0018)),
+    (ShadowLayout::TopAtZero, 1e5, (0.1271, 0.0), (0.0, 0.0018)),
+    (ShadowLayout::TopAtZero, 1e7, (0.8647, 0.0), (0.0, 0.0018)),
 ];
 
 /// Grazing rays at a sphere's silhouette and along a rotated box's edges: no NaN anywhere, and
