@@ -8,8 +8,9 @@ one at a time, runs the tests named for each, and prints which changes the tests
 
 The scratch copy builds into a target folder of its own, target/mutants/ (cargo would otherwise
 take the copy's build for the checkout's, whose packages have the same names): the first run
-builds everything once, about as long as a first `cargo test`. A change is caught when its tests
-fail; the script exits 1 if any change survives.
+builds everything once, about as long as a first `cargo test`. A change is caught when it builds and its
+tests fail (one that does not build is shown as BUILD, not caught); the script exits 1 if any
+change survives.
 """
 
 import os
@@ -100,6 +101,7 @@ def copy_checkout(root, scratch):
 
 
 def run_tests(scratch, target, tests):
+    """'passes', 'fails', or 'does not build' (which would say nothing about the tests)."""
     args = ["cargo", "test", "--quiet"]
     for t in tests:
         if t == "lib":
@@ -108,8 +110,10 @@ def run_tests(scratch, target, tests):
             args += ["-p", "raystages", "--test", t]
     env = dict(os.environ, CARGO_TARGET_DIR=target)
     env.pop("CI", None)
+    if subprocess.run(args + ["--no-run"], cwd=scratch, env=env, capture_output=True).returncode:
+        return "does not build"
     result = subprocess.run(args, cwd=scratch, env=env, capture_output=True, text=True)
-    return result.returncode
+    return "fails" if result.returncode else "passes"
 
 
 def main():
@@ -131,17 +135,18 @@ def main():
         original = open(file).read()
         open(file, "w").write(original.replace(old, new))
         start = time.time()
-        code = run_tests(scratch, target, tests)
+        outcome = run_tests(scratch, target, tests)
         open(file, "w").write(original)
-        caught = code != 0
+        caught = outcome == "fails"
         survived += not caught
-        print(f"{name:78} {','.join(tests):22} {'yes' if caught else 'NO':>6} {time.time() - start:5.0f}", flush=True)
+        said = {"fails": "yes", "passes": "NO", "does not build": "BUILD"}[outcome]
+        print(f"{name:78} {','.join(tests):22} {said:>6} {time.time() - start:5.0f}", flush=True)
     # The unchanged copy must pass, or "caught" means nothing.
     start = time.time()
-    code = run_tests(scratch, target, sorted({t for m in chosen for t in m[4]}))
-    print(f"{'(no change)':78} {'':22} {'fails' if code else 'passes':>6} {time.time() - start:5.0f}")
-    if code:
-        sys.exit("mutants.py: the tests fail without any change")
+    outcome = run_tests(scratch, target, sorted({t for m in chosen for t in m[4]}))
+    print(f"{'(no change)':78} {'':22} {outcome:>6} {time.time() - start:5.0f}")
+    if outcome != "passes":
+        sys.exit(f"mutants.py: without any change the tests {outcome}")
     print(f"{len(chosen) - survived} of {len(chosen)} changes caught")
     sys.exit(1 if survived else 0)
 
