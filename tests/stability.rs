@@ -375,9 +375,10 @@ fn shadow_acne() {
             ("robust acne", ra, robust.0),
             ("robust lost", rl, robust.1),
         ] {
-            // Each share within a percentage point and a fifth of what was measured.
+            // Each share within a fifth of what was measured, and a quarter of a percentage
+            // point (3 of the 1345 lit points, 1 of the 556 shadowed ones).
             assert!(
-                (got - want).abs() <= 0.01 + 0.2 * want,
+                (got - want).abs() <= 0.0025 + 0.2 * want,
                 "{} at scale {scale:e}: {what} is {:.2}%, measured {:.2}%",
                 layout.name(),
                 100.0 * got,
@@ -438,8 +439,9 @@ const SHADOW_FIGURES: [(ShadowLayout, f32, Shares, Shares); 18] = [
     (ShadowLayout::TopAtZero, 1e7, (0.8647, 0.0), (0.0, 0.0018)),
 ];
 
-/// Grazing rays at a sphere's silhouette and along a rotated box's edges: no NaN anywhere, and
-/// no holes (a miss where the exact answer is a clear hit).
+/// Grazing rays at a sphere's silhouette and along a rotated box's edges: no NaN anywhere, no
+/// holes at the silhouette (a miss where the exact answer is a clear hit), and at the edges the
+/// same misses with either method.
 #[test]
 fn grazing_rays() {
     // Rays aimed exactly at the box's edges that f64 hits and f32 misses, on lavapipe, with
@@ -796,7 +798,7 @@ fn float_behaviour_of_the_adapter() {
     );
     assert!(f.tiny_compares, "the robust slab test compares |d| with 1e-30");
     if gpu().is_reference() {
-        // Measured on lavapipe (DESIGN.md); the lecture's slabs need 1/0 = inf, and the robust
+        // Measured on lavapipe; the lecture's slabs need 1/0 = inf, and the robust
         // methods never produce inf or NaN at all.
         assert!(f.one_over_zero_is_inf && !f.nan_ne_nan && f.nan_bit_test && f.inf_minus_inf_is_zero);
     }
