@@ -87,8 +87,12 @@ fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
         },
     )?;
     let compile_ms = start.elapsed().as_secs_f64() * 1e3;
+    let bands = plan(stage.name, &gpu, &mut tracer, &options)?;
     let start = Instant::now();
-    trace_in_bands(stage.name, &gpu, &mut tracer, &options)?;
+    match bands {
+        None => tracer.dispatch(&gpu, &options)?,
+        Some((first, rows)) => trace_in_bands(stage.name, &gpu, &mut tracer, &options, first, rows)?,
+    }
     let rendered = tracer.finish(&gpu)?;
     let ms = start.elapsed().as_secs_f64() * 1e3;
     let path = args
@@ -120,31 +124,46 @@ const LONG_RENDER_SECONDS: f64 = 1.0;
 /// How long each band of a long render takes, about.
 const BAND_SECONDS: f64 = 0.25;
 
-/// Traces the whole image, timing a first band of rows to tell how long the rest will take. A
-/// render that will take long goes on in bands, with a progress bar (on a terminal) and a line
-/// that says how long; the image is the same either way, since each pixel is traced alike.
-fn trace_in_bands(name: &str, gpu: &Gpu, tracer: &mut Tracer, options: &RenderOptions) -> Result<()> {
+/// Times the render's first band of rows (after making the full-size image, so that its
+/// allocation is not timed), to tell how long the whole will take. A render that will take long
+/// goes in bands: then the first band is kept, the pipeline for the later bands (`BANDED`) is
+/// compiled before the render is timed, and this returns (the first row left, rows per band).
+/// Otherwise the whole image is traced again in one dispatch; the image is the same either way,
+/// since each pixel is traced alike.
+fn plan(name: &str, gpu: &Gpu, tracer: &mut Tracer, options: &RenderOptions) -> Result<Option<(u32, u32)>> {
     let height = options.height;
     let group = tracer.gpu_knobs.workgroup[1].max(1);
+    tracer.dispatch_rows(gpu, options, 0..0)?;
     let first = group.min(height);
     let start = Instant::now();
     tracer.dispatch_rows(gpu, options, 0..first)?;
     let per_row = start.elapsed().as_secs_f64() / f64::from(first);
     let estimate = per_row * f64::from(height);
-    if estimate < LONG_RENDER_SECONDS {
-        return if first < height {
-            tracer.dispatch_rows(gpu, options, first..height)
-        } else {
-            Ok(())
-        };
+    if estimate < LONG_RENDER_SECONDS || first == height {
+        return Ok(None);
     }
     // Rows differ in cost (the sky is cheap, glass is not), so this is a guess from the top.
     println!(
         "{name}: tracing {}x{} takes over a second (about {estimate:.0} s at the rate of its first rows); going in bands of rows",
         options.width, height
     );
+    // One row of the next band compiles the later bands' pipeline; the band traces it again.
+    tracer.dispatch_rows(gpu, options, first..first + 1)?;
     // Whole workgroups per band, so that no invocation traces a row of the next band.
     let rows = ((BAND_SECONDS / per_row.max(1e-9)) as u32).max(1).div_ceil(group) * group;
+    Ok(Some((first, rows)))
+}
+
+/// Traces rows `first..` in bands of `rows`, with a progress bar (on a terminal).
+fn trace_in_bands(
+    name: &str,
+    gpu: &Gpu,
+    tracer: &mut Tracer,
+    options: &RenderOptions,
+    first: u32,
+    rows: u32,
+) -> Result<()> {
+    let height = options.height;
     let bar = indicatif::ProgressBar::new(u64::from(height));
     bar.set_style(
         indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} rows, {elapsed}, about {eta} to go")

@@ -237,14 +237,14 @@ where
         return Ok(None);
     };
     let args = args_from(stage, &matched);
+    if args.headless && (args.frames.is_some() || args.screenshot.is_some() || !args.resize.is_empty()) {
+        return Err(Error::usage(
+            "--frames, --resize and --screenshot drive the window, and --headless opens none; drop one or the other",
+        ));
+    }
     if args.screenshot.is_some() && args.frames.is_none() {
         return Err(Error::usage(
             "--screenshot saves the window's frame after --frames N frames; give --frames too",
-        ));
-    }
-    if args.headless && (args.frames.is_some() || !args.resize.is_empty()) {
-        return Err(Error::usage(
-            "--frames, --resize and --screenshot drive the window, and --headless opens none; drop one or the other",
         ));
     }
     Ok(Some(args))

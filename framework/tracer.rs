@@ -687,8 +687,9 @@ impl CompileJob {
             pass.dispatch_workgroups(1, 1, 1);
         }
         gpu.queue.submit([encoder.finish()]);
+        // No `gpu.check()` here: the uncaptured errors are the render loop's to report, and the
+        // pipeline's own were caught by its error scope.
         gpu.wait()?;
-        gpu.check()?;
         Ok(Compiled {
             key: self.key,
             pipeline,
@@ -696,7 +697,7 @@ impl CompileJob {
     }
 }
 
-/// How many layers the texture array holds for `images` of them: at least one, and never 1 or a
+/// How many layers the texture array holds for `images` of them: at least two, and never a
 /// multiple of 6. wgpu's OpenGL backend cannot be told a texture's view type and guesses it
 /// from the layer count: one layer becomes a plain 2D texture and a multiple of 6 (of square
 /// layers) a cube map, which then sample black through the shader's `texture_2d_array`. The

@@ -366,7 +366,9 @@ fn bad_input_is_one_clear_line() {
     for case in CASES {
         let mut cmd = stage(case.bin, &dir);
         cmd.args(case.args.iter().map(|a| a.replace("{dir}", &d)));
-        if case.bin != "stage1" {
+        // --screenshot is for the window, so its case runs without --headless (and without a
+        // display, as every case does).
+        if case.bin != "stage1" && !case.args.contains(&"--screenshot") {
             cmd.arg("--headless");
         }
         for (k, v) in case.env {

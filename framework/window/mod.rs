@@ -136,7 +136,11 @@ impl ApplicationHandler<Compiled> for App<'_> {
         match compiled {
             Ok(compiled) => {
                 state.tracer.adopt(compiled);
-                state.compile_ms = Some(ms);
+                // The options may have moved on while it compiled: then the next frame starts
+                // the next compile, and this one's time is not the frame's.
+                if state.tracer.is_compiled(&state.options) {
+                    state.compile_ms = Some(ms);
+                }
                 state.dirty = true;
                 state.window.request_redraw();
             }
@@ -459,7 +463,11 @@ impl State {
         let view = frame.texture.create_view(&wgpu::TextureViewDescriptor::default());
         self.display.draw(&self.gpu, &mut encoder, image, &view);
         self.gpu.queue.submit([encoder.finish()]);
-        self.gpu.wait()?;
+        // Only what is read back needs the wait: a waiting present would also wait for a shader
+        // compiling on the other thread.
+        if retrace || self.capture {
+            self.gpu.wait()?;
+        }
         if retrace {
             let ms = start.elapsed().as_secs_f64() * 1e3;
             let rays = self.tracer.read_rays(&self.gpu)?;
@@ -504,7 +512,9 @@ impl State {
         let (gpu, proxy) = (Arc::clone(&self.gpu), self.proxy.clone());
         std::thread::spawn(move || {
             let start = Instant::now();
-            let compiled = job.run(&gpu);
+            // A panic must still end the compile, or the window would wait for it for good.
+            let compiled = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| job.run(&gpu)))
+                .unwrap_or_else(|_| Err(Error::runtime("compiling the shader panicked")));
             let _ = proxy.send_event((compiled, start.elapsed().as_secs_f64() * 1e3));
         });
     }

@@ -159,20 +159,25 @@ impl Bindings {
             .iter()
             .find(|e| e.name == "probe_main")
             .ok_or_else(|| Error::runtime("a probe shader has no probe_main"))?;
-        // The storage buffers, read-only input first, as probe.wgsl and probe_float.wgsl
-        // declare them; the scene uniform (binding 1) is the tracer's.
-        let mut storage = module.global_variables.iter().filter_map(|(_, v)| match v.space {
-            naga::AddressSpace::Storage { .. } => v.binding.as_ref().map(|b| b.binding),
-            _ => None,
-        });
-        let mut next = || {
-            storage
-                .next()
-                .ok_or_else(|| Error::runtime("a probe shader binds two storage buffers"))
+        // The storage buffers: the read-only one is the input, the one written the output (the
+        // scene uniform, binding 1, is the tracer's).
+        let storage = |written: bool| {
+            module
+                .global_variables
+                .iter()
+                .find_map(|(_, v)| match v.space {
+                    naga::AddressSpace::Storage { access }
+                        if access.contains(naga::StorageAccess::STORE) == written =>
+                    {
+                        v.binding.as_ref().map(|b| b.binding)
+                    }
+                    _ => None,
+                })
+                .ok_or_else(|| Error::runtime("a probe shader needs a read-only and a written storage buffer"))
         };
         Ok(Bindings {
-            input: next()?,
-            output: next()?,
+            input: storage(false)?,
+            output: storage(true)?,
             workgroup: entry.workgroup_size[0],
         })
     }
