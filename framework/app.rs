@@ -8,7 +8,7 @@ use crate::error::Result;
 use crate::gpu::{self, Gpu};
 use crate::settings::RenderOptions;
 use crate::stage::Stage;
-use crate::tracer::{self, Tracer};
+use crate::tracer::Tracer;
 use crate::{cli, png, window};
 
 /// A stage's `main`: runs it and exits with 0, 1 (runtime error) or 2 (usage error).
@@ -77,15 +77,7 @@ fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
     // render first keeps that out of the render time printed (dispatch, wait and readback), and
     // it is printed on its own.
     let start = Instant::now();
-    let (width, height) = tracer::warm_up_size(options.width, options.height);
-    tracer.dispatch(
-        &gpu,
-        &RenderOptions {
-            width,
-            height,
-            ..options
-        },
-    )?;
+    tracer.compile(&gpu, &options)?;
     let compile_ms = start.elapsed().as_secs_f64() * 1e3;
     let bands = plan(stage.name, &gpu, &mut tracer, &options)?;
     let start = Instant::now();

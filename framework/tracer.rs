@@ -294,6 +294,20 @@ impl Tracer {
         }
     }
 
+    /// Makes the pipeline a render with `options` needs and has the driver compile it, with a
+    /// dispatch of [`warm_up_size`], so that the render itself is not the first dispatch.
+    pub fn compile(&mut self, gpu: &Gpu, options: &RenderOptions) -> Result<()> {
+        let (width, height) = warm_up_size(options.width, options.height);
+        self.dispatch(
+            gpu,
+            &RenderOptions {
+                width,
+                height,
+                ..*options
+            },
+        )
+    }
+
     /// Whether the pipeline a render with `options` needs is made already (the first dispatch
     /// with a new one compiles it, which can take a while).
     pub fn is_compiled(&self, options: &RenderOptions) -> bool {

@@ -438,15 +438,7 @@ impl State {
         // The first frame's pipeline is compiled here, with nothing to show before it.
         let compile_ms = if retrace && !self.tracer.is_compiled(&self.options) {
             let start = Instant::now();
-            let (width, height) = tracer::warm_up_size(self.options.width, self.options.height);
-            self.tracer.dispatch(
-                &self.gpu,
-                &RenderOptions {
-                    width,
-                    height,
-                    ..self.options
-                },
-            )?;
+            self.tracer.compile(&self.gpu, &self.options)?;
             Some(start.elapsed().as_secs_f64() * 1e3)
         } else {
             self.compile_ms.take()

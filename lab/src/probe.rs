@@ -74,21 +74,13 @@ pub fn probe(
         contents: bytemuck::bytes_of(&uniform),
         usage: wgpu::BufferUsages::UNIFORM,
     });
-    let workgroup = Bindings::of(&composed)?.workgroup;
-    let groups = rays.len().div_ceil(workgroup as usize) as u32;
-    if groups > gpu.device.limits().max_compute_workgroups_per_dimension {
-        return Err(Error::usage(format!(
-            "{} probe rays are more than one dispatch takes",
-            rays.len()
-        )));
-    }
     let out = run(
         gpu,
         &composed,
         &constants,
         bytemuck::cast_slice(rays),
         rays.len() * std::mem::size_of::<ProbeHit>(),
-        groups,
+        rays.len(),
         Some(&scene_buffer),
     )?;
     Ok(bytemuck::pod_collect_to_vec(&out))
@@ -183,18 +175,24 @@ impl Bindings {
     }
 }
 
-/// One dispatch of `probe_main` over `input`, with `output_len` bytes of results.
+/// One dispatch of `probe_main` over `input`, `invocations` of it, with `output_len` bytes of results.
 fn run(
     gpu: &Gpu,
     composed: &raystages::shader::Composed,
     constants: &[(&str, f64)],
     input: &[u8],
     output_len: usize,
-    groups: u32,
+    invocations: usize,
     scene: Option<&wgpu::Buffer>,
 ) -> Result<Vec<u8>> {
     let device = &gpu.device;
     let layout = Bindings::of(composed)?;
+    let groups = invocations.div_ceil(layout.workgroup as usize) as u32;
+    if groups > device.limits().max_compute_workgroups_per_dimension {
+        return Err(Error::usage(format!(
+            "{invocations} probe rays are more than one dispatch takes"
+        )));
+    }
     let module = gpu.shader("probe", composed)?;
     let pipeline = gpu.compute_pipeline("probe", &module, None, "probe_main", constants)?;
     let input = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
