@@ -114,53 +114,77 @@ pub fn chart_speed_accuracy(points: &[Point], front: &[usize], path: &std::path:
     save(&buffer, w, h, path);
 }
 
+/// The far-sphere sweep: the share of rays wrongly hit or missed against the sphere's distance,
+/// for each method in each layout, over the share f32 inputs cannot resolve (rays within 8 ulps
+/// of the distance of the silhouette). A share of 0 is drawn at the floor, one ray in `rays`.
 pub fn chart_sphere_error(
-    lecture: &[raystages_lab::probe::SweepPoint],
-    robust: &[raystages_lab::probe::SweepPoint],
+    sweeps: &[(
+        &str,
+        Vec<raystages_lab::probe::SweepPoint>,
+        Vec<raystages_lab::probe::SweepPoint>,
+    )],
+    rays: usize,
     path: &std::path::Path,
     adapter: &str,
 ) {
     let (w, h) = (900, 600);
     let mut buffer = vec![0u8; (w * h * 3) as usize];
-    // A wrong hit or miss counts as the worst error, 1, so that breakage shows on the chart.
-    let error = |p: &raystages_lab::probe::SweepPoint| if p.wrong > 0.01 { 1.0 } else { p.t_error.max(1e-9) };
+    let floor = 0.5 / rays as f64;
+    let share = |x: f64| x.max(floor);
     {
         let root = BitMapBackend::with_buffer(&mut buffer, (w, h)).into_drawing_area();
         root.fill(&WHITE).expect("draw");
         let mut chart = ChartBuilder::on(&root)
             .caption(
-                format!("Ray/sphere: relative t error against distance ({adapter})"),
+                format!("Ray/sphere: rays wrongly hit or missed against distance ({adapter})"),
                 ("sans-serif", 20),
             )
             .margin(15)
             .x_label_area_size(45)
             .y_label_area_size(70)
-            .build_cartesian_2d((1.0..2e6f64).log_scale(), (1e-9..2.0f64).log_scale())
+            .build_cartesian_2d((1.0..2e6f64).log_scale(), (floor..1.0f64).log_scale())
             .expect("a chart");
         chart
             .configure_mesh()
             .x_label_formatter(&|v| format!("{v:.0e}"))
             .y_label_formatter(&|v| format!("{v:.0e}"))
             .x_desc("distance / radius (log)")
-            .y_desc("median relative t error; 1 = over 1% of hits wrong (log)")
+            .y_desc("share of rays wrong (log; the floor is none)")
             .label_style(("sans-serif", 14))
             .draw()
             .expect("draw");
-        for (name, sweep, color) in [
-            ("lecture: b^2 - 4ac", lecture, RED),
-            ("robust: RTG ch. 7", robust, BLUE),
-        ] {
+        let lecture_colors = [RED, RGBColor(230, 120, 0), MAGENTA];
+        let robust_colors = [BLUE, RGBColor(0, 150, 150), GREEN];
+        for (i, (layout, lecture, robust)) in sweeps.iter().enumerate() {
+            for (method, sweep, color) in [
+                ("lecture", lecture, lecture_colors[i % 3]),
+                ("robust", robust, robust_colors[i % 3]),
+            ] {
+                chart
+                    .draw_series(LineSeries::new(
+                        sweep.iter().map(|p| (p.distance, share(p.wrong))),
+                        color.stroke_width(2),
+                    ))
+                    .expect("draw")
+                    .label(format!("{method}, {layout}"))
+                    .legend(move |(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], color));
+            }
+        }
+        if let Some((_, lecture, _)) = sweeps.first() {
             chart
-                .draw_series(LineSeries::new(
-                    sweep.iter().map(|p| (p.distance, error(p))),
-                    color.stroke_width(2),
+                .draw_series(DashedLineSeries::new(
+                    lecture.iter().map(|p| (p.distance, share(p.unresolved))),
+                    6,
+                    4,
+                    BLACK.stroke_width(1),
                 ))
                 .expect("draw")
-                .label(name)
-                .legend(move |(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], color));
+                .label("unresolvable in f32 (within 8 ulps of D of the silhouette)")
+                .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], BLACK));
         }
         chart
             .configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
             .background_style(WHITE.mix(0.8))
             .border_style(BLACK)
             .draw()

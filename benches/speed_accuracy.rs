@@ -7,10 +7,11 @@
 //!    mean against a converged f64 reference (depth 32, 64 samples per pixel, no cut-off).
 //! 2. How cost grows: time per pixel from 128^2 to 2048^2, and stage 10's time and rays per
 //!    pixel against depth, with and without the cut-off.
-//! 3. The far-sphere sweep of the stability tests: t error against distance, both methods.
+//! 3. The far-sphere sweep of the stability tests: the share of rays wrongly hit or missed
+//!    against distance, both methods, in the three layouts.
 //!
 //! Writes `target/bench/speed_accuracy.csv`, `target/bench/cost.csv`, and the charts
-//! `target/bench/speed_accuracy.png` and `target/bench/sphere_t_error.png` (copied into `docs/`
+//! `target/bench/speed_accuracy.png` and `target/bench/far_sphere.png` (copied into `docs/`
 //! for the README). Labels need a TrueType font: DejaVu Sans (`apt-get install fonts-dejavu-core`).
 
 mod charts;
@@ -152,19 +153,18 @@ fn main() {
         .map(|i| 10f64.powf(0.25 * f64::from(i)))
         .map(|d| d.max(2.0))
         .collect();
-    let sweep = |m| {
-        raystages_lab::probe::far_sphere_sweep(
-            &gpu,
-            common::stage4::STAGE.modules,
-            &distances,
-            2000,
-            m,
-            raystages_lab::probe::Layout::OnAxis,
-        )
-        .unwrap_or_else(|e| panic!("{e}"))
-    };
-    let (lecture, robust) = (sweep(Method::Lecture), sweep(Method::Robust));
-    chart_sphere_error(&lecture, &robust, &out.join("sphere_t_error.png"), &adapter);
+    const RAYS: usize = 4000;
+    let sweeps: Vec<_> = raystages_lab::probe::Layout::ALL
+        .into_iter()
+        .map(|layout| {
+            let sweep = |m| {
+                raystages_lab::probe::far_sphere_sweep(&gpu, common::stage4::STAGE.modules, &distances, RAYS, m, layout)
+                    .unwrap_or_else(|e| panic!("{e}"))
+            };
+            (layout.name(), sweep(Method::Lecture), sweep(Method::Robust))
+        })
+        .collect();
+    chart_sphere_error(&sweeps, RAYS, &out.join("far_sphere.png"), &adapter);
     println!("wrote {} (adapter: {adapter})", out.display());
 }
 

@@ -7,8 +7,8 @@ fn hit_boxes(r: Ray, best: ptr<function, Hit>) {
         if s.t < 0.0 || s.t >= (*best).t {
             continue;
         }
-        let p = r.origin + s.t * r.dir;
-        let uv = box_uv(p, b.mins, b.maxs, s.axis);
-        *best = Hit(s.t, p, slab_normal(s, r.dir), uv, b.material, s.axis, OBJECT_BOX + i32(i), s.inside);
+        let p = slab_point(r, s, b.mins, b.maxs);
+        let uv = box_uv(p.p, b.mins, b.maxs, s.axis);
+        *best = Hit(s.t, p.p, slab_normal(s, r.dir), uv, b.material, s.axis, OBJECT_BOX + i32(i), s.inside, p.err);
     }
 }

@@ -51,6 +51,21 @@ fn slab_t(r: Ray, mins: vec3f, maxs: vec3f) -> SlabHit {
     return SlabHit(t, axis, inside);
 }
 
+// The hit point of a slab test: o + t d, which is all the lecture's method needs. The robust one
+// puts the coordinate along the slab's axis exactly on the face's plane (the near face's from
+// outside, the far one's from inside), so that it has no error, and bounds the other two: t is
+// off by two roundings (a difference and a quotient), the point by two more.
+fn slab_point(r: Ray, s: SlabHit, mins: vec3f, maxs: vec3f) -> Bounded {
+    var p = r.origin + s.t * r.dir;
+    if !ROBUST {
+        return Bounded(p, vec3f(0.0));
+    }
+    var err = gamma(4.0) * (abs(r.origin) + abs(s.t * r.dir));
+    p[s.axis] = select(mins, maxs, (r.dir > vec3f(0.0)) == vec3<bool>(s.inside))[s.axis];
+    err[s.axis] = 0.0;
+    return Bounded(p, err);
+}
+
 // The face's normal in box space, facing the ray: against the direction along the slab's axis.
 fn slab_normal(s: SlabHit, dir: vec3f) -> vec3f {
     var n = vec3f(0.0);

@@ -10,10 +10,16 @@ fn hit_boxes(r: Ray, best: ptr<function, Hit>) {
         if s.t < 0.0 || s.t >= (*best).t {
             continue;
         }
-        let p_local = local.origin + s.t * local.dir;
+        let p_local = slab_point(local, s, b.mins, b.maxs);
         // Normals go back with the inverse transpose of world_from_box, i.e. box_from_world transposed.
         let n = normalize((transpose(b.box_from_world) * vec4f(slab_normal(s, local.dir), 0.0)).xyz);
-        let uv = box_uv(p_local, b.mins, b.maxs, s.axis);
-        *best = Hit(s.t, r.origin + s.t * r.dir, n, uv, b.material, s.axis, OBJECT_BOX + i32(i), s.inside);
+        let uv = box_uv(p_local.p, b.mins, b.maxs, s.axis);
+        // The lecture's point is on the world ray; the robust one is the box-space point moved
+        // back, with its bound.
+        var p = Bounded(r.origin + s.t * r.dir, vec3f(0.0));
+        if ROBUST {
+            p = to_world(b.world_from_box, b.box_from_world, p_local);
+        }
+        *best = Hit(s.t, p.p, n, uv, b.material, s.axis, OBJECT_BOX + i32(i), s.inside, p.err);
     }
 }

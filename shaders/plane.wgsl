@@ -23,6 +23,13 @@ fn hit_planes(r: Ray, best: ptr<function, Hit>) {
         let n = normalize((transpose(pl.plane_from_world) * vec4f(n_local, 0.0)).xyz);
         let extent = max(pl.width, pl.depth);
         let uv = vec2f(q.x + 0.5 * pl.width, q.z + 0.5 * pl.depth) / extent;
-        *best = Hit(t, r.origin + t * r.dir, n, uv, pl.material, 0u, OBJECT_PLANE + i32(i), false);
+        // As for an oriented box: the robust point is the plane-space one, on y = 0 exactly and
+        // with its other coordinates off by four roundings, moved back.
+        var p = Bounded(r.origin + t * r.dir, vec3f(0.0));
+        if ROBUST {
+            let local = Bounded(vec3f(q.x, 0.0, q.z), gamma(4.0) * (abs(o) + abs(t * d)) * vec3f(1.0, 0.0, 1.0));
+            p = to_world(pl.world_from_plane, pl.plane_from_world, local);
+        }
+        *best = Hit(t, p.p, n, uv, pl.material, 0u, OBJECT_PLANE + i32(i), false, p.err);
     }
 }

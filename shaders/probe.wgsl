@@ -17,6 +17,10 @@ struct ProbeHit {
     n: vec4f,
     // The hit point, as the stage computes it.
     p: vec4f,
+    // The bound on p's error (zero for the lecture's method).
+    err: vec4f,
+    // Where the stage starts the next ray on the side the normal faces (its shadow ray's origin).
+    spawn: vec4f,
 }
 
 @group(0) @binding(5) var<storage, read> probe_rays: array<ProbeRay>;
@@ -37,5 +41,9 @@ fn probe_main(@builtin(global_invocation_id) id: vec3u) {
     if PROBE_KIND == 1u && h.object >= 0 && light_visible(h) {
         lit = 1u;
     }
-    probe_hits[i] = ProbeHit(h.t, h.object, lit, 0u, vec4f(h.n, 0.0), vec4f(h.p, 0.0));
+    var spawn = vec3f(0.0);
+    if h.object >= 0 {
+        spawn = offset_origin(h, h.n, 0.01);
+    }
+    probe_hits[i] = ProbeHit(h.t, h.object, lit, 0u, vec4f(h.n, 0.0), vec4f(h.p, 0.0), vec4f(h.err, 0.0), vec4f(spawn, 0.0));
 }

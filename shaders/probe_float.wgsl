@@ -23,9 +23,10 @@ fn probe_main() {
     results[6] = bitcast<u32>(inf - inf);
     results[7] = bitcast<u32>(sqrt(-one));
     results[8] = bitcast<u32>(clamp(nan, zero, one));
-    // What the robust methods rely on: integer steps between neighbouring floats, and a tiny
-    // threshold that compares as a number.
-    results[9] = bitcast<u32>(bitcast<f32>(bitcast<i32>(one) + 1));
+    // What the robust methods rely on: adding |x| 2^-23 to x reaches the next float up, 1e-30
+    // is not flushed to zero, and a tiny threshold compares as a number.
+    results[9] = bitcast<u32>(one + abs(one) * 1.1920929e-7);
+    results[12] = bitcast<u32>(zero + one * 1.0e-30);
     results[10] = u32(abs(zero) < 1.0e-30);
     results[11] = u32(abs(one * 1.0e-20) < 1.0e-30);
 }

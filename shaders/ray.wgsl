@@ -19,6 +19,14 @@ struct Hit {
     object: i32,
     // The ray started inside the object (so it hit the far side).
     inside: bool,
+    // Robust: a bound on the rounding error of each coordinate of p (zero for the lecture's).
+    err: vec3f,
+}
+
+// A point, and a bound on the rounding error of each of its coordinates.
+struct Bounded {
+    p: vec3f,
+    err: vec3f,
 }
 
 // OBJECT_SPHERE, OBJECT_BOX, OBJECT_PLANE, OBJECT_ROOM and T_FAR (further than anything in a
@@ -36,18 +44,45 @@ fn no_hit() -> Hit {
 // or the robust ones beside them, chosen per pipeline (`--method robust`).
 override ROBUST: bool = false;
 
-// Where a secondary or shadow ray starts: just off the surface at p, towards `side` (the unit
-// normal on the side the new ray leaves from). The lecture steps a fixed `distance`, too little
-// far from the origin and too much for fine detail; the robust method (Wachter & Binder,
-// Ray Tracing Gems ch. 6) steps a fixed number of units in the last place of each coordinate,
-// so the offset scales with the point, and a tiny fixed step near zero where ulps vanish.
-fn offset_origin(p: vec3f, side: vec3f, distance: f32) -> vec3f {
+// Where a secondary or shadow ray starts: just off the surface at h.p, towards `side` (the unit
+// normal on the side the new ray leaves from). The lecture steps a fixed `distance`: too little
+// far from the origin, where the hit point's rounding error is larger, and too much for small
+// detail, where the step jumps over what casts the shadow. The robust method (Pharr, Jakob and
+// Humphreys, Physically Based Rendering, 4th ed., section 6.8) steps just past the hit point's
+// own error bound, projected on the normal, and then one float further in each coordinate, so
+// that rounding the sum cannot bring the point back onto the surface.
+fn offset_origin(h: Hit, side: vec3f, distance: f32) -> vec3f {
     if !ROBUST {
-        return p + side * distance;
+        return h.p + side * distance;
     }
-    let ulps = vec3i(256.0 * side);
-    let nudged = bitcast<vec3f>(bitcast<vec3i>(p) + select(ulps, -ulps, p < vec3f(0.0)));
-    return select(nudged, p + side * (1.0 / 65536.0), abs(p) < vec3f(1.0 / 32.0));
+    // A floor far below any scene's scale, but a normal float: the driver flushes subnormals to
+    // zero, and a face on a coordinate plane (y = 0) has no error to step past.
+    let moved = h.p + max(dot(abs(side), h.err), MIN_STEP) * side;
+    // |x| 2^-23 is at least one ulp of x, so the sum moves x by at least one float.
+    return moved + sign(side) * max(abs(moved) * 1.1920929e-7, vec3f(MIN_STEP));
+}
+
+const MIN_STEP: f32 = 1.0e-30;
+
+// An upper bound on the relative error of n roundings in a row: pbrt's gamma(n), with the unit
+// roundoff 2^-24 of f32.
+fn gamma(n: f32) -> f32 {
+    return n * 5.9604645e-8 / (1.0 - n * 5.9604645e-8);
+}
+
+// A point in an object's own space (with its own error bound) moved to the world, and the bound
+// of the result: the propagated error; the transform's own rounding (a product and a sum per
+// term); the rounding the next ray meets when `from_world` moves it back, which a robust offset
+// must step past too; and the two transforms' disagreement, for they are each other's inverse
+// only to within the f32 rounding of their entries.
+fn to_world(world_from: mat4x4f, from_world: mat4x4f, local: Bounded) -> Bounded {
+    let p = (world_from * vec4f(local.p, 1.0)).xyz;
+    let abs_w = mat3x3f(abs(world_from[0].xyz), abs(world_from[1].xyz), abs(world_from[2].xyz));
+    let abs_b = mat3x3f(abs(from_world[0].xyz), abs(from_world[1].xyz), abs(from_world[2].xyz));
+    let own = abs_w * abs(local.p) + abs(world_from[3].xyz);
+    let back = abs_w * (abs_b * abs(p) + abs(from_world[3].xyz));
+    let err = (1.0 + gamma(3.0)) * (abs_w * local.err) + gamma(4.0) * (own + back) + gamma(8.0) * own;
+    return Bounded(p, err);
 }
 
 // Rays of the ray tree (primary and secondary, not shadow rays) traced for this pixel.

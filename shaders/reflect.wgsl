@@ -9,7 +9,7 @@ fn raytrace(r: Ray) -> vec3f {
         return shade(r, h);
     }
     // The secondary ray starts just off the surface, on the side the primary ray came from.
-    let mirror_ray = Ray(offset_origin(h.p, h.n, 0.001), reflect(r.dir, h.n));
+    let mirror_ray = Ray(offset_origin(h, h.n, 0.001), reflect(r.dir, h.n));
     let seen = trace(mirror_ray);
     var color = vec3f(0.0);
     if seen.object >= 0 {

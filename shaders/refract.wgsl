@@ -11,7 +11,7 @@ fn raytrace(r: Ray) -> vec3f {
         return shade(r, h);
     }
     // In: bend towards the normal, and start just inside the surface.
-    let in_ray = Ray(offset_origin(h.p, -h.n, 0.001), bend(r.dir, h.n, m.ior_ratio));
+    let in_ray = Ray(offset_origin(h, -h.n, 0.001), bend(r.dir, h.n, m.ior_ratio));
     let exit = trace(in_ray);
     // The book's second-level miss is white (it cannot happen inside a closed object, but a
     // ray that grazes the surface can slip out).
@@ -19,7 +19,7 @@ fn raytrace(r: Ray) -> vec3f {
         return vec3f(1.0);
     }
     // Out: the exit normal faces inwards, so -n steps outside and the ratio is inverted.
-    let out_ray = Ray(offset_origin(exit.p, -exit.n, 0.001), bend(in_ray.dir, exit.n, 1.0 / m.ior_ratio));
+    let out_ray = Ray(offset_origin(exit, -exit.n, 0.001), bend(in_ray.dir, exit.n, 1.0 / m.ior_ratio));
     let seen = trace(out_ray);
     var color = vec3f(0.0);
     if seen.object >= 0 {

@@ -10,16 +10,16 @@ fn hit_room(r: Ray, best: ptr<function, Hit>) {
     if s.t < 0.0 || !s.inside || s.t >= (*best).t {
         return;
     }
-    let p = r.origin + s.t * r.dir;
+    let p = slab_point(r, s, vec3f(-half), vec3f(half));
     // The inward normal, and the face it names: +x -> 0 (the -x wall), -x -> 1, +y -> 2 (floor),
     // -y -> 3 (ceiling), +z -> 4 (the far wall, in front of the camera), -z -> 5.
     let n = slab_normal(s, r.dir);
     let face = 2u * s.axis + select(0u, 1u, n[s.axis] < 0.0);
-    let q = (p + half) / (2.0 * half);
+    let q = (p.p + half) / (2.0 * half);
     // Face 0 (q.z, q.y), 1 (1 - q.z, q.y), 2 (q.x, q.z), 3 (q.x, 1 - q.z), 4 (1 - q.x, q.y),
     // 5 (q.x, q.y); with selects rather than a switch, which a SIMD driver runs case by case.
     let u = select(q.z, q.x, s.axis != 0u);
     let v = select(q.y, q.z, s.axis == 1u);
     let uv = vec2f(select(u, 1.0 - u, face == 1u || face == 4u), select(v, 1.0 - v, face == 3u));
-    *best = Hit(s.t, p, n, uv, room.material, face, OBJECT_ROOM, true);
+    *best = Hit(s.t, p.p, n, uv, room.material, face, OBJECT_ROOM, true, p.err);
 }

@@ -54,11 +54,17 @@ fn hit_spheres(r: Ray, best: ptr<function, Hit>) {
             continue;
         }
         var p = r.origin + t * r.dir;
-        let n = normalize(p - s.center);
+        var n = normalize(p - s.center);
+        var err = vec3f(0.0);
         if ROBUST {
-            // o + t d carries an error of about t ulps, which outgrows the robust ray offset
-            // far from the origin; the point put back on the sphere does not.
-            p = s.center + s.radius * n;
+            // In the sphere's own frame, so that the point's error is of the radius, not of the
+            // centre's distance from the world origin: put back on the sphere, it is off by a
+            // few roundings of r n (the normalisation and the product), and then by one more of
+            // each coordinate where the centre is added.
+            n = normalize((r.origin - s.center) + t * r.dir);
+            let on_sphere = s.radius * n;
+            p = s.center + on_sphere;
+            err = gamma(6.0) * abs(on_sphere) + gamma(1.0) * abs(p);
         }
         // The lecture's spherical texture coordinates, from the outward normal; atan2 and asin
         // are dear on a CPU driver, so only for a surface that is textured.
@@ -66,7 +72,7 @@ fn hit_spheres(r: Ray, best: ptr<function, Hit>) {
         if scene.materials[s.material].pattern != PATTERN_COLOR {
             uv = vec2f(0.5 + atan2(-n.z, n.x) / (2.0 * PI), 0.5 - asin(-n.y) / PI);
         }
-        *best = Hit(t, p, select(n, -n, inside), uv, s.material, 0u, OBJECT_SPHERE + i32(i), inside);
+        *best = Hit(t, p, select(n, -n, inside), uv, s.material, 0u, OBJECT_SPHERE + i32(i), inside, err);
     }
 }
 

@@ -55,13 +55,13 @@ fn raytrace(primary: Ray) -> vec3f {
                         // Total internal reflection: the refracted share goes to the mirror ray.
                         reflect_weight += w * m.refract;
                     } else if worth_tracing(w * m.refract) {
-                        refracted = Pending(Ray(offset_origin(h.p, -h.n, 0.001), normalize(t)), w * m.refract, e.depth + 1u);
+                        refracted = Pending(Ray(offset_origin(h, -h.n, 0.001), normalize(t)), w * m.refract, e.depth + 1u);
                         has_refracted = true;
                     }
                 }
                 // The mirror ray is traced next and the refracted one waits, if there are both.
                 if worth_tracing(reflect_weight) {
-                    next = Pending(Ray(offset_origin(h.p, h.n, 0.001), reflect(e.ray.dir, h.n)), reflect_weight, e.depth + 1u);
+                    next = Pending(Ray(offset_origin(h, h.n, 0.001), reflect(e.ray.dir, h.n)), reflect_weight, e.depth + 1u);
                     has_next = true;
                     if has_refracted && top < STACK_SIZE {
                         // stack[top] = refracted, written so that every index is a constant

@@ -171,7 +171,8 @@ fn timing(line: &str) -> Option<&str> {
 }
 
 /// A word that looks like an abbreviated commit hash: 7 to 40 hex digits, with both a digit and
-/// a letter, and no `0x` or `0b` in front.
+/// a letter, and no `0x` or `0b` in front; digits ending in `e` are a float's mantissa
+/// (`1.1920929e-7`).
 fn commit(line: &str) -> Option<&str> {
     line.split(|c: char| !c.is_ascii_alphanumeric()).find(|w| {
         (7..=40).contains(&w.len())
@@ -180,6 +181,7 @@ fn commit(line: &str) -> Option<&str> {
             && w.bytes().any(|b| b.is_ascii_lowercase())
             && !w.starts_with("0x")
             && !w.starts_with("0b")
+            && !(w.ends_with('e') && w[..w.len() - 1].bytes().all(|b| b.is_ascii_digit()))
     })
 }
 
@@ -191,6 +193,7 @@ fn measurements_live_in_speed_md_and_the_readme() {
     assert_eq!(timing("params"), None);
     assert!(commit("cargo bench --bench ab -- 86a5acf^ 86a5acf").is_some());
     assert!(commit("0b10000 and 0x7feb352d, 1073741824, defaced").is_none());
+    assert!(commit("5.9604645e-8 and 1.1920929e-7").is_none());
     let mut found = Vec::new();
     for path in sources() {
         let text = std::fs::read_to_string(&path).expect("readable");

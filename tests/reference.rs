@@ -96,12 +96,17 @@ fn one_sphere(center: Vec3, radius: f32) -> Scene {
     s
 }
 
-/// Leaving a hit at `p` in `dir` (`n` faces the side the ray came from), with the robust
-/// origin: a hit back on the same surface this close is a self-hit.
-fn self_hit(scene: &Scene, p: [f64; 3], n: [f64; 3], dir: [f64; 3], same: impl Fn([f64; 3], i32) -> bool) -> bool {
-    let side = if dot(dir, n) < 0.0 { scale(n, -1.0) } else { n };
-    let origin = reference::robust_offset::<f64>(p, side);
-    reference::closest_hit::<f64>(world(), scene, origin, dir, Method::Robust)
+/// Leaving the hit of the ray from `origin` along `dir` in `next`, from the robust origin: a hit
+/// back on the same surface this close is a self-hit.
+fn self_hit(
+    scene: &Scene,
+    origin: [f64; 3],
+    dir: [f64; 3],
+    next: [f64; 3],
+    same: impl Fn([f64; 3], i32) -> bool,
+) -> bool {
+    let start = reference::spawn::<f64>(world(), scene, origin, dir, Method::Robust, next).expect("a hit to leave");
+    reference::closest_hit::<f64>(world(), scene, start, next, Method::Robust)
         .is_some_and(|(t, normal, object)| t < 1e-6 && same(normal, object))
 }
 
@@ -163,11 +168,11 @@ fn sphere_hits_are_exact() {
         assert!(dot(n, dir) <= 0.0, "ray {i}: the normal faces away from the ray");
         let on_sphere = |_: [f64; 3], object: i32| object == 0;
         assert!(
-            !self_hit(&scene, p, n, reflect(dir, n), on_sphere),
+            !self_hit(&scene, origin, dir, reflect(dir, n), on_sphere),
             "ray {i}: the mirror ray hits its own sphere"
         );
         assert!(
-            !self_hit(&scene, p, n, into(&mut rng, n), on_sphere),
+            !self_hit(&scene, origin, dir, into(&mut rng, n), on_sphere),
             "ray {i}: the inward ray hits its own sphere"
         );
         // Well conditioned: not far, not inside, not within a tenth of a radius of grazing.
@@ -253,11 +258,11 @@ fn box_hits_are_exact() {
         // A plane face can only be met again by a ray that turns back: any hit on it is a self-hit.
         let same_face = |normal: [f64; 3], object: i32| object == 4 && dot(normal, n).abs() > 0.999;
         assert!(
-            !self_hit(&scene, p, n, reflect(dir, n), same_face),
+            !self_hit(&scene, origin, dir, reflect(dir, n), same_face),
             "ray {i}: the mirror ray hits its own face"
         );
         assert!(
-            !self_hit(&scene, p, n, into(&mut rng, n), same_face),
+            !self_hit(&scene, origin, dir, into(&mut rng, n), same_face),
             "ray {i}: the inward ray hits its own face"
         );
         let lecture = reference::closest_hit::<f64>(world(), &scene, origin, dir, Method::Lecture);
@@ -267,12 +272,9 @@ fn box_hits_are_exact() {
 }
 
 /// The robust f32 offset keeps f32 rays off their own surface too (no hit back within 1e-3,
-/// far below any real second hit of these rays), for origins up to 1000 radii away.
-///
-/// That needs the hit point put back on the sphere, `c + r n`, as the robust sphere.wgsl does:
-/// `o + t d` carries an error of about t x 6e-8, which outgrows the offset's 256 ulps of |p|,
-/// and from 50 to 1000 radii away about 9% of these rays then hit their own sphere again (more
-/// than with the lecture's fixed 0.001).
+/// far below any real second hit of these rays), for origins up to 1000 radii away: the hit
+/// point is put back on the sphere in the sphere's frame, and the next ray starts past its
+/// error bound.
 #[test]
 fn robust_f32_origins_leave_the_surface() {
     let mut rng = SplitMix(raystages::rng::SplitMix64(0x5eed_0003));
@@ -284,15 +286,12 @@ fn robust_f32_origins_leave_the_surface() {
         let (c, r) = (f64s(center), f64::from(radius));
         let origin = add(c, scale(rng.unit(), r * 10f64.powf(rng.range(0.05, 3.0))));
         let dir = normalize(sub(add(c, scale(rng.unit(), r * 0.95)), origin));
-        // The f32 path's own hit point, as the robust shader computes it: back on the sphere.
         let Some((_, n, _)) = reference::closest_hit::<f32>(world(), &scene, origin, dir, Method::Robust) else {
             continue;
         };
         hits += 1;
-        let p32 = [0, 1, 2].map(|a| (center[a] + radius * n[a] as f32) as f64);
         for (what, d) in [("mirror", reflect(dir, n)), ("inward", into(&mut rng, n))] {
-            let side = if dot(d, n) < 0.0 { scale(n, -1.0) } else { n };
-            let o = reference::robust_offset::<f32>(p32, side);
+            let o = reference::spawn::<f32>(world(), &scene, origin, dir, Method::Robust, d).expect("the same hit");
             let again = reference::closest_hit::<f32>(world(), &scene, o, d, Method::Robust);
             assert!(
                 again.is_none_or(|(t, _, _)| t >= 1e-3),

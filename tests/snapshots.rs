@@ -8,7 +8,28 @@
 mod common;
 
 use common::{RAY_STAGES, gpu, pink_pixels};
-use raystages::{Gpu, RenderOptions, Stage, Tracer};
+use raystages::{Gpu, Method, RenderOptions, Stage, Tracer};
+
+/// The renders locked with `--method robust` too, as (stage, scene): the shadows, and the ray
+/// tree, whose origins come from the robust offsets. Named `stage4-robust` and so on.
+const ROBUST: [(&str, &str); 2] = [("stage4", "lecture"), ("stage10", "combined")];
+
+/// The stages and scenes of [`ROBUST`], with their snapshot names.
+fn robust_renders() -> impl Iterator<Item = (&'static Stage, &'static str, String)> {
+    ROBUST.iter().map(|&(stage, scene)| {
+        let stage = RAY_STAGES
+            .iter()
+            .copied()
+            .find(|s| s.name == stage)
+            .expect("a stage of the list");
+        let choice = stage.scene(scene).expect("a scene of the stage");
+        (
+            stage,
+            choice.name,
+            format!("{}-robust", snapshot_name(stage, choice.name)),
+        )
+    })
+}
 
 /// How far a render may be from its snapshot off the reference adapter: the FLIP mean, the
 /// pixels with a channel more than 10% off ([`pixels_off`]) and the largest channel difference.
@@ -26,12 +47,12 @@ struct Tolerance {
 /// colour, since a last-bit difference in the floor's texture coordinate crosses the edge.
 fn opengl_tolerance(name: &str) -> Tolerance {
     let (flip, pixels, channel) = match name {
-        "stage2" | "stage3" | "stage4" | "stage5" => (0.0, 0, 0),
+        "stage2" | "stage3" | "stage4" | "stage5" | "stage4-robust" => (0.0, 0, 0),
         "stage6" | "stage10-mirrors" | "stage10-cubes" => (0.0001, 0, 2),
         "stage7" => (0.0011, 90, 255),
         "stage8" => (0.0011, 80, 255),
         "stage9" => (0.0010, 70, 255),
-        "stage10" => (0.0007, 50, 255),
+        "stage10" | "stage10-robust" => (0.0007, 50, 255),
         "stage10-spheres" => (0.0007, 62, 255),
         _ => panic!("no OpenGL tolerance measured for {name}"),
     };
@@ -50,15 +71,16 @@ fn is_llvmpipe_gl(gpu: &Gpu) -> bool {
     gpu.info().backend == wgpu::Backend::Gl && gpu.info().name.contains("llvmpipe")
 }
 
-fn check(stage: &Stage, scene: &str, name: &str) {
-    check_on(gpu(), stage, scene, name);
+fn check(stage: &Stage, scene: &str, name: &str, method: Method) {
+    check_on(gpu(), stage, scene, name, method);
 }
 
-fn check_on(gpu: &Gpu, stage: &Stage, scene: &str, name: &str) {
+fn check_on(gpu: &Gpu, stage: &Stage, scene: &str, name: &str, method: Method) {
     let choice = stage.scene(scene).expect("the stage has the scene");
     let (built, layers) = choice.load(None).unwrap_or_else(|e| panic!("{e}"));
     let options = RenderOptions {
         max_depth: choice.depth,
+        method,
         ..RenderOptions::default()
     };
     let rendered = Tracer::new(gpu, stage.modules, built, &layers)
@@ -75,7 +97,7 @@ fn check_on(gpu: &Gpu, stage: &Stage, scene: &str, name: &str) {
             snapshot_path => "../snapshots",
             prepend_module_to_snapshot => false,
             omit_expression => true,
-            description => format!("{} ({}), scene {scene}, 512x512 on {}", stage.name, stage.title, gpu.describe()),
+            description => format!("{} ({}), scene {scene}, method {}, 512x512 on {}", stage.name, stage.title, method.name(), gpu.describe()),
         }, {
             insta::assert_binary_snapshot!(&format!("{name}.png"), png);
         });
@@ -127,16 +149,21 @@ fn snapshot_name(stage: &Stage, scene: &str) -> String {
     stage.default_output(scene).trim_end_matches(".png").to_string()
 }
 
-/// Every scene of every stage in the list, and nothing else, has a locked image.
+/// Every scene of every stage in the list, and the robust renders of [`ROBUST`], and nothing
+/// else, has a locked image.
 #[test]
 fn every_scene_matches_its_snapshot() {
     let mut expected = vec!["stage1.snap".to_string()];
     for stage in RAY_STAGES {
         for choice in stage.scenes {
             let name = snapshot_name(stage, choice.name);
-            check(stage, choice.name, &name);
+            check(stage, choice.name, &name, Method::Lecture);
             expected.extend([format!("{name}.snap"), format!("{name}.snap.png")]);
         }
+    }
+    for (stage, scene, name) in robust_renders() {
+        check(stage, scene, &name, Method::Robust);
+        expected.extend([format!("{name}.snap"), format!("{name}.snap.png")]);
     }
     let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("snapshots");
     let mut committed: Vec<String> = std::fs::read_dir(&folder)
@@ -167,7 +194,16 @@ fn every_scene_on_opengl_is_within_its_tolerance() {
     };
     for stage in RAY_STAGES {
         for choice in stage.scenes {
-            check_on(&gl, stage, choice.name, &snapshot_name(stage, choice.name));
+            check_on(
+                &gl,
+                stage,
+                choice.name,
+                &snapshot_name(stage, choice.name),
+                Method::Lecture,
+            );
         }
+    }
+    for (stage, scene, name) in robust_renders() {
+        check_on(&gl, stage, scene, &name, Method::Robust);
     }
 }

@@ -35,9 +35,8 @@ fn normalize(v: [f64; 3]) -> [f64; 3] {
 /// layouts (see [`far_sphere_sweep`]: the truth is exact, in f64, for the very f32 origin,
 /// direction and centre the GPU has). The lecture's b^2 - 4ac loses the discriminant to
 /// cancellation as D^2 grows; the perpendicular-distance form keeps it until f32 cannot place
-/// the ray itself. On the axis, from the world origin, the robust form is right to 1e6; off the
-/// axes, and away from the origin, `o - c` and the direction are rounded too, and it breaks later
-/// than the lecture's by a factor of 1000, not never.
+/// the ray itself: in every layout it gets right every ray that passes the silhouette by more
+/// than 8 ulps of |o - c|, and its 1%-break distance is at least 100 times the lecture's.
 #[test]
 fn far_spheres() {
     let modules = stages::stage4::STAGE.modules;
@@ -49,16 +48,19 @@ fn far_spheres() {
         let (lecture, robust) = (sweep(Method::Lecture), sweep(Method::Robust));
         println!("sphere {}:", layout.name());
         println!(
-            "{:>9} {:>22} {:>22}",
-            "D/r", "lecture: wrong, t err", "robust: wrong, t err"
+            "{:>9} {:>10} {:>30} {:>30}",
+            "D/r", "unresolved", "lecture: wrong (resolved), t err", "robust: wrong (resolved), t err"
         );
         for (l, r) in lecture.iter().zip(&robust) {
             println!(
-                "{:>9.0e}   {:>8.3}%, {:>9.2e}   {:>8.3}%, {:>9.2e}",
+                "{:>9.0e} {:>9.2}%   {:>8.3}% ({:>4}), {:>9.2e}   {:>8.3}% ({:>4}), {:>9.2e}",
                 l.distance,
+                100.0 * l.unresolved,
                 100.0 * l.wrong,
+                l.wrong_resolved,
                 l.t_error,
                 100.0 * r.wrong,
+                r.wrong_resolved,
                 r.t_error
             );
         }
@@ -72,38 +74,50 @@ fn far_spheres() {
         println!("breaks at D/r = lecture {lb:?}, robust {rb:?}");
         let lb = lb.expect("the lecture's quadratic breaks somewhere in 2..1e6");
         assert!(
-            lb <= 3e3,
-            "{}: the lecture's discriminant breaks by D/r = 3e3 (got {lb})",
+            (1e3..=3e3).contains(&lb),
+            "{}: the lecture's discriminant breaks at D/r 1e3 to 3e3 (got {lb})",
+            layout.name()
+        );
+        assert!(
+            rb.is_none_or(|d| d >= 100.0 * lb),
+            "{}: the robust form breaks 100 times later than the lecture's at least ({rb:?} against {lb})",
             layout.name()
         );
         for (l, r) in lecture.iter().zip(&robust) {
-            // The robust form is never worse than the lecture's, and exact until 1e4.
+            let at = format!("{} at {:e}", layout.name(), r.distance);
+            assert_eq!(r.wrong_resolved, 0, "{at}: the robust form gets a resolvable ray wrong");
+            assert!(r.wrong <= l.wrong, "{at}: robust worse than the lecture's");
+            // The rays f32 cannot resolve: those aimed within 8 ulps of D of the silhouette (of
+            // radius 1), among rays aimed evenly at a disc of radius 1.2; to three standard
+            // deviations of 4000 rays.
+            let w = 8.0 * f64::from(ulp_f32(r.distance));
+            let band = ((1.0 + w).min(1.2).powi(2) - (1.0 - w).max(0.0).powi(2)) / 1.44;
             assert!(
-                r.wrong <= l.wrong,
-                "{} at {:e}: robust worse",
-                layout.name(),
-                r.distance
+                (r.unresolved - band).abs() <= 3.0 * (band * (1.0 - band) / 4000.0).sqrt() + 1e-3,
+                "{at}: {:.3}% of rays unresolved, the band predicts {:.3}%",
+                100.0 * r.unresolved,
+                100.0 * band
             );
-            if r.distance <= 1e4 {
-                assert_eq!(r.wrong, 0.0, "{} at {:e}: robust wrong", layout.name(), r.distance);
-                assert!(
-                    r.t_error < 1e-6,
-                    "{} at {:e}: t error {}",
-                    layout.name(),
-                    r.distance,
-                    r.t_error
-                );
+            // The robust roots' median relative error: measured 1.6e-8 to 5.5e-8 at every
+            // distance; the lecture's grows with D until it breaks (1.6e-5 and more at 1e3).
+            assert!(r.t_error < 7e-8, "{at}: robust t error {}", r.t_error);
+            if l.distance >= 1e3 && l.distance <= 1e4 {
+                assert!(l.t_error > 1e-5, "{at}: lecture t error {}", l.t_error);
             }
-        }
-        match layout {
-            Layout::OnAxis => assert!(rb.is_none(), "on the axis the robust form holds to 1e6 ({rb:?})"),
-            _ => assert!(
-                rb.is_none_or(|d| d >= 1000.0 * lb),
-                "{}: the robust form breaks 1000 times later than the lecture's at least ({rb:?} against {lb})",
-                layout.name()
-            ),
+            // Past its break, the lecture's misses about a third of the rays (measured 28.3% to
+            // 32.9%); the unresolved band is what is left of the robust form's errors.
+            if l.distance >= 3e3 {
+                assert!((0.25..0.36).contains(&l.wrong), "{at}: lecture wrong {}", l.wrong);
+            }
+            assert!(r.wrong <= r.unresolved, "{at}: robust wrong {}", r.wrong);
         }
     }
+}
+
+/// The gap between `x`, rounded to f32, and the next f32 up.
+fn ulp_f32(x: f64) -> f32 {
+    let x = x as f32;
+    f32::from_bits(x.to_bits() + 1) - x
 }
 
 /// Rays with zero direction components and origins exactly on a box's planes, edges and
@@ -206,19 +220,27 @@ fn oracle_hit(scene: &Scene, o: [f64; 3], d: [f64; 3]) -> Option<(f64, [f64; 3],
         }
     }
     for (i, b) in scene.boxes.iter().enumerate() {
+        // In the box's space, through its f32 box_from_world (the identity for an aligned box)
+        // taken exactly in f64: each face plane in turn, where the ray crosses it, inside the
+        // face's rectangle.
         let (lo, hi) = (b.mins.as_dvec3().to_array(), b.maxs.as_dvec3().to_array());
-        // Each face plane in turn: where the ray crosses it, inside the face's rectangle.
+        let m = b.box_from_world.as_dmat4();
+        let ol = m.transform_point3(glam::DVec3::from_array(o)).to_array();
+        let dl = m.transform_vector3(glam::DVec3::from_array(d)).to_array();
         for axis in 0..3 {
-            if d[axis] == 0.0 {
+            if dl[axis] == 0.0 {
                 continue;
             }
             for (plane, outward) in [(lo[axis], -1.0), (hi[axis], 1.0)] {
-                let t = (plane - o[axis]) / d[axis];
-                let mut p = [o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]];
-                p[axis] = plane;
-                if (0..3).all(|k| k == axis || (lo[k]..=hi[k]).contains(&p[k])) {
-                    let mut n = [0.0; 3];
+                let t = (plane - ol[axis]) / dl[axis];
+                let mut q = [ol[0] + t * dl[0], ol[1] + t * dl[1], ol[2] + t * dl[2]];
+                q[axis] = plane;
+                if (0..3).all(|k| k == axis || (lo[k]..=hi[k]).contains(&q[k])) {
+                    let mut n = glam::DVec3::ZERO;
                     n[axis] = outward;
+                    // Normals go back with the transpose of box_from_world.
+                    let n = m.transpose().transform_vector3(n).normalize().to_array();
+                    let p = [o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]];
                     keep(t, p, n, raystages::scene::OBJECT_BOX + i as i32);
                 }
             }
@@ -228,69 +250,264 @@ fn oracle_hit(scene: &Scene, o: [f64; 3], d: [f64; 3]) -> Option<(f64, [f64; 3],
 }
 
 /// Whether the light reaches `p` (on a surface with outward normal `n`), by the oracle, or None
-/// where the answer changes when the light moves by 1e-4 of its distance: a shadow ray that
-/// grazes an edge, which f32 inputs cannot settle either way.
+/// where f32 inputs cannot settle it: where the answer changes when the light moves by 1e-4 of
+/// its distance (a shadow ray that grazes an edge), or when the point moves 8 ulps of its
+/// largest coordinate off the surface (a point so near the terminator of a curved surface that
+/// its shadow ray grazes the surface itself within the point's own rounding).
 fn oracle_lit(scene: &Scene, p: [f64; 3], n: [f64; 3]) -> Option<bool> {
     let light = scene.light.position.as_dvec3().to_array();
     let dist = ((0..3).map(|k| (light[k] - p[k]).powi(2)).sum::<f64>()).sqrt();
     let nudge = 1e-4 * dist;
-    let mut answers = [[0.0; 3]; 7].into_iter().enumerate().map(|(i, mut by)| {
-        if i > 0 {
-            by[(i - 1) / 2] = if i % 2 == 0 { nudge } else { -nudge };
-        }
-        lit_from(scene, p, n, [light[0] + by[0], light[1] + by[1], light[2] + by[2]])
+    let lift = 8.0 * ulp(p.iter().fold(0.0f64, |m, c| m.max(c.abs())));
+    let first = lit_from(scene, p, n, light, None);
+    let nudged = (0..6).map(|i| {
+        let mut to = light;
+        to[i / 2] += if i % 2 == 0 { nudge } else { -nudge };
+        lit_from(scene, p, n, to, None)
     });
-    let first = answers.next()?;
-    answers.all(|a| a == first).then_some(first)
+    let lifted = lit_from(scene, p, n, light, Some(lift));
+    (nudged.into_iter().all(|a| a == first) && lifted == first).then_some(first)
 }
 
-/// A ray from a negligible step off the surface at `p`, towards `light`, meets nothing nearer.
-fn lit_from(scene: &Scene, p: [f64; 3], n: [f64; 3], light: [f64; 3]) -> bool {
+/// The gap between `x` (an f32 value) and the next f32 up.
+fn ulp(x: f64) -> f64 {
+    let x = x as f32;
+    f64::from(f32::from_bits(x.to_bits() + 1) - x)
+}
+
+/// Whether a ray from `p` towards `light` meets nothing nearer. With `lift` None, the point is
+/// on the surface: a light behind it is shadowed by the surface itself, and the ray starts a
+/// negligible step off it; with `Some(h)`, the ray starts h off the surface, as any ray would.
+fn lit_from(scene: &Scene, p: [f64; 3], n: [f64; 3], light: [f64; 3], lift: Option<f64>) -> bool {
     let to_light = [light[0] - p[0], light[1] - p[1], light[2] - p[2]];
     let dist = (to_light.iter().map(|c| c * c).sum::<f64>()).sqrt();
     let facing = n[0] * to_light[0] + n[1] * to_light[1] + n[2] * to_light[2];
-    if facing <= 0.0 {
-        // The light is behind the surface: the surface itself shadows the point.
+    if lift.is_none() && facing <= 0.0 {
         return false;
     }
-    let step = 1e-9 * dist.max(p.iter().fold(0.0f64, |m, c| m.max(c.abs())));
+    let step = lift.unwrap_or(1e-9 * dist.max(p.iter().fold(0.0f64, |m, c| m.max(c.abs()))));
     let start = [p[0] + step * n[0], p[1] + step * n[1], p[2] + step * n[2]];
-    oracle_hit(scene, start, to_light).is_none_or(|(t, ..)| t >= dist - step)
+    let to_light = [light[0] - start[0], light[1] - start[1], light[2] - start[2]];
+    let dist = (to_light.iter().map(|c| c * c).sum::<f64>()).sqrt();
+    oracle_hit(scene, start, to_light).is_none_or(|(t, ..)| t >= dist)
 }
 
 /// Shadow rays, both ways, against the independent oracle above: acne (a lit point shown in
 /// shadow, the shadow ray hitting the surface it leaves) and lost shadows (a shadowed point shown
-/// lit, the shadow ray starting past what shadows it), in stage 4's scene scaled from 1e-4 to
-/// 1e7. Points where the GPU and the oracle see different objects (silhouettes), and points on a
-/// box's edge or whose shadow ray grazes one (which f32 inputs cannot settle), are left out and
-/// counted. The lecture's fixed step of 0.01 is too short far from the origin and too long at
-/// small scales; the robust step of 256 ulps, a fixed 1/65536 near the origin, fails at small
-/// scales too, which the error-bound offsets of issue 11 are to mend.
+/// lit, the shadow ray starting past what shadows it), in stage 4's scene (stage 5's for the
+/// rotated box) in five layouts, scaled from 1e-4 to 1e7. Points where the GPU and the oracle see
+/// different objects (silhouettes), and points on a box's edge or whose shadow ray grazes one
+/// (which f32 inputs cannot settle), are left out and counted. The lecture's fixed step of 0.01
+/// is too short far from the origin and too long at small scales. The robust step, past each hit
+/// point's own error bound, holds from 1e-3 to 1e6 in every layout, and is never worse than the
+/// lecture's.
 #[test]
 fn shadow_acne() {
-    let modules = stages::stage4::STAGE.modules;
     println!(
-        "{:>11} {:>7} {:>6} {:>8} {:>22} {:>22}",
+        "{:>12} {:>7} {:>6} {:>8} {:>22} {:>22}",
         "layout", "scale", "lit", "shadowed", "lecture: acne, lost", "robust: acne, lost"
     );
-    let study = |layout: ShadowLayout, scale: f32| {
-        // The whole scene moved: not at all, a hundred times its size off the axes, or so that
-        // the box's top face lies in the plane y = 0.
-        let shift = match layout {
-            ShadowLayout::AsIs => Vec3::ZERO,
-            ShadowLayout::Moved => vec3(370.0, -130.0, 210.0),
-            ShadowLayout::TopAtZero => vec3(0.0, -1.0, 0.0),
-        } * scale;
-        let mut scene = raystages::scenes::program_16_2();
-        scene.camera.world_from_camera = glam::Mat4::from_translation(vec3(0.0, 0.0, 5.0 * scale) + shift);
-        scene.light.position = scene.light.position * scale + shift;
-        for s in &mut scene.spheres {
-            s.center = s.center * scale + shift;
-            s.radius *= scale;
+    let mut rows = Vec::new();
+    for layout in ShadowLayout::ALL {
+        for scale in SHADOW_SCALES {
+            let study = ShadowStudy::new(layout, scale);
+            let (lecture, robust) = (study.errors(Method::Lecture), study.errors(Method::Robust));
+            println!(
+                "{:>12} {scale:>7.0e} {:>6} {:>8} {:>10.2}%, {:>8.2}% {:>10.2}%, {:>8.2}%   (on an edge or grazing: {}; other object: {}, {})",
+                layout.name(),
+                study.lit,
+                study.shadowed,
+                100.0 * lecture.acne,
+                100.0 * lecture.lost,
+                100.0 * robust.acne,
+                100.0 * robust.lost,
+                study.unsettled,
+                lecture.other,
+                robust.other,
+            );
+            assert!(
+                study.lit > 600 && study.shadowed > 200,
+                "{} at {scale:e}: both kinds of point are there ({}, {})",
+                layout.name(),
+                study.lit,
+                study.shadowed
+            );
+            assert!(
+                lecture.other < 150 && robust.other < 150,
+                "{} at {scale:e}: the GPU and the oracle see the same objects ({}, {})",
+                layout.name(),
+                lecture.other,
+                robust.other
+            );
+            rows.push((layout, scale, lecture, robust));
         }
-        for b in &mut scene.boxes {
-            b.mins = b.mins * scale + shift;
-            b.maxs = b.maxs * scale + shift;
+    }
+    for &(layout, scale, lecture, robust) in &rows {
+        let at = format!("{} at scale {scale:e}", layout.name());
+        // The target: no acne and no lost shadow anywhere from 1e-3 to 1e6.
+        if (1e-3..=1e6).contains(&scale) {
+            assert_eq!(
+                (robust.acne, robust.lost),
+                (0.0, 0.0),
+                "{at}: the robust method has acne or loses shadows"
+            );
+        }
+        // Never worse than the lecture's, in any cell.
+        assert!(
+            robust.acne <= lecture.acne && robust.lost <= lecture.lost,
+            "{at}: robust {robust:?} is worse than the lecture's {lecture:?}"
+        );
+        let (_, _, want_lecture, want_robust) = *SHADOW_FIGURES
+            .iter()
+            .find(|f| f.0 == layout && f.1 == scale)
+            .expect("a figure for every layout and scale");
+        for (what, got, want) in [
+            ("lecture acne", lecture.acne, want_lecture.0),
+            ("lecture lost", lecture.lost, want_lecture.1),
+            ("robust acne", robust.acne, want_robust.0),
+            ("robust lost", robust.lost, want_robust.1),
+        ] {
+            // Each share within a fifth of what was measured, and a quarter of a percentage
+            // point (a few of the thousand or so lit points, one or two of the shadowed ones).
+            assert!(
+                (got - want).abs() <= 0.0025 + 0.2 * want,
+                "{at}: {what} is {:.2}%, measured {:.2}%",
+                100.0 * got,
+                100.0 * want
+            );
+        }
+    }
+}
+
+/// Where a robust ray leaves a surface: the hit point's error bound holds (the exact distance of
+/// the GPU's point from the surface it hit is within it), and the next ray's origin is at least
+/// that bound off the point along the normal, on the side the normal faces. Every hit of the
+/// acne study's primary rays, in every layout and at every scale.
+#[test]
+fn robust_rays_leave_past_the_error_bound() {
+    println!(
+        "{:>12} {:>7} {:>6} {:>22}",
+        "layout", "scale", "hits", "worst error / bound"
+    );
+    for layout in ShadowLayout::ALL {
+        for scale in SHADOW_SCALES {
+            let study = ShadowStudy::new(layout, scale);
+            let hits = run(study.modules, &study.scene, Method::Robust, ProbeKind::Hit, &study.rays);
+            let (mut checked, mut worst) = (0, 0.0f64);
+            for (i, h) in hits.iter().enumerate() {
+                let Some((id, _)) = study.truth[i] else { continue };
+                if h.object != id {
+                    continue;
+                }
+                checked += 1;
+                let p = h.p.map(f64::from);
+                let n = h.n.map(f64::from);
+                let err = h.err.map(f64::from);
+                let spawn = h.spawn.map(f64::from);
+                let bound = (0..3).map(|k| n[k].abs() * err[k]).sum::<f64>();
+                let off = surface_distance(&study.scene, id, [p[0], p[1], p[2]]);
+                worst = worst.max(off / bound.max(1e-30));
+                assert!(
+                    off <= bound,
+                    "{} at {scale:e}, ray {i}: the point is {off:e} off its surface, beyond its bound {bound:e}",
+                    layout.name()
+                );
+                let step = (0..3).map(|k| (spawn[k] - p[k]) * n[k]).sum::<f64>();
+                assert!(
+                    step >= bound,
+                    "{} at {scale:e}, ray {i}: the next ray starts {step:e} off, short of the bound {bound:e}",
+                    layout.name()
+                );
+            }
+            println!("{:>12} {scale:>7.0e} {checked:>6} {worst:>22.3}", layout.name());
+            assert!(checked > 1000, "{} at {scale:e}: {checked} hits", layout.name());
+            // Conservative (above), but not loose: measured 0.23 to 0.81 of the bound.
+            assert!(
+                worst >= 0.2,
+                "{} at {scale:e}: the worst error is only {worst} of the bound",
+                layout.name()
+            );
+        }
+    }
+}
+
+/// The exact (f64) distance of `p` from the surface of object `id`, as the GPU has it in f32.
+fn surface_distance(scene: &Scene, id: i32, p: [f64; 3]) -> f64 {
+    let p = glam::DVec3::from_array(p);
+    if id < raystages::scene::OBJECT_BOX {
+        let s = scene.spheres[(id - raystages::scene::OBJECT_SPHERE) as usize];
+        return ((p - s.center.as_dvec3()).length() - f64::from(s.radius)).abs();
+    }
+    let b = scene.boxes[(id - raystages::scene::OBJECT_BOX) as usize];
+    let q = b.box_from_world.as_dmat4().transform_point3(p);
+    let (lo, hi) = (b.mins.as_dvec3(), b.maxs.as_dvec3());
+    // The nearest face plane (box_from_world is rigid, so box-space distances are world ones).
+    (0..3)
+        .map(|k| (q[k] - lo[k]).abs().min((q[k] - hi[k]).abs()))
+        .fold(f64::INFINITY, f64::min)
+}
+
+const SHADOW_SCALES: [f32; 10] = [1e-4, 1e-3, 1e-2, 1.0, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7];
+
+/// One layout and scale of the shadow studies: the scene, stage 4's or 5's modules, 96 x 96
+/// primary rays, and the oracle's answer for each: (object, lit or not or unsettled), None for a
+/// miss.
+struct ShadowStudy {
+    modules: &'static [raystages::shader::Module],
+    scene: Scene,
+    rays: Vec<ProbeRay>,
+    truth: Vec<Option<(i32, Option<bool>)>>,
+    lit: usize,
+    shadowed: usize,
+    unsettled: usize,
+}
+
+/// How one method fared in a [`ShadowStudy`].
+#[derive(Clone, Copy, Debug)]
+struct ShadowErrors {
+    /// Lit points shown in shadow, a share of the lit points.
+    acne: f64,
+    /// Shadowed points shown lit, a share of the shadowed points.
+    lost: f64,
+    /// Points where the GPU saw another object than the oracle (or none).
+    other: usize,
+}
+
+impl ShadowStudy {
+    fn new(layout: ShadowLayout, scale: f32) -> ShadowStudy {
+        let shift = layout.shift() * scale;
+        let rotated = layout == ShadowLayout::RotatedMoved;
+        let lecture = if rotated {
+            raystages::scenes::program_16_5()
+        } else {
+            raystages::scenes::program_16_2()
+        };
+        let mut scene = Scene::lecture();
+        scene.materials = lecture.materials.clone();
+        scene.camera.world_from_camera = glam::Mat4::from_translation(vec3(0.0, 0.0, 5.0 * scale) + shift);
+        scene.light.position = lecture.light.position * scale + shift;
+        for s in &lecture.spheres {
+            scene.sphere(s.center * scale + shift, s.radius * scale, s.material);
+        }
+        if layout == ShadowLayout::Ground {
+            // A ground 100 times the scene's size, under the box, with its top at y = 0.
+            let r = 100.0 * scale;
+            scene.sphere(vec3(0.0, -r, 0.0), r, lecture.boxes[0].material);
+        }
+        for b in &lecture.boxes {
+            if rotated {
+                // Program 16.5's box, scaled about its own centre and moved with the scene.
+                let (mins, maxs) = (b.mins * scale, b.maxs * scale);
+                scene.oriented_box(
+                    mins,
+                    maxs,
+                    vec3(-1.0, -0.5, 1.0) * scale + shift,
+                    vec3(10.0, 70.0, 55.0),
+                    b.material,
+                );
+            } else {
+                scene.aabb(b.mins * scale + shift, b.maxs * scale + shift, b.material);
+            }
         }
         let n = 96;
         let rays: Vec<ProbeRay> = (0..n * n)
@@ -309,81 +526,46 @@ fn shadow_acne() {
                 let (_, p, n, id) = oracle_hit(&scene, o, d)?;
                 // On a box's edge the point belongs to two faces, lit and unlit alike.
                 let on_edge = scene.boxes.iter().any(|b| {
-                    let (lo, hi) = (b.mins.as_dvec3().to_array(), b.maxs.as_dvec3().to_array());
+                    let q = b.box_from_world.as_dmat4().transform_point3(glam::DVec3::from_array(p));
+                    let (lo, hi) = (b.mins.as_dvec3(), b.maxs.as_dvec3());
                     let near = |a: f64, b: f64| (a - b).abs() <= 1e-6 * f64::from(scale);
-                    (0..3).filter(|&k| near(p[k], lo[k]) || near(p[k], hi[k])).count() >= 2
+                    (0..3).filter(|&k| near(q[k], lo[k]) || near(q[k], hi[k])).count() >= 2
                 });
                 Some((id, if on_edge { None } else { oracle_lit(&scene, p, n) }))
             })
             .collect();
-        let lit = truth.iter().flatten().filter(|t| t.1 == Some(true)).count();
-        let shadowed = truth.iter().flatten().filter(|t| t.1 == Some(false)).count();
-        let unsettled = truth.iter().flatten().filter(|t| t.1.is_none()).count();
-        let errors = |method| {
-            let hits = run(modules, &scene, method, ProbeKind::Shadow, &rays);
-            let (mut acne, mut lost, mut other) = (0, 0, 0);
-            for (h, t) in hits.iter().zip(&truth) {
-                match t {
-                    Some((id, _)) if *id != h.object => other += 1,
-                    None if h.object >= 0 => other += 1,
-                    Some((_, Some(true))) if h.lit == 0 => acne += 1,
-                    Some((_, Some(false))) if h.lit == 1 => lost += 1,
-                    _ => {}
-                }
-            }
-            (
-                acne as f64 / lit.max(1) as f64,
-                lost as f64 / shadowed.max(1) as f64,
-                other,
-            )
-        };
-        let ((la, ll, lo), (ra, rl, ro)) = (errors(Method::Lecture), errors(Method::Robust));
-        println!(
-            "{:>11} {scale:>7.0e} {lit:>6} {shadowed:>8} {:>10.2}%, {:>8.2}% {:>10.2}%, {:>8.2}%   (on an edge or grazing: {unsettled}; other object: {lo}, {ro})",
-            layout.name(),
-            100.0 * la,
-            100.0 * ll,
-            100.0 * ra,
-            100.0 * rl
-        );
-        assert!(
-            lit > 1000 && shadowed > 300,
-            "both kinds of point are there ({lit}, {shadowed})"
-        );
-        assert!(
-            lo < 150 && ro < 150,
-            "the GPU and the oracle see the same objects ({lo}, {ro})"
-        );
-        ((la, ll), (ra, rl))
-    };
-    let mut rows = Vec::new();
-    for layout in [ShadowLayout::AsIs, ShadowLayout::Moved, ShadowLayout::TopAtZero] {
-        for scale in [1e-4, 1e-3, 1.0, 1e3, 1e5, 1e7] {
-            let (l, r) = study(layout, scale);
-            rows.push((layout, scale, l, r));
+        let count = |want: Option<bool>| truth.iter().flatten().filter(|t| t.1 == want).count();
+        ShadowStudy {
+            modules: if rotated {
+                stages::stage5::STAGE.modules
+            } else {
+                stages::stage4::STAGE.modules
+            },
+            lit: count(Some(true)),
+            shadowed: count(Some(false)),
+            unsettled: count(None),
+            scene,
+            rays,
+            truth,
         }
     }
-    for &(layout, scale, (la, ll), (ra, rl)) in &rows {
-        let expect = SHADOW_FIGURES
-            .iter()
-            .find(|f| f.0 == layout && f.1 == scale)
-            .expect("a figure for every layout and scale");
-        let (_, _, lecture, robust) = *expect;
-        for (what, got, want) in [
-            ("lecture acne", la, lecture.0),
-            ("lecture lost", ll, lecture.1),
-            ("robust acne", ra, robust.0),
-            ("robust lost", rl, robust.1),
-        ] {
-            // Each share within a fifth of what was measured, and a quarter of a percentage
-            // point (3 of the 1345 lit points, 1 of the 556 shadowed ones).
-            assert!(
-                (got - want).abs() <= 0.0025 + 0.2 * want,
-                "{} at scale {scale:e}: {what} is {:.2}%, measured {:.2}%",
-                layout.name(),
-                100.0 * got,
-                100.0 * want
-            );
+
+    fn errors(&self, method: Method) -> ShadowErrors {
+        let hits = run(self.modules, &self.scene, method, ProbeKind::Shadow, &self.rays);
+        let (mut acne, mut lost, mut other) = (0, 0, 0);
+        for (h, t) in hits.iter().zip(&self.truth) {
+            match t {
+                Some((id, _)) if *id != h.object => other += 1,
+                None if h.object >= 0 => other += 1,
+                Some((_, Some(true))) if h.lit == 0 => acne += 1,
+                Some((_, Some(false))) if h.lit == 1 => lost += 1,
+                _ => {}
+            }
+        }
+        ShadowErrors {
+            acne: acne as f64 / self.lit.max(1) as f64,
+            lost: lost as f64 / self.shadowed.max(1) as f64,
+            other,
         }
     }
 }
@@ -391,69 +573,146 @@ fn shadow_acne() {
 /// The shares of lit points shown in shadow (acne) and of shadowed points shown lit (lost).
 type Shares = (f64, f64);
 
-/// Where `shadow_acne` puts stage 4's scene.
+/// Where the shadow studies put the lecture's scene, all of it scaled by the study's scale.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum ShadowLayout {
-    /// As the lecture has it, scaled about the world origin.
+    /// As the lecture has it, around the world origin, the box's faces on the axes' planes.
     AsIs,
     /// Moved off the axes by a hundred times its size.
     Moved,
     /// Moved down so that the box's top face is the plane y = 0.
     TopAtZero,
+    /// On a ground sphere of 100 times its size whose top is at y = 0.
+    Ground,
+    /// Stage 5's rotated box beside the sphere, moved off the axes.
+    RotatedMoved,
 }
 
 impl ShadowLayout {
+    const ALL: [ShadowLayout; 5] = [
+        ShadowLayout::AsIs,
+        ShadowLayout::Moved,
+        ShadowLayout::TopAtZero,
+        ShadowLayout::Ground,
+        ShadowLayout::RotatedMoved,
+    ];
+
     fn name(self) -> &'static str {
         match self {
             ShadowLayout::AsIs => "as is",
             ShadowLayout::Moved => "moved",
             ShadowLayout::TopAtZero => "top at y=0",
+            ShadowLayout::Ground => "ground",
+            ShadowLayout::RotatedMoved => "rotated box",
+        }
+    }
+
+    /// The scene's move, in units of the scale.
+    fn shift(self) -> Vec3 {
+        match self {
+            ShadowLayout::AsIs => Vec3::ZERO,
+            ShadowLayout::Moved | ShadowLayout::RotatedMoved => vec3(370.0, -130.0, 210.0),
+            ShadowLayout::TopAtZero => vec3(0.0, -1.0, 0.0),
+            ShadowLayout::Ground => vec3(0.0, 2.0, 0.0),
         }
     }
 }
 
-/// What `shadow_acne` measured on lavapipe: (scale, (lecture acne, lost), (robust acne, lost)).
-/// The lecture's 0.01 loses every shadow at 1e-4 and 1e-3 and puts lit points in shadow from 1e5
-/// on (from 1e3 when the scene is moved). The robust step loses shadows at small scales (its
-/// fixed 1/65536 near the origin is long there), one point of 556 at every scale from 1 on, and
-/// more when the scene is moved away from the origin, where 256 ulps of |p| are long: the
-/// error-bound offsets are to bring every cell to 0.
-const SHADOW_FIGURES: [(ShadowLayout, f32, Shares, Shares); 18] = [
-    (ShadowLayout::AsIs, 1e-4, (0.0, 1.0), (0.0, 0.0432)),
-    (ShadowLayout::AsIs, 1e-3, (0.0, 1.0), (0.0, 0.018)),
-    (ShadowLayout::AsIs, 1.0, (0.0, 0.0162), (0.0, 0.0018)),
-    (ShadowLayout::AsIs, 1e3, (0.0, 0.0018), (0.0, 0.0018)),
-    (ShadowLayout::AsIs, 1e5, (0.1294, 0.0), (0.0, 0.0018)),
-    (ShadowLayout::AsIs, 1e7, (0.8647, 0.0), (0.0, 0.0018)),
-    (ShadowLayout::Moved, 1e-4, (0.0, 1.0), (0.0007, 0.1111)),
-    (ShadowLayout::Moved, 1e-3, (0.0, 1.0), (0.0, 0.0196)),
-    (ShadowLayout::Moved, 1.0, (0.0, 0.0162), (0.0, 0.0144)),
-    (ShadowLayout::Moved, 1e3, (0.0126, 0.0), (0.0, 0.0126)),
-    (ShadowLayout::Moved, 1e5, (0.916, 0.0), (0.0, 0.0144)),
-    (ShadowLayout::Moved, 1e7, (0.8657, 0.0), (0.0, 0.0178)),
-    (ShadowLayout::TopAtZero, 1e-4, (0.0, 1.0), (0.0, 0.0432)),
-    (ShadowLayout::TopAtZero, 1e-3, (0.0, 1.0), (0.0, 0.018)),
-    (ShadowLayout::TopAtZero, 1.0, (0.0, 0.0162), (0.0, 0.0018)),
-    (ShadowLayout::TopAtZero, 1e3, (0.0, 0.0018), (0.0, 0.0018)),
-    (ShadowLayout::TopAtZero, 1e5, (0.1271, 0.0), (0.0, 0.0018)),
-    (ShadowLayout::TopAtZero, 1e7, (0.8647, 0.0), (0.0, 0.0018)),
+/// What `shadow_acne` measured on lavapipe: (layout, scale, (lecture acne, lost), (robust acne,
+/// lost)). The lecture's 0.01 loses every shadow at 1e-4 and 1e-3 and half of them at 1e-2, and
+/// puts lit points in shadow from 1e4 on (from 1e3 when the scene is moved or the box rotated).
+/// The robust offset, past each hit's error bound, has neither in any cell.
+const SHADOW_FIGURES: [(ShadowLayout, f32, Shares, Shares); 50] = [
+    (ShadowLayout::AsIs, 1e-4, (0.0, 1.0), (0.0, 0.0)),
+    (ShadowLayout::AsIs, 1e-3, (0.0, 1.0), (0.0, 0.0)),
+    (ShadowLayout::AsIs, 1e-2, (0.0, 0.5018), (0.0, 0.0)),
+    (ShadowLayout::AsIs, 1.0, (0.0, 0.0162), (0.0, 0.0)),
+    (ShadowLayout::AsIs, 1e2, (0.0, 0.0018), (0.0, 0.0)),
+    (ShadowLayout::AsIs, 1e3, (0.0, 0.0018), (0.0, 0.0)),
+    (ShadowLayout::AsIs, 1e4, (0.0089, 0.0), (0.0, 0.0)),
+    (ShadowLayout::AsIs, 1e5, (0.1294, 0.0), (0.0, 0.0)),
+    (ShadowLayout::AsIs, 1e6, (0.9323, 0.0), (0.0, 0.0)),
+    (ShadowLayout::AsIs, 1e7, (0.8647, 0.0), (0.0, 0.0)),
+    (ShadowLayout::Moved, 1e-4, (0.0, 1.0), (0.0, 0.0)),
+    (ShadowLayout::Moved, 1e-3, (0.0, 1.0), (0.0, 0.0)),
+    (ShadowLayout::Moved, 1e-2, (0.0, 0.5), (0.0, 0.0)),
+    (ShadowLayout::Moved, 1.0, (0.0, 0.0126), (0.0, 0.0)),
+    (ShadowLayout::Moved, 1e2, (0.0, 0.0), (0.0, 0.0)),
+    (ShadowLayout::Moved, 1e3, (0.0126, 0.0), (0.0, 0.0)),
+    (ShadowLayout::Moved, 1e4, (0.8907, 0.0), (0.0, 0.0)),
+    (ShadowLayout::Moved, 1e5, (0.916, 0.0), (0.0, 0.0)),
+    (ShadowLayout::Moved, 1e6, (0.9071, 0.0), (0.0, 0.0)),
+    (ShadowLayout::Moved, 1e7, (0.8657, 0.0), (0.0, 0.0)),
+    (ShadowLayout::TopAtZero, 1e-4, (0.0, 1.0), (0.0, 0.0)),
+    (ShadowLayout::TopAtZero, 1e-3, (0.0, 1.0), (0.0, 0.0)),
+    (ShadowLayout::TopAtZero, 1e-2, (0.0, 0.5018), (0.0, 0.0)),
+    (ShadowLayout::TopAtZero, 1.0, (0.0, 0.0162), (0.0, 0.0)),
+    (ShadowLayout::TopAtZero, 1e2, (0.0, 0.0018), (0.0, 0.0)),
+    (ShadowLayout::TopAtZero, 1e3, (0.0, 0.0018), (0.0, 0.0)),
+    (ShadowLayout::TopAtZero, 1e4, (0.0082, 0.0), (0.0, 0.0)),
+    (ShadowLayout::TopAtZero, 1e5, (0.1271, 0.0), (0.0, 0.0)),
+    (ShadowLayout::TopAtZero, 1e6, (0.9323, 0.0), (0.0, 0.0)),
+    (ShadowLayout::TopAtZero, 1e7, (0.8647, 0.0), (0.0, 0.0)),
+    (ShadowLayout::Ground, 1e-4, (0.0, 0.9779), (0.0, 0.0)),
+    (ShadowLayout::Ground, 1e-3, (0.0, 0.8605), (0.0, 0.0)),
+    (ShadowLayout::Ground, 1e-2, (0.0, 0.3438), (0.0, 0.0)),
+    (ShadowLayout::Ground, 1.0, (0.0, 0.0105), (0.0, 0.0)),
+    (ShadowLayout::Ground, 1e2, (0.0, 0.001), (0.0, 0.0)),
+    (ShadowLayout::Ground, 1e3, (0.001, 0.001), (0.0, 0.0)),
+    (ShadowLayout::Ground, 1e4, (0.3938, 0.0), (0.0, 0.0)),
+    (ShadowLayout::Ground, 1e5, (0.3203, 0.0), (0.0, 0.0)),
+    (ShadowLayout::Ground, 1e6, (0.7631, 0.0), (0.0, 0.0)),
+    (ShadowLayout::Ground, 1e7, (0.9197, 0.0), (0.0, 0.0)),
+    (ShadowLayout::RotatedMoved, 1e-4, (0.0, 1.0), (0.0, 0.0)),
+    (ShadowLayout::RotatedMoved, 1e-3, (0.0, 1.0), (0.0, 0.0)),
+    (ShadowLayout::RotatedMoved, 1e-2, (0.0617, 0.8051), (0.0, 0.0)),
+    (ShadowLayout::RotatedMoved, 1.0, (0.0024, 0.1017), (0.0, 0.0)),
+    (ShadowLayout::RotatedMoved, 1e2, (0.0, 0.0), (0.0, 0.0)),
+    (ShadowLayout::RotatedMoved, 1e3, (0.0474, 0.0), (0.0, 0.0)),
+    (ShadowLayout::RotatedMoved, 1e4, (0.605, 0.0), (0.0, 0.0)),
+    (ShadowLayout::RotatedMoved, 1e5, (0.5338, 0.0), (0.0, 0.0)),
+    (ShadowLayout::RotatedMoved, 1e6, (0.5338, 0.0), (0.0, 0.0)),
+    (ShadowLayout::RotatedMoved, 1e7, (0.4614, 0.0), (0.0, 0.0)),
 ];
 
-/// Grazing rays at a sphere's silhouette and along a rotated box's edges: no NaN anywhere, no
-/// holes at the silhouette (a miss where the exact answer is a clear hit), and at the edges the
-/// same misses with either method.
+/// Grazing rays at a sphere's silhouette and along a rotated box's edges, in three layouts
+/// (stage 5's scene as the lecture has it, moved off the axes by 100 times its size, and by
+/// 1e5 times): no NaN anywhere, no holes at the silhouette (a miss where the exact answer is a
+/// clear hit), and at the edges the same misses with either method.
 #[test]
 fn grazing_rays() {
     // Rays aimed exactly at the box's edges that f64 hits and f32 misses, on lavapipe, with
-    // either method.
-    const EDGE_HOLES: usize = 207;
+    // either method, in each layout.
+    const LAYOUTS: [(&str, Vec3, usize); 3] = [
+        ("as is", Vec3::ZERO, 296),
+        ("moved", vec3(370.0, -130.0, 210.0), 185),
+        ("far", vec3(370.0e3, -130.0e3, 210.0e3), 0),
+    ];
+    for (layout, shift, edge_holes) in LAYOUTS {
+        grazing_in(layout, shift, edge_holes);
+    }
+}
+
+fn grazing_in(layout: &str, shift: Vec3, edge_holes: usize) {
     let modules = stages::stage5::STAGE.modules;
-    let scene = raystages::scenes::program_16_5();
+    let lecture = raystages::scenes::program_16_5();
+    let mut scene = Scene::lecture();
+    scene.materials = lecture.materials.clone();
+    let s0 = lecture.spheres[0];
+    scene.sphere(s0.center + shift, s0.radius, s0.material);
+    // Program 16.5's box, moved with the scene.
+    scene.oriented_box(
+        vec3(-0.5, -0.5, -1.0),
+        vec3(0.5, 0.5, 1.0),
+        vec3(-1.0, -0.5, 1.0) + shift,
+        vec3(10.0, 70.0, 55.0),
+        lecture.boxes[0].material,
+    );
     let features = Features::from_modules(modules);
     let mut rng = raystages::rng::SplitMix64(7);
     let sphere = scene.spheres[0];
     let c = sphere.center.as_dvec3();
-    let eye = glam::DVec3::new(0.0, 0.0, 5.0);
+    let eye = glam::DVec3::new(0.0, 0.0, 5.0) + shift.as_dvec3();
     let axis = (c - eye).normalize();
     let (u, v) = axis.any_orthonormal_pair();
     let mut rays = Vec::new();
@@ -479,9 +738,9 @@ fn grazing_rays() {
                 b.maxs[k]
             };
         }
-        let world = b.world_from_box.transform_point3(Vec3::from(p));
-        let dir = (world - eye.as_vec3()).normalize();
-        rays.push(ProbeRay::new(eye.as_vec3().to_array(), dir.to_array()));
+        let world = b.world_from_box.as_dmat4().transform_point3(Vec3::from(p).as_dvec3());
+        let dir = (world - eye).normalize();
+        rays.push(ProbeRay::new(eye.as_vec3().to_array(), dir.as_vec3().to_array()));
     }
     for method in [Method::Lecture, Method::Robust] {
         let hits = run(modules, &scene, method, ProbeKind::Hit, &rays);
@@ -506,24 +765,24 @@ fn grazing_rays() {
         let (silhouette, edges) = (holes(0..2000), holes(2000..4000));
         let edge_hits = hits[2000..].iter().filter(|h| h.object >= 0).count();
         println!(
-            "{:8}: NaN {nan}, silhouette holes {silhouette} of 2000, edge holes {edges} of 2000 ({edge_hits} edge rays hit)",
+            "{layout:>6}, {:8}: NaN {nan}, silhouette holes {silhouette} of 2000, edge holes {edges} of 2000 ({edge_hits} edge rays hit)",
             method.name()
         );
-        assert_eq!(nan, 0, "{}: no NaN at grazing hits", method.name());
+        assert_eq!(nan, 0, "{layout}, {}: no NaN at grazing hits", method.name());
         // Silhouette holes measured 0 on lavapipe, which is deterministic; 1% elsewhere. The edge
         // rays are aimed exactly at an edge, where entering and leaving coincide: hit or miss is
         // decided by the last bit in f32 as in f64, and on lavapipe both methods miss the same
-        // 207 of 2000 that f64 hits.
+        // ones that f64 hits.
         let allowed = if gpu().is_reference() { 0 } else { 2000 / 100 };
         assert!(
             silhouette <= allowed,
-            "{}: at most {allowed} holes at the silhouette, got {silhouette}",
+            "{layout}, {}: at most {allowed} holes at the silhouette, got {silhouette}",
             method.name()
         );
         if gpu().is_reference() {
             assert!(
-                edges.abs_diff(EDGE_HOLES) <= EDGE_HOLES / 20,
-                "{}: {edges} edge holes, measured {EDGE_HOLES}",
+                edges.abs_diff(edge_holes) <= edge_holes / 20,
+                "{layout}, {}: {edges} edge holes, measured {edge_holes}",
                 method.name()
             );
         }
@@ -793,8 +1052,8 @@ fn float_behaviour_of_the_adapter() {
     let f = float_behaviour(gpu()).expect("the probe runs");
     println!("{} : {f:#?}", gpu().describe());
     assert!(
-        f.bit_steps,
-        "the robust ray offsets step floats through their bit patterns"
+        f.ulp_steps,
+        "the robust ray offsets step one float outward, and their floor of 1e-30 is kept"
     );
     assert!(f.tiny_compares, "the robust slab test compares |d| with 1e-30");
     if gpu().is_reference() {

@@ -40,6 +40,11 @@ pub struct ProbeHit {
     pub n: [f32; 4],
     /// The hit point, as the stage computes it (w unused).
     pub p: [f32; 4],
+    /// The bound on `p`'s error, zero for the lecture's method (w unused).
+    pub err: [f32; 4],
+    /// Where the stage starts a ray leaving the hit on the side its normal faces, as its shadow
+    /// ray does (w unused).
+    pub spawn: [f32; 4],
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -98,14 +103,15 @@ pub struct FloatBehaviour {
     pub inf_minus_inf_is_zero: bool,
     pub sqrt_minus_one_is_nan: bool,
     pub clamp_nan_is_zero: bool,
-    /// Adding 1 to a float's bits gives the next float up (the robust ray offsets).
-    pub bit_steps: bool,
+    /// Adding |x| 2^-23 to x gives the next float up, and 1e-30 is a number, not flushed to
+    /// zero (the robust ray offsets' last step and their floor).
+    pub ulp_steps: bool,
     /// `abs(0) < 1e-30` and `abs(1e-20) >= 1e-30` (the robust slab and plane tests).
     pub tiny_compares: bool,
 }
 
 /// Words that `probe_float.wgsl` writes (a unit test counts its `results[N]`).
-const FLOAT_WORDS: usize = 12;
+const FLOAT_WORDS: usize = 13;
 
 pub fn float_behaviour(gpu: &Gpu) -> Result<FloatBehaviour> {
     let source = shader::compose("", &[shader::PROBE_FLOAT]);
@@ -130,7 +136,7 @@ pub fn float_behaviour(gpu: &Gpu) -> Result<FloatBehaviour> {
         inf_minus_inf_is_zero: f(6) == 0.0,
         sqrt_minus_one_is_nan: f(7).is_nan(),
         clamp_nan_is_zero: f(8) == 0.0,
-        bit_steps: f(9) == f32::from_bits(1.0f32.to_bits() + 1),
+        ulp_steps: f(9) == f32::from_bits(1.0f32.to_bits() + 1) && f(12) == 1.0e-30,
         tiny_compares: r[10] == 1 && r[11] == 0,
     })
 }
@@ -253,8 +259,13 @@ fn run(
 pub struct SweepPoint {
     /// Distance of the sphere's centre from the ray origins, in radii.
     pub distance: f64,
-    /// Rays whose hit or miss disagrees with the exact answer.
+    /// Rays whose hit or miss disagrees with the exact answer, a share of all rays.
     pub wrong: f64,
+    /// Rays that pass the silhouette by no more than 8 ulps of |o - c| (as f32 has it), which
+    /// f32 inputs cannot resolve: a share of all rays.
+    pub unresolved: f64,
+    /// Wrong rays among the others, which a method must get right: a count.
+    pub wrong_resolved: usize,
     /// The median relative error in t over the rays that rightly hit.
     pub t_error: f64,
 }
@@ -310,11 +321,24 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     ]
 }
 
+/// The exact answer for a ray and a sphere, in f64, for f32 inputs: (the ray's signed distance
+/// from the silhouette, |oc x d| / |d| - r, which is negative for a hit; the near root in front
+/// of the origin, for a hit). The direction is renormalised in f64 and the centre's distance
+/// from the ray is taken from the cross product, which does not cancel.
+pub fn sphere_truth(o: [f64; 3], d: [f64; 3], c: [f64; 3], r: f64) -> (f64, Option<f64>) {
+    let oc = [0, 1, 2].map(|k| o[k] - c[k]);
+    let len = dot(d, d).sqrt();
+    let d = d.map(|x| x / len);
+    let perp = cross(oc, d);
+    let perp = dot(perp, perp).sqrt();
+    let b = dot(oc, d);
+    let root = (perp < r && b < 0.0).then(|| -b - ((r - perp) * (r + perp)).sqrt());
+    (perp - r, root.filter(|&t| t > 0.0))
+}
+
 /// A sphere of radius 1 at each distance from the rays' origin, in `layout`, against `rays`
-/// seeded rays aimed at a disc of 1.2 radii around its centre (rays within 0.1% of the
-/// silhouette are left out as ambiguous). The truth is exact, in f64, for the very f32 origin,
-/// direction and centre the GPU has: the centre's squared distance from the ray as
-/// |oc x d|^2 / |d|^2, which does not cancel, and the near root from it.
+/// seeded rays aimed at a disc of 1.2 radii around its centre. The truth is [`sphere_truth`],
+/// for the very f32 origin, direction and centre the GPU has.
 pub fn far_sphere_sweep(
     gpu: &Gpu,
     modules: &[Module],
@@ -349,47 +373,78 @@ pub fn far_sphere_sweep(
         scene.sphere(glam::Vec3::from_array(c32), 1.0, m);
         let mut rng = raystages::rng::SplitMix64(42);
         let mut next = || rng.next_f64();
+        let distance = dot([0, 1, 2].map(|k| o[k] - c[k]), [0, 1, 2].map(|k| o[k] - c[k])).sqrt();
+        let resolution = 8.0 * f32_ulp(distance);
         let (mut probes, mut truth) = (Vec::new(), Vec::new());
-        let oc = [0, 1, 2].map(|k| o[k] - c[k]);
         while probes.len() < rays {
             let (a, rho) = (next() * std::f64::consts::TAU, 1.2 * next().sqrt());
             let aim = [0, 1, 2].map(|k| c[k] + rho * (a.cos() * u[k] + a.sin() * v[k]) - o[k]);
             let len = dot(aim, aim).sqrt();
             let dir32 = aim.map(|x| (x / len) as f32);
-            let dir = dir32.map(f64::from);
-            let a2 = dot(dir, dir);
-            let perp = cross(oc, dir);
-            let perp2 = dot(perp, perp) / a2;
-            if (perp2.sqrt() - 1.0).abs() < 1e-3 {
-                continue;
-            }
-            let b = dot(oc, dir);
-            truth.push((perp2 < 1.0 && b < 0.0).then(|| (-b - (a2 * (1.0 - perp2)).sqrt()) / a2));
+            let (margin, t) = sphere_truth(o, dir32.map(f64::from), c, 1.0);
+            truth.push((margin.abs() <= resolution, t));
             probes.push(ProbeRay::new(o32, dir32));
         }
         let hits = probe(gpu, modules, &scene, method, ProbeKind::Hit, &probes)?;
-        let wrong = hits
+        let wrong = |h: &ProbeHit, t: &Option<f64>| (h.object >= 0) != t.is_some();
+        let all_wrong = hits.iter().zip(&truth).filter(|(h, (_, t))| wrong(h, t)).count();
+        let wrong_resolved = hits
             .iter()
             .zip(&truth)
-            .filter(|(h, t)| (h.object >= 0) != t.is_some())
+            .filter(|(h, (unresolved, t))| !unresolved && wrong(h, t))
             .count();
+        let unresolved = truth.iter().filter(|(u, _)| *u).count();
         let mut errors: Vec<f64> = hits
             .iter()
             .zip(&truth)
-            .filter_map(|(h, t)| t.filter(|_| h.object >= 0).map(|t| ((f64::from(h.t) - t) / t).abs()))
+            .filter_map(|(h, (_, t))| t.filter(|_| h.object >= 0).map(|t| ((f64::from(h.t) - t) / t).abs()))
             .collect();
         errors.sort_by(f64::total_cmp);
         points.push(SweepPoint {
             distance: d,
-            wrong: wrong as f64 / probes.len() as f64,
+            wrong: all_wrong as f64 / probes.len() as f64,
+            unresolved: unresolved as f64 / probes.len() as f64,
+            wrong_resolved,
             t_error: errors.get(errors.len() / 2).copied().unwrap_or(0.0),
         });
     }
     Ok(points)
 }
 
+/// The gap between `x`, rounded to f32, and the next f32 up.
+fn f32_ulp(x: f64) -> f64 {
+    let x = x.abs() as f32;
+    f64::from(f32::from_bits(x.to_bits() + 1) - x)
+}
+
 #[cfg(test)]
 mod tests {
+    use super::sphere_truth;
+
+    /// The oracle against closed forms, far from the origin and off the axes: a ray through the
+    /// centre hits at |o - c| - r, and a ray tangent to the sphere passes it at r exactly.
+    #[test]
+    fn sphere_truth_meets_closed_forms() {
+        let o = [3.7, -1.3, 2.1];
+        let axis = [0.48, -0.6, -0.64];
+        for d in [2.0, 1e3, 1e6] {
+            let c = [0, 1, 2].map(|k| o[k] + d * axis[k]);
+            let (margin, t) = sphere_truth(o, axis.map(|x| 3.0 * x), c, 1.0);
+            assert!((margin + 1.0).abs() < 1e-12 * d, "through the centre at {d}: {margin}");
+            let t = t.expect("the ray through the centre hits");
+            assert!((t - (d - 1.0)).abs() < 1e-12 * d, "through the centre at {d}: t {t}");
+            // Tangent: aimed at the point where the tangent from o touches the sphere.
+            let across = [0.8, 0.64, 0.0].map(|x| x / (0.8f64 * 0.8 + 0.64 * 0.64).sqrt());
+            let k = super::dot(across, axis);
+            let across = [0, 1, 2].map(|i| across[i] - k * axis[i]);
+            let l = super::dot(across, across).sqrt();
+            let (cos, sin) = ((d * d - 1.0f64).sqrt() / d, 1.0 / d);
+            let dir = [0, 1, 2].map(|i| cos * axis[i] + sin * across[i] / l);
+            let (margin, _) = sphere_truth(o, dir, c, 1.0);
+            assert!(margin.abs() < 1e-12 * d, "tangent at {d}: {margin}");
+        }
+    }
+
     /// `FLOAT_WORDS` is the number of words `probe_float.wgsl` writes, `results[0]` on.
     #[test]
     fn float_words_is_what_the_shader_writes() {

@@ -8,9 +8,10 @@
 //! walk with its weights, threshold, depth and size bound, and the seeded antialiasing samples.
 //! Which WGSL a stage composes comes from the roles its modules declare
 //! ([`Features::from_modules`]); both of
-//! the shaders' methods are here ([`Method`], the shaders' `ROBUST`). One step differs by design:
-//! the robust ray offset in f64 is a relative 1e-9 step, not the shader's 256 ulps of f32 (the
-//! f32 port takes the shader's).
+//! the shaders' methods are here ([`Method`], the shaders' `ROBUST`). The robust hit points'
+//! error bounds are the shaders' too, in the precision of `T`: in f64 they and the offsets past
+//! them are some 5e8 times smaller, except where the scene's own f32 data sets the error (an
+//! oriented box's two transforms, which are each other's inverse only to f32 rounding).
 //!
 //! It is generic over the float type ([`Real`]): in `f64` it is the oracle that the GPU's `f32`
 //! renders are measured against; in `f32` it is the same arithmetic as the shaders, a CPU path
@@ -209,6 +210,19 @@ pub fn render<T: Real>(features: Features, scene: &Scene, layers: &[RgbaImage], 
     }
 }
 
+/// A tracer for single rays (not pixels), with no textures.
+fn one_ray<T: Real>(features: Features, scene: &Scene, method: Method) -> CpuTracer<'_, T> {
+    let options = Options::from(&RenderOptions {
+        width: 1,
+        height: 1,
+        max_depth: 1,
+        threshold: 0.0,
+        method,
+        samples: 1,
+    });
+    CpuTracer::<T>::new(features, scene, &[], &options)
+}
+
 /// One ray against the scene, for probes: the closest hit (among the planes and the room too
 /// if `features.room`), as (t, normal, object id as in `ray.wgsl`).
 pub fn closest_hit<T: Real>(
@@ -218,15 +232,7 @@ pub fn closest_hit<T: Real>(
     dir: [f64; 3],
     method: Method,
 ) -> Option<(f64, [f64; 3], i32)> {
-    let options = Options::from(&RenderOptions {
-        width: 1,
-        height: 1,
-        max_depth: 1,
-        threshold: 0.0,
-        method,
-        samples: 1,
-    });
-    let tracer = CpuTracer::<T>::new(features, scene, &[], &options);
+    let tracer = one_ray::<T>(features, scene, method);
     let h = tracer.closest_hit(&Ray {
         origin: V3::from_f64(origin),
         dir: V3::from_f64(dir),
@@ -241,8 +247,26 @@ pub fn primary_ray(scene: &Scene, px: u32, py: u32, width: u32, height: u32) -> 
     (r.origin.to_f64(), r.dir.to_f64())
 }
 
-/// [`Method::Robust`]'s origin for a ray leaving a surface at `p`, with `n` the unit normal on
-/// the side the ray leaves from, computed in `T`.
-pub fn robust_offset<T: Real>(p: [f64; 3], n: [f64; 3]) -> [f64; 3] {
-    T::offset(V3::<T>::from_f64(p), V3::from_f64(n)).to_f64()
+/// Where the stage starts the next ray when one from `origin` along `dir` hits something and
+/// the next leaves the hit along `leaving`: off the surface on that side, by the method's offset
+/// (the robust one from the hit's error bound), computed in `T`. None for a miss.
+pub fn spawn<T: Real>(
+    features: Features,
+    scene: &Scene,
+    origin: [f64; 3],
+    dir: [f64; 3],
+    method: Method,
+    leaving: [f64; 3],
+) -> Option<[f64; 3]> {
+    let tracer = one_ray::<T>(features, scene, method);
+    let h = tracer.closest_hit(&Ray {
+        origin: V3::from_f64(origin),
+        dir: V3::from_f64(dir),
+    });
+    let side = if h.n.dot(V3::from_f64(leaving)) < T::of(0.0) {
+        -h.n
+    } else {
+        h.n
+    };
+    (h.object >= 0).then(|| tracer.offset_origin(&h, side, 0.001).to_f64())
 }

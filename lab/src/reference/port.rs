@@ -26,6 +26,61 @@ pub(super) struct Hit<T> {
     face: u32,
     pub(super) object: i32,
     inside: bool,
+    /// Robust: a bound on each coordinate's rounding error in `p` (zero for the lecture's).
+    err: V3<T>,
+}
+
+/// A point, and a bound on the rounding error of each of its coordinates.
+#[derive(Clone, Copy, Debug)]
+struct Bounded<T> {
+    p: V3<T>,
+    err: V3<T>,
+}
+
+/// pbrt's gamma(n): a bound on the relative error of n roundings in a row, in T's precision.
+fn gamma<T: Real>(n: f64) -> T {
+    let e = n * T::EPSILON / 2.0;
+    c(e / (1.0 - e))
+}
+
+/// The same bound for the scene's own data, which is f32 whatever T is.
+fn data_gamma<T: Real>(n: f64) -> T {
+    c(f64::from(gamma::<f32>(n)))
+}
+
+/// `to_world` in ray.wgsl: a point in an object's space moved to the world, with its bound.
+fn to_world<T: Real>(world_from: &M4<T>, from_world: &M4<T>, local: Bounded<T>) -> Bounded<T> {
+    let p = world_from.mul(local.p, c(1.0));
+    let own = world_from.abs_mul(local.p.abs()) + world_from.abs_translation();
+    let back = world_from.abs_mul(from_world.abs_mul(p.abs()) + from_world.abs_translation());
+    Bounded {
+        p,
+        err: world_from.abs_mul(local.err) * (c::<T>(1.0) + gamma::<T>(3.0))
+            + (own + back) * gamma::<T>(4.0)
+            + own * data_gamma::<T>(8.0),
+    }
+}
+
+/// `slab_point` in box.wgsl.
+fn slab_point<T: Real>(
+    method: Method,
+    r: &Ray<T>,
+    (t, axis, inside): (T, u32, bool),
+    mins: V3<T>,
+    maxs: V3<T>,
+) -> Bounded<T> {
+    let mut p = r.origin + r.dir * t;
+    if method == Method::Lecture {
+        return Bounded {
+            p,
+            err: V3::splat(c(0.0)),
+        };
+    }
+    let mut err = (r.origin.abs() + (r.dir * t).abs()) * gamma::<T>(4.0);
+    let far_side = (r.dir.get(axis) > c(0.0)) == inside;
+    p.set(axis, if far_side { maxs.get(axis) } else { mins.get(axis) });
+    err.set(axis, c(0.0));
+    Bounded { p, err }
 }
 
 fn no_hit<T: Real>() -> Hit<T> {
@@ -39,6 +94,7 @@ fn no_hit<T: Real>() -> Hit<T> {
         face: 0,
         object: -1,
         inside: false,
+        err: zero,
     }
 }
 
@@ -80,6 +136,7 @@ struct Sphere<T> {
 }
 
 struct OrientedBox<T> {
+    world_from_box: M4<T>,
     box_from_world: M4<T>,
     mins: V3<T>,
     maxs: V3<T>,
@@ -87,6 +144,7 @@ struct OrientedBox<T> {
 }
 
 struct Plane<T> {
+    world_from_plane: M4<T>,
     plane_from_world: M4<T>,
     width: T,
     depth: T,
@@ -158,6 +216,7 @@ impl<'a, T: Real> CpuTracer<'a, T> {
             boxes: u.boxes[..counts.boxes as usize]
                 .iter()
                 .map(|b| OrientedBox {
+                    world_from_box: M4::from_mat4(b.world_from_box),
                     box_from_world: M4::from_mat4(b.box_from_world),
                     mins: V3::from_vec3(b.mins),
                     maxs: V3::from_vec3(b.maxs),
@@ -167,6 +226,7 @@ impl<'a, T: Real> CpuTracer<'a, T> {
             planes: u.planes[..counts.planes as usize]
                 .iter()
                 .map(|p| Plane {
+                    world_from_plane: M4::from_mat4(p.world_from_plane),
                     plane_from_world: M4::from_mat4(p.plane_from_world),
                     width: T::of_f32(p.width),
                     depth: T::of_f32(p.depth),
@@ -248,13 +308,18 @@ impl<'a, T: Real> CpuTracer<'a, T> {
         h
     }
 
-    /// Where a secondary or shadow ray starts: just off the surface at `p`, towards `side` (the
-    /// unit normal on the side the new ray leaves from): the lecture's fixed `distance`, or the
-    /// robust offset.
-    fn offset_origin(&self, p: V3<T>, side: V3<T>, distance: f64) -> V3<T> {
+    /// Where a secondary or shadow ray starts: just off the surface at `h.p`, towards `side`
+    /// (the unit normal on the side the new ray leaves from): the lecture's fixed `distance`,
+    /// or past the hit point's error bound and one float further, as ray.wgsl does.
+    pub(super) fn offset_origin(&self, h: &Hit<T>, side: V3<T>, distance: f64) -> V3<T> {
+        const MIN_STEP: f64 = 1e-30;
         match self.method {
-            Method::Lecture => p + side * c::<T>(distance),
-            Method::Robust => T::offset(p, side),
+            Method::Lecture => h.p + side * c::<T>(distance),
+            Method::Robust => {
+                let moved = h.p + side * side.abs().dot(h.err).max(c(MIN_STEP));
+                let ulp = moved.abs() * c::<T>(T::EPSILON);
+                moved + V3::new(sign(side.x), sign(side.y), sign(side.z)) * ulp.max(V3::splat(c(MIN_STEP)))
+            }
         }
     }
 
@@ -323,10 +388,14 @@ impl<'a, T: Real> CpuTracer<'a, T> {
                 continue;
             }
             let mut p = r.origin + r.dir * t;
-            let n = (p - s.center).normalize();
+            let mut n = (p - s.center).normalize();
+            let mut err = V3::splat(c(0.0));
             if self.method == Method::Robust {
-                // Back onto the sphere, as sphere.wgsl does.
-                p = s.center + n * s.radius;
+                // In the sphere's frame, back onto the sphere, as sphere.wgsl does.
+                n = ((r.origin - s.center) + r.dir * t).normalize();
+                let on_sphere = n * s.radius;
+                p = s.center + on_sphere;
+                err = on_sphere.abs() * gamma::<T>(6.0) + p.abs() * gamma::<T>(1.0);
             }
             let u = c::<T>(0.5) + (-n.z).atan2(n.x) / (c::<T>(2.0) * c(PI));
             let v = c::<T>(0.5) - (-n.y).asin() / c(PI);
@@ -339,6 +408,7 @@ impl<'a, T: Real> CpuTracer<'a, T> {
                 face: 0,
                 object: OBJECT_SPHERE + i as i32,
                 inside,
+                err,
             };
         }
     }
@@ -410,22 +480,31 @@ impl<'a, T: Real> CpuTracer<'a, T> {
             } else {
                 *r
             };
-            let (t, axis, inside) = self.slab_t(&local, b.mins, b.maxs);
+            let slab = self.slab_t(&local, b.mins, b.maxs);
+            let (t, axis, inside) = slab;
             if t < c(0.0) || t >= best.t {
                 continue;
             }
-            let p_local = local.origin + local.dir * t;
+            let p_local = slab_point(self.method, &local, slab, b.mins, b.maxs);
             let (p, n) = if self.features.oriented {
                 let n = b.box_from_world.transpose_mul(slab_normal(axis, local.dir)).normalize();
-                (r.origin + r.dir * t, n)
+                let p = match self.method {
+                    Method::Lecture => Bounded {
+                        p: r.origin + r.dir * t,
+                        err: V3::splat(c(0.0)),
+                    },
+                    Method::Robust => to_world(&b.world_from_box, &b.box_from_world, p_local),
+                };
+                (p, n)
             } else {
                 (p_local, slab_normal(axis, r.dir))
             };
             *best = Hit {
                 t,
-                p,
+                p: p.p,
+                err: p.err,
                 n,
-                uv: box_uv(p_local, b.mins, b.maxs, axis),
+                uv: box_uv(p_local.p, b.mins, b.maxs, axis),
                 material: b.material,
                 face: axis,
                 object: OBJECT_BOX + i as i32,
@@ -460,9 +539,24 @@ impl<'a, T: Real> CpuTracer<'a, T> {
             let n = pl.plane_from_world.transpose_mul(n_local).normalize();
             let extent = pl.width.max(pl.depth);
             let uv = ((q.x + half * pl.width) / extent, (q.z + half * pl.depth) / extent);
+            let p = match self.method {
+                Method::Lecture => Bounded {
+                    p: r.origin + r.dir * t,
+                    err: V3::splat(c(0.0)),
+                },
+                Method::Robust => {
+                    let err = (o.abs() + (d * t).abs()) * gamma::<T>(4.0);
+                    let local = Bounded {
+                        p: V3::new(q.x, c(0.0), q.z),
+                        err: V3::new(err.x, c(0.0), err.z),
+                    };
+                    to_world(&pl.world_from_plane, &pl.plane_from_world, local)
+                }
+            };
             *best = Hit {
                 t,
-                p: r.origin + r.dir * t,
+                p: p.p,
+                err: p.err,
                 n,
                 uv,
                 material: pl.material,
@@ -480,11 +574,12 @@ impl<'a, T: Real> CpuTracer<'a, T> {
             return;
         };
         let half = room.half;
-        let (t, axis, inside) = self.slab_t(r, V3::splat(-half), V3::splat(half));
+        let slab = self.slab_t(r, V3::splat(-half), V3::splat(half));
+        let (t, axis, inside) = slab;
         if t < c(0.0) || !inside || t >= best.t {
             return;
         }
-        let p = r.origin + r.dir * t;
+        let Bounded { p, err } = slab_point(self.method, r, slab, V3::splat(-half), V3::splat(half));
         let n = slab_normal(axis, r.dir);
         let face = 2 * axis + u32::from(n.get(axis) < c(0.0));
         let q = (p + V3::splat(half)) / (c::<T>(2.0) * half);
@@ -506,6 +601,7 @@ impl<'a, T: Real> CpuTracer<'a, T> {
             face,
             object: OBJECT_ROOM,
             inside: true,
+            err,
         };
     }
 
@@ -593,7 +689,7 @@ impl<'a, T: Real> CpuTracer<'a, T> {
         let to_light = self.light.position - h.p;
         let dir = to_light.normalize();
         let shadow_ray = Ray {
-            origin: self.offset_origin(h.p, h.n, 0.01),
+            origin: self.offset_origin(h, h.n, 0.01),
             dir,
         };
         let blocker = self.closest_hit(&shadow_ray);
@@ -629,7 +725,7 @@ impl<'a, T: Real> CpuTracer<'a, T> {
         }
         let dir = reflect(r.dir, h.n);
         let mirror_ray = Ray {
-            origin: self.offset_origin(h.p, h.n, 0.001),
+            origin: self.offset_origin(&h, h.n, 0.001),
             dir,
         };
         self.lighting(&r, &h) * self.raytrace_trace(mirror_ray, tally)
@@ -646,7 +742,7 @@ impl<'a, T: Real> CpuTracer<'a, T> {
         }
         let dir = bend(r.dir, h.n, m.ior_ratio);
         let in_ray = Ray {
-            origin: self.offset_origin(h.p, -h.n, 0.001),
+            origin: self.offset_origin(&h, -h.n, 0.001),
             dir,
         };
         let exit = self.trace(&in_ray, tally);
@@ -656,7 +752,7 @@ impl<'a, T: Real> CpuTracer<'a, T> {
         }
         let dir = bend(in_ray.dir, exit.n, c::<T>(1.0) / m.ior_ratio);
         let out_ray = Ray {
-            origin: self.offset_origin(exit.p, -exit.n, 0.001),
+            origin: self.offset_origin(&exit, -exit.n, 0.001),
             dir,
         };
         let color = self.raytrace_trace(out_ray, tally);
@@ -705,7 +801,7 @@ impl<'a, T: Real> CpuTracer<'a, T> {
                         } else if self.worth_tracing(w * m.refract) {
                             refracted = Some(Pending {
                                 ray: Ray {
-                                    origin: self.offset_origin(h.p, -h.n, 0.001),
+                                    origin: self.offset_origin(&h, -h.n, 0.001),
                                     dir: t.normalize(),
                                 },
                                 weight: w * m.refract,
@@ -717,7 +813,7 @@ impl<'a, T: Real> CpuTracer<'a, T> {
                     if self.worth_tracing(reflect_weight) {
                         next = Some(Pending {
                             ray: Ray {
-                                origin: self.offset_origin(h.p, h.n, 0.001),
+                                origin: self.offset_origin(&h, h.n, 0.001),
                                 dir: reflect(e.ray.dir, h.n),
                             },
                             weight: reflect_weight,

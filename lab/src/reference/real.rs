@@ -33,7 +33,8 @@ pub trait Real:
     fn powf(self, e: Self) -> Self;
     /// `Method::Robust`'s origin for a ray leaving a surface at `p` on the side `n` points to.
     /// It depends on the format's precision, hence one per type.
-    fn offset(p: V3<Self>, n: V3<Self>) -> V3<Self>;
+    /// The gap between 1 and the next float: twice the unit roundoff.
+    const EPSILON: f64;
 }
 
 macro_rules! real_ops {
@@ -77,20 +78,7 @@ impl Real for f32 {
     }
     real_ops!(f32);
 
-    /// Wächter & Binder: a fixed number of ulps away from the surface, or a fixed distance near
-    /// the origin, where ulps are too small to matter.
-    fn offset(p: V3<f32>, n: V3<f32>) -> V3<f32> {
-        const ORIGIN: f32 = 1.0 / 32.0;
-        const FLOAT_SCALE: f32 = 1.0 / 65536.0;
-        const INT_SCALE: f32 = 256.0;
-        let one = |p: f32, n: f32| {
-            let of = (INT_SCALE * n) as i32;
-            // Stepping the bits away from zero grows |p| for either sign of p.
-            let p_i = f32::from_bits((p.to_bits() as i32).wrapping_add(if p < 0.0 { -of } else { of }) as u32);
-            if p.abs() < ORIGIN { p + FLOAT_SCALE * n } else { p_i }
-        };
-        V3::new(one(p.x, n.x), one(p.y, n.y), one(p.z, n.z))
-    }
+    const EPSILON: f64 = f32::EPSILON as f64;
 }
 
 impl Real for f64 {
@@ -102,11 +90,7 @@ impl Real for f64 {
     }
     real_ops!(f64);
 
-    /// f64 rounding errors are far below 1e-9 of the scene's scale, so a relative step does.
-    fn offset(p: V3<f64>, n: V3<f64>) -> V3<f64> {
-        let scale = 1.0f64.max(p.x.abs().max(p.y.abs()).max(p.z.abs()));
-        p + n * (1e-9 * scale)
-    }
+    const EPSILON: f64 = f64::EPSILON;
 }
 
 pub(crate) fn c<T: Real>(x: f64) -> T {
@@ -172,6 +156,18 @@ impl<T: Real> V3<T> {
 
     pub(crate) fn max(self, o: V3<T>) -> V3<T> {
         self.zip(o, T::max)
+    }
+
+    pub(crate) fn abs(self) -> V3<T> {
+        V3::new(self.x.abs(), self.y.abs(), self.z.abs())
+    }
+
+    pub(crate) fn set(&mut self, axis: u32, v: T) {
+        match axis {
+            0 => self.x = v,
+            1 => self.y = v,
+            _ => self.z = v,
+        }
     }
 }
 
@@ -270,6 +266,18 @@ impl<T: Real> M4<T> {
         let c = &self.cols;
         let row = |r: usize| c[0][r] * v.x + c[1][r] * v.y + c[2][r] * v.z + c[3][r] * w;
         V3::new(row(0), row(1), row(2))
+    }
+
+    /// `abs(m's upper 3x3) * v`.
+    pub(crate) fn abs_mul(&self, v: V3<T>) -> V3<T> {
+        let c = &self.cols;
+        let row = |r: usize| c[0][r].abs() * v.x + c[1][r].abs() * v.y + c[2][r].abs() * v.z;
+        V3::new(row(0), row(1), row(2))
+    }
+
+    /// `abs(m[3].xyz)`, the translation's size.
+    pub(crate) fn abs_translation(&self) -> V3<T> {
+        V3::new(self.cols[3][0], self.cols[3][1], self.cols[3][2]).abs()
     }
 
     /// `(transpose(m) * vec4f(v, 0.0)).xyz`.
