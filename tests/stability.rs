@@ -120,6 +120,94 @@ fn ulp_f32(x: f64) -> f32 {
     f32::from_bits(x.to_bits() + 1) - x
 }
 
+/// A rotated box (half-sizes 1, 0.6 and 0.8, turned by (10, 70, 55) degrees) at distance D from
+/// the rays' origin, in the far-sphere sweep's three layouts: 2000 seeded rays aimed at a disc of
+/// 1.5 around its centre, against the independent oracle. A ray whose answer changes when its
+/// direction turns by 8 ulps of D over D, in any of four ways, is one f32 cannot resolve; every
+/// other ray must be right. Slabs do not cancel as b^2 - 4ac does, so both methods hold.
+#[test]
+fn far_boxes() {
+    let modules = stages::stage5::STAGE.modules;
+    println!(
+        "{:>20} {:>7} {:>11} {:>22} {:>22}",
+        "layout", "D", "unresolved", "lecture: wrong (resolved)", "robust: wrong (resolved)"
+    );
+    for layout in Layout::ALL {
+        for distance in [10.0, 1e3, 1e5, 1e6] {
+            let o = glam::DVec3::from_array(layout.origin()).as_vec3();
+            let axis = glam::DVec3::from_array(layout.axis());
+            let c = (o.as_dvec3() + axis * distance).as_vec3();
+            let mut scene = Scene::lecture();
+            let m = scene.material(Material::lecture(Vec3::ONE));
+            scene.oriented_box(
+                vec3(-1.0, -0.6, -0.8),
+                vec3(1.0, 0.6, 0.8),
+                c,
+                vec3(10.0, 70.0, 55.0),
+                m,
+            );
+            let (u, v) = axis.any_orthonormal_pair();
+            let mut rng = raystages::rng::SplitMix64(11);
+            let turn = 8.0 * f64::from(ulp_f32(distance)) / distance;
+            let (mut rays, mut truth) = (Vec::new(), Vec::new());
+            for _ in 0..2000 {
+                let (a, rho) = (rng.next_f64() * std::f64::consts::TAU, 1.5 * rng.next_f64().sqrt());
+                let aim = c.as_dvec3() + (u * a.cos() + v * a.sin()) * rho - o.as_dvec3();
+                let dir = aim.normalize().as_vec3();
+                let (o64, d64) = (o.as_dvec3(), dir.as_dvec3());
+                let hits = |d: glam::DVec3| oracle_hit(&scene, o64.to_array(), d.to_array()).is_some();
+                let answer = hits(d64);
+                let unresolved = [u, -u, v, -v].iter().any(|&w| hits(d64 + w * turn) != answer);
+                truth.push((answer, unresolved));
+                rays.push(ProbeRay::new(o.to_array(), dir.to_array()));
+            }
+            let unresolved = truth.iter().filter(|t| t.1).count();
+            let wrong = |method| {
+                let hits = run(modules, &scene, method, ProbeKind::Hit, &rays);
+                let all = hits.iter().zip(&truth).filter(|(h, t)| (h.object >= 0) != t.0).count();
+                let resolved = hits
+                    .iter()
+                    .zip(&truth)
+                    .filter(|(h, t)| !t.1 && (h.object >= 0) != t.0)
+                    .count();
+                (all, resolved)
+            };
+            let (lecture, robust) = (wrong(Method::Lecture), wrong(Method::Robust));
+            let share = |n: usize| 100.0 * n as f64 / 2000.0;
+            println!(
+                "{:>20} {distance:>7.0e} {:>10.2}% {:>15.2}% ({:>3}) {:>15.2}% ({:>3})",
+                layout.name(),
+                share(unresolved),
+                share(lecture.0),
+                lecture.1,
+                share(robust.0),
+                robust.1
+            );
+            let at = format!("{} at {distance:e}", layout.name());
+            assert!(truth.iter().filter(|t| t.0).count() > 500, "{at}: too few rays hit");
+            assert_eq!((lecture.1, robust.1), (0, 0), "{at}: a resolvable ray is wrong");
+            assert!(
+                lecture.0 <= unresolved && robust.0 <= unresolved,
+                "{at}: wrong rays outside the band"
+            );
+            // Both methods miss the same rays (measured), all in the band of 8 ulps of D about
+            // the outline: none at 10, 0.1-0.15% at 1e3, 12.7-14.1% at 1e5, 79-85% at 1e6.
+            assert_eq!(lecture.0, robust.0, "{at}: the methods differ");
+            let band = match distance {
+                10.0 => 0.0..=0.0,
+                1e3 => 0.05..=0.25,
+                1e5 => 11.0..=16.0,
+                _ => 76.0..=88.0,
+            };
+            assert!(
+                band.contains(&share(unresolved)),
+                "{at}: {}% unresolved",
+                share(unresolved)
+            );
+        }
+    }
+}
+
 /// Rays with zero direction components and origins exactly on a box's planes, edges and
 /// corners. The box is closed, so a ray that runs along a face is in it (the reference agrees).
 /// The lecture divides 0 by 0 there; with fast math the NaN drops out of min/max and the ray

@@ -293,7 +293,7 @@ impl Layout {
         }
     }
 
-    fn origin(self) -> [f64; 3] {
+    pub fn origin(self) -> [f64; 3] {
         match self {
             Layout::Translated => [3.7, -1.3, 2.1],
             _ => [0.0; 3],
@@ -301,7 +301,7 @@ impl Layout {
     }
 
     /// The unit direction from the origin to the sphere's centre.
-    fn axis(self) -> [f64; 3] {
+    pub fn axis(self) -> [f64; 3] {
         match self {
             Layout::OnAxis => [0.0, 0.0, -1.0],
             _ => [0.48, -0.6, -0.64],
