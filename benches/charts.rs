@@ -117,7 +117,7 @@ pub fn chart_speed_accuracy(points: &[Point], front: &[usize], path: &std::path:
 /// The far-sphere sweep: the share of rays wrongly hit or missed against the sphere's distance,
 /// for each method in each layout, over the share f32 inputs cannot resolve (rays within 8 ulps
 /// of the distance of the silhouette). A share of 0 is drawn at the floor, one ray in `rays`.
-pub fn chart_sphere_error(
+pub fn chart_far_sphere(
     sweeps: &[(
         &str,
         Vec<raystages_lab::probe::SweepPoint>,

@@ -20,7 +20,7 @@ mod common;
 use std::fmt::Write as _;
 use std::time::Instant;
 
-use charts::{Point, chart_speed_accuracy, chart_sphere_error, pareto, register_font};
+use charts::{Point, chart_far_sphere, chart_speed_accuracy, pareto, register_font};
 use common::{progress, summarize, time};
 use raystages::{Gpu, Method, RenderOptions};
 use raystages_lab::reference::{self, Features};
@@ -164,7 +164,7 @@ fn main() {
             (layout.name(), sweep(Method::Lecture), sweep(Method::Robust))
         })
         .collect();
-    chart_sphere_error(&sweeps, RAYS, &out.join("far_sphere.png"), &adapter);
+    chart_far_sphere(&sweeps, RAYS, &out.join("far_sphere.png"), &adapter);
     println!("wrote {} (adapter: {adapter})", out.display());
 }
 

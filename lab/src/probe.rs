@@ -411,8 +411,8 @@ pub fn far_sphere_sweep(
     Ok(points)
 }
 
-/// The gap between `x`, rounded to f32, and the next f32 up.
-fn f32_ulp(x: f64) -> f64 {
+/// The gap between |x|, rounded to f32, and the next f32 up: what f32 inputs cannot resolve.
+pub fn f32_ulp(x: f64) -> f64 {
     let x = x.abs() as f32;
     f64::from(f32::from_bits(x.to_bits() + 1) - x)
 }
@@ -430,9 +430,9 @@ mod tests {
         for d in [2.0, 1e3, 1e6] {
             let c = [0, 1, 2].map(|k| o[k] + d * axis[k]);
             let (margin, t) = sphere_truth(o, axis.map(|x| 3.0 * x), c, 1.0);
-            assert!((margin + 1.0).abs() < 1e-12 * d, "through the centre at {d}: {margin}");
+            assert!((margin + 1.0).abs() < 1e-14 * d, "through the centre at {d}: {margin}");
             let t = t.expect("the ray through the centre hits");
-            assert!((t - (d - 1.0)).abs() < 1e-12 * d, "through the centre at {d}: t {t}");
+            assert!((t - (d - 1.0)).abs() < 1e-14 * d, "through the centre at {d}: t {t}");
             // Tangent: aimed at the point where the tangent from o touches the sphere.
             let across = [0.8, 0.64, 0.0].map(|x| x / (0.8f64 * 0.8 + 0.64 * 0.64).sqrt());
             let k = super::dot(across, axis);
@@ -441,7 +441,7 @@ mod tests {
             let (cos, sin) = ((d * d - 1.0f64).sqrt() / d, 1.0 / d);
             let dir = [0, 1, 2].map(|i| cos * axis[i] + sin * across[i] / l);
             let (margin, _) = sphere_truth(o, dir, c, 1.0);
-            assert!(margin.abs() < 1e-12 * d, "tangent at {d}: {margin}");
+            assert!(margin.abs() < 1e-14 * d, "tangent at {d}: {margin}");
         }
     }
 
