@@ -79,14 +79,22 @@ fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
     let start = Instant::now();
     tracer.compile(&gpu, &options)?;
     let compile_ms = start.elapsed().as_secs_f64() * 1e3;
-    let bands = plan(stage.name, &gpu, &mut tracer, &options)?;
+    let (plan, first_seconds) = plan(stage.name, &gpu, &mut tracer, &options)?;
     let start = Instant::now();
-    match bands {
-        None => tracer.dispatch(&gpu, &options)?,
-        Some((first, rows)) => trace_in_bands(stage.name, &gpu, &mut tracer, &options, first, rows)?,
-    }
+    // The seconds of the first band of rows, where it is part of the image.
+    let kept = match plan {
+        Plan::Traced => first_seconds,
+        Plan::Whole => {
+            tracer.dispatch(&gpu, &options)?;
+            0.0
+        }
+        Plan::Bands { first, rows } => {
+            trace_in_bands(stage.name, &gpu, &mut tracer, &options, first, rows)?;
+            first_seconds
+        }
+    };
     let rendered = tracer.finish(&gpu)?;
-    let ms = start.elapsed().as_secs_f64() * 1e3;
+    let ms = (start.elapsed().as_secs_f64() + kept) * 1e3;
     let path = args
         .output
         .clone()
@@ -116,23 +124,36 @@ const LONG_RENDER_SECONDS: f64 = 1.0;
 /// How long each band of a long render takes, about.
 const BAND_SECONDS: f64 = 0.25;
 
+/// What [`plan`] decided.
+enum Plan {
+    /// The first band was the whole image.
+    Traced,
+    /// Trace the whole image again, in one dispatch (the image is the same either way, since
+    /// each pixel is traced alike).
+    Whole,
+    /// Trace rows `first..` in bands of `rows`; the first band is kept.
+    Bands { first: u32, rows: u32 },
+}
+
 /// Times the render's first band of rows (after making the full-size image, so that its
-/// allocation is not timed), to tell how long the whole will take. A render that will take long
-/// goes in bands: then the first band is kept, the pipeline for the later bands (`BANDED`) is
-/// compiled before the render is timed, and this returns (the first row left, rows per band).
-/// Otherwise the whole image is traced again in one dispatch; the image is the same either way,
-/// since each pixel is traced alike.
-fn plan(name: &str, gpu: &Gpu, tracer: &mut Tracer, options: &RenderOptions) -> Result<Option<(u32, u32)>> {
+/// allocation is not timed), to tell how long the whole will take, and returns what to do next
+/// and the seconds the band took. A render that will take long goes in bands; then the pipeline
+/// for the later bands (`BANDED`) is compiled before the render is timed.
+fn plan(name: &str, gpu: &Gpu, tracer: &mut Tracer, options: &RenderOptions) -> Result<(Plan, f64)> {
     let height = options.height;
     let group = tracer.gpu_knobs.workgroup[1].max(1);
     tracer.dispatch_rows(gpu, options, 0..0)?;
     let first = group.min(height);
     let start = Instant::now();
     tracer.dispatch_rows(gpu, options, 0..first)?;
-    let per_row = start.elapsed().as_secs_f64() / f64::from(first);
+    let seconds = start.elapsed().as_secs_f64();
+    if first == height {
+        return Ok((Plan::Traced, seconds));
+    }
+    let per_row = seconds / f64::from(first);
     let estimate = per_row * f64::from(height);
-    if estimate < LONG_RENDER_SECONDS || first == height {
-        return Ok(None);
+    if estimate < LONG_RENDER_SECONDS {
+        return Ok((Plan::Whole, seconds));
     }
     // Rows differ in cost (the sky is cheap, glass is not), so this is a guess from the top.
     println!(
@@ -143,7 +164,7 @@ fn plan(name: &str, gpu: &Gpu, tracer: &mut Tracer, options: &RenderOptions) -> 
     tracer.dispatch_rows(gpu, options, first..first + 1)?;
     // Whole workgroups per band, so that no invocation traces a row of the next band.
     let rows = ((BAND_SECONDS / per_row.max(1e-9)) as u32).max(1).div_ceil(group) * group;
-    Ok(Some((first, rows)))
+    Ok((Plan::Bands { first, rows }, seconds))
 }
 
 /// Traces rows `first..` in bands of `rows`, with a progress bar (on a terminal).

@@ -25,15 +25,14 @@ pub fn dir() -> PathBuf {
 /// Loads any image file as RGBA at the layer size.
 pub fn load_image(path: &Path) -> Result<RgbaImage> {
     let shown = path.display();
-    let open = || {
-        image::ImageReader::open(path)
-            .map_err(|e| Error::runtime(format!("cannot open texture {shown}: {e}")))?
-            .with_guessed_format()
-            .map_err(|e| Error::runtime(format!("cannot read texture {shown}: {e}")))
-    };
+    let reader = image::ImageReader::open(path)
+        .map_err(|e| Error::runtime(format!("cannot open texture {shown}: {e}")))?
+        .with_guessed_format()
+        .map_err(|e| Error::runtime(format!("cannot read texture {shown}: {e}")))?;
     let unreadable = |e: image::ImageError| Error::runtime(format!("texture {shown} is not a readable image: {e}"));
     // The size first, from the header, so that a huge image is refused before it is decoded.
-    let (w, h) = open()?.into_dimensions().map_err(unreadable)?;
+    let decoder = reader.into_decoder().map_err(unreadable)?;
+    let (w, h) = image::ImageDecoder::dimensions(&decoder);
     let bytes = u64::from(w) * u64::from(h) * 4;
     if bytes > MAX_DECODE_BYTES {
         // The largest square that fits, to say what size works.
@@ -44,7 +43,9 @@ pub fn load_image(path: &Path) -> Result<RgbaImage> {
             MAX_DECODE_BYTES >> 20
         )));
     }
-    let image = open()?.decode().map_err(unreadable)?.into_rgba8();
+    let image = image::DynamicImage::from_decoder(decoder)
+        .map_err(unreadable)?
+        .into_rgba8();
     Ok(if image.dimensions() == (LAYER_SIZE, LAYER_SIZE) {
         image
     } else {

@@ -120,13 +120,24 @@ impl Gpu {
     /// Validates `composed` with naga (whose message names the module and line, where wgpu's
     /// would name only a line of the joined text) and compiles it.
     pub fn shader(&self, label: &str, composed: &crate::shader::Composed) -> Result<wgpu::ShaderModule> {
-        composed.validate()?;
-        self.scoped(&format!("the {label} shader did not compile"), |d| {
+        Ok(self.shader_and_ir(label, composed)?.0)
+    }
+
+    /// [`Gpu::shader`], and naga's module of it, for a caller that reads the shader's own
+    /// declarations (bindings, workgroup size) without parsing it again.
+    pub fn shader_and_ir(
+        &self,
+        label: &str,
+        composed: &crate::shader::Composed,
+    ) -> Result<(wgpu::ShaderModule, naga::Module)> {
+        let (ir, _) = composed.validate()?;
+        let module = self.scoped(&format!("the {label} shader did not compile"), |d| {
             d.create_shader_module(wgpu::ShaderModuleDescriptor {
                 label: Some(label),
                 source: wgpu::ShaderSource::Wgsl(composed.source.as_str().into()),
             })
-        })
+        })?;
+        Ok((module, ir))
     }
 
     /// A compute pipeline for `entry` in `module`; `layout` None lets wgpu derive it.

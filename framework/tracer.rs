@@ -297,15 +297,10 @@ impl Tracer {
     /// Makes the pipeline a render with `options` needs and has the driver compile it, with a
     /// dispatch of [`warm_up_size`], so that the render itself is not the first dispatch.
     pub fn compile(&mut self, gpu: &Gpu, options: &RenderOptions) -> Result<()> {
-        let (width, height) = warm_up_size(options.width, options.height);
-        self.dispatch(
-            gpu,
-            &RenderOptions {
-                width,
-                height,
-                ..*options
-            },
-        )
+        if let Some(job) = self.compile_job(options) {
+            self.adopt(job.run(gpu)?);
+        }
+        Ok(())
     }
 
     /// Whether the pipeline a render with `options` needs is made already (the first dispatch
@@ -336,7 +331,12 @@ impl Tracer {
         (!self.pipelines.contains_key(&key)).then(|| CompileJob {
             key,
             size: warm_up_size(options.width, options.height),
-            source: shader_source(self.modules, key.stack_size),
+            // The stack size's module, if a pipeline made it already (the M key changes only
+            // the method, a pipeline constant).
+            shader: match self.shaders.get(&key.stack_size) {
+                Some(module) => Shader::Made(module.clone()),
+                None => Shader::Composed(shader_source(self.modules, key.stack_size)),
+            },
             layout: self.pipeline_layout.clone(),
             bind_layout: self.bind_layout.clone(),
             uniform: self.uniform.clone(),
@@ -347,6 +347,7 @@ impl Tracer {
 
     /// Takes a pipeline that a [`CompileJob`] made into the cache.
     pub fn adopt(&mut self, compiled: Compiled) {
+        self.shaders.entry(compiled.key.stack_size).or_insert(compiled.module);
         self.pipelines.insert(compiled.key, compiled.pipeline);
     }
 
@@ -477,7 +478,7 @@ impl Tracer {
         Ok(())
     }
 
-    /// [`Tracer::dispatch`] for image rows `rows` only ([`Tracer::encode_rows`]).
+    /// Traces image rows `rows` only ([`Tracer::encode_rows`]) and waits for the device.
     pub fn dispatch_rows(&mut self, gpu: &Gpu, options: &RenderOptions, rows: std::ops::Range<u32>) -> Result<()> {
         let mut encoder = gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("render rows"),
@@ -498,13 +499,7 @@ impl Tracer {
 
     /// Traces the image and waits for the device: the render time, without the readback.
     pub fn dispatch(&mut self, gpu: &Gpu, options: &RenderOptions) -> Result<()> {
-        let mut encoder = gpu
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("render") });
-        self.encode(gpu, &mut encoder, options)?;
-        gpu.queue.submit([encoder.finish()]);
-        gpu.wait()?;
-        gpu.check()
+        self.dispatch_rows(gpu, options, 0..options.height)
     }
 
     /// Copies the last render's image back to the CPU.
@@ -641,7 +636,7 @@ pub struct CompileJob {
     key: PipelineKey,
     /// The warm-up dispatch's size ([`warm_up_size`]).
     size: (u32, u32),
-    source: Composed,
+    shader: Shader,
     layout: wgpu::PipelineLayout,
     bind_layout: wgpu::BindGroupLayout,
     uniform: wgpu::Buffer,
@@ -649,10 +644,17 @@ pub struct CompileJob {
     sampler: wgpu::Sampler,
 }
 
-/// A pipeline compiled by a [`CompileJob`], for [`Tracer::adopt`].
+/// A [`CompileJob`]'s shader: a module made already, or the source to make one from.
+enum Shader {
+    Made(wgpu::ShaderModule),
+    Composed(Composed),
+}
+
+/// A pipeline compiled by a [`CompileJob`], and its module, for [`Tracer::adopt`].
 pub struct Compiled {
     key: PipelineKey,
     pipeline: wgpu::ComputePipeline,
+    module: wgpu::ShaderModule,
 }
 
 impl CompileJob {
@@ -660,7 +662,10 @@ impl CompileJob {
     /// lavapipe compiles the shader at its first dispatch, and keeps the result with the
     /// pipeline.
     pub fn run(self, gpu: &Gpu) -> Result<Compiled> {
-        let module = gpu.shader("tracer", &self.source)?;
+        let module = match self.shader {
+            Shader::Made(module) => module,
+            Shader::Composed(source) => gpu.shader("tracer", &source)?,
+        };
         let pipeline = make_pipeline(gpu, &module, &self.layout, &self.key)?;
         let texture = |format| {
             gpu.device
@@ -707,6 +712,7 @@ impl CompileJob {
         Ok(Compiled {
             key: self.key,
             pipeline,
+            module,
         })
     }
 }

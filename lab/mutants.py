@@ -171,6 +171,14 @@ def main():
         if text.count(old) != 1:
             sys.exit(f"mutants.py: {name!r}: {path} has {text.count(old)} copies of the text to change")
     print(f"{'change':78} {'tests':22} {'caught':>6} {'s':>5}")
+    # The unchanged copy must pass, or "caught" means nothing: first, so that a broken
+    # checkout is found before the whole list has run.
+    every = sorted({t for m in chosen for t in m[4]})
+    start = time.time()
+    outcome = run_tests(scratch, target, every)
+    print(f"{'(no change)':78} {','.join(every):22} {outcome:>6} {time.time() - start:5.0f}", flush=True)
+    if outcome != "passes":
+        sys.exit(f"mutants.py: without any change the tests {outcome}")
     survived = 0
     for name, path, old, new, tests in chosen:
         file = os.path.join(scratch, path)
@@ -183,12 +191,6 @@ def main():
         survived += not caught
         said = {"fails": "yes", "passes": "NO", "does not build": "BUILD"}[outcome]
         print(f"{name:78} {','.join(tests):22} {said:>6} {time.time() - start:5.0f}", flush=True)
-    # The unchanged copy must pass, or "caught" means nothing.
-    start = time.time()
-    outcome = run_tests(scratch, target, sorted({t for m in chosen for t in m[4]}))
-    print(f"{'(no change)':78} {'':22} {outcome:>6} {time.time() - start:5.0f}")
-    if outcome != "passes":
-        sys.exit(f"mutants.py: without any change the tests {outcome}")
     print(f"{len(chosen) - survived} of {len(chosen)} changes caught")
     sys.exit(1 if survived else 0)
 

@@ -180,6 +180,11 @@ fn every_scene_matches_its_snapshot() {
 /// machine without a Vulkan driver falls back to it. In CI it must be there.
 #[test]
 fn every_scene_on_opengl_is_within_its_tolerance() {
+    if is_llvmpipe_gl(gpu()) {
+        // The default adapter is that backend already: the test above held it to these
+        // tolerances.
+        return;
+    }
     let gl = match Gpu::headless_on(wgpu::Backends::GL) {
         Ok(gl) if is_llvmpipe_gl(&gl) => gl,
         found => {

@@ -415,16 +415,12 @@ fn shadow_acne() {
     }
     for &(layout, scale, lecture, robust) in &rows {
         let at = format!("{} at scale {scale:e}", layout.name());
-        // The target is no acne and no lost shadow from 1e-3 to 1e6; measured, none at all.
+        // The target is no acne and no lost shadow from 1e-3 to 1e6; measured, none at all, so
+        // the robust method is never worse than the lecture's in any cell.
         assert_eq!(
             (robust.acne, robust.lost),
             (0.0, 0.0),
             "{at}: the robust method has acne or loses shadows"
-        );
-        // Never worse than the lecture's, in any cell.
-        assert!(
-            robust.acne <= lecture.acne && robust.lost <= lecture.lost,
-            "{at}: robust {robust:?} is worse than the lecture's {lecture:?}"
         );
         let (_, figures) = LECTURE_SHADOWS.iter().find(|f| f.0 == layout).expect("every layout");
         let want = figures[SHADOW_SCALES
@@ -892,7 +888,11 @@ fn refraction_cases() {
     // Inside the sphere: both methods take the far root and flip the normal.
     let modules = stages::stage9::STAGE.modules;
     let mut scene = Scene::lecture();
-    let glass = scene.material(Material::lecture(Vec3::ONE).weights(0.0, 0.0, 2.0).ior_ratio(0.66667));
+    let glass = scene.material(
+        Material::lecture(Vec3::ONE)
+            .weights(0.0, 0.0, 2.0)
+            .ior_ratio(raystages::scenes::GLASS_IOR_RATIO),
+    );
     scene.sphere(Vec3::ZERO, 1.0, glass);
     let rays = [
         ProbeRay::new([0.2, 0.1, 0.0], [0.0, 0.0, -1.0]),
@@ -951,7 +951,9 @@ fn refraction_cases() {
     let mut scene = Scene::lecture();
     let clear = scene.material(Material {
         unlit: 1,
-        ..Material::lecture(Vec3::ONE).weights(0.0, 0.0, 1.0).ior_ratio(0.66667)
+        ..Material::lecture(Vec3::ONE)
+            .weights(0.0, 0.0, 1.0)
+            .ior_ratio(raystages::scenes::GLASS_IOR_RATIO)
     });
     let wall = scene.material(Material::lecture(vec3(0.25, 1.0, 1.0)));
     scene.oriented_box(
@@ -961,7 +963,7 @@ fn refraction_cases() {
         vec3(0.0, 45.0, 0.0),
         clear,
     );
-    scene.room(20.0, wall);
+    scene.room(raystages::scenes::ROOM_HALF, wall);
     // Stage 9's own `bend` meets the same edge: past the critical angle it must mirror the ray,
     // as the f64 reference does, not pass it straight on or hand back a zero direction.
     let stage9 = &stages::stage9::STAGE;
@@ -1207,7 +1209,11 @@ fn the_stack_bound_is_reached() {
     let stage = &stages::stage10::STAGE;
     let mut scene = Scene::lecture();
     scene.camera.world_from_camera = glam::Mat4::IDENTITY;
-    let glass = scene.material(Material::lecture(Vec3::ONE).weights(0.0, 0.5, 0.5).ior_ratio(0.66667));
+    let glass = scene.material(
+        Material::lecture(Vec3::ONE)
+            .weights(0.0, 0.5, 0.5)
+            .ior_ratio(raystages::scenes::GLASS_IOR_RATIO),
+    );
     scene.sphere(Vec3::ZERO, 2.0, glass);
     let mut t = Tracer::new(gpu(), stage.modules, scene.clone(), &[]).expect("a tracer");
     let features = Features::from_modules(stage.modules);

@@ -150,8 +150,7 @@ struct Bindings {
 }
 
 impl Bindings {
-    fn of(composed: &raystages::shader::Composed) -> Result<Bindings> {
-        let (module, _) = composed.validate()?;
+    fn of(module: &naga::Module) -> Result<Bindings> {
         let entry = module
             .entry_points
             .iter()
@@ -192,14 +191,14 @@ fn run(
     scene: Option<&wgpu::Buffer>,
 ) -> Result<Vec<u8>> {
     let device = &gpu.device;
-    let layout = Bindings::of(composed)?;
+    let (module, ir) = gpu.shader_and_ir("probe", composed)?;
+    let layout = Bindings::of(&ir)?;
     let groups = invocations.div_ceil(layout.workgroup as usize) as u32;
     if groups > device.limits().max_compute_workgroups_per_dimension {
         return Err(Error::usage(format!(
             "{invocations} probe rays are more than one dispatch takes"
         )));
     }
-    let module = gpu.shader("probe", composed)?;
     let pipeline = gpu.compute_pipeline("probe", &module, None, "probe_main", constants)?;
     let input = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
         label: Some("probe input"),

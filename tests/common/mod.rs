@@ -59,7 +59,7 @@ pub fn note_once(line: &str) {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/test-notes");
     let _ = std::fs::create_dir_all(&dir);
     let key: String = line.chars().filter(char::is_ascii_alphanumeric).take(40).collect();
-    let marker = dir.join(format!("{}-{key}", std::os::unix::process::parent_id()));
+    let marker = dir.join(format!("{}-{key}", run_id()));
     if std::fs::OpenOptions::new()
         .write(true)
         .create_new(true)
@@ -68,6 +68,19 @@ pub fn note_once(line: &str) {
     {
         let _ = writeln!(std::io::stderr(), "note: {line}");
     }
+}
+
+/// The same number in every test binary of one `cargo test` run: cargo's process id, their
+/// parent's.
+#[cfg(unix)]
+fn run_id() -> u32 {
+    std::os::unix::process::parent_id()
+}
+
+/// Elsewhere, this binary's own: the note is said once per test binary.
+#[cfg(not(unix))]
+fn run_id() -> u32 {
+    std::process::id()
 }
 
 /// Whether every one of `tools` is on PATH. In CI they must be; elsewhere a missing one is said

@@ -929,7 +929,7 @@ mod tests {
             let a = degrees.to_radians();
             V3::<f64>::new(a.sin(), 0.0, -a.cos())
         };
-        let out_of_glass = 1.0 / 0.66667;
+        let out_of_glass = 1.0 / f64::from(raystages::scenes::GLASS_IOR_RATIO);
         let past = bend(at(50.0), n, out_of_glass);
         assert_eq!(
             refract(at(50.0), n, out_of_glass).dot(refract(at(50.0), n, out_of_glass)),
