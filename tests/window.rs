@@ -9,46 +9,48 @@ use std::process::Command;
 
 #[test]
 fn window_frames_match_the_headless_render() {
-    if !common::has_xvfb() {
+    if !common::has_xvfb() || !common::has_tools(&["timeout"], "apt-get install coreutils") {
         return;
     }
     let dir = std::env::temp_dir().join(format!("raystages-window-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("make the test folder");
-    let shot = dir.join("shot.png");
-    let out = Command::new("xvfb-run")
-        .args(["-a", "-s", "-screen 0 1024x768x24"])
-        .arg(env!("CARGO_BIN_EXE_stage4"))
-        .args(["--frames", "20"])
-        // A storm of resizes, a frame apart: tiny, empty (minimised), odd and large, then the last.
-        .args(
-            [
-                "300x200", "1x1", "0x0", "640x480", "7x3", "1x1", "513x257", "0x0", "1024x16", "16x1024", "301x203",
-                "320x240",
-            ]
-            .iter()
-            .flat_map(|size| ["--resize", size]),
-        )
-        .arg("--screenshot")
-        .arg(&shot)
-        .env("XDG_RUNTIME_DIR", &dir)
-        .output()
-        .expect("xvfb-run runs");
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "the window run failed: {stderr}");
-    let shown = image::open(&shot).expect("a screenshot").into_rgba8();
+    // A storm of resizes, a frame apart: tiny, empty (minimised), odd and large, then the last.
+    let sizes = [
+        "300x200", "1x1", "0x0", "640x480", "7x3", "1x1", "513x257", "0x0", "1024x16", "16x1024", "301x203", "320x240",
+    ];
+    let resizes: String = sizes.iter().map(|s| format!(" --resize {s}")).collect();
+    let script = format!(r#""$1" --frames 20{resizes} --screenshot "$2" > "$3""#);
+    let (out, frames) = drive(&script, env!("CARGO_BIN_EXE_stage4"), &dir);
+    assert!(
+        out.status.success(),
+        "the window run failed (exit {:?}); frames: {frames:?}; {}",
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let shown = image::open(dir.join("shot.png")).expect("a screenshot").into_rgba8();
     let (w, h) = shown.dimensions();
     assert_eq!((w, h), (320, 240), "the last resize took effect");
     let headless = common::render(&common::stages::stage4::STAGE, "lecture", w, h).image;
+    assert_shows(&shown, &headless, "the window after the resizes");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The window showed `headless`: exactly on the reference adapter, within a FLIP mean of 0.01
+/// elsewhere.
+fn assert_shows(shown: &image::RgbaImage, headless: &image::RgbaImage, what: &str) {
     if common::gpu().is_reference() {
         assert!(
             shown == headless,
-            "the window shows something other than the headless render"
+            "{what} shows something other than the headless render"
         );
     } else {
-        let d = raystages_lab::compare::compare(&headless, &shown);
-        assert!(d.flip_mean < 0.01, "window against headless: FLIP {}", d.flip_mean);
+        let d = raystages_lab::compare::compare(headless, shown);
+        assert!(
+            d.flip_mean < 0.01,
+            "{what} against the headless render: FLIP {}",
+            d.flip_mean
+        );
     }
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// Minimise and restore (unmap and map, since Xvfb has no window manager), then cover with
@@ -88,15 +90,7 @@ fn the_window_repaints_after_restore_and_uncover() {
     assert!(frames.contains("frame 3 presented"), "{frames}");
     let shown = image::open(&shot).expect("a screenshot").into_rgba8();
     let headless = common::render(&common::stages::stage4::STAGE, "lecture", 320, 240).image;
-    if common::gpu().is_reference() {
-        assert!(
-            shown == headless,
-            "the repainted window shows something other than the image"
-        );
-    } else {
-        let d = raystages_lab::compare::compare(&headless, &shown);
-        assert!(d.flip_mean < 0.01, "window against headless: FLIP {}", d.flip_mean);
-    }
+    assert_shows(&shown, &headless, "the repainted window");
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -141,12 +135,7 @@ fn a_new_depth_compiles_without_freezing_the_window() {
     };
     let headless = tracer.render(common::gpu(), &options).expect("renders").image;
     let shown = image::open(&shot).expect("a screenshot").into_rgba8();
-    if common::gpu().is_reference() {
-        assert!(shown == headless, "the window's depth 7 is not the headless depth 7");
-    } else {
-        let d = raystages_lab::compare::compare(&headless, &shown);
-        assert!(d.flip_mean < 0.01, "window against headless: FLIP {}", d.flip_mean);
-    }
+    assert_shows(&shown, &headless, "the window at depth 7");
     let _ = std::fs::remove_dir_all(&dir);
 }
 
