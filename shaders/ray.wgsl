@@ -55,8 +55,8 @@ fn offset_origin(h: Hit, side: vec3f, distance: f32) -> vec3f {
     if !ROBUST {
         return h.p + side * distance;
     }
-    // A floor far below any scene's scale, but a normal float: the driver flushes subnormals to
-    // zero, and a face on a coordinate plane (y = 0) has no error to step past.
+    // A floor far below any scene's scale, but a normal float (WGSL lets a driver flush
+    // subnormals to zero), for a face on a coordinate plane (y = 0) has no error to step past.
     let moved = h.p + max(dot(abs(side), h.err), MIN_STEP) * side;
     // |x| 2^-23 is at least one ulp of x, so the sum moves x by at least one float.
     return moved + sign(side) * max(abs(moved) * 1.1920929e-7, vec3f(MIN_STEP));
