@@ -11,6 +11,10 @@ use crate::error::{Error, Result};
 use crate::gpu::Gpu;
 use crate::shader::{self, Module};
 
+/// What stage 1 is, and the book program it follows.
+pub const TITLE: &str = "compute basics: adding two arrays";
+pub const PROGRAM: &str = "16.1";
+
 /// The lecture's two input arrays.
 pub const LECTURE_LHS: [i32; 6] = [10, 12, 16, 18, 50, 17];
 pub const LECTURE_RHS: [i32; 6] = [30, 14, 80, 20, 51, 12];

@@ -26,6 +26,8 @@ pub struct Args {
     pub method: Method,
     pub samples: u32,
     pub texture: Option<PathBuf>,
+    /// Read the modules from `shaders/` and reload them when one changes.
+    pub watch: bool,
     /// Test hook: close the window after this many frames.
     pub frames: Option<u64>,
     /// Test hook: save the last frame the window showed.
@@ -87,6 +89,16 @@ pub fn command(stage: &Stage) -> Command {
                 .long("headless")
                 .help("Render once and write a PNG, with no window")
                 .action(ArgAction::SetTrue),
+        )
+        .arg(
+            Arg::new("watch")
+                .long("watch")
+                .help(format!(
+                    "In the window, trace the modules as they are in {} and again whenever one changes; a mistake is shown in the title and the last image stays",
+                    crate::window::shaders_dir().display()
+                ))
+                .action(ArgAction::SetTrue)
+                .conflicts_with("headless"),
         )
         .arg(
             Arg::new("method")
@@ -312,6 +324,7 @@ fn args_from(stage: &Stage, m: &ArgMatches) -> Args {
         height: *m.get_one::<u32>("height").expect("has a default"),
         output: get("output"),
         headless: m.get_flag("headless"),
+        watch: m.get_flag("watch"),
         scene: choice.name.to_string(),
         depth: m
             .try_get_one::<u32>("depth")

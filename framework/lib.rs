@@ -17,6 +17,7 @@ pub mod app;
 pub mod assets;
 pub mod cli;
 pub mod error;
+pub mod export;
 pub mod gpu;
 pub mod png;
 pub mod rng;

@@ -207,10 +207,15 @@ pub struct Composed {
 /// Joins `modules`, after `prelude` (constants the framework owns or computes, such as
 /// `STACK_SIZE`).
 pub fn compose(prelude: &str, modules: &[Module]) -> Composed {
+    compose_texts(prelude, modules.iter().map(|m| (m.name, m.source)))
+}
+
+/// [`compose`], with each module's text given (`--watch` reads them from `shaders/`).
+pub fn compose_texts<'a>(prelude: &'a str, modules: impl IntoIterator<Item = (&'static str, &'a str)>) -> Composed {
     let mut source = String::new();
     let mut parts = Vec::new();
     let mut line = 1;
-    for (name, text) in std::iter::once(("prelude", prelude)).chain(modules.iter().map(|m| (m.name, m.source))) {
+    for (name, text) in std::iter::once(("prelude", prelude)).chain(modules) {
         let header = format!("// ---- {name}.wgsl ----\n");
         line += 1;
         parts.push((line, name));
@@ -247,5 +252,27 @@ impl Composed {
     fn error(&self, kind: &str, at: Option<naga::SourceLocation>, report: String) -> Error {
         let at = at.map(|l| self.locate(l.line_number)).unwrap_or_default();
         Error::runtime(format!("WGSL {kind} error at {at}: {report}"))
+    }
+
+    /// [`Composed::validate`]'s verdict in one line: where, and naga's first line of it.
+    pub fn check_one_line(&self) -> Result<()> {
+        let short = |at: Option<naga::SourceLocation>, report: String| {
+            let at = at
+                .map(|l| self.locate(l.line_number))
+                .unwrap_or_else(|| "the shader".into());
+            let first = report
+                .lines()
+                .next()
+                .unwrap_or_default()
+                .trim_start_matches("error: ")
+                .to_string();
+            Error::runtime(format!("{at}: {first}"))
+        };
+        let module = naga::front::wgsl::parse_str(&self.source)
+            .map_err(|e| short(e.location(&self.source), e.emit_to_string(&self.source)))?;
+        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
+            .validate(&module)
+            .map_err(|e| short(e.location(&self.source), e.emit_to_string(&self.source)))?;
+        Ok(())
     }
 }

@@ -110,6 +110,63 @@ struct PipelineKey {
     objects: ObjectCounts,
 }
 
+impl PipelineKey {
+    fn new(knobs: Knobs, scene: &Scene, gpu_knobs: GpuKnobs, options: &RenderOptions, first_row: u32) -> PipelineKey {
+        PipelineKey {
+            banded: first_row > 0,
+            stack_size: stack_size(knobs, scene, options.max_depth),
+            workgroup: gpu_knobs.workgroup,
+            method: options.method,
+            count_rays: gpu_knobs.count_rays,
+            sample_grid: sample_grid(options.samples),
+            objects: scene.counts(),
+        }
+    }
+
+    /// The pipeline-overridable constants of the shader, by name.
+    fn constants(&self) -> Vec<(&'static str, f64)> {
+        let [x, y] = self.workgroup;
+        let mut constants = vec![
+            ("WORKGROUP_X", f64::from(x)),
+            ("WORKGROUP_Y", f64::from(y)),
+            self.method.constant(),
+            ("COUNT_RAYS", f64::from(u8::from(self.count_rays))),
+            ("SAMPLE_GRID", f64::from(self.sample_grid)),
+        ];
+        // Only where it is on, so that a shader from before bands (the `ab` bench's older
+        // revisions) still takes the constants of an ordinary render.
+        if self.banded {
+            constants.push(("BANDED", 1.0));
+        }
+        constants.extend(self.objects.constants());
+        constants
+    }
+}
+
+/// The stack entries a render `max_depth` deep needs with `knobs` (1 for stages without a stack).
+pub fn stack_size(knobs: Knobs, scene: &Scene, max_depth: u32) -> u32 {
+    if knobs.stack { scene.stack_size(max_depth) } else { 1 }
+}
+
+/// The pipeline-overridable constants that a whole-image render of `scene` with `options`
+/// compiles the stage's shader with (`modules` say which knobs it has).
+pub fn pipeline_constants(
+    modules: &[Module],
+    scene: &Scene,
+    gpu_knobs: GpuKnobs,
+    options: &RenderOptions,
+) -> Vec<(&'static str, f64)> {
+    PipelineKey::new(Knobs::of(modules), scene, gpu_knobs, options, 0).constants()
+}
+
+/// The scene uniform for a dispatch with `options` whose first row is `first_row`.
+pub fn uniform(scene: &Scene, options: &RenderOptions, first_row: u32) -> SceneUniform {
+    scene.uniform(Frame {
+        first_row,
+        ..Frame::new(options.max_depth, options.threshold, SEED)
+    })
+}
+
 pub struct Tracer {
     modules: &'static [Module],
     scene: Scene,
@@ -124,18 +181,27 @@ pub struct Tracer {
     textures: wgpu::TextureView,
     sampler: wgpu::Sampler,
     target: Option<Target>,
+    /// The modules' texts as `--watch` last read them, in the modules' order; None for the
+    /// texts built into the binary.
+    texts: Option<Vec<String>>,
+    /// Counts the texts' changes, so that a pipeline compiled from older texts is not adopted.
+    generation: u64,
 }
 
 /// The whole shader for `modules`: the prelude of the constants that Rust owns (the scene's, and
 /// the stack sized for `stack_size` waiting rays, at least 1 since WGSL has no empty arrays),
 /// then the modules.
 pub fn shader_source(modules: &[Module], stack_size: u32) -> Composed {
-    let prelude = format!(
+    shader::compose(&prelude(stack_size), modules)
+}
+
+/// What [`shader_source`] puts before the modules.
+fn prelude(stack_size: u32) -> String {
+    format!(
         "{}// The ray stack's size, from the scene and the depth (framework/tracer.rs).\nconst STACK_SIZE: u32 = {}u;\n",
         crate::scene::wgsl_constants(),
         stack_size.max(1)
-    );
-    shader::compose(&prelude, modules)
+    )
 }
 
 impl Tracer {
@@ -198,7 +264,8 @@ impl Tracer {
         let uniform = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("scene"),
             size: std::mem::size_of::<SceneUniform>() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            // Copy source for `uniform_bytes`, which shows what the last render traced with.
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::COPY_SRC,
             mapped_at_creation: false,
         });
         let textures = upload_layers(gpu, layers)?;
@@ -224,6 +291,8 @@ impl Tracer {
             textures,
             sampler,
             target: None,
+            texts: None,
+            generation: 0,
         })
     }
 
@@ -246,11 +315,7 @@ impl Tracer {
 
     /// The stack entries a render with `options` needs (1 for stages without a stack).
     pub fn stack_size(&self, options: &RenderOptions) -> u32 {
-        if self.knobs.stack {
-            self.scene.stack_size(options.max_depth)
-        } else {
-            1
-        }
+        stack_size(self.knobs, &self.scene, options.max_depth)
     }
 
     /// Checks a size against the device's limits before anything is allocated.
@@ -283,15 +348,7 @@ impl Tracer {
     }
 
     fn key_for_rows(&self, options: &RenderOptions, first_row: u32) -> PipelineKey {
-        PipelineKey {
-            banded: first_row > 0,
-            stack_size: self.stack_size(options),
-            workgroup: self.gpu_knobs.workgroup,
-            method: options.method,
-            count_rays: self.gpu_knobs.count_rays,
-            sample_grid: sample_grid(options.samples),
-            objects: self.scene.counts(),
-        }
+        PipelineKey::new(self.knobs, &self.scene, self.gpu_knobs, options, first_row)
     }
 
     /// Makes the pipeline a render with `options` needs and has the driver compile it, with a
@@ -313,7 +370,7 @@ impl Tracer {
         let key = self.key_for_rows(options, first_row);
         if !self.pipelines.contains_key(&key) {
             if !self.shaders.contains_key(&key.stack_size) {
-                let module = gpu.shader("tracer", &shader_source(self.modules, key.stack_size))?;
+                let module = gpu.shader("tracer", &self.source(key.stack_size))?;
                 self.shaders.insert(key.stack_size, module);
             }
             let module = &self.shaders[&key.stack_size];
@@ -330,12 +387,13 @@ impl Tracer {
         let key = self.key(options);
         (!self.pipelines.contains_key(&key)).then(|| CompileJob {
             key,
+            generation: self.generation,
             size: warm_up_size(options.width, options.height),
             // The stack size's module, if a pipeline made it already (the M key changes only
             // the method, a pipeline constant).
             shader: match self.shaders.get(&key.stack_size) {
                 Some(module) => Shader::Made(module.clone()),
-                None => Shader::Composed(shader_source(self.modules, key.stack_size)),
+                None => Shader::Composed(self.source(key.stack_size)),
             },
             layout: self.pipeline_layout.clone(),
             bind_layout: self.bind_layout.clone(),
@@ -345,8 +403,62 @@ impl Tracer {
         })
     }
 
+    /// The whole shader for `stack_size` waiting rays, from the modules' current texts.
+    fn source(&self, stack_size: u32) -> Composed {
+        match &self.texts {
+            None => shader_source(self.modules, stack_size),
+            Some(texts) => shader::compose_texts(
+                &prelude(stack_size),
+                self.modules.iter().zip(texts).map(|(m, t)| (m.name, t.as_str())),
+            ),
+        }
+    }
+
+    /// Replaces the modules' texts (one per module, in order), as `--watch` reads them: checked
+    /// with naga first, so that a mistake leaves the tracer, its pipelines and its last image
+    /// as they were, and is told in one line with its module and line.
+    pub fn set_texts(&mut self, texts: Vec<String>, options: &RenderOptions) -> Result<()> {
+        if texts.len() != self.modules.len() {
+            return Err(Error::runtime("set_texts needs one text per module"));
+        }
+        let old = self.texts.replace(texts);
+        if let Err(e) = self.source(self.stack_size(options)).check_one_line() {
+            self.texts = old;
+            return Err(e);
+        }
+        self.shaders.clear();
+        self.pipelines.clear();
+        self.generation += 1;
+        Ok(())
+    }
+
+    /// The scene uniform's bytes as the GPU holds them: what the last render traced with.
+    pub fn uniform_bytes(&self, gpu: &Gpu) -> Result<Vec<u8>> {
+        let size = self.uniform.size();
+        let readback = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("uniform readback"),
+            size,
+            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let mut encoder = gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("uniform readback"),
+        });
+        encoder.copy_buffer_to_buffer(&self.uniform, 0, &readback, 0, size);
+        gpu.queue.submit([encoder.finish()]);
+        gpu.read_buffer(&readback, <[u8]>::to_vec)
+    }
+
+    /// The stage's modules, in order.
+    pub fn modules(&self) -> &'static [Module] {
+        self.modules
+    }
+
     /// Takes a pipeline that a [`CompileJob`] made into the cache.
     pub fn adopt(&mut self, compiled: Compiled) {
+        if compiled.generation != self.generation {
+            return;
+        }
         self.shaders.entry(compiled.key.stack_size).or_insert(compiled.module);
         self.pipelines.insert(compiled.key, compiled.pipeline);
     }
@@ -437,12 +549,11 @@ impl Tracer {
         rows: std::ops::Range<u32>,
     ) -> Result<()> {
         self.ensure_target(gpu, options.width, options.height)?;
-        let frame = Frame {
-            first_row: rows.start,
-            ..Frame::new(options.max_depth, options.threshold, SEED)
-        };
-        gpu.queue
-            .write_buffer(&self.uniform, 0, bytemuck::bytes_of(&self.scene.uniform(frame)));
+        gpu.queue.write_buffer(
+            &self.uniform,
+            0,
+            bytemuck::bytes_of(&uniform(&self.scene, options, rows.start)),
+        );
         let [wx, wy] = self.gpu_knobs.workgroup;
         // A handle (wgpu pipelines are reference-counted), so that `self` is free again.
         let pipeline = self.pipeline(gpu, options, rows.start)?.clone();
@@ -565,20 +676,7 @@ fn make_pipeline(
     layout: &wgpu::PipelineLayout,
     key: &PipelineKey,
 ) -> Result<wgpu::ComputePipeline> {
-    let [x, y] = key.workgroup;
-    let mut constants = vec![
-        ("WORKGROUP_X", f64::from(x)),
-        ("WORKGROUP_Y", f64::from(y)),
-        key.method.constant(),
-        ("COUNT_RAYS", f64::from(u8::from(key.count_rays))),
-        ("SAMPLE_GRID", f64::from(key.sample_grid)),
-    ];
-    // Only where it is on, so that a shader from before bands (the `ab` bench's older
-    // revisions) still takes the constants of an ordinary render.
-    if key.banded {
-        constants.push(("BANDED", 1.0));
-    }
-    constants.extend(key.objects.constants());
+    let constants = key.constants();
     gpu.compute_pipeline("tracer", module, Some(layout), "main", &constants)
 }
 
@@ -634,6 +732,8 @@ pub fn warm_up_size(width: u32, height: u32) -> (u32, u32) {
 /// A pipeline to compile away from the render loop ([`Tracer::compile_job`]).
 pub struct CompileJob {
     key: PipelineKey,
+    /// The tracer's texts' generation it was made from.
+    generation: u64,
     /// The warm-up dispatch's size ([`warm_up_size`]).
     size: (u32, u32),
     shader: Shader,
@@ -653,6 +753,7 @@ enum Shader {
 /// A pipeline compiled by a [`CompileJob`], and its module, for [`Tracer::adopt`].
 pub struct Compiled {
     key: PipelineKey,
+    generation: u64,
     pipeline: wgpu::ComputePipeline,
     module: wgpu::ShaderModule,
 }
@@ -711,6 +812,7 @@ impl CompileJob {
         gpu.wait()?;
         Ok(Compiled {
             key: self.key,
+            generation: self.generation,
             pipeline,
             module,
         })

@@ -3,6 +3,8 @@
 //! Each stage is also a binary, named in `Cargo.toml`; a test checks that `Cargo.toml`, the
 //! README's stage table and the guide's pages follow this list.
 
+#[path = "stage1.rs"]
+pub mod stage1;
 #[path = "stage10.rs"]
 pub mod stage10;
 #[path = "stage2.rs"]

@@ -5,8 +5,11 @@
 //! checks every sum against the CPU; millions of elements need many workgroups, a 2D grid and a
 //! bounds check in the shader.
 
-use raystages::shader::ADD;
+use raystages::shader::{ADD, Module};
+
+/// The shader, in order: one module.
+pub const MODULES: &[Module] = &[ADD];
 
 fn main() {
-    raystages::add::run("stage1", &[ADD]);
+    raystages::add::run("stage1", MODULES);
 }

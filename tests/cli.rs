@@ -282,6 +282,38 @@ const CASES: &[Case] = &[
         code: 1,
         says: "matches no adapter",
     },
+    Case {
+        what: "--watch without a window",
+        bin: "stage4",
+        args: &["--watch"],
+        env: &[],
+        code: 2,
+        says: "'--watch' cannot be used with '--headless'",
+    },
+    Case {
+        what: "web build into a folder of files",
+        bin: "web",
+        args: &["build", "{dir}"],
+        env: &[],
+        code: 2,
+        says: "is not empty and no earlier `web build` wrote it; give a new or empty folder",
+    },
+    Case {
+        what: "web build onto a file",
+        bin: "web",
+        args: &["build", "{dir}/readonly.png"],
+        env: &[],
+        code: 2,
+        says: "readonly.png is a file; give a new or empty folder",
+    },
+    Case {
+        what: "web on no port",
+        bin: "web",
+        args: &["--port", "70000"],
+        env: &[],
+        code: 2,
+        says: "70000 is not in 0..=65535",
+    },
 ];
 
 fn bin(name: &str) -> &'static str {
@@ -291,6 +323,7 @@ fn bin(name: &str) -> &'static str {
         "stage4" => env!("CARGO_BIN_EXE_stage4"),
         "stage6" => env!("CARGO_BIN_EXE_stage6"),
         "stage10" => env!("CARGO_BIN_EXE_stage10"),
+        "web" => env!("CARGO_BIN_EXE_web"),
         other => panic!("no binary {other}"),
     }
 }
@@ -368,7 +401,7 @@ fn bad_input_is_one_clear_line() {
         cmd.args(case.args.iter().map(|a| a.replace("{dir}", &d)));
         // --screenshot is for the window, so its case runs without --headless (and without a
         // display, as every case does).
-        if case.bin != "stage1" && !case.args.contains(&"--screenshot") {
+        if case.bin.starts_with("stage") && case.bin != "stage1" && !case.args.contains(&"--screenshot") {
             cmd.arg("--headless");
         }
         for (k, v) in case.env {

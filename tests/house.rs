@@ -41,11 +41,13 @@ fn binaries() -> Vec<(String, String)> {
         .collect()
 }
 
+/// The stages' binaries, in the list's order, and the browser course's `web` after them.
 #[test]
 fn the_binaries_are_the_stage_list() {
     let expected: Vec<(String, String)> = stages::names()
         .into_iter()
         .map(|n| (n.to_string(), format!("stages/{n}.rs")))
+        .chain([("web".to_string(), "web/main.rs".to_string())])
         .collect();
     assert_eq!(binaries(), expected, "Cargo.toml's [[bin]]s against stages/list.rs");
 }

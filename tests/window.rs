@@ -163,3 +163,95 @@ fn drive(script: &str, stage: &str, dir: &std::path::Path) -> (std::process::Out
         .expect("timeout runs");
     (out, std::fs::read_to_string(&log).unwrap_or_default())
 }
+
+/// `--watch`: a module changed on disk is traced in the window without a restart (the frame
+/// after the change shows the last image while the new shader compiles, the next one the new
+/// image); a module that no longer compiles is said in one line on stderr, with its module and
+/// line, and nothing new is presented until it compiles again. The modules are a copy in a folder of the test's own
+/// (`RAYSTAGES_SHADERS`), so the checkout's stay as they are.
+#[test]
+fn watch_traces_an_edited_module_and_keeps_the_image_on_a_mistake() {
+    if !common::has_xvfb() || !common::has_tools(&["timeout", "sed"], "apt-get install coreutils sed") {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("raystages-watch-{}", std::process::id()));
+    let shaders = dir.join("shaders");
+    std::fs::create_dir_all(&shaders).expect("make the test folder");
+    for module in raystages::shader::ALL {
+        std::fs::write(shaders.join(format!("{}.wgsl", module.name)), module.source).expect("copy a module");
+    }
+    let albedo = "return scene.materials[h.material].color;";
+    assert!(
+        raystages::shader::COLOR.source.contains(albedo),
+        "color.wgsl is not as this test expects"
+    );
+    let script = format!(
+        r#"
+        s="{shaders}"
+        "$1" --width 160 --height 120 --watch --frames 5 --screenshot "$2" > "$3" 2> "$3.err" &
+        app=$!
+        until grep -q "frame 1 presented" "$3"; do sleep 0.1; done
+        sed -i 's/{albedo}/return vec3f(1.0, 0.0, 0.0);/' "$s/color.wgsl"
+        until grep -q "frame 3 presented" "$3"; do sleep 0.1; done
+        cp "$s/shadow.wgsl" "$s/shadow.good"
+        sed -i '0,/return/s//retrun/' "$s/shadow.wgsl"
+        until grep -q "shadow.wgsl line" "$3.err"; do sleep 0.1; done
+        sleep 0.5
+        if grep -q "frame 4 presented" "$3"; then echo "a frame after the mistake" >&2; kill "$app"; exit 1; fi
+        cp "$s/shadow.good" "$s/shadow.wgsl"
+        wait "$app"
+        cat "$3.err" >&2
+    "#,
+        shaders = shaders.display(),
+        albedo = albedo.replace('[', "\\[").replace(']', "\\]")
+    );
+    let out = Command::new("timeout")
+        .args([
+            "60",
+            "xvfb-run",
+            "-a",
+            "-s",
+            "-screen 0 1024x768x24",
+            "sh",
+            "-c",
+            &script,
+            "sh",
+        ])
+        .arg(env!("CARGO_BIN_EXE_stage4"))
+        .arg(dir.join("shot.png"))
+        .arg(dir.join("frames.log"))
+        .env("XDG_RUNTIME_DIR", &dir)
+        .env("RAYSTAGES_SHADERS", &shaders)
+        .output()
+        .expect("timeout runs");
+    let frames = std::fs::read_to_string(dir.join("frames.log")).unwrap_or_default();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        out.status.success(),
+        "the watched window failed (exit {:?}); frames: {frames:?}; {stderr}",
+        out.status.code()
+    );
+    let error: Vec<&str> = stderr.lines().filter(|l| l.contains("shadow.wgsl line")).collect();
+    assert_eq!(error.len(), 1, "one line for the mistake: {stderr}");
+    assert!(error[0].starts_with("stage4: shadow.wgsl line "), "{}", error[0]);
+    // The last frame is the edited colour, as the tracer renders those modules headless.
+    let stage = &common::stages::stage4::STAGE;
+    let mut tracer = common::tracer(stage, "lecture");
+    let options = raystages::RenderOptions {
+        width: 160,
+        height: 120,
+        ..raystages::RenderOptions::default()
+    };
+    let before = tracer.render(common::gpu(), &options).expect("renders").image;
+    let texts = stage
+        .modules
+        .iter()
+        .map(|m| std::fs::read_to_string(shaders.join(format!("{}.wgsl", m.name))).expect("a module"))
+        .collect();
+    tracer.set_texts(texts, &options).expect("the edited modules compile");
+    let edited = tracer.render(common::gpu(), &options).expect("renders").image;
+    assert_ne!(edited, before, "the edit changes the image");
+    let shown = image::open(dir.join("shot.png")).expect("a screenshot").into_rgba8();
+    assert_shows(&shown, &edited, "the window after the edits");
+    let _ = std::fs::remove_dir_all(&dir);
+}

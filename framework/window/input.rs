@@ -4,6 +4,9 @@
 use glam::{Mat4, Vec3};
 use winit::keyboard::{Key, NamedKey};
 
+use crate::scene::Scene;
+use crate::scenes;
+
 /// One line of the key table.
 pub struct Binding {
     pub keys: &'static str,
@@ -49,7 +52,19 @@ pub enum Action {
 }
 
 /// How far one arrow key press moves the light, in world units.
-const LIGHT_STEP: f32 = 0.5;
+pub const LIGHT_STEP: f32 = 0.5;
+
+/// How far a mouse drag of one pixel turns the camera.
+pub const RADIANS_PER_PIXEL: f64 = 0.01;
+
+/// The pitch stops this short of the poles.
+pub const PITCH_LIMIT: f32 = 1.5;
+
+/// How much closer one line of scrolling takes the camera.
+pub const ZOOM_PER_LINE: f32 = 0.9;
+
+/// Pixels of a touchpad's scroll that make one line.
+pub const PIXELS_PER_LINE: f64 = 40.0;
 
 /// The action of a key in [`KEYS`], if it has one (the depth keys only with a stack).
 pub fn action(key: Key<&str>, has_stack: bool) -> Option<Action> {
@@ -80,7 +95,7 @@ pub struct Orbit {
 
 impl Orbit {
     /// The closest the camera may zoom in.
-    const NEAR: f32 = 0.5;
+    pub const NEAR: f32 = 0.5;
 
     /// The lecture's camera at `distance` from the origin, zooming out to at most `far`.
     pub fn new(distance: f32, far: f32) -> Orbit {
@@ -92,6 +107,14 @@ impl Orbit {
         }
     }
 
+    /// The orbit the window starts `scene` with: the camera's distance from the origin, zooming
+    /// out no further than a unit inside the room (the lecture's room where there is none).
+    pub fn for_scene(scene: &Scene) -> Orbit {
+        let distance = scene.camera.world_from_camera.w_axis.truncate().length();
+        let half = scene.room.map_or(scenes::ROOM_HALF, |r| r.half);
+        Orbit::new(distance, half - 1.0)
+    }
+
     pub fn world_from_camera(&self) -> Mat4 {
         Mat4::from_rotation_y(self.yaw)
             * Mat4::from_rotation_x(self.pitch)
@@ -100,12 +123,12 @@ impl Orbit {
 
     /// A mouse drag of `dx`, `dy` pixels; the pitch stops short of the poles.
     pub fn drag(&mut self, dx: f64, dy: f64) {
-        self.yaw -= (dx * 0.01) as f32;
-        self.pitch = (self.pitch - (dy * 0.01) as f32).clamp(-1.5, 1.5);
+        self.yaw -= (dx * RADIANS_PER_PIXEL) as f32;
+        self.pitch = (self.pitch - (dy * RADIANS_PER_PIXEL) as f32).clamp(-PITCH_LIMIT, PITCH_LIMIT);
     }
 
     /// Scrolling by `lines`: each line in takes the camera 10% closer.
     pub fn zoom(&mut self, lines: f32) {
-        self.distance = (self.distance * 0.9f32.powf(lines)).clamp(Self::NEAR, self.far);
+        self.distance = (self.distance * ZOOM_PER_LINE.powf(lines)).clamp(Self::NEAR, self.far);
     }
 }

@@ -22,11 +22,11 @@ use self::input::{Action, Orbit};
 use crate::cli::Args;
 use crate::error::{Error, Result};
 use crate::gpu::{self, Gpu};
+use crate::png;
 use crate::scene::Scene;
 use crate::settings::{MAX_DEPTH, RenderOptions};
 use crate::stage::Stage;
 use crate::tracer::{self, Tracer};
-use crate::{png, scenes};
 
 pub enum WindowError {
     /// No display to open a window on: the caller writes a PNG instead.
@@ -41,9 +41,17 @@ impl From<Error> for WindowError {
 }
 
 /// Opens the stage's window and runs until it is closed.
+/// Where `--watch` reads the modules: this checkout's `shaders/`, or the folder that
+/// `RAYSTAGES_SHADERS` names.
+pub fn shaders_dir() -> PathBuf {
+    std::env::var_os("RAYSTAGES_SHADERS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders"))
+}
+
 pub fn run(stage: &Stage, args: &Args) -> Result<(), WindowError> {
     // winit prefixes the reason with its source location; the reason is the last part.
-    let event_loop = EventLoop::<Compiled>::with_user_event().build().map_err(|e| {
+    let event_loop = EventLoop::<Wake>::with_user_event().build().map_err(|e| {
         let message = gpu::one_line(&e.to_string());
         WindowError::NoDisplay(
             message
@@ -77,13 +85,19 @@ pub fn run(stage: &Stage, args: &Args) -> Result<(), WindowError> {
 }
 
 /// A pipeline compiled on another thread, and how long that took (or why it failed).
-type Compiled = (Result<tracer::Compiled>, f64);
+/// What wakes the event loop from elsewhere.
+enum Wake {
+    /// A pipeline compiled on another thread, and how long that took (or why it failed).
+    Compiled(Result<tracer::Compiled>, f64),
+    /// A file in `shaders/` changed (`--watch`).
+    ShadersChanged,
+}
 
 struct App<'a> {
     stage: &'a Stage,
     args: &'a Args,
     /// Wakes the event loop when a pipeline compiled on another thread is ready.
-    proxy: EventLoopProxy<Compiled>,
+    proxy: EventLoopProxy<Wake>,
     scene: Scene,
     layers: Vec<image::RgbaImage>,
     state: Option<State>,
@@ -98,7 +112,7 @@ struct State {
     config: wgpu::SurfaceConfiguration,
     /// Shared with the thread that compiles a new pipeline.
     gpu: Arc<Gpu>,
-    proxy: EventLoopProxy<Compiled>,
+    proxy: EventLoopProxy<Wake>,
     /// A pipeline is being compiled on another thread; the window shows the last image.
     compiling: bool,
     /// How long the last pipeline compiled off the loop took, for the next title.
@@ -124,13 +138,24 @@ struct State {
     /// Test hook: keep a copy of each presented frame, for --screenshot.
     capture: bool,
     captured: Option<image::RgbaImage>,
+    /// `--watch`: what watches `shaders/` (dropping it stops the watching), and the texts last
+    /// read from there.
+    watch: Option<(notify::RecommendedWatcher, Vec<String>)>,
 }
 
-impl ApplicationHandler<Compiled> for App<'_> {
+impl ApplicationHandler<Wake> for App<'_> {
     /// A pipeline compiled away from the loop: into the cache, and the frame traced with it.
-    fn user_event(&mut self, event_loop: &ActiveEventLoop, (compiled, ms): Compiled) {
+    /// Or a module changed on disk: compiled, and traced if it compiles.
+    fn user_event(&mut self, event_loop: &ActiveEventLoop, wake: Wake) {
         let Some(state) = self.state.as_mut() else {
             return;
+        };
+        let (compiled, ms) = match wake {
+            Wake::Compiled(compiled, ms) => (compiled, ms),
+            Wake::ShadersChanged => {
+                state.reload(self.stage);
+                return;
+            }
         };
         state.compiling = false;
         match compiled {
@@ -153,7 +178,12 @@ impl ApplicationHandler<Compiled> for App<'_> {
             return;
         }
         match self.open(event_loop) {
-            Ok(state) => {
+            Ok(mut state) => {
+                if self.args.watch
+                    && let Err(e) = state.watch(self.stage)
+                {
+                    return self.fail(event_loop, e);
+                }
                 state.window.request_redraw();
                 self.state = Some(state);
             }
@@ -226,10 +256,7 @@ impl App<'_> {
         }
         let tracer = Tracer::new(&gpu, self.stage.modules, self.scene.clone(), &self.layers)?;
         let display = Display::new(&gpu, format)?;
-        let distance = self.scene.camera.world_from_camera.w_axis.truncate().length();
-        // Zoomed out no further than a unit inside the room (the lecture's room where there is none).
-        let half = self.scene.room.map_or(scenes::ROOM_HALF, |r| r.half);
-        let orbit = Orbit::new(distance, half - 1.0);
+        let orbit = Orbit::for_scene(&self.scene);
         Ok(State {
             window,
             surface,
@@ -257,6 +284,7 @@ impl App<'_> {
             status: None,
             capture: self.args.screenshot.is_some(),
             captured: None,
+            watch: None,
         })
     }
 
@@ -317,7 +345,7 @@ impl App<'_> {
             WindowEvent::MouseWheel { delta, .. } => {
                 let lines = match delta {
                     MouseScrollDelta::LineDelta(_, y) => y,
-                    MouseScrollDelta::PixelDelta(p) => (p.y / 40.0) as f32,
+                    MouseScrollDelta::PixelDelta(p) => (p.y / input::PIXELS_PER_LINE) as f32,
                 };
                 state.orbit.zoom(lines);
                 state.changed()?;
@@ -507,8 +535,71 @@ impl State {
             // A panic must still end the compile, or the window would wait for it for good.
             let compiled = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| job.run(&gpu)))
                 .unwrap_or_else(|_| Err(Error::runtime("compiling the shader panicked")));
-            let _ = proxy.send_event((compiled, start.elapsed().as_secs_f64() * 1e3));
+            let _ = proxy.send_event(Wake::Compiled(compiled, start.elapsed().as_secs_f64() * 1e3));
         });
+    }
+
+    /// `--watch`: starts watching `shaders/`, and traces the modules as they are there now.
+    fn watch(&mut self, stage: &Stage) -> Result<()> {
+        use notify::Watcher as _;
+        let proxy = self.proxy.clone();
+        let mut watcher = notify::recommended_watcher(move |event: notify::Result<notify::Event>| {
+            if event.is_ok_and(|e| e.kind.is_modify() || e.kind.is_create()) {
+                let _ = proxy.send_event(Wake::ShadersChanged);
+            }
+        })
+        .map_err(|e| Error::runtime(format!("--watch cannot watch {}: {e}", shaders_dir().display())))?;
+        watcher
+            .watch(&shaders_dir(), notify::RecursiveMode::NonRecursive)
+            .map_err(|e| Error::runtime(format!("--watch cannot watch {}: {e}", shaders_dir().display())))?;
+        self.watch = Some((watcher, Vec::new()));
+        println!("{}: watching {} for changes", stage.name, shaders_dir().display());
+        self.reload(stage);
+        Ok(())
+    }
+
+    /// Reads the stage's modules from `shaders/` and, where they changed and compile, traces
+    /// them. A mistake is said in one line, on the terminal and in the title, and the last
+    /// image stays.
+    fn reload(&mut self, stage: &Stage) {
+        let Some((_, last)) = &self.watch else {
+            return;
+        };
+        let texts: std::io::Result<Vec<String>> = self
+            .tracer
+            .modules()
+            .iter()
+            .map(|m| std::fs::read_to_string(shaders_dir().join(format!("{}.wgsl", m.name))))
+            .collect();
+        let texts = match texts {
+            Ok(texts) if &texts == last => return,
+            Ok(texts) => texts,
+            Err(e) => {
+                self.status = Some(format!("cannot read the shaders: {e}"));
+                eprintln!("{}: --watch: cannot read the shaders: {e}", stage.name);
+                self.show_title();
+                return;
+            }
+        };
+        let first = last.is_empty();
+        if let Some((_, last)) = &mut self.watch {
+            *last = texts.clone();
+        }
+        match self.tracer.set_texts(texts, &self.options) {
+            Ok(()) => {
+                if !first {
+                    println!("{}: the shaders changed; tracing them", stage.name);
+                }
+                self.status = None;
+                self.dirty = true;
+                self.window.request_redraw();
+            }
+            Err(e) => {
+                eprintln!("{}: {e}", stage.name);
+                self.status = Some(e.to_string());
+                self.show_title();
+            }
+        }
     }
 
     fn show_title(&self) {

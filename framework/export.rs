@@ -1,0 +1,247 @@
+//! What the browser pages (`web/`) need from the framework, computed here and nowhere else: for
+//! each stage and scene, the shader's modules and prelude exactly as [`tracer::shader_source`]
+//! composes them, the pipeline constants, the scene uniform's bytes, the texture layers, and
+//! where in the uniform the fields that the controls change lie (from naga's layouter, as the
+//! layout test reads them). The page only puts these together, as the binary does; Rust does not
+//! run in the browser here.
+
+use image::RgbaImage;
+use serde_json::{Value, json};
+
+use crate::error::{Error, Result};
+use crate::scene::Scene;
+use crate::settings::{MAX_DEPTH, Method, RenderOptions};
+use crate::shader::{self, Module};
+use crate::stage::{SceneChoice, Stage};
+use crate::tracer::{self, GpuKnobs};
+use crate::window::input::{self, Orbit};
+use crate::{add, png};
+
+/// The uniform's fields that the page's controls write: the camera (drag, scroll, R), the
+/// light (the arrow keys), the depth (`[`, `]`) and the threshold.
+pub const CONTROLLED: [&str; 4] = [
+    "camera.world_from_camera",
+    "light.position",
+    "frame.max_depth",
+    "frame.threshold",
+];
+
+/// One field of the scene uniform: where it is and its WGSL type.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Field {
+    pub path: &'static str,
+    pub offset: u32,
+    pub ty: String,
+}
+
+/// The [`CONTROLLED`] fields, laid out by naga from `scene.wgsl`.
+pub fn uniform_fields() -> Result<Vec<Field>> {
+    let composed = shader::compose(&crate::scene::wgsl_constants(), &[shader::SCENE]);
+    let (module, _) = composed.validate()?;
+    let mut layouter = naga::proc::Layouter::default();
+    layouter
+        .update(module.to_ctx())
+        .map_err(|e| Error::runtime(format!("naga could not lay out scene.wgsl: {e}")))?;
+    let named = |name: &str| {
+        module
+            .types
+            .iter()
+            .find(|(_, t)| t.name.as_deref() == Some(name))
+            .map(|(handle, _)| handle)
+            .ok_or_else(|| Error::runtime(format!("scene.wgsl has no struct {name}")))
+    };
+    let root = named("Scene")?;
+    CONTROLLED
+        .iter()
+        .map(|&path| {
+            let (mut ty, mut offset) = (root, 0);
+            for part in path.split('.') {
+                let naga::TypeInner::Struct { members, .. } = &module.types[ty].inner else {
+                    return Err(Error::runtime(format!("{path}: {part} is inside no struct")));
+                };
+                let member = members
+                    .iter()
+                    .find(|m| m.name.as_deref() == Some(part))
+                    .ok_or_else(|| Error::runtime(format!("{path}: scene.wgsl has no field {part}")))?;
+                offset += member.offset;
+                ty = member.ty;
+            }
+            Ok(Field {
+                path,
+                offset,
+                ty: naga::common::wgsl::TypeContext::type_to_string(&module.to_ctx(), ty),
+            })
+        })
+        .collect()
+}
+
+/// One file of the site: its path under the site's root, and its bytes.
+pub type File = (String, Vec<u8>);
+
+/// The render the page starts with: the lecture's 512 x 512, at the scene's depth, counting rays
+/// (the page shows the rays per pixel), on 16 x 16 workgroups, as the binary renders it.
+pub fn page_options(choice: &SceneChoice) -> RenderOptions {
+    RenderOptions {
+        max_depth: choice.depth,
+        ..RenderOptions::default()
+    }
+}
+
+/// The modules a stage adds to the one before, and those it drops, by name.
+pub fn module_change(stage: &[Module], previous: &[Module]) -> (Vec<&'static str>, Vec<&'static str>) {
+    let names =
+        |list: &[Module], other: &[Module]| list.iter().filter(|m| !other.contains(m)).map(|m| m.name).collect();
+    (names(stage, previous), names(previous, stage))
+}
+
+/// A stage's data, `data/<stage>/…`: `stage.json` and, for each scene, `<scene>/scene.json`,
+/// `<scene>/uniform.bin` and the layers `<scene>/layer<N>.png`. `previous` is the stage before
+/// (for the module-list change).
+pub fn stage_files(stage: &Stage, previous: &[Module]) -> Result<Vec<File>> {
+    let dir = format!("data/{}", stage.name);
+    let (added, removed) = module_change(stage.modules, previous);
+    let fields: serde_json::Map<String, Value> = uniform_fields()?
+        .into_iter()
+        .map(|f| (f.path.to_string(), json!({"offset": f.offset, "type": f.ty})))
+        .collect();
+    let knobs = stage.knobs();
+    let keys: Vec<Value> = input::KEYS
+        .iter()
+        .filter(|b| knobs.stack || !b.stack_only)
+        .map(|b| json!([b.keys, b.does]))
+        .collect();
+    let manifest = json!({
+        "name": stage.name,
+        "title": stage.title,
+        "program": stage.program,
+        "guide": format!("guide/{}.html", stage.name),
+        "modules": stage.modules.iter().map(|m| m.name).collect::<Vec<_>>(),
+        "added": added,
+        "removed": removed,
+        "has_stack": knobs.stack,
+        "scenes": stage.scenes.iter().map(|s| json!({"name": s.name, "about": s.about})).collect::<Vec<_>>(),
+        "fields": fields,
+        "uniform_size": std::mem::size_of::<crate::scene::SceneUniform>(),
+        "constants": {"method": Method::Robust.constant().0, "samples": "SAMPLE_GRID", "count_rays": "COUNT_RAYS"},
+        "methods": Method::ALL.map(|m| json!({"name": m.name(), "value": m.constant().1})),
+        "max_depth": MAX_DEPTH,
+        "light_step": input::LIGHT_STEP,
+        "orbit": {
+            "near": Orbit::NEAR,
+            "radians_per_pixel": input::RADIANS_PER_PIXEL,
+            "pitch_limit": input::PITCH_LIMIT,
+            "zoom_per_line": input::ZOOM_PER_LINE,
+            "pixels_per_line": input::PIXELS_PER_LINE,
+        },
+        "keys": keys,
+        "pink": tracer::PINK,
+        "workgroup": GpuKnobs::default().workgroup,
+        "bindings": {
+            "output": tracer::binding::OUTPUT,
+            "scene": tracer::binding::SCENE,
+            "textures": tracer::binding::TEXTURES,
+            "sampler": tracer::binding::SAMPLER,
+            "ray_counts": tracer::binding::RAY_COUNTS,
+        },
+    });
+    let mut files = vec![(format!("{dir}/stage.json"), pretty(&manifest))];
+    for choice in stage.scenes {
+        files.extend(scene_files(stage, choice, &format!("{dir}/{}", choice.name))?);
+    }
+    Ok(files)
+}
+
+/// One scene's files, under `dir`.
+fn scene_files(stage: &Stage, choice: &SceneChoice, dir: &str) -> Result<Vec<File>> {
+    let (scene, layers) = choice.load(None)?;
+    let options = page_options(choice);
+    let knobs = stage.knobs();
+    let layers = padded_layers(&layers);
+    let constants: serde_json::Map<String, Value> =
+        tracer::pipeline_constants(stage.modules, &scene, GpuKnobs::default(), &options)
+            .into_iter()
+            .map(|(name, value)| (name.to_string(), json!(value)))
+            .collect();
+    let stack_sizes: Vec<u32> = (0..=MAX_DEPTH)
+        .map(|depth| tracer::stack_size(knobs, &scene, depth))
+        .collect();
+    let source = tracer::shader_source(stage.modules, stack_sizes[options.max_depth as usize]);
+    let uniform = tracer::uniform(&scene, &options, 0);
+    let manifest = json!({
+        "name": choice.name,
+        "about": choice.about,
+        "width": options.width,
+        "height": options.height,
+        "depth": options.max_depth,
+        "threshold": options.threshold,
+        "prelude": prelude(&source.source),
+        "stack_sizes": stack_sizes,
+        "constants": constants,
+        "uniform": "uniform.bin",
+        "layers": (0..layers.len()).map(|i| format!("layer{i}.png")).collect::<Vec<_>>(),
+        "layer_size": layers[0].dimensions(),
+        "orbit": orbit_of(&scene),
+    });
+    let mut files = vec![
+        (format!("{dir}/scene.json"), pretty(&manifest)),
+        (format!("{dir}/uniform.bin"), bytemuck::bytes_of(&uniform).to_vec()),
+    ];
+    for (i, layer) in layers.iter().enumerate() {
+        files.push((format!("{dir}/layer{i}.png"), png::encode(layer)));
+    }
+    Ok(files)
+}
+
+/// The prelude of a composed shader: its text before the first module.
+fn prelude(source: &str) -> &str {
+    let body = source.strip_prefix("// ---- prelude.wgsl ----\n").unwrap_or(source);
+    body.find("// ---- ").map_or(body, |end| &body[..end])
+}
+
+/// The texture layers as the tracer uploads them: the scene's, then white ones up to
+/// [`tracer::texture_layers`], all of the first one's size (1 x 1 without any).
+pub fn padded_layers(layers: &[RgbaImage]) -> Vec<RgbaImage> {
+    let (width, height) = layers.first().map_or((1, 1), RgbaImage::dimensions);
+    let white = RgbaImage::from_pixel(width, height, image::Rgba([255; 4]));
+    let mut padded = layers.to_vec();
+    padded.resize(tracer::texture_layers(layers.len()), white);
+    padded
+}
+
+/// The window's orbit for `scene`: its distance, and how far out it may zoom.
+pub fn orbit_of(scene: &Scene) -> Value {
+    let orbit = Orbit::for_scene(scene);
+    json!({"distance": orbit.distance, "far": orbit.far})
+}
+
+/// Stage 1's data, `data/stage1/stage.json`: its shader, the lecture's arrays and the grid.
+pub fn add_files(modules: &[Module]) -> Result<Vec<File>> {
+    let source = add::shader_source(modules);
+    let n = add::LECTURE_LHS.len() as u64;
+    let manifest = json!({
+        "name": "stage1",
+        "title": add::TITLE,
+        "program": add::PROGRAM,
+        "guide": "guide/stage1.html",
+        "modules": modules.iter().map(|m| m.name).collect::<Vec<_>>(),
+        "prelude": prelude(&source.source),
+        "lhs": add::LECTURE_LHS,
+        "rhs": add::LECTURE_RHS,
+        "grid": add::grid(n, add::WORKGROUP, 65_535),
+    });
+    Ok(vec![("data/stage1/stage.json".to_string(), pretty(&manifest))])
+}
+
+/// Every module's source, `shaders/<name>.wgsl`, as built into the binaries.
+pub fn shader_files() -> Vec<File> {
+    shader::ALL
+        .iter()
+        .map(|m| (format!("shaders/{}.wgsl", m.name), m.source.as_bytes().to_vec()))
+        .collect()
+}
+
+fn pretty(value: &Value) -> Vec<u8> {
+    let mut text = serde_json::to_vec_pretty(value).expect("JSON of plain values");
+    text.push(b'\n');
+    text
+}

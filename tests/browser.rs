@@ -1,0 +1,255 @@
+//! The course in a real browser: `cargo run --bin web`'s pages on Chromium's WebGPU, driven
+//! through the DevTools protocol. Headless Chromium here runs WebGPU on SwiftShader, with Tint
+//! compiling the WGSL: a second compiler and driver, independent of naga and lavapipe.
+//!
+//! Where no Chromium is installed these tests say so in one line and pass; in CI (`CI` set) they
+//! must run. `RAYSTAGES_CHROMIUM` names another browser binary.
+
+mod common;
+
+#[path = "common/browser.rs"]
+#[allow(dead_code, reason = "the screenshots are the browser benchmark's, not the tests'")]
+mod browser;
+
+use std::sync::{Mutex, MutexGuard};
+use std::time::Instant;
+
+use browser::{Page, Session, chromium};
+use common::RAY_STAGES;
+use image::RgbaImage;
+use raystages::{Stage, export, tracer};
+
+/// How far a page's image may be from the stage's snapshot on SwiftShader (Chromium 156): the
+/// FLIP mean and the pixels with a channel more than 10% off, about twice what was measured
+/// (`cargo test --test browser -- --nocapture` prints the measurements). Stages 2-5 are
+/// identical. Two kinds of pixel differ past them:
+/// - textured surfaces, by a few steps of 255: SwiftShader's bilinear filter weighs the texels
+///   with less precision than lavapipe's;
+/// - a few dozen pixels on the checkerboard's square edges and the floor's rim, which take the
+///   neighbour's colour: a last-bit difference in the hit point crosses the edge there, as on
+///   llvmpipe's OpenGL (`tests/snapshots.rs`).
+fn swiftshader_tolerance(name: &str) -> (f32, usize) {
+    match name {
+        "stage2" | "stage3" | "stage4" | "stage5" | "stage4-robust" => (0.0, 0),
+        "stage6" => (0.0015, 0),
+        "stage7" => (0.0067, 90),
+        "stage8" => (0.0058, 80),
+        "stage9" => (0.0058, 70),
+        "stage10" => (0.0028, 50),
+        "stage10-mirrors" => (0.000005, 0),
+        "stage10-spheres" => (0.0063, 62),
+        "stage10-cubes" => (0.0035, 0),
+        _ => panic!("no SwiftShader tolerance measured for {name}"),
+    }
+}
+
+/// A server and browser for one test, or None (after one line saying why) where no Chromium is
+/// installed outside CI. The guard keeps the tests one at a time: each drives its own browser,
+/// and SwiftShader shares the machine's cores. Not kept in a static, so that both end with the
+/// test.
+fn session() -> Option<(MutexGuard<'static, ()>, Session)> {
+    static ONE_AT_A_TIME: Mutex<()> = Mutex::new(());
+    let guard = ONE_AT_A_TIME.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+    let Some(path) = chromium() else {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "CI must have Chromium for the browser tests (apt-get install chromium)"
+        );
+        common::note_once(
+            "the browser tests are skipped: no chromium on PATH (apt-get install chromium, or set RAYSTAGES_CHROMIUM)",
+        );
+        return None;
+    };
+    Some((guard, Session::start(path)))
+}
+
+fn snapshot(name: &str) -> RgbaImage {
+    let path = format!("{}/snapshots/{name}.snap.png", env!("CARGO_MANIFEST_DIR"));
+    image::open(&path)
+        .unwrap_or_else(|e| panic!("{path}: {e}"))
+        .into_rgba8()
+}
+
+/// Pixels with a channel more than 10% of full scale (25 of 255) away.
+fn pixels_off(a: &RgbaImage, b: &RgbaImage) -> usize {
+    a.pixels()
+        .zip(b.pixels())
+        .filter(|(p, q)| p.0.iter().zip(q.0).any(|(&x, y)| x.abs_diff(y) > 25))
+        .count()
+}
+
+/// The page composes `expected`, the binary's WGSL, exactly; else says where they part.
+fn assert_same_source(page: &Page, expected: &str, what: &str) {
+    let composed = page.eval("raystages.source()");
+    let composed = composed.as_str().unwrap_or_default();
+    if composed != expected {
+        let at = composed
+            .chars()
+            .zip(expected.chars())
+            .take_while(|(a, b)| a == b)
+            .count();
+        let rest = |s: &str| s.chars().skip(at).take(60).collect::<String>();
+        let line = expected.chars().take(at).filter(|&c| c == '\n').count() + 1;
+        panic!(
+            "{what}: the page's WGSL is not the binary's from line {line} on: {:?} against {:?}",
+            rest(composed),
+            rest(expected)
+        );
+    }
+}
+
+fn stage(name: &str) -> &'static Stage {
+    RAY_STAGES
+        .iter()
+        .copied()
+        .find(|s| s.name == name)
+        .expect("a stage of the list")
+}
+
+/// Every ray stage's page, and every scene of stage 10, traces its snapshot's image within the
+/// stated tolerance, with the very WGSL the binary composes, and says nothing in its console.
+#[test]
+fn every_stage_page_matches_its_snapshot() {
+    let Some((_one, session)) = session() else { return };
+    for stage in RAY_STAGES {
+        for choice in stage.scenes {
+            let path = format!("{}.html?scene={}", stage.name, choice.name);
+            let name = stage.default_output(choice.name).trim_end_matches(".png").to_string();
+            let page = Page::open(&session, &path);
+            let options = export::page_options(choice);
+            let (scene, _) = choice.load(None).expect("the scene loads");
+            let expected = tracer::shader_source(
+                stage.modules,
+                tracer::stack_size(stage.knobs(), &scene, options.max_depth),
+            );
+            assert_same_source(&page, &expected.source, &path);
+            let image = page.image();
+            let d = raystages_lab::compare::compare(&snapshot(&name), &image);
+            let off = pixels_off(&snapshot(&name), &image);
+            let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/browser");
+            std::fs::create_dir_all(&out).expect("target/ is writable");
+            raystages::png::save(&image, &out.join(format!("{name}.png"))).expect("write the page's image");
+            println!(
+                "{name} on SwiftShader: FLIP mean {:.6}, {off} pixels more than 10% off, max channel difference {}",
+                d.flip_mean, d.max_channel
+            );
+            let (flip, pixels) = swiftshader_tolerance(&name);
+            assert!(
+                d.flip_mean <= flip && off <= pixels,
+                "{name} on SwiftShader: FLIP mean {}, {off} pixels off, against ({flip}, {pixels}); see {}",
+                d.flip_mean,
+                out.display()
+            );
+            page.assert_console_clean(&path);
+        }
+    }
+}
+
+/// Stage 1's page prints the lecture's sum, as the binary does.
+#[test]
+fn stage1_page_adds_the_arrays() {
+    let Some((_one, session)) = session() else { return };
+    let page = Page::open(&session, "stage1.html");
+    page.idle();
+    let sum = page.eval("raystages.sum()");
+    let snap =
+        std::fs::read_to_string(format!("{}/snapshots/stage1.snap", env!("CARGO_MANIFEST_DIR"))).expect("stage1.snap");
+    let expected = snap.splitn(3, "---\n").nth(2).expect("insta's header").trim_end();
+    assert_eq!(sum.as_str(), Some(expected));
+    page.assert_console_clean("stage1.html");
+}
+
+/// The window's controls on the page: a light key and a drag each change the image; the
+/// opposite key and R bring back the first image byte for byte; M and the depth keys change
+/// the pipeline as the binary would compose it.
+#[test]
+fn controls_change_the_image_and_reset_restores_it() {
+    let Some((_one, session)) = session() else { return };
+    let page = Page::open(&session, "stage4.html");
+    let first = page.image();
+    page.key("ArrowLeft");
+    let lit = page.image();
+    assert!(lit != first, "the left arrow did not move the light");
+    page.key("ArrowRight");
+    assert!(page.image() == first, "the light did not come back");
+    page.drag(60.0);
+    let turned = page.image();
+    assert!(turned != first, "the drag did not turn the camera");
+    page.key("r");
+    assert!(page.image() == first, "R did not restore the image");
+    page.key("m");
+    let robust = page.image();
+    assert_eq!(page.eval("raystages.state().method"), 1, "M did not switch the method");
+    let d = raystages_lab::compare::compare(&snapshot("stage4-robust"), &robust);
+    let (flip, pixels) = swiftshader_tolerance("stage4-robust");
+    assert!(
+        d.flip_mean <= flip && pixels_off(&snapshot("stage4-robust"), &robust) <= pixels,
+        "M: the robust image is FLIP {} from stage4-robust",
+        d.flip_mean
+    );
+    page.assert_console_clean("stage4.html");
+
+    // Stage 10's depth keys recompose the shader with the stack the binary would size.
+    let page = Page::open(&session, "stage10.html");
+    page.idle();
+    page.key("]");
+    page.idle();
+    let stage = stage("stage10");
+    let choice = &stage.scenes[0];
+    let (scene, _) = choice.load(None).expect("the scene loads");
+    let deeper = tracer::shader_source(
+        stage.modules,
+        tracer::stack_size(stage.knobs(), &scene, choice.depth + 1),
+    );
+    assert_eq!(page.eval("raystages.state().depth"), choice.depth + 1);
+    assert_same_source(&page, &deeper.source, "stage10.html after ]");
+    page.assert_console_clean("stage10.html");
+}
+
+/// Live editing: a module that no longer compiles is named with its line and the last image
+/// stays; an edit that changes a colour changes the image, soon after the typing stops.
+#[test]
+fn an_edit_recompiles_and_a_mistake_keeps_the_image() {
+    let Some((_one, session)) = session() else { return };
+    let page = Page::open(&session, "stage4.html");
+    let first = page.image();
+    let shadow = page.module_text("shadow");
+    let broken = shadow.replacen("return", "retrun", 1);
+    let line = shadow[..shadow.find("return").expect("shadow.wgsl returns")]
+        .lines()
+        .count();
+    page.edit("shadow", &broken);
+    page.wait_until("raystages.page.error !== null", "the broken edit");
+    let error = page.error();
+    assert!(
+        error.contains(&format!("shadow.wgsl line {line}")),
+        "the error names no module and line: {error}"
+    );
+    assert!(page.image() == first, "a failed compile changed the image");
+    page.edit("shadow", &shadow);
+    page.wait_until("raystages.page.error === null", "the mended edit");
+    assert!(page.image() == first, "the mended module traces another image");
+
+    let color = page.module_text("color");
+    let red = color.replace(
+        "return scene.materials[h.material].color;",
+        "return vec3f(1.0, 0.0, 0.0);",
+    );
+    assert_ne!(red, color, "color.wgsl's albedo is not as this test expects");
+    let frames = page.idle();
+    let start = Instant::now();
+    page.edit("color", &red);
+    page.wait_until(&format!("raystages.page.frames > {frames}"), "the colour edit");
+    let took = start.elapsed();
+    let redder = page.image();
+    assert!(redder != first, "the colour edit did not change the image");
+    println!("an edit to color.wgsl showed after {} ms", took.as_millis());
+    // Measured 0.84 s: the page waits 0.15 s after the last keystroke, then Tint and SwiftShader
+    // compile the shader and trace the frame.
+    assert!(
+        took.as_secs_f64() < 2.0,
+        "the edit took {} ms to show",
+        took.as_millis()
+    );
+    page.assert_console_clean("stage4.html edits");
+}

@@ -1,0 +1,260 @@
+//! Driving Chromium through the DevTools protocol: the `web` binary serving the site, a
+//! headless browser with WebGPU, and one page per tab with what its console said. Shared by the
+//! browser tests and the browser benchmark.
+
+use std::ffi::OsStr;
+use std::io::BufRead;
+use std::path::PathBuf;
+use std::process::{Child, Command, Stdio};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+use base64::Engine;
+use headless_chrome::protocol::cdp::Input::{DispatchMouseEvent, DispatchMouseEventTypeOption, MouseButton};
+use headless_chrome::protocol::cdp::types::Event;
+use headless_chrome::protocol::cdp::{Log, Runtime};
+use headless_chrome::{Browser, LaunchOptions, Tab};
+use image::RgbaImage;
+
+/// The server and the browser, started once for the test binary.
+pub struct Session {
+    server: Child,
+    pub url: String,
+    browser: Browser,
+}
+
+impl Session {
+    /// Serves the site with the `web` binary on a free port, and starts `browser` headless with
+    /// WebGPU.
+    pub fn start(browser: PathBuf) -> Session {
+        let mut server = Command::new(env!("CARGO_BIN_EXE_web"))
+            .args(["--port", "0"])
+            .stdout(Stdio::piped())
+            .spawn()
+            .expect("the web binary starts");
+        let mut line = String::new();
+        std::io::BufReader::new(server.stdout.take().expect("piped"))
+            .read_line(&mut line)
+            .expect("the web binary prints its URL");
+        let url = line
+            .split_whitespace()
+            .find(|w| w.starts_with("http://127.0.0.1:"))
+            .unwrap_or_else(|| panic!("no URL in {line:?}"))
+            .trim_end_matches("index.html")
+            .to_string();
+        let browser = Browser::new(
+            LaunchOptions::default_builder()
+                .path(Some(browser))
+                .headless(false)
+                .sandbox(false)
+                .enable_gpu(true)
+                .window_size(Some((1400, 1000)))
+                .idle_browser_timeout(Duration::from_secs(600))
+                .args(vec![OsStr::new("--headless=new"), OsStr::new("--enable-unsafe-webgpu")])
+                .build()
+                .expect("launch options"),
+        )
+        .expect("chromium starts");
+        Session { server, url, browser }
+    }
+}
+
+impl Drop for Session {
+    fn drop(&mut self) {
+        let _ = self.server.kill();
+        let _ = self.server.wait();
+    }
+}
+
+/// The browser to drive: `RAYSTAGES_CHROMIUM`, or chromium (or Chrome) on PATH.
+pub fn chromium() -> Option<PathBuf> {
+    if let Some(path) = std::env::var_os("RAYSTAGES_CHROMIUM") {
+        return Some(PathBuf::from(path));
+    }
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path)
+        .flat_map(|dir| ["chromium", "chromium-browser", "google-chrome"].map(|b| dir.join(b)))
+        .find(|p| p.is_file())
+}
+
+/// One page in a tab of its own, with what its console said.
+pub struct Page {
+    tab: Arc<Tab>,
+    console: Arc<Mutex<Vec<String>>>,
+}
+
+impl Page {
+    pub fn open(session: &Session, path: &str) -> Page {
+        let tab = session.browser.new_tab().expect("a new tab");
+        tab.set_default_timeout(Duration::from_secs(120));
+        let console = Arc::new(Mutex::new(Vec::new()));
+        let said = Arc::clone(&console);
+        tab.add_event_listener(Arc::new(move |event: &Event| {
+            let line = match event {
+                Event::RuntimeConsoleAPICalled(e)
+                    if matches!(
+                        e.params.Type,
+                        Runtime::ConsoleAPICalledEventTypeOption::Error
+                            | Runtime::ConsoleAPICalledEventTypeOption::Warning
+                    ) =>
+                {
+                    let args: Vec<String> = e
+                        .params
+                        .args
+                        .iter()
+                        .map(|a| {
+                            a.value
+                                .as_ref()
+                                .map(|v| v.to_string())
+                                .or_else(|| a.description.clone())
+                                .unwrap_or_default()
+                        })
+                        .collect();
+                    format!("console.{:?}: {}", e.params.Type, args.join(" "))
+                }
+                Event::RuntimeExceptionThrown(e) => format!("exception: {:?}", e.params.exception_details.exception),
+                Event::LogEntryAdded(e)
+                    if matches!(
+                        e.params.entry.level,
+                        Log::LogEntryLevel::Error | Log::LogEntryLevel::Warning
+                    ) =>
+                {
+                    format!("log.{:?}: {}", e.params.entry.level, e.params.entry.text)
+                }
+                _ => return,
+            };
+            said.lock().expect("console").push(line);
+        }))
+        .expect("a console listener");
+        tab.enable_runtime().expect("Runtime.enable");
+        tab.enable_log().expect("Log.enable");
+        tab.navigate_to(&format!("{}{path}", session.url)).expect("navigates");
+        let page = Page { tab, console };
+        page.wait_until("document.body && document.body.dataset.ready === 'yes'", path);
+        page
+    }
+
+    pub fn eval(&self, js: &str) -> serde_json::Value {
+        let result = self.tab.evaluate(js, true).unwrap_or_else(|e| panic!("{js}: {e}"));
+        result.value.unwrap_or(serde_json::Value::Null)
+    }
+
+    pub fn wait_until(&self, condition: &str, what: &str) {
+        let start = Instant::now();
+        while self.eval(condition) != serde_json::Value::Bool(true) {
+            let error = self.eval("document.getElementById('error')?.textContent ?? ''");
+            assert!(
+                start.elapsed() < Duration::from_secs(120),
+                "{what}: not ready after two minutes; the page says {error}; console: {:?}",
+                self.console()
+            );
+            std::thread::sleep(Duration::from_millis(100));
+        }
+    }
+
+    /// Frames traced so far, after any in progress.
+    pub fn idle(&self) -> u64 {
+        self.eval("raystages.idle()").as_u64().expect("a frame count")
+    }
+
+    pub fn image(&self) -> RgbaImage {
+        self.idle();
+        let encoded = self.eval("raystages.pixels()");
+        let bytes = base64::engine::general_purpose::STANDARD
+            .decode(encoded.as_str().expect("base64"))
+            .expect("valid base64");
+        RgbaImage::from_raw(512, 512, bytes).expect("512 x 512 RGBA")
+    }
+
+    pub fn key(&self, key: &str) {
+        self.tab.press_key(key).unwrap_or_else(|e| panic!("key {key}: {e}"));
+    }
+
+    /// A drag across the canvas with the left button, `dx` pixels right.
+    pub fn drag(&self, dx: f64) {
+        let (x, y) = (200.0, 200.0);
+        let rect = self.eval("(() => { const r = document.getElementById('image').getBoundingClientRect(); return JSON.stringify([r.left, r.top]); })()");
+        let rect: [f64; 2] = serde_json::from_str(rect.as_str().expect("JSON")).expect("two numbers");
+        let [left, top] = rect;
+        let event = |kind, x: f64, buttons| DispatchMouseEvent {
+            Type: kind,
+            x: left + x,
+            y: top + y,
+            modifiers: None,
+            timestamp: None,
+            button: Some(MouseButton::Left),
+            buttons: Some(buttons),
+            click_count: Some(1),
+            force: None,
+            tangential_pressure: None,
+            tilt_x: None,
+            tilt_y: None,
+            twist: None,
+            delta_x: None,
+            delta_y: None,
+            pointer_Type: None,
+        };
+        self.tab
+            .call_method(event(DispatchMouseEventTypeOption::MousePressed, x, 1))
+            .expect("press");
+        self.tab
+            .call_method(event(DispatchMouseEventTypeOption::MouseMoved, x + dx, 1))
+            .expect("move");
+        self.tab
+            .call_method(event(DispatchMouseEventTypeOption::MouseReleased, x + dx, 0))
+            .expect("release");
+    }
+
+    /// Replaces a module's text in its editor, as typing would.
+    pub fn edit(&self, module: &str, text: &str) {
+        let js = format!(
+            "(() => {{ const a = document.querySelector('textarea[data-module={module}]'); a.value = {}; a.dispatchEvent(new Event('input')); }})()",
+            serde_json::to_string(text).expect("a string")
+        );
+        self.eval(&js);
+    }
+
+    pub fn module_text(&self, module: &str) -> String {
+        self.eval(&format!(
+            "document.querySelector('textarea[data-module={module}]').value"
+        ))
+        .as_str()
+        .expect("a textarea")
+        .to_string()
+    }
+
+    pub fn error(&self) -> String {
+        self.eval("document.getElementById('error').textContent")
+            .as_str()
+            .unwrap_or_default()
+            .to_string()
+    }
+
+    pub fn console(&self) -> Vec<String> {
+        self.console.lock().expect("console").clone()
+    }
+
+    pub fn assert_console_clean(&self, what: &str) {
+        assert_eq!(
+            self.console(),
+            Vec::<String>::new(),
+            "{what}: the console has errors or warnings"
+        );
+    }
+}
+
+impl Drop for Page {
+    fn drop(&mut self) {
+        let _ = self.tab.close(false);
+    }
+}
+
+impl Page {
+    /// The page as the browser shows it, as a PNG.
+    pub fn screenshot(&self) -> Vec<u8> {
+        use headless_chrome::protocol::cdp::Page::CaptureScreenshotFormatOption;
+        self.tab
+            .capture_screenshot(CaptureScreenshotFormatOption::Png, None, None, true)
+            .expect("a screenshot")
+    }
+}

@@ -1,0 +1,417 @@
+// A ray stage's page: the stage's compute shader on WebGPU, shown through the window's display
+// pass, with the window's controls and the stage's modules, editable. Everything it traces comes
+// from the data the framework exported (`data/<stage>/`): this file only puts it together, as
+// framework/tracer.rs does.
+
+import * as common from './common.js';
+
+const { $ } = common;
+const stageName = document.body.dataset.stage;
+const stage = await common.json(`data/${stageName}/stage.json`);
+const sceneName = new URLSearchParams(location.search).get('scene') ?? stage.scenes[0].name;
+if (!stage.scenes.some((s) => s.name === sceneName)) {
+  throw new Error(`${stageName} has no scene ${sceneName}`);
+}
+const sceneDir = `data/${stageName}/${sceneName}`;
+const scene = await common.json(`${sceneDir}/scene.json`);
+const sources = new Map();
+await Promise.all(
+  stage.modules.map(async (name) => sources.set(name, await common.text(`shaders/${name}.wgsl`))),
+);
+const displaySource = await common.text('shaders/display.wgsl');
+const home = new Uint8Array(await (await common.fetchOk(`${sceneDir}/${scene.uniform}`)).arrayBuffer());
+if (home.length !== stage.uniform_size) throw new Error(`uniform.bin has ${home.length} bytes, not ${stage.uniform_size}`);
+
+// The page's header, the scene menu and the key table.
+document.title = `raystages ${stage.name}: ${stage.title}`;
+$('title').textContent = `${stage.name}: ${stage.title}`;
+$('program').textContent = `the book's Program ${stage.program}`;
+$('guide').href = stage.guide;
+const change = [...stage.added.map((m) => `+ ${m}.wgsl`), ...stage.removed.map((m) => `− ${m}.wgsl`)];
+$('change').textContent = change.join('  ');
+for (const s of stage.scenes) {
+  const option = new Option(`${s.name}: ${s.about}`, s.name, false, s.name === sceneName);
+  $('scene').append(option);
+}
+$('scene').hidden = stage.scenes.length < 2;
+$('scene').addEventListener('change', (e) => {
+  location.search = `?scene=${encodeURIComponent(e.target.value)}`;
+});
+for (const [keys, does] of stage.keys.filter(([k]) => k !== 'Esc')) {
+  const row = document.createElement('tr');
+  row.innerHTML = `<th></th><td></td>`;
+  row.children[0].textContent = keys;
+  row.children[1].textContent = does;
+  $('keys').append(row);
+}
+
+// What the controls change: the uniform's bytes at the offsets the framework exported, the
+// method (a pipeline constant) and the depth.
+const uniform = home.slice();
+const view = new DataView(uniform.buffer);
+const field = (path) => stage.fields[path].offset;
+const f32 = Math.fround;
+const homeLight = [0, 1, 2].map((i) => view.getFloat32(field('light.position') + 4 * i, true));
+const state = {
+  cameraMoved: false,
+  method: 0,
+  depth: scene.depth,
+  orbit: { yaw: 0, pitch: 0, distance: f32(scene.orbit.distance) },
+  light: [...homeLight],
+};
+
+// Column-major 4 x 4 products, as glam's Mat4.
+function mul(a, b) {
+  const out = new Array(16).fill(0);
+  for (let c = 0; c < 4; c++) {
+    for (let r = 0; r < 4; r++) {
+      for (let k = 0; k < 4; k++) out[c * 4 + r] += a[k * 4 + r] * b[c * 4 + k];
+    }
+  }
+  return out;
+}
+const rotationY = (a) => [Math.cos(a), 0, -Math.sin(a), 0, 0, 1, 0, 0, Math.sin(a), 0, Math.cos(a), 0, 0, 0, 0, 1];
+const rotationX = (a) => [1, 0, 0, 0, 0, Math.cos(a), Math.sin(a), 0, 0, -Math.sin(a), Math.cos(a), 0, 0, 0, 0, 1];
+const translationZ = (z) => [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, z, 1];
+
+// The window's orbit (framework/window/input.rs): around the origin, at its distance.
+function orbitCamera({ yaw, pitch, distance }) {
+  return mul(mul(rotationY(yaw), rotationX(pitch)), translationZ(distance));
+}
+
+function writeUniform(cameraMoved) {
+  const camera = field('camera.world_from_camera');
+  if (cameraMoved) {
+    orbitCamera(state.orbit).forEach((v, i) => view.setFloat32(camera + 4 * i, v, true));
+  } else {
+    uniform.set(home.subarray(camera, camera + 64), camera);
+  }
+  state.light.forEach((v, i) => view.setFloat32(field('light.position') + 4 * i, v, true));
+  view.setUint32(field('frame.max_depth'), state.depth, true);
+}
+
+// The device, the images and the pipelines.
+const presents = common.canvasPresents();
+let gpu;
+try {
+  gpu = await common.device();
+} catch (e) {
+  $('error').textContent = e.message;
+  throw e;
+}
+const { device } = gpu;
+const { width, height } = scene;
+const canvas = $('image');
+canvas.width = width;
+canvas.height = height;
+// The display pass draws into the canvas where the browser can present WebGPU; elsewhere
+// (headless Chromium without a GPU) into a texture of its own, copied to a 2D canvas.
+const context = canvas.getContext(presents ? 'webgpu' : '2d');
+const canvasFormat = presents ? navigator.gpu.getPreferredCanvasFormat() : 'rgba8unorm';
+const screen = presents
+  ? null
+  : device.createTexture({ label: 'screen', size: [width, height], format: canvasFormat, usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC });
+if (presents) context.configure({ device, format: canvasFormat, alphaMode: 'opaque' });
+
+const b = stage.bindings;
+const bindLayout = device.createBindGroupLayout({
+  label: 'tracer',
+  entries: [
+    { binding: b.output, visibility: GPUShaderStage.COMPUTE, storageTexture: { access: 'write-only', format: 'rgba8unorm' } },
+    { binding: b.scene, visibility: GPUShaderStage.COMPUTE, buffer: { type: 'uniform' } },
+    { binding: b.textures, visibility: GPUShaderStage.COMPUTE, texture: { sampleType: 'float', viewDimension: '2d-array' } },
+    { binding: b.sampler, visibility: GPUShaderStage.COMPUTE, sampler: { type: 'filtering' } },
+    { binding: b.ray_counts, visibility: GPUShaderStage.COMPUTE, storageTexture: { access: 'write-only', format: 'r32uint' } },
+  ],
+});
+const pipelineLayout = device.createPipelineLayout({ label: 'tracer', bindGroupLayouts: [bindLayout] });
+const uniformBuffer = device.createBuffer({ label: 'scene', size: home.length, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+const output = device.createTexture({
+  label: 'ray traced image',
+  size: [width, height],
+  format: 'rgba8unorm',
+  usage: GPUTextureUsage.STORAGE_BINDING | GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_SRC,
+});
+const counts = device.createTexture({
+  label: 'rays per pixel',
+  size: [width, height],
+  format: 'r32uint',
+  usage: GPUTextureUsage.STORAGE_BINDING | GPUTextureUsage.COPY_SRC,
+});
+const [layerWidth, layerHeight] = scene.layer_size;
+const layers = device.createTexture({
+  label: 'textures',
+  size: [layerWidth, layerHeight, scene.layers.length],
+  format: 'rgba8unorm',
+  usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST | GPUTextureUsage.RENDER_ATTACHMENT,
+});
+await Promise.all(
+  scene.layers.map(async (file, z) => {
+    const rgba = await common.decodePng(`${sceneDir}/${file}`, layerWidth, layerHeight);
+    device.queue.writeTexture({ texture: layers, origin: [0, 0, z] }, rgba, { bytesPerRow: layerWidth * 4 }, [layerWidth, layerHeight]);
+  }),
+);
+const sampler = device.createSampler({
+  label: 'linear repeat',
+  addressModeU: 'repeat',
+  addressModeV: 'repeat',
+  addressModeW: 'repeat',
+  magFilter: 'linear',
+  minFilter: 'linear',
+});
+const bindGroup = device.createBindGroup({
+  label: 'tracer',
+  layout: bindLayout,
+  entries: [
+    { binding: b.output, resource: output.createView() },
+    { binding: b.scene, resource: { buffer: uniformBuffer } },
+    { binding: b.textures, resource: layers.createView({ dimension: '2d-array' }) },
+    { binding: b.sampler, resource: sampler },
+    { binding: b.ray_counts, resource: counts.createView() },
+  ],
+});
+
+// The window's display program: one triangle over the canvas, showing the image texel for texel.
+const displayModule = await common.shaderModule(device, common.compose('', [['display', displaySource]]), 'display');
+const display = await device.createRenderPipelineAsync({
+  label: 'display',
+  layout: 'auto',
+  vertex: { module: displayModule, entryPoint: 'vs_main' },
+  fragment: { module: displayModule, entryPoint: 'fs_main', targets: [{ format: canvasFormat }] },
+});
+const displayGroup = device.createBindGroup({
+  layout: display.getBindGroupLayout(0),
+  entries: [{ binding: 0, resource: output.createView() }],
+});
+
+// The composed shader for the current depth: the exported prelude with the stack sized for it
+// (sizes from the framework), then the modules as edited.
+function composed() {
+  const stackSize = Math.max(1, scene.stack_sizes[state.depth]);
+  const prelude = scene.prelude.replace(/const STACK_SIZE: u32 = \d+u;/, `const STACK_SIZE: u32 = ${stackSize}u;`);
+  return common.compose(prelude, stage.modules.map((name) => [name, sources.get(name)]));
+}
+
+// Pipelines by stack size and method, until an edit changes the modules.
+let pipelines = new Map();
+async function pipeline() {
+  const shader = composed();
+  const method = stage.methods[state.method];
+  const key = `${shader.source.length}:${scene.stack_sizes[state.depth]}:${method.name}`;
+  if (!pipelines.has(key)) {
+    const module = await common.shaderModule(device, shader, stageName);
+    const constants = { ...scene.constants, [stage.constants.method]: method.value };
+    device.pushErrorScope('validation');
+    let made;
+    try {
+      made = await device.createComputePipelineAsync({ label: stageName, layout: pipelineLayout, compute: { module, entryPoint: 'main', constants } });
+    } catch (e) {
+      await device.popErrorScope();
+      throw new common.CompileError(e.message);
+    }
+    const error = await device.popErrorScope();
+    if (error) throw new common.CompileError(error.message);
+    pipelines.set(key, made);
+  }
+  return pipelines.get(key);
+}
+
+const countsRow = Math.ceil((width * 4) / 256) * 256;
+const countsBuffer = device.createBuffer({ size: countsRow * height, usage: GPUBufferUsage.COPY_DST | GPUBufferUsage.MAP_READ });
+
+// The rays per pixel of the last trace, as the binary prints them.
+async function rayStats() {
+  const encoder = device.createCommandEncoder();
+  encoder.copyTextureToBuffer({ texture: counts }, { buffer: countsBuffer, bytesPerRow: countsRow }, [width, height]);
+  device.queue.submit([encoder.finish()]);
+  await countsBuffer.mapAsync(GPUMapMode.READ);
+  const words = new Uint32Array(countsBuffer.getMappedRange());
+  let total = 0;
+  let max = 0;
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      const c = words[(y * countsRow) / 4 + x];
+      total += c;
+      max = Math.max(max, c);
+    }
+  }
+  countsBuffer.unmap();
+  return `${(total / (width * height)).toFixed(2)} rays per pixel (max ${max})`;
+}
+
+const pink = { r: stage.pink[0] / 255, g: stage.pink[1] / 255, b: stage.pink[2] / 255, a: stage.pink[3] / 255 };
+const page = { frames: 0, ms: [], error: null, rays: '' };
+
+// One frame: the pink clear, the trace, the display pass; timed from submit to done.
+async function frame() {
+  const traced = await pipeline();
+  writeUniform(state.cameraMoved);
+  device.queue.writeBuffer(uniformBuffer, 0, uniform);
+  const encoder = device.createCommandEncoder({ label: 'frame' });
+  encoder
+    .beginRenderPass({ label: 'pink clear', colorAttachments: [{ view: output.createView(), clearValue: pink, loadOp: 'clear', storeOp: 'store' }] })
+    .end();
+  const pass = encoder.beginComputePass({ label: 'ray trace' });
+  pass.setPipeline(traced);
+  pass.setBindGroup(0, bindGroup);
+  const [wx, wy] = stage.workgroup;
+  pass.dispatchWorkgroups(Math.ceil(width / wx), Math.ceil(height / wy));
+  pass.end();
+  const shown = encoder.beginRenderPass({
+    label: 'display',
+    colorAttachments: [{ view: (presents ? context.getCurrentTexture() : screen).createView(), loadOp: 'clear', clearValue: { r: 0, g: 0, b: 0, a: 1 }, storeOp: 'store' }],
+  });
+  shown.setPipeline(display);
+  shown.setBindGroup(0, displayGroup);
+  shown.draw(3);
+  shown.end();
+  const start = performance.now();
+  device.queue.submit([encoder.finish()]);
+  await device.queue.onSubmittedWorkDone();
+  const ms = performance.now() - start;
+  page.frames += 1;
+  page.ms.push(ms);
+  if (!presents) context.putImageData(new ImageData(new Uint8ClampedArray((await pixels(screen)).buffer), width, height), 0, 0);
+  page.rays = await rayStats();
+  page.error = null;
+  $('error').textContent = '';
+  const method = stage.methods[state.method].name;
+  const depth = stage.has_stack ? ` · depth ${state.depth}` : '';
+  const note = presents ? '' : ' · shown through a 2D canvas';
+  $('status').textContent = `${width}x${height} · ${ms.toFixed(1)} ms · ${page.rays} · ${method} method${depth}${note}`;
+}
+
+// Frames are traced one at a time, when something changed; a failed compile leaves the last
+// image on the canvas and says why.
+let dirty = false;
+let running = null;
+function request() {
+  dirty = true;
+  if (!running) running = loop();
+  return running;
+}
+async function loop() {
+  while (dirty) {
+    dirty = false;
+    try {
+      await frame();
+    } catch (e) {
+      page.error = e.message;
+      $('error').textContent = e instanceof common.CompileError ? e.message : `error: ${e.message}`;
+      if (!(e instanceof common.CompileError)) console.error(e);
+    }
+  }
+  running = null;
+}
+
+// The controls, as the window's (framework/window/input.rs).
+const o = stage.orbit;
+function changed() {
+  state.cameraMoved = true;
+  request();
+}
+window.addEventListener('keydown', (e) => {
+  if (e.target instanceof HTMLTextAreaElement || e.ctrlKey || e.metaKey || e.altKey) return;
+  const step = stage.light_step;
+  const moves = { ArrowLeft: [0, -step], ArrowRight: [0, step], ArrowUp: [1, step], ArrowDown: [1, -step] };
+  if (moves[e.key]) {
+    const [axis, by] = moves[e.key];
+    state.light[axis] = f32(state.light[axis] + by);
+    changed();
+  } else if (e.key === 'r' || e.key === 'R') {
+    state.orbit = { yaw: 0, pitch: 0, distance: f32(scene.orbit.distance) };
+    state.cameraMoved = false;
+    request();
+  } else if (e.key === 'm' || e.key === 'M') {
+    state.method = (state.method + 1) % stage.methods.length;
+    request();
+  } else if (e.key === 's' || e.key === 'S') {
+    save();
+  } else if (stage.has_stack && (e.key === '[' || e.key === ']')) {
+    state.depth = Math.min(stage.max_depth, Math.max(1, state.depth + (e.key === ']' ? 1 : -1)));
+    request();
+  } else {
+    return;
+  }
+  e.preventDefault();
+});
+let dragFrom = null;
+canvas.addEventListener('pointerdown', (e) => {
+  dragFrom = [e.clientX, e.clientY];
+  canvas.setPointerCapture(e.pointerId);
+});
+canvas.addEventListener('pointerup', () => {
+  dragFrom = null;
+});
+canvas.addEventListener('pointermove', (e) => {
+  if (!dragFrom) return;
+  const [dx, dy] = [e.clientX - dragFrom[0], e.clientY - dragFrom[1]];
+  dragFrom = [e.clientX, e.clientY];
+  state.orbit.yaw = f32(state.orbit.yaw - f32(dx * o.radians_per_pixel));
+  state.orbit.pitch = Math.min(o.pitch_limit, Math.max(-o.pitch_limit, f32(state.orbit.pitch - f32(dy * o.radians_per_pixel))));
+  changed();
+});
+canvas.addEventListener(
+  'wheel',
+  (e) => {
+    e.preventDefault();
+    const lines = e.deltaMode === WheelEvent.DOM_DELTA_LINE ? -e.deltaY : -e.deltaY / o.pixels_per_line;
+    state.orbit.distance = Math.min(scene.orbit.far, Math.max(o.near, f32(state.orbit.distance * f32(o.zoom_per_line ** lines))));
+    changed();
+  },
+  { passive: false },
+);
+
+// The image as RGBA bytes, row by row: what the binary writes to its PNG.
+async function pixels(texture = output) {
+  const row = Math.ceil((width * 4) / 256) * 256;
+  const buffer = device.createBuffer({ size: row * height, usage: GPUBufferUsage.COPY_DST | GPUBufferUsage.MAP_READ });
+  const encoder = device.createCommandEncoder();
+  encoder.copyTextureToBuffer({ texture }, { buffer, bytesPerRow: row }, [width, height]);
+  device.queue.submit([encoder.finish()]);
+  await buffer.mapAsync(GPUMapMode.READ);
+  const padded = new Uint8Array(buffer.getMappedRange());
+  const bytes = new Uint8Array(width * height * 4);
+  for (let y = 0; y < height; y++) bytes.set(padded.subarray(y * row, y * row + width * 4), y * width * 4);
+  buffer.destroy();
+  return bytes;
+}
+
+// S: the image as a PNG download, as the window saves it.
+async function save() {
+  const bytes = await pixels();
+  const flat = document.createElement('canvas');
+  flat.width = width;
+  flat.height = height;
+  flat.getContext('2d').putImageData(new ImageData(new Uint8ClampedArray(bytes.buffer), width, height), 0, 0);
+  const link = document.createElement('a');
+  link.download = sceneName === stage.scenes[0].name ? `${stageName}.png` : `${stageName}-${sceneName}.png`;
+  link.href = flat.toDataURL('image/png');
+  link.click();
+}
+
+common.moduleEditors($('modules'), stage.modules, stage.added, sources, (name, edited) => {
+  sources.set(name, edited);
+  pipelines = new Map();
+  request();
+});
+
+// For the tests, through the DevTools protocol: wait for the frames asked for, read back.
+window.raystages = {
+  page,
+  idle: async () => {
+    while (running) await running;
+    return page.frames;
+  },
+  pixels: async () => common.base64(await pixels()),
+  source: () => composed().source,
+  state: () => ({ ...state, orbit: { ...state.orbit } }),
+  // Renders `n` more frames of the same image and gives their times, for the speed table.
+  time: async (n) => {
+    const from = page.ms.length;
+    for (let i = 0; i < n; i++) await request();
+    return page.ms.slice(from);
+  },
+};
+await request();
+document.body.dataset.ready = 'yes';
