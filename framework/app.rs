@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::gpu::{self, Gpu};
 use crate::settings::RenderOptions;
 use crate::stage::Stage;
@@ -43,6 +43,11 @@ where
     }
     if !args.headless {
         match window::run(stage, &args) {
+            Err(window::WindowError::NoDisplay(why)) if args.watch => {
+                return Err(Error::usage(format!(
+                    "--watch needs a window, and there is no display ({why}); run it on a desktop, or drop --watch"
+                )));
+            }
             Err(window::WindowError::NoDisplay(why)) => {
                 eprintln!("{}: no display ({why}); writing a PNG instead", stage.name);
             }

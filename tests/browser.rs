@@ -78,6 +78,29 @@ fn pixels_off(a: &RgbaImage, b: &RgbaImage) -> usize {
         .count()
 }
 
+/// The camera the page last traced with is the window's for `orbit` (to within a few f32
+/// roundings: the page takes sines and cosines in f64, glam in f32).
+fn assert_camera(page: &Page, orbit: &raystages::window::input::Orbit, what: &str) {
+    let bytes = page.bytes("raystages.uniform()");
+    let at = export::uniform_fields()
+        .expect("the fields")
+        .into_iter()
+        .find(|f| f.path == "camera.world_from_camera")
+        .expect("the camera")
+        .offset as usize;
+    let page_camera: Vec<f32> = bytes[at..at + 64]
+        .chunks(4)
+        .map(|c| f32::from_le_bytes(c.try_into().expect("four bytes")))
+        .collect();
+    let window_camera = orbit.world_from_camera().to_cols_array();
+    for (i, (p, w)) in page_camera.iter().zip(window_camera).enumerate() {
+        assert!(
+            (p - w).abs() <= 1e-6 * w.abs().max(1.0),
+            "{what}: the page's camera differs from the window's at {i}: {p} against {w}"
+        );
+    }
+}
+
 /// The page composes `expected`, the binary's WGSL, exactly; else says where they part.
 fn assert_same_source(page: &Page, expected: &str, what: &str) {
     let composed = page.eval("raystages.source()");
@@ -172,9 +195,21 @@ fn controls_change_the_image_and_reset_restores_it() {
     assert!(lit != first, "the left arrow did not move the light");
     page.key("ArrowRight");
     assert!(page.image() == first, "the light did not come back");
+    assert!(
+        page.rgba("raystages.shown()") == first,
+        "the canvas does not show the traced image"
+    );
+    let stage4 = stage("stage4");
+    let (scene, _) = stage4.scenes[0].load(None).expect("the scene loads");
+    let mut orbit = raystages::window::input::Orbit::for_scene(&scene);
     page.drag(60.0);
     let turned = page.image();
     assert!(turned != first, "the drag did not turn the camera");
+    orbit.drag(60.0, 0.0);
+    assert_camera(&page, &orbit, "after the drag");
+    page.wheel(-100.0);
+    orbit.zoom(100.0 / raystages::window::input::PIXELS_PER_LINE as f32);
+    assert_camera(&page, &orbit, "after the wheel");
     page.key("r");
     assert!(page.image() == first, "R did not restore the image");
     page.key("m");
@@ -244,8 +279,8 @@ fn an_edit_recompiles_and_a_mistake_keeps_the_image() {
     let redder = page.image();
     assert!(redder != first, "the colour edit did not change the image");
     println!("an edit to color.wgsl showed after {} ms", took.as_millis());
-    // Measured 0.84 s: the page waits 0.15 s after the last keystroke, then Tint and SwiftShader
-    // compile the shader and trace the frame.
+    // The page waits 0.15 s after the last keystroke, then Tint and SwiftShader compile the
+    // shader and trace the frame (the README gives the time measured).
     assert!(
         took.as_secs_f64() < 2.0,
         "the edit took {} ms to show",

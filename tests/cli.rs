@@ -283,12 +283,20 @@ const CASES: &[Case] = &[
         says: "matches no adapter",
     },
     Case {
-        what: "--watch without a window",
+        what: "--watch with --headless",
+        bin: "stage4",
+        args: &["--watch", "--headless"],
+        env: &[],
+        code: 2,
+        says: "'--watch' cannot be used with '--headless'",
+    },
+    Case {
+        what: "--watch with no display",
         bin: "stage4",
         args: &["--watch"],
         env: &[],
         code: 2,
-        says: "'--watch' cannot be used with '--headless'",
+        says: "--watch needs a window, and there is no display",
     },
     Case {
         what: "web build into a folder of files",
@@ -399,9 +407,13 @@ fn bad_input_is_one_clear_line() {
     for case in CASES {
         let mut cmd = stage(case.bin, &dir);
         cmd.args(case.args.iter().map(|a| a.replace("{dir}", &d)));
-        // --screenshot is for the window, so its case runs without --headless (and without a
-        // display, as every case does).
-        if case.bin.starts_with("stage") && case.bin != "stage1" && !case.args.contains(&"--screenshot") {
+        // --screenshot and --watch are for the window, so their cases run without --headless
+        // (and without a display, as every case does).
+        if case.bin.starts_with("stage")
+            && case.bin != "stage1"
+            && !case.args.contains(&"--screenshot")
+            && !case.args.contains(&"--watch")
+        {
             cmd.arg("--headless");
         }
         for (k, v) in case.env {

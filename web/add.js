@@ -39,20 +39,27 @@ const readback = device.createBuffer({ size: bytes, usage: GPUBufferUsage.MAP_RE
 
 // "[10, 12]" as Rust's Debug prints a slice.
 const list = (values) => `[${values.join(', ')}]`;
-const page = { frames: 0, error: null, ms: [] };
+const page = { frames: 0, error: null, ms: [], refetched: common.refetched };
 
 async function run() {
   const composed = common.compose(stage.prelude, stage.modules.map((name) => [name, sources.get(name)]));
   try {
     const module = await common.shaderModule(device, composed, 'add');
     device.pushErrorScope('validation');
-    const pipeline = await device.createComputePipelineAsync({ layout: 'auto', compute: { module, entryPoint: 'main' } });
-    const group = device.createBindGroup({
-      layout: pipeline.getBindGroupLayout(0),
-      entries: [lhs, rhs, sum].map((buffer, binding) => ({ binding, resource: { buffer } })),
-    });
-    const error = await device.popErrorScope();
-    if (error) throw new common.CompileError(error.message);
+    let pipeline;
+    let group;
+    try {
+      pipeline = await device.createComputePipelineAsync({ layout: 'auto', compute: { module, entryPoint: 'main' } });
+      group = device.createBindGroup({
+        layout: pipeline.getBindGroupLayout(0),
+        entries: [lhs, rhs, sum].map((buffer, binding) => ({ binding, resource: { buffer } })),
+      });
+    } catch (e) {
+      throw new common.CompileError(e.message);
+    } finally {
+      const error = await device.popErrorScope();
+      if (error && pipeline) throw new common.CompileError(error.message);
+    }
     const encoder = device.createCommandEncoder();
     const pass = encoder.beginComputePass();
     pass.setPipeline(pipeline);

@@ -7,6 +7,11 @@ import * as common from './common.js';
 
 const { $ } = common;
 const stageName = document.body.dataset.stage;
+// How far the page got, for a test that waits on it.
+const step = (what) => {
+  document.body.dataset.step = what;
+};
+step('fetching the data');
 const stage = await common.json(`data/${stageName}/stage.json`);
 const sceneName = new URLSearchParams(location.search).get('scene') ?? stage.scenes[0].name;
 if (!stage.scenes.some((s) => s.name === sceneName)) {
@@ -79,18 +84,23 @@ function orbitCamera({ yaw, pitch, distance }) {
   return mul(mul(rotationY(yaw), rotationX(pitch)), translationZ(distance));
 }
 
-function writeUniform(cameraMoved) {
+// The uniform for the settings `now` (a copy of `state` taken when the frame began).
+function writeUniform(now) {
   const camera = field('camera.world_from_camera');
-  if (cameraMoved) {
-    orbitCamera(state.orbit).forEach((v, i) => view.setFloat32(camera + 4 * i, v, true));
+  if (now.cameraMoved) {
+    orbitCamera(now.orbit).forEach((v, i) => view.setFloat32(camera + 4 * i, v, true));
   } else {
     uniform.set(home.subarray(camera, camera + 64), camera);
   }
-  state.light.forEach((v, i) => view.setFloat32(field('light.position') + 4 * i, v, true));
-  view.setUint32(field('frame.max_depth'), state.depth, true);
+  now.light.forEach((v, i) => view.setFloat32(field('light.position') + 4 * i, v, true));
+  view.setUint32(field('frame.max_depth'), now.depth, true);
 }
 
+// The settings as they are now: a frame traces these, whatever a key changes meanwhile.
+const snapshot = () => ({ ...state, orbit: { ...state.orbit }, light: [...state.light] });
+
 // The device, the images and the pipelines.
+step('asking for a device');
 const presents = common.canvasPresents();
 let gpu;
 try {
@@ -145,6 +155,7 @@ const layers = device.createTexture({
   format: 'rgba8unorm',
   usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST | GPUTextureUsage.RENDER_ATTACHMENT,
 });
+step('loading the textures');
 await Promise.all(
   scene.layers.map(async (file, z) => {
     const rgba = await common.decodePng(`${sceneDir}/${file}`, layerWidth, layerHeight);
@@ -172,6 +183,7 @@ const bindGroup = device.createBindGroup({
 });
 
 // The window's display program: one triangle over the canvas, showing the image texel for texel.
+step('making the display pipeline');
 const displayModule = await common.shaderModule(device, common.compose('', [['display', displaySource]]), 'display');
 const display = await device.createRenderPipelineAsync({
   label: 'display',
@@ -186,19 +198,22 @@ const displayGroup = device.createBindGroup({
 
 // The composed shader for the current depth: the exported prelude with the stack sized for it
 // (sizes from the framework), then the modules as edited.
-function composed() {
-  const stackSize = Math.max(1, scene.stack_sizes[state.depth]);
+function composed(depth = state.depth) {
+  const stackSize = Math.max(1, scene.stack_sizes[depth]);
   const prelude = scene.prelude.replace(/const STACK_SIZE: u32 = \d+u;/, `const STACK_SIZE: u32 = ${stackSize}u;`);
   return common.compose(prelude, stage.modules.map((name) => [name, sources.get(name)]));
 }
 
-// Pipelines by stack size and method, until an edit changes the modules.
+// Pipelines by their whole source and method, until an edit changes the modules.
 let pipelines = new Map();
-async function pipeline() {
-  const shader = composed();
-  const method = stage.methods[state.method];
-  const key = `${shader.source.length}:${scene.stack_sizes[state.depth]}:${method.name}`;
-  if (!pipelines.has(key)) {
+async function pipeline(now) {
+  // This frame's cache: an edit while it compiles starts a new one, which this frame's
+  // pipeline, made from the old text, must not enter.
+  const cache = pipelines;
+  const shader = composed(now.depth);
+  const method = stage.methods[now.method];
+  const key = `${method.name}\n${shader.source}`;
+  if (!cache.has(key)) {
     const module = await common.shaderModule(device, shader, stageName);
     const constants = { ...scene.constants, [stage.constants.method]: method.value };
     device.pushErrorScope('validation');
@@ -211,9 +226,9 @@ async function pipeline() {
     }
     const error = await device.popErrorScope();
     if (error) throw new common.CompileError(error.message);
-    pipelines.set(key, made);
+    cache.set(key, made);
   }
-  return pipelines.get(key);
+  return cache.get(key);
 }
 
 const countsRow = Math.ceil((width * 4) / 256) * 256;
@@ -240,12 +255,13 @@ async function rayStats() {
 }
 
 const pink = { r: stage.pink[0] / 255, g: stage.pink[1] / 255, b: stage.pink[2] / 255, a: stage.pink[3] / 255 };
-const page = { frames: 0, ms: [], error: null, rays: '' };
+const page = { frames: 0, ms: [], error: null, rays: '', traced: null, refetched: common.refetched };
 
 // One frame: the pink clear, the trace, the display pass; timed from submit to done.
 async function frame() {
-  const traced = await pipeline();
-  writeUniform(state.cameraMoved);
+  const now = snapshot();
+  const traced = await pipeline(now);
+  writeUniform(now);
   device.queue.writeBuffer(uniformBuffer, 0, uniform);
   const encoder = device.createCommandEncoder({ label: 'frame' });
   encoder
@@ -271,12 +287,13 @@ async function frame() {
   const ms = performance.now() - start;
   page.frames += 1;
   page.ms.push(ms);
-  if (!presents) context.putImageData(new ImageData(new Uint8ClampedArray((await pixels(screen)).buffer), width, height), 0, 0);
+  if (!presents) context.putImageData(new ImageData(new Uint8ClampedArray((await pixels(screen, screenBuffer)).buffer), width, height), 0, 0);
   page.rays = await rayStats();
   page.error = null;
   $('error').textContent = '';
-  const method = stage.methods[state.method].name;
-  const depth = stage.has_stack ? ` · depth ${state.depth}` : '';
+  page.traced = now;
+  const method = stage.methods[now.method].name;
+  const depth = stage.has_stack ? ` · depth ${now.depth}` : '';
   const note = presents ? '' : ' · shown through a 2D canvas';
   $('status').textContent = `${width}x${height} · ${ms.toFixed(1)} ms · ${page.rays} · ${method} method${depth}${note}`;
 }
@@ -345,7 +362,8 @@ canvas.addEventListener('pointerup', () => {
 });
 canvas.addEventListener('pointermove', (e) => {
   if (!dragFrom) return;
-  const [dx, dy] = [e.clientX - dragFrom[0], e.clientY - dragFrom[1]];
+  // In device pixels, as the window's drag is.
+  const [dx, dy] = [(e.clientX - dragFrom[0]) * devicePixelRatio, (e.clientY - dragFrom[1]) * devicePixelRatio];
   dragFrom = [e.clientX, e.clientY];
   state.orbit.yaw = f32(state.orbit.yaw - f32(dx * o.radians_per_pixel));
   state.orbit.pitch = Math.min(o.pitch_limit, Math.max(-o.pitch_limit, f32(state.orbit.pitch - f32(dy * o.radians_per_pixel))));
@@ -355,26 +373,35 @@ canvas.addEventListener(
   'wheel',
   (e) => {
     e.preventDefault();
-    const lines = e.deltaMode === WheelEvent.DOM_DELTA_LINE ? -e.deltaY : -e.deltaY / o.pixels_per_line;
-    state.orbit.distance = Math.min(scene.orbit.far, Math.max(o.near, f32(state.orbit.distance * f32(o.zoom_per_line ** lines))));
+    // Lines as the window counts them: a line delta as it is, pixels at the window's rate.
+    const lines = f32(e.deltaMode === WheelEvent.DOM_DELTA_LINE ? -e.deltaY : (-e.deltaY * devicePixelRatio) / o.pixels_per_line);
+    state.orbit.distance = Math.min(scene.orbit.far, Math.max(o.near, f32(state.orbit.distance * f32(f32(o.zoom_per_line) ** lines))));
     changed();
   },
   { passive: false },
 );
 
-// The image as RGBA bytes, row by row: what the binary writes to its PNG.
-async function pixels(texture = output) {
-  const row = Math.ceil((width * 4) / 256) * 256;
-  const buffer = device.createBuffer({ size: row * height, usage: GPUBufferUsage.COPY_DST | GPUBufferUsage.MAP_READ });
-  const encoder = device.createCommandEncoder();
-  encoder.copyTextureToBuffer({ texture }, { buffer, bytesPerRow: row }, [width, height]);
-  device.queue.submit([encoder.finish()]);
-  await buffer.mapAsync(GPUMapMode.READ);
-  const padded = new Uint8Array(buffer.getMappedRange());
-  const bytes = new Uint8Array(width * height * 4);
-  for (let y = 0; y < height; y++) bytes.set(padded.subarray(y * row, y * row + width * 4), y * width * 4);
-  buffer.destroy();
-  return bytes;
+// The image as RGBA bytes, row by row: what the binary writes to its PNG. Read through
+// `buffer`, or one of its own.
+const paddedRow = Math.ceil((width * 4) / 256) * 256;
+const readbackBuffer = () => device.createBuffer({ size: paddedRow * height, usage: GPUBufferUsage.COPY_DST | GPUBufferUsage.MAP_READ });
+const screenBuffer = presents ? null : readbackBuffer();
+async function pixels(texture = output, buffer = null) {
+  const own = buffer === null;
+  const target = own ? readbackBuffer() : buffer;
+  try {
+    const encoder = device.createCommandEncoder();
+    encoder.copyTextureToBuffer({ texture }, { buffer: target, bytesPerRow: paddedRow }, [width, height]);
+    device.queue.submit([encoder.finish()]);
+    await target.mapAsync(GPUMapMode.READ);
+    const padded = new Uint8Array(target.getMappedRange());
+    const bytes = new Uint8Array(width * height * 4);
+    for (let y = 0; y < height; y++) bytes.set(padded.subarray(y * paddedRow, y * paddedRow + width * 4), y * width * 4);
+    target.unmap();
+    return bytes;
+  } finally {
+    if (own) target.destroy();
+  }
 }
 
 // S: the image as a PNG download, as the window saves it.
@@ -404,7 +431,12 @@ window.raystages = {
     return page.frames;
   },
   pixels: async () => common.base64(await pixels()),
-  source: () => composed().source,
+  // What the canvas shows, where it is a 2D one: the display pass's output.
+  shown: () => (presents ? null : common.base64(new Uint8Array(context.getImageData(0, 0, width, height).data.buffer))),
+  // The uniform of the last frame traced, for comparing the controls with the window's.
+  uniform: () => common.base64(uniform),
+  // The WGSL of the last frame traced.
+  source: () => composed(page.traced?.depth).source,
   state: () => ({ ...state, orbit: { ...state.orbit } }),
   // Renders `n` more frames of the same image and gives their times, for the speed table.
   time: async (n) => {
@@ -413,5 +445,7 @@ window.raystages = {
     return page.ms.slice(from);
   },
 };
+step('tracing the first frame');
 await request();
+step('ready');
 document.body.dataset.ready = 'yes';

@@ -4,10 +4,32 @@
 
 export const $ = (id) => document.getElementById(id);
 
+// Fetches that had to be asked again, for the tests to report.
+export const refetched = [];
+
+// A file of the site. A request that has not answered in 10 s is asked again (three times in
+// all) rather than left to hang the page: headless Chromium on a busy machine was seen to stall
+// one now and then.
 export async function fetchOk(path) {
-  const response = await fetch(path);
-  if (!response.ok) throw new Error(`${path}: HTTP ${response.status}`);
-  return response;
+  for (let attempt = 1; ; attempt++) {
+    const abort = new AbortController();
+    const timer = setTimeout(() => abort.abort(), 10000);
+    try {
+      const response = await fetch(path, { signal: abort.signal, cache: 'no-store' });
+      if (!response.ok) throw new Error(`${path}: HTTP ${response.status}`);
+      // The body too, so that a stall while reading it is asked again as well.
+      const body = await response.arrayBuffer();
+      return new Response(body, { status: response.status, headers: response.headers });
+    } catch (e) {
+      if (abort.signal.aborted && attempt < 3) {
+        refetched.push(path);
+        continue;
+      }
+      throw abort.signal.aborted ? new Error(`${path}: no answer from the server in 10 s`) : e;
+    } finally {
+      clearTimeout(timer);
+    }
+  }
 }
 
 // An image file's RGBA bytes, as the lecture samples its images: as they are, with no colour

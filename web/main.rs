@@ -271,6 +271,23 @@ fn serve(port: u16, files: BTreeMap<String, Vec<u8>>) -> Result<()> {
     println!("web: the course is at http://{addr}/index.html (Ctrl-C stops it)");
     use std::io::Write;
     let _ = std::io::stdout().flush();
+    // A few threads, so that one slow client cannot hold up the page's other requests.
+    let files = std::sync::Arc::new(files);
+    let server = std::sync::Arc::new(server);
+    let workers: Vec<_> = (0..4)
+        .map(|_| {
+            let (server, files) = (std::sync::Arc::clone(&server), std::sync::Arc::clone(&files));
+            std::thread::spawn(move || answer(&server, &files))
+        })
+        .collect();
+    for worker in workers {
+        let _ = worker.join();
+    }
+    Ok(())
+}
+
+/// Answers requests for `files` until the server stops.
+fn answer(server: &tiny_http::Server, files: &BTreeMap<String, Vec<u8>>) {
     for request in server.incoming_requests() {
         let url = request.url().split(['?', '#']).next().unwrap_or("/");
         let path = match url.trim_start_matches('/') {
@@ -291,5 +308,4 @@ fn serve(port: u16, files: BTreeMap<String, Vec<u8>>) -> Result<()> {
         // A browser that went away mid-response is no reason to stop serving.
         let _ = request.respond(response);
     }
-    Ok(())
 }

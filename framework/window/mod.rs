@@ -40,7 +40,6 @@ impl From<Error> for WindowError {
     }
 }
 
-/// Opens the stage's window and runs until it is closed.
 /// Where `--watch` reads the modules: this checkout's `shaders/`, or the folder that
 /// `RAYSTAGES_SHADERS` names.
 pub fn shaders_dir() -> PathBuf {
@@ -49,6 +48,7 @@ pub fn shaders_dir() -> PathBuf {
         .unwrap_or_else(|| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders"))
 }
 
+/// Opens the stage's window and runs until it is closed.
 pub fn run(stage: &Stage, args: &Args) -> Result<(), WindowError> {
     // winit prefixes the reason with its source location; the reason is the last part.
     let event_loop = EventLoop::<Wake>::with_user_event().build().map_err(|e| {
@@ -84,7 +84,6 @@ pub fn run(stage: &Stage, args: &Args) -> Result<(), WindowError> {
     }
 }
 
-/// A pipeline compiled on another thread, and how long that took (or why it failed).
 /// What wakes the event loop from elsewhere.
 enum Wake {
     /// A pipeline compiled on another thread, and how long that took (or why it failed).
@@ -168,6 +167,13 @@ impl ApplicationHandler<Wake> for App<'_> {
                 }
                 state.dirty = true;
                 state.window.request_redraw();
+            }
+            // Under --watch a module may compile with naga and still fail as a pipeline (an
+            // override renamed, say): said like any other mistake, and the last image stays.
+            Err(e) if state.watch.is_some() => {
+                eprintln!("{}: {e}", self.stage.name);
+                state.status = Some(e.to_string());
+                state.show_title();
             }
             Err(e) => self.fail(event_loop, e),
         }
@@ -545,6 +551,9 @@ impl State {
         let proxy = self.proxy.clone();
         let mut watcher = notify::recommended_watcher(move |event: notify::Result<notify::Event>| {
             if event.is_ok_and(|e| e.kind.is_modify() || e.kind.is_create()) {
+                // An editor's save is a truncate and a write, or a write and a rename: read the
+                // files a moment after, not between the steps.
+                std::thread::sleep(std::time::Duration::from_millis(50));
                 let _ = proxy.send_event(Wake::ShadersChanged);
             }
         })
@@ -569,7 +578,15 @@ impl State {
             .tracer
             .modules()
             .iter()
-            .map(|m| std::fs::read_to_string(shaders_dir().join(format!("{}.wgsl", m.name))))
+            .map(|m| {
+                let path = shaders_dir().join(format!("{}.wgsl", m.name));
+                std::fs::read_to_string(&path).map_err(|e| {
+                    std::io::Error::new(
+                        e.kind(),
+                        format!("{}: {e} (RAYSTAGES_SHADERS names the modules' folder)", path.display()),
+                    )
+                })
+            })
             .collect();
         let texts = match texts {
             Ok(texts) if &texts == last => return,

@@ -50,7 +50,15 @@ impl Session {
                 .enable_gpu(true)
                 .window_size(Some((1400, 1000)))
                 .idle_browser_timeout(Duration::from_secs(600))
-                .args(vec![OsStr::new("--headless=new"), OsStr::new("--enable-unsafe-webgpu")])
+                // Only what the pages need: headless_chrome's defaults include the in-process
+                // network service, under which the first page's fetches sometimes never
+                // completed here while the machine was busy.
+                .disable_default_args(true)
+                .args(vec![
+                    OsStr::new("--headless=new"),
+                    OsStr::new("--enable-unsafe-webgpu"),
+                    OsStr::new("--disable-dev-shm-usage"),
+                ])
                 .build()
                 .expect("launch options"),
         )
@@ -131,6 +139,13 @@ impl Page {
         tab.navigate_to(&format!("{}{path}", session.url)).expect("navigates");
         let page = Page { tab, console };
         page.wait_until("document.body && document.body.dataset.ready === 'yes'", path);
+        let refetched = page.eval("JSON.stringify(raystages.page.refetched ?? [])");
+        if refetched.as_str().is_some_and(|r| r != "[]") {
+            println!(
+                "{path}: asked the server again for {}",
+                refetched.as_str().unwrap_or_default()
+            );
+        }
         page
     }
 
@@ -143,9 +158,10 @@ impl Page {
         let start = Instant::now();
         while self.eval(condition) != serde_json::Value::Bool(true) {
             let error = self.eval("document.getElementById('error')?.textContent ?? ''");
+            let step = self.eval("`${document.readyState}, ${document.body?.dataset.step}`");
             assert!(
                 start.elapsed() < Duration::from_secs(120),
-                "{what}: not ready after two minutes; the page says {error}; console: {:?}",
+                "{what}: not ready after two minutes ({step}); the page says {error}; console: {:?}",
                 self.console()
             );
             std::thread::sleep(Duration::from_millis(100));
@@ -157,13 +173,15 @@ impl Page {
         self.eval("raystages.idle()").as_u64().expect("a frame count")
     }
 
+    /// The traced image (the storage texture), read back.
     pub fn image(&self) -> RgbaImage {
-        self.idle();
-        let encoded = self.eval("raystages.pixels()");
-        let bytes = base64::engine::general_purpose::STANDARD
-            .decode(encoded.as_str().expect("base64"))
-            .expect("valid base64");
-        RgbaImage::from_raw(512, 512, bytes).expect("512 x 512 RGBA")
+        self.rgba("raystages.pixels()")
+    }
+
+    /// An image the page hands over as base64 RGBA, at the pages' size.
+    pub fn rgba(&self, js: &str) -> RgbaImage {
+        let options = raystages::RenderOptions::default();
+        RgbaImage::from_raw(options.width, options.height, self.bytes(js)).expect("an RGBA image of the page's size")
     }
 
     pub fn key(&self, key: &str) {
@@ -203,6 +221,42 @@ impl Page {
         self.tab
             .call_method(event(DispatchMouseEventTypeOption::MouseReleased, x + dx, 0))
             .expect("release");
+    }
+
+    /// One turn of the mouse wheel over the canvas: `delta_y` pixels, negative away from the
+    /// user (zooming in).
+    pub fn wheel(&self, delta_y: f64) {
+        let rect = self.eval("(() => { const r = document.getElementById('image').getBoundingClientRect(); return JSON.stringify([r.left, r.top]); })()");
+        let [left, top]: [f64; 2] = serde_json::from_str(rect.as_str().expect("JSON")).expect("two numbers");
+        self.tab
+            .call_method(DispatchMouseEvent {
+                Type: DispatchMouseEventTypeOption::MouseWheel,
+                x: left + 200.0,
+                y: top + 200.0,
+                modifiers: None,
+                timestamp: None,
+                button: None,
+                buttons: None,
+                click_count: None,
+                force: None,
+                tangential_pressure: None,
+                tilt_x: None,
+                tilt_y: None,
+                twist: None,
+                delta_x: Some(0.0),
+                delta_y: Some(delta_y),
+                pointer_Type: None,
+            })
+            .expect("wheel");
+    }
+
+    /// Bytes the page hands over as base64 (`raystages.pixels()` and the like).
+    pub fn bytes(&self, js: &str) -> Vec<u8> {
+        self.idle();
+        let encoded = self.eval(js);
+        base64::engine::general_purpose::STANDARD
+            .decode(encoded.as_str().unwrap_or_else(|| panic!("{js} gave no base64")))
+            .expect("valid base64")
     }
 
     /// Replaces a module's text in its editor, as typing would.
