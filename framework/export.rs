@@ -5,7 +5,6 @@
 //! layout test reads them). The page only puts these together, as the binary does; Rust does not
 //! run in the browser here.
 
-use image::RgbaImage;
 use serde_json::{Value, json};
 
 use crate::error::{Error, Result};
@@ -156,7 +155,7 @@ fn scene_files(stage: &Stage, choice: &SceneChoice, dir: &str) -> Result<Vec<Fil
     let (scene, layers) = choice.load(None)?;
     let options = page_options(choice);
     let knobs = stage.knobs();
-    let layers = padded_layers(&layers);
+    let layers = tracer::padded_layers(&layers);
     let constants: serde_json::Map<String, Value> =
         tracer::pipeline_constants(stage.modules, &scene, GpuKnobs::default(), &options)
             .into_iter()
@@ -196,16 +195,6 @@ fn scene_files(stage: &Stage, choice: &SceneChoice, dir: &str) -> Result<Vec<Fil
 fn prelude(source: &str) -> &str {
     let body = source.strip_prefix("// ---- prelude.wgsl ----\n").unwrap_or(source);
     body.find("// ---- ").map_or(body, |end| &body[..end])
-}
-
-/// The texture layers as the tracer uploads them: the scene's, then white ones up to
-/// [`tracer::texture_layers`], all of the first one's size (1 x 1 without any).
-pub fn padded_layers(layers: &[RgbaImage]) -> Vec<RgbaImage> {
-    let (width, height) = layers.first().map_or((1, 1), RgbaImage::dimensions);
-    let white = RgbaImage::from_pixel(width, height, image::Rgba([255; 4]));
-    let mut padded = layers.to_vec();
-    padded.resize(tracer::texture_layers(layers.len()), white);
-    padded
 }
 
 /// The window's orbit for `scene`: its distance, and how far out it may zoom.

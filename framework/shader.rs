@@ -240,11 +240,20 @@ impl Composed {
 
     /// Parses and validates the shader with naga; no device is needed.
     pub fn validate(&self) -> Result<(naga::Module, naga::valid::ModuleInfo)> {
+        self.validate_telling(|kind, at, report| self.error(kind, at, report))
+    }
+
+    /// [`Composed::validate`], with `error` making the error of a failed step from its kind
+    /// ("parse", "validation"), where it is and naga's report.
+    fn validate_telling(
+        &self,
+        error: impl Fn(&str, Option<naga::SourceLocation>, String) -> Error,
+    ) -> Result<(naga::Module, naga::valid::ModuleInfo)> {
         let module = naga::front::wgsl::parse_str(&self.source)
-            .map_err(|e| self.error("parse", e.location(&self.source), e.emit_to_string(&self.source)))?;
+            .map_err(|e| error("parse", e.location(&self.source), e.emit_to_string(&self.source)))?;
         let info = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
             .validate(&module)
-            .map_err(|e| self.error("validation", e.location(&self.source), e.emit_to_string(&self.source)))?;
+            .map_err(|e| error("validation", e.location(&self.source), e.emit_to_string(&self.source)))?;
         Ok((module, info))
     }
 
@@ -256,23 +265,13 @@ impl Composed {
 
     /// [`Composed::validate`]'s verdict in one line: where, and naga's first line of it.
     pub fn check_one_line(&self) -> Result<()> {
-        let short = |at: Option<naga::SourceLocation>, report: String| {
+        self.validate_telling(|_, at, report| {
             let at = at
                 .map(|l| self.locate(l.line_number))
                 .unwrap_or_else(|| "the shader".into());
-            let first = report
-                .lines()
-                .next()
-                .unwrap_or_default()
-                .trim_start_matches("error: ")
-                .to_string();
+            let first = report.lines().next().unwrap_or_default().trim_start_matches("error: ");
             Error::runtime(format!("{at}: {first}"))
-        };
-        let module = naga::front::wgsl::parse_str(&self.source)
-            .map_err(|e| short(e.location(&self.source), e.emit_to_string(&self.source)))?;
-        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
-            .validate(&module)
-            .map_err(|e| short(e.location(&self.source), e.emit_to_string(&self.source)))?;
-        Ok(())
+        })
+        .map(|_| ())
     }
 }

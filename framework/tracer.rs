@@ -832,6 +832,16 @@ pub fn texture_layers(images: usize) -> usize {
     }
 }
 
+/// The texture layers as the tracer uploads them: the scene's, then white ones up to
+/// [`texture_layers`], all of the first one's size (1 x 1 without any).
+pub fn padded_layers(layers: &[RgbaImage]) -> Vec<RgbaImage> {
+    let (width, height) = layers.first().map_or((1, 1), RgbaImage::dimensions);
+    let white = RgbaImage::from_pixel(width, height, image::Rgba([255; 4]));
+    let mut padded = layers.to_vec();
+    padded.resize(texture_layers(layers.len()), white);
+    padded
+}
+
 /// The scene's images as one texture array, padded with white layers ([`texture_layers`]; 1 x 1
 /// when the scene has no images).
 fn upload_layers(gpu: &Gpu, layers: &[RgbaImage]) -> Result<wgpu::TextureView> {
@@ -839,9 +849,7 @@ fn upload_layers(gpu: &Gpu, layers: &[RgbaImage]) -> Result<wgpu::TextureView> {
     if layers.iter().any(|l| l.dimensions() != (width, height)) {
         return Err(Error::runtime("texture layers differ in size"));
     }
-    let white = RgbaImage::from_pixel(width, height, image::Rgba([255; 4]));
-    let mut layers: Vec<&RgbaImage> = layers.iter().collect();
-    layers.resize(texture_layers(layers.len()), &white);
+    let layers = padded_layers(layers);
     let data: Vec<u8> = layers.iter().flat_map(|l| l.as_raw().iter().copied()).collect();
     let texture = gpu.device.create_texture_with_data(
         &gpu.queue,

@@ -15,9 +15,8 @@ use std::sync::{Mutex, MutexGuard};
 use std::time::Instant;
 
 use browser::{Page, Session, chromium};
-use common::RAY_STAGES;
-use image::RgbaImage;
-use raystages::{Stage, export, tracer};
+use common::{RAY_STAGES, pixels_off, snapshot_image, snapshot_name};
+use raystages::{SceneChoice, Stage, export, tracer};
 
 /// How far a page's image may be from the stage's snapshot on SwiftShader (Chromium 156): the
 /// FLIP mean and the pixels with a channel more than 10% off, about twice what was measured
@@ -63,19 +62,10 @@ fn session() -> Option<(MutexGuard<'static, ()>, Session)> {
     Some((guard, Session::start(path)))
 }
 
-fn snapshot(name: &str) -> RgbaImage {
-    let path = format!("{}/snapshots/{name}.snap.png", env!("CARGO_MANIFEST_DIR"));
-    image::open(&path)
-        .unwrap_or_else(|e| panic!("{path}: {e}"))
-        .into_rgba8()
-}
-
-/// Pixels with a channel more than 10% of full scale (25 of 255) away.
-fn pixels_off(a: &RgbaImage, b: &RgbaImage) -> usize {
-    a.pixels()
-        .zip(b.pixels())
-        .filter(|(p, q)| p.0.iter().zip(q.0).any(|(&x, y)| x.abs_diff(y) > 25))
-        .count()
+/// The shader the binary composes for `choice` at `depth`.
+fn binary_source(stage: &Stage, choice: &SceneChoice, depth: u32) -> String {
+    let (scene, _) = choice.load(None).expect("the scene loads");
+    tracer::shader_source(stage.modules, tracer::stack_size(stage.knobs(), &scene, depth)).source
 }
 
 /// The camera the page last traced with is the window's for `orbit` (to within a few f32
@@ -137,18 +127,14 @@ fn every_stage_page_matches_its_snapshot() {
     for stage in RAY_STAGES {
         for choice in stage.scenes {
             let path = format!("{}.html?scene={}", stage.name, choice.name);
-            let name = stage.default_output(choice.name).trim_end_matches(".png").to_string();
+            let name = snapshot_name(stage, choice.name);
             let page = Page::open(&session, &path);
-            let options = export::page_options(choice);
-            let (scene, _) = choice.load(None).expect("the scene loads");
-            let expected = tracer::shader_source(
-                stage.modules,
-                tracer::stack_size(stage.knobs(), &scene, options.max_depth),
-            );
-            assert_same_source(&page, &expected.source, &path);
+            let depth = export::page_options(choice).max_depth;
+            assert_same_source(&page, &binary_source(stage, choice, depth), &path);
             let image = page.image();
-            let d = raystages_lab::compare::compare(&snapshot(&name), &image);
-            let off = pixels_off(&snapshot(&name), &image);
+            let snapshot = snapshot_image(&name);
+            let d = raystages_lab::compare::compare(&snapshot, &image);
+            let off = pixels_off(&snapshot, &image);
             let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/browser");
             std::fs::create_dir_all(&out).expect("target/ is writable");
             raystages::png::save(&image, &out.join(format!("{name}.png"))).expect("write the page's image");
@@ -215,10 +201,10 @@ fn controls_change_the_image_and_reset_restores_it() {
     page.key("m");
     let robust = page.image();
     assert_eq!(page.eval("raystages.state().method"), 1, "M did not switch the method");
-    let d = raystages_lab::compare::compare(&snapshot("stage4-robust"), &robust);
+    let d = raystages_lab::compare::compare(&snapshot_image("stage4-robust"), &robust);
     let (flip, pixels) = swiftshader_tolerance("stage4-robust");
     assert!(
-        d.flip_mean <= flip && pixels_off(&snapshot("stage4-robust"), &robust) <= pixels,
+        d.flip_mean <= flip && pixels_off(&snapshot_image("stage4-robust"), &robust) <= pixels,
         "M: the robust image is FLIP {} from stage4-robust",
         d.flip_mean
     );
@@ -231,13 +217,12 @@ fn controls_change_the_image_and_reset_restores_it() {
     page.idle();
     let stage = stage("stage10");
     let choice = &stage.scenes[0];
-    let (scene, _) = choice.load(None).expect("the scene loads");
-    let deeper = tracer::shader_source(
-        stage.modules,
-        tracer::stack_size(stage.knobs(), &scene, choice.depth + 1),
-    );
     assert_eq!(page.eval("raystages.state().depth"), choice.depth + 1);
-    assert_same_source(&page, &deeper.source, "stage10.html after ]");
+    assert_same_source(
+        &page,
+        &binary_source(stage, choice, choice.depth + 1),
+        "stage10.html after ]",
+    );
     page.assert_console_clean("stage10.html");
 }
 

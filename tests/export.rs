@@ -70,7 +70,7 @@ fn the_export_is_what_the_binaries_trace() {
 
             // The layers, as the scene's images padded for the tracer.
             let (_, layers) = choice.load(None).unwrap_or_else(|e| panic!("{e}"));
-            let padded = export::padded_layers(&layers);
+            let padded = tracer::padded_layers(&layers);
             assert_eq!(padded.len(), tracer::texture_layers(layers.len()));
             for (i, layer) in padded.iter().enumerate() {
                 let png = image::load_from_memory(file(&files, &format!("{dir}/layer{i}.png")))

@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::{RAY_STAGES, gpu, pink_pixels};
+use common::{RAY_STAGES, gpu, pink_pixels, pixels_off, snapshot_image, snapshot_name};
 use raystages::{Gpu, Method, RenderOptions, Stage, Tracer};
 
 /// The renders locked with `--method robust` too, as (stage, scene): the shadows, and the ray
@@ -108,10 +108,7 @@ fn check_on(gpu: &Gpu, stage: &Stage, scene: &str, name: &str, method: Method) {
     } else {
         OTHER_TOLERANCE
     };
-    let committed = format!("{}/snapshots/{name}.snap.png", env!("CARGO_MANIFEST_DIR"));
-    let expected = image::open(&committed)
-        .unwrap_or_else(|e| panic!("{committed}: {e}"))
-        .into_rgba8();
+    let expected = snapshot_image(name);
     let d = raystages_lab::compare::compare(&expected, &rendered.image);
     let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/snapshot-diffs");
     std::fs::create_dir_all(&out).expect("target/ is writable");
@@ -132,21 +129,6 @@ fn check_on(gpu: &Gpu, stage: &Stage, scene: &str, name: &str, method: Method) {
         d.max_channel,
         out.display()
     );
-}
-
-/// Pixels with a channel more than 10% of full scale (25 of 255) away from the snapshot's.
-fn pixels_off(expected: &image::RgbaImage, actual: &image::RgbaImage) -> usize {
-    expected
-        .pixels()
-        .zip(actual.pixels())
-        .filter(|(a, b)| a.0.iter().zip(b.0).any(|(&x, y)| x.abs_diff(y) > 25))
-        .count()
-}
-
-/// The snapshot of a stage's scene: `stage4`, or `stage10-mirrors` for a scene other than the
-/// first, as the stage's default output file is named.
-fn snapshot_name(stage: &Stage, scene: &str) -> String {
-    stage.default_output(scene).trim_end_matches(".png").to_string()
 }
 
 /// Every scene of every stage in the list, and the robust renders of [`ROBUST`], and nothing

@@ -188,6 +188,7 @@ fn watch_traces_an_edited_module_and_keeps_the_image_on_a_mistake() {
     let script = format!(
         r#"
         s="{shaders}"
+        export RAYSTAGES_SHADERS="$s"
         "$1" --width 160 --height 120 --watch --frames 5 --screenshot "$2" > "$3" 2> "$3.err" &
         app=$!
         until grep -q "frame 1 presented" "$3"; do sleep 0.1; done
@@ -205,26 +206,7 @@ fn watch_traces_an_edited_module_and_keeps_the_image_on_a_mistake() {
         shaders = shaders.display(),
         albedo = albedo.replace('[', "\\[").replace(']', "\\]")
     );
-    let out = Command::new("timeout")
-        .args([
-            "60",
-            "xvfb-run",
-            "-a",
-            "-s",
-            "-screen 0 1024x768x24",
-            "sh",
-            "-c",
-            &script,
-            "sh",
-        ])
-        .arg(env!("CARGO_BIN_EXE_stage4"))
-        .arg(dir.join("shot.png"))
-        .arg(dir.join("frames.log"))
-        .env("XDG_RUNTIME_DIR", &dir)
-        .env("RAYSTAGES_SHADERS", &shaders)
-        .output()
-        .expect("timeout runs");
-    let frames = std::fs::read_to_string(dir.join("frames.log")).unwrap_or_default();
+    let (out, frames) = drive(&script, env!("CARGO_BIN_EXE_stage4"), &dir);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(
         out.status.success(),

@@ -231,13 +231,14 @@ async function pipeline(now) {
   return cache.get(key);
 }
 
-const countsRow = Math.ceil((width * 4) / 256) * 256;
-const countsBuffer = device.createBuffer({ size: countsRow * height, usage: GPUBufferUsage.COPY_DST | GPUBufferUsage.MAP_READ });
+// A row of 4-byte texels, padded as a texture-to-buffer copy needs.
+const paddedRow = Math.ceil((width * 4) / 256) * 256;
+const countsBuffer = device.createBuffer({ size: paddedRow * height, usage: GPUBufferUsage.COPY_DST | GPUBufferUsage.MAP_READ });
 
 // The rays per pixel of the last trace, as the binary prints them.
 async function rayStats() {
   const encoder = device.createCommandEncoder();
-  encoder.copyTextureToBuffer({ texture: counts }, { buffer: countsBuffer, bytesPerRow: countsRow }, [width, height]);
+  encoder.copyTextureToBuffer({ texture: counts }, { buffer: countsBuffer, bytesPerRow: paddedRow }, [width, height]);
   device.queue.submit([encoder.finish()]);
   await countsBuffer.mapAsync(GPUMapMode.READ);
   const words = new Uint32Array(countsBuffer.getMappedRange());
@@ -245,7 +246,7 @@ async function rayStats() {
   let max = 0;
   for (let y = 0; y < height; y++) {
     for (let x = 0; x < width; x++) {
-      const c = words[(y * countsRow) / 4 + x];
+      const c = words[(y * paddedRow) / 4 + x];
       total += c;
       max = Math.max(max, c);
     }
@@ -383,7 +384,6 @@ canvas.addEventListener(
 
 // The image as RGBA bytes, row by row: what the binary writes to its PNG. Read through
 // `buffer`, or one of its own.
-const paddedRow = Math.ceil((width * 4) / 256) * 256;
 const readbackBuffer = () => device.createBuffer({ size: paddedRow * height, usage: GPUBufferUsage.COPY_DST | GPUBufferUsage.MAP_READ });
 const screenBuffer = presents ? null : readbackBuffer();
 async function pixels(texture = output, buffer = null) {

@@ -191,9 +191,7 @@ impl Page {
     /// A drag across the canvas with the left button, `dx` pixels right.
     pub fn drag(&self, dx: f64) {
         let (x, y) = (200.0, 200.0);
-        let rect = self.eval("(() => { const r = document.getElementById('image').getBoundingClientRect(); return JSON.stringify([r.left, r.top]); })()");
-        let rect: [f64; 2] = serde_json::from_str(rect.as_str().expect("JSON")).expect("two numbers");
-        let [left, top] = rect;
+        let [left, top] = self.canvas_origin();
         let event = |kind, x: f64, buttons| DispatchMouseEvent {
             Type: kind,
             x: left + x,
@@ -223,11 +221,18 @@ impl Page {
             .expect("release");
     }
 
+    /// Where the canvas's top left corner is in the page, for mouse events over it.
+    fn canvas_origin(&self) -> [f64; 2] {
+        let rect = self.eval(
+            "(() => { const r = document.getElementById('image').getBoundingClientRect(); return JSON.stringify([r.left, r.top]); })()",
+        );
+        serde_json::from_str(rect.as_str().expect("JSON")).expect("two numbers")
+    }
+
     /// One turn of the mouse wheel over the canvas: `delta_y` pixels, negative away from the
     /// user (zooming in).
     pub fn wheel(&self, delta_y: f64) {
-        let rect = self.eval("(() => { const r = document.getElementById('image').getBoundingClientRect(); return JSON.stringify([r.left, r.top]); })()");
-        let [left, top]: [f64; 2] = serde_json::from_str(rect.as_str().expect("JSON")).expect("two numbers");
+        let [left, top] = self.canvas_origin();
         self.tab
             .call_method(DispatchMouseEvent {
                 Type: DispatchMouseEventTypeOption::MouseWheel,

@@ -142,3 +142,26 @@ pub fn black_pixels(image: &image::RgbaImage) -> usize {
 pub fn pink_pixels(image: &image::RgbaImage) -> usize {
     image.pixels().filter(|p| p.0 == raystages::tracer::PINK).count()
 }
+
+/// The snapshot of a stage's scene: `stage4`, or `stage10-mirrors` for a scene other than the
+/// first, as the stage's default output file is named.
+pub fn snapshot_name(stage: &Stage, scene: &str) -> String {
+    stage.default_output(scene).trim_end_matches(".png").to_string()
+}
+
+/// The committed image of snapshot `name` (`snapshots/<name>.snap.png`).
+pub fn snapshot_image(name: &str) -> image::RgbaImage {
+    let path = format!("{}/snapshots/{name}.snap.png", env!("CARGO_MANIFEST_DIR"));
+    image::open(&path)
+        .unwrap_or_else(|e| panic!("{path}: {e}"))
+        .into_rgba8()
+}
+
+/// Pixels with a channel more than 10% of full scale (25 of 255) away from the snapshot's.
+pub fn pixels_off(expected: &image::RgbaImage, actual: &image::RgbaImage) -> usize {
+    expected
+        .pixels()
+        .zip(actual.pixels())
+        .filter(|(a, b)| a.0.iter().zip(b.0).any(|(&x, y)| x.abs_diff(y) > 25))
+        .count()
+}
