@@ -210,6 +210,22 @@ pub fn render<T: Real>(features: Features, scene: &Scene, layers: &[RgbaImage], 
     }
 }
 
+/// The floating-point operations of a whole render of `scene` as the stage with `features` does
+/// it, counted on the f32 port ([`real::Counted`] says what counts), pixel by pixel on this
+/// thread. The bilinear filter counts as the port computes it, since on a CPU driver the
+/// sampler is code too.
+pub fn count_flop(features: Features, scene: &Scene, layers: &[RgbaImage], options: &Options) -> u64 {
+    let tracer = CpuTracer::<real::Counted>::new(features, scene, layers, options);
+    let (width, height) = (options.render.width, options.render.height);
+    real::take_flop();
+    for py in 0..height {
+        for px in 0..width {
+            tracer.pixel(px, py, width, height);
+        }
+    }
+    real::take_flop()
+}
+
 /// A tracer for single rays (not pixels), with no textures.
 fn one_ray<T: Real>(features: Features, scene: &Scene, method: Method) -> CpuTracer<'_, T> {
     let options = Options::from(&RenderOptions {

@@ -93,6 +93,94 @@ impl Real for f64 {
     const EPSILON: f64 = f64::EPSILON;
 }
 
+thread_local! {
+    /// The arithmetic that [`Counted`] values did on this thread.
+    static FLOP: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
+}
+
+/// The arithmetic [`Counted`] values did on this thread since the last call, and a fresh count.
+pub fn take_flop() -> u64 {
+    FLOP.with(|f| f.replace(0))
+}
+
+fn tick() {
+    FLOP.with(|f| f.set(f.get() + 1));
+}
+
+/// An `f32` that counts the floating-point operations done with it, on the thread that does
+/// them ([`take_flop`]): each `+`, `-`, `*`, `/`, `%` and square root is one, and so is each call
+/// of `atan2`, `asin` and `pow` (a driver spends tens of instructions on one); comparisons,
+/// `min`, `max`, `abs`, `floor` and negation count none. It computes what `f32` computes.
+#[derive(Clone, Copy, Debug, PartialEq, PartialOrd)]
+pub struct Counted(pub f32);
+
+macro_rules! counted_op {
+    ($trait:ident, $method:ident, $op:tt) => {
+        impl $trait for Counted {
+            type Output = Counted;
+            fn $method(self, other: Counted) -> Counted {
+                tick();
+                Counted(self.0 $op other.0)
+            }
+        }
+    };
+}
+
+counted_op!(Add, add, +);
+counted_op!(Sub, sub, -);
+counted_op!(Mul, mul, *);
+counted_op!(Div, div, /);
+counted_op!(Rem, rem, %);
+
+impl Neg for Counted {
+    type Output = Counted;
+    fn neg(self) -> Counted {
+        Counted(-self.0)
+    }
+}
+
+impl Real for Counted {
+    fn of(x: f64) -> Counted {
+        Counted(x as f32)
+    }
+    fn of_f32(x: f32) -> Counted {
+        Counted(x)
+    }
+    fn to_f64(self) -> f64 {
+        f64::from(self.0)
+    }
+    fn sqrt(self) -> Counted {
+        tick();
+        Counted(self.0.sqrt())
+    }
+    fn abs(self) -> Counted {
+        Counted(self.0.abs())
+    }
+    fn floor(self) -> Counted {
+        Counted(self.0.floor())
+    }
+    fn min(self, other: Counted) -> Counted {
+        Counted(self.0.min(other.0))
+    }
+    fn max(self, other: Counted) -> Counted {
+        Counted(self.0.max(other.0))
+    }
+    fn atan2(self, x: Counted) -> Counted {
+        tick();
+        Counted(self.0.atan2(x.0))
+    }
+    fn asin(self) -> Counted {
+        tick();
+        Counted(self.0.asin())
+    }
+    fn powf(self, e: Counted) -> Counted {
+        tick();
+        Counted(self.0.powf(e.0))
+    }
+
+    const EPSILON: f64 = f32::EPSILON as f64;
+}
+
 pub(crate) fn c<T: Real>(x: f64) -> T {
     T::of(x)
 }

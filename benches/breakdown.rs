@@ -1,0 +1,407 @@
+//! `cargo bench --bench breakdown [-- FILTER]`: where a render's time goes, stage by stage, at
+//! 512 x 512 with rays not counted. A render (`Tracer::dispatch`) writes the uniform, clears the
+//! image to pink, dispatches the tracer and waits. Each part is timed on its own:
+//!
+//! - `submit`: an empty command buffer submitted and waited for, the fixed cost of any render;
+//! - `upload`: the scene uniform written, submitted and waited for, less `submit`;
+//! - `clear`: the pink clear alone, less `submit`;
+//! - `launch`: a render whose shader returns at once, less the three above: what the driver
+//!   spends to run 1024 workgroups that do nothing;
+//! - `store`: a render whose shader stores black without tracing, less the empty one;
+//! - `trace`: a render that traces every pixel but stores nothing, less the empty one;
+//! - `rest`: what the parts do not add up to;
+//! - `shipped`: the render as shipped, which skips the clear (`Tracer::clears`); every other
+//!   column clears, so that the parts add up to `frame`;
+//! - and the whole render at 1 x 1 and at 128 x 128 beside the 512 x 512 one.
+//!
+//! Then the whole render at 512 x 512 for each workgroup shape of `SHAPES`, as a share of the
+//! default's time (`GpuKnobs::default`), the shapes again in turn, round after round.
+//!
+//! Last, how far each stage is from what the CPU's arithmetic allows: its floating-point
+//! operations per pixel, counted on the f32 reference port of its shader
+//! (`reference::count_flop`), against this machine's peak, measured first with fused
+//! multiply-adds on every core (8-wide AVX2, two operations each); the bound is the time those
+//! operations would take at that peak, and its share is that bound over the render's time.
+//!
+//! All the variants of a stage are timed in turn, round after round (15 rounds, medians), so that
+//! the machine's drift hits them alike. Writes `target/bench/breakdown.csv`. A word after `--`
+//! keeps only the cases whose "stage scene" contains it.
+
+mod common;
+
+use std::fmt::Write as _;
+use std::time::Instant;
+
+use common::{RAY_STAGES, median_of_sorted};
+use raystages::shader::Module;
+use raystages::{Gpu, RenderOptions, Tracer};
+
+const RUNS: usize = 15;
+
+/// Workgroup shapes to try, x by y; those over the device's limits are left out.
+const SHAPES: [[u32; 2]; 9] = [
+    [8, 8],
+    [16, 16],
+    [32, 8],
+    [64, 4],
+    [8, 32],
+    [32, 16],
+    [16, 32],
+    [32, 32],
+    [64, 16],
+];
+const SIZE: u32 = 512;
+
+/// How `main`'s body is changed for a variant.
+#[derive(Clone, Copy)]
+enum Body {
+    /// As shipped.
+    Shipped,
+    /// Returns at once.
+    Empty,
+    /// Stores black at every pixel, traces nothing.
+    StoreOnly,
+    /// Traces every pixel, stores nothing (the store is behind a test no colour passes, so the
+    /// compiler cannot drop the tracing).
+    TraceOnly,
+}
+
+/// `main.wgsl` with its entry point's body changed as `body` says.
+fn main_module(shipped: &str, body: Body) -> String {
+    let start = shipped.find("fn main(").expect("main.wgsl has fn main");
+    let open = start + shipped[start..].find('{').expect("a body");
+    let close = open + shipped[open..].find("\n}\n").expect("main's body ends at a closing brace");
+    // The overrides that the tracer always sets must stay in use, or naga drops them and the
+    // pipeline refuses the constants.
+    let keep = "    _ = COUNT_RAYS; _ = SAMPLE_GRID; _ = BANDED;\n";
+    let new_body = match body {
+        Body::Shipped => return shipped.to_string(),
+        Body::Empty => format!("{{\n{keep}    _ = id;"),
+        Body::StoreOnly => format!(
+            "{{\n{keep}    let size = textureDimensions(output);\n    if any(id.xy >= size) {{\n        return;\n    }}\n    textureStore(output, id.xy, vec4f(0.0, 0.0, 0.0, 1.0));"
+        ),
+        Body::TraceOnly => {
+            let guard = "if any(pixel >= size) {";
+            let body = &shipped[open..close];
+            assert!(body.contains(guard), "main.wgsl guards its store with {guard}");
+            body.replace(guard, "if any(pixel >= size) || all(color != vec3f(-1.0)) {")
+        }
+    };
+    format!("{}{}{}", &shipped[..open], new_body, &shipped[close..])
+}
+
+/// The stage's modules with `main` changed.
+fn modules(stage: &raystages::Stage, body: Body) -> &'static [Module] {
+    let changed: Vec<Module> = stage
+        .modules
+        .iter()
+        .map(|m| {
+            if m.name == "main" {
+                // Leaked: a module's source is `&'static`, and this process is short.
+                Module {
+                    source: Box::leak(main_module(m.source, body).into_boxed_str()),
+                    ..*m
+                }
+            } else {
+                *m
+            }
+        })
+        .collect();
+    Box::leak(changed.into_boxed_slice())
+}
+
+fn main() {
+    let filter = std::env::args()
+        .skip(1)
+        .find(|a| !a.starts_with('-'))
+        .unwrap_or_default();
+    let gpu = Gpu::headless().unwrap_or_else(|e| panic!("{e}"));
+    println!("adapter: {}", gpu.describe());
+    let peak = fma_peak();
+    match peak {
+        Some((threads, flops)) => println!("FMA peak: {:.1} GFLOP/s on {threads} threads", flops / 1e9),
+        None => println!("FMA peak: this CPU has no AVX2 FMA; the FLOP bound is left out"),
+    }
+    let mut flop_table = format!(
+        "{:<20}{:>12}{:>12}{:>12}{:>12}\n",
+        "FLOP bound", "FLOP/pixel", "bound ms", "render ms", "share"
+    );
+    let cases: Vec<_> = RAY_STAGES
+        .iter()
+        .flat_map(|s| s.scenes.iter().map(move |c| (*s, c)))
+        .filter(|(s, c)| format!("{} {}", s.name, c.name).contains(&filter))
+        .collect();
+    let bar = common::progress(cases.len() as u64, "breakdown");
+    let names = [
+        "frame", "submit", "upload", "clear", "launch", "store", "trace", "rest", "shipped", "at 1x1", "at 128²",
+    ];
+    let mut table = format!(
+        "{:<20}{}\n",
+        "median ms",
+        names.iter().map(|n| format!("{n:>9}")).collect::<String>()
+    );
+    let mut csv = String::from("stage,scene,part,median_ms,share_of_frame\n");
+    let limits = gpu.device.limits();
+    let shapes: Vec<[u32; 2]> = SHAPES
+        .into_iter()
+        .filter(|&[x, y]| {
+            x * y <= limits.max_compute_invocations_per_workgroup
+                && x <= limits.max_compute_workgroup_size_x
+                && y <= limits.max_compute_workgroup_size_y
+        })
+        .collect();
+    let default = raystages::tracer::GpuKnobs::default().workgroup;
+    let mut shape_table = format!(
+        "{:<20}{}\n",
+        "share of the default",
+        shapes.iter().map(|[x, y]| format!("{:>9}", format!("{x}x{y}"))).collect::<String>()
+    );
+    for (stage, choice) in &cases {
+        let (scene, layers) = choice.load(None).unwrap_or_else(|e| panic!("{e}"));
+        // Every variant clears, as a render did before the shipped shader skipped the clear, so
+        // that the parts add up; the last is the render as shipped.
+        let bodies = [Body::Shipped, Body::Empty, Body::StoreOnly, Body::TraceOnly, Body::Shipped];
+        let mut tracers: Vec<Tracer> = bodies
+            .iter()
+            .map(|&b| Tracer::new(&gpu, modules(stage, b), scene.clone(), &layers).unwrap_or_else(|e| panic!("{e}")))
+            .collect();
+        for t in &mut tracers[..4] {
+            t.gpu_knobs.always_clear = true;
+        }
+        let options = |size: u32| RenderOptions {
+            width: size,
+            height: size,
+            max_depth: choice.depth,
+            ..RenderOptions::default()
+        };
+        for t in &mut tracers {
+            t.gpu_knobs.count_rays = false;
+        }
+        // The shipped shader at three sizes: the small ones in tracers of their own, so that
+        // each keeps its image and pipeline.
+        let mut small: Vec<Tracer> = [1, 128]
+            .iter()
+            .map(|_| {
+                let mut t = Tracer::new(&gpu, stage.modules, scene.clone(), &layers).unwrap_or_else(|e| panic!("{e}"));
+                t.gpu_knobs.count_rays = false;
+                t
+            })
+            .collect();
+        let uniform = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("uniform, timed"),
+            size: std::mem::size_of::<raystages::scene::SceneUniform>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let bytes = raystages::tracer::uniform(&scene, &options(SIZE), 0);
+        // Two untimed rounds: compiles, and the first dispatch of each pipeline.
+        let mut times: Vec<Vec<f64>> = vec![Vec::new(); 10];
+        for round in 0..RUNS + 2 {
+            let mut sample = Vec::new();
+            for t in &mut tracers {
+                sample.push(timed(|| t.dispatch(&gpu, &options(SIZE)).expect("renders")));
+            }
+            for (t, size) in small.iter_mut().zip([1, 128]) {
+                sample.push(timed(|| t.dispatch(&gpu, &options(size)).expect("renders")));
+            }
+            sample.push(timed(|| submit(&gpu, None)));
+            sample.push(timed(|| {
+                gpu.queue.write_buffer(&uniform, 0, bytemuck::bytes_of(&bytes));
+                submit(&gpu, None);
+            }));
+            let view = tracers[0].output_view().expect("rendered");
+            sample.push(timed(|| submit(&gpu, Some(view))));
+            if round >= 2 {
+                for (all, s) in times.iter_mut().zip(sample) {
+                    all.push(s);
+                }
+            }
+        }
+        let [frame, empty, store_only, trace_only, shipped, at1, at128, submit_ms, upload_ms, clear_ms] = times
+            .into_iter()
+            .map(|mut t| {
+                t.sort_by(f64::total_cmp);
+                median_of_sorted(&t)
+            })
+            .collect::<Vec<_>>()
+            .try_into()
+            .expect("ten timings");
+        let upload = upload_ms - submit_ms;
+        let clear = clear_ms - submit_ms;
+        let launch = empty - submit_ms - upload - clear;
+        let store = store_only - empty;
+        let trace = trace_only - empty;
+        let rest = frame - (submit_ms + upload + clear + launch + store + trace);
+        let parts = [frame, submit_ms, upload, clear, launch, store, trace, rest, shipped, at1, at128];
+        let _ = writeln!(
+            table,
+            "{:<20}{}",
+            format!("{} {}", stage.name, choice.name),
+            parts.iter().map(|p| format!("{p:>9.3}")).collect::<String>()
+        );
+        let mut by_shape: Vec<Tracer> = shapes
+            .iter()
+            .map(|&workgroup| {
+                let mut t = Tracer::new(&gpu, stage.modules, scene.clone(), &layers).unwrap_or_else(|e| panic!("{e}"));
+                t.gpu_knobs.count_rays = false;
+                t.gpu_knobs.workgroup = workgroup;
+                t
+            })
+            .collect();
+        let mut shape_times = vec![Vec::new(); shapes.len()];
+        for round in 0..RUNS + 2 {
+            for (t, all) in by_shape.iter_mut().zip(&mut shape_times) {
+                let ms = timed(|| t.dispatch(&gpu, &options(SIZE)).expect("renders"));
+                if round >= 2 {
+                    all.push(ms);
+                }
+            }
+        }
+        let shape_medians: Vec<f64> = shape_times
+            .into_iter()
+            .map(|mut t| {
+                t.sort_by(f64::total_cmp);
+                median_of_sorted(&t)
+            })
+            .collect();
+        let base = shapes
+            .iter()
+            .position(|&s| s == default)
+            .map_or(f64::NAN, |i| shape_medians[i]);
+        let _ = writeln!(
+            shape_table,
+            "{:<20}{}",
+            format!("{} {}", stage.name, choice.name),
+            shape_medians.iter().map(|m| format!("{:>9.3}", m / base)).collect::<String>()
+        );
+        for ([x, y], m) in shapes.iter().zip(&shape_medians) {
+            let _ = writeln!(csv, "{},{},workgroup {x}x{y},{m:.4},{:.4}", stage.name, choice.name, m / frame);
+        }
+        let features = raystages_lab::reference::Features::from_modules(stage.modules);
+        let flop = raystages_lab::reference::count_flop(features, &scene, &layers, &(&options(SIZE)).into());
+        let per_pixel = flop as f64 / f64::from(SIZE * SIZE);
+        if let Some((_, flops)) = peak {
+            let bound = flop as f64 / flops * 1e3;
+            let _ = writeln!(
+                flop_table,
+                "{:<20}{per_pixel:>12.0}{bound:>12.3}{shipped:>12.3}{:>12.3}",
+                format!("{} {}", stage.name, choice.name),
+                bound / shipped
+            );
+            let _ = writeln!(csv, "{},{},flop bound,{bound:.4},{:.4}", stage.name, choice.name, bound / frame);
+        }
+        let _ = writeln!(csv, "{},{},flop per pixel,{per_pixel:.1},", stage.name, choice.name);
+        for (name, value) in names.iter().zip(parts) {
+            let _ = writeln!(
+                csv,
+                "{},{},{name},{value:.4},{:.4}",
+                stage.name,
+                choice.name,
+                value / frame
+            );
+        }
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    println!("{table}");
+    println!("rest: what the parts do not add up to (the trace and the store overlap in one pass)\n");
+    println!("{shape_table}");
+    if peak.is_some() {
+        println!("{flop_table}");
+    }
+    let path = common::out_dir().join("breakdown.csv");
+    std::fs::write(&path, csv).expect("target/bench is writable");
+    println!("wrote {}", path.display());
+}
+
+fn timed(f: impl FnOnce()) -> f64 {
+    let start = Instant::now();
+    f();
+    start.elapsed().as_secs_f64() * 1e3
+}
+
+/// Submits a command buffer, with the pink clear of `clear` if given, and waits.
+fn submit(gpu: &Gpu, clear: Option<&wgpu::TextureView>) {
+    let mut encoder = gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+        label: Some("timed"),
+    });
+    if let Some(view) = clear {
+        let [r, g, b, a] = raystages::tracer::PINK.map(|c| f64::from(c) / 255.0);
+        encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("pink clear, timed"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+    }
+    gpu.queue.submit([encoder.finish()]);
+    gpu.wait().expect("the device answers");
+}
+
+/// Floating-point operations per second that fused multiply-adds reach on every core: threads
+/// and the rate, or None where the CPU has no AVX2 FMA.
+fn fma_peak() -> Option<(usize, f64)> {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if !(is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma")) {
+            return None;
+        }
+        let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+        const ITERATIONS: u64 = 20_000_000;
+        // The best of three, as a peak is what the machine can do, not what it did once.
+        let best = (0..3)
+            .map(|_| {
+                let start = Instant::now();
+                let handles: Vec<_> = (0..threads)
+                    .map(|_| {
+                        // SAFETY: the CPU has AVX2 and FMA, checked above.
+                        std::thread::spawn(|| unsafe { fma_chains(ITERATIONS) })
+                    })
+                    .collect();
+                let sum: f32 = handles.into_iter().map(|h| h.join().expect("the thread runs")).sum();
+                std::hint::black_box(sum);
+                start.elapsed().as_secs_f64()
+            })
+            .fold(f64::INFINITY, f64::min);
+        // Ten chains of 8 lanes, two operations per FMA.
+        let flop = threads as f64 * ITERATIONS as f64 * f64::from(CHAINS as u32 * 8 * 2);
+        Some((threads, flop / best))
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    None
+}
+
+/// Independent chains of FMAs, enough of them to hide the instruction's latency.
+const CHAINS: usize = 10;
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn fma_chains(iterations: u64) -> f32 {
+    use std::arch::x86_64::*;
+    let a = _mm256_set1_ps(0.999_999);
+    let b = _mm256_set1_ps(1.0e-7);
+    let mut acc = [_mm256_set1_ps(1.0); CHAINS];
+    for _ in 0..iterations {
+        for x in &mut acc {
+            *x = _mm256_fmadd_ps(*x, a, b);
+        }
+    }
+    let mut sum = _mm256_setzero_ps();
+    for x in acc {
+        sum = _mm256_add_ps(sum, x);
+    }
+    let mut lanes = [0.0f32; 8];
+    // SAFETY: `lanes` holds the 8 floats that the store writes.
+    unsafe { _mm256_storeu_ps(lanes.as_mut_ptr(), sum) };
+    lanes.iter().sum()
+}
