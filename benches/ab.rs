@@ -7,7 +7,10 @@
 //! - a folder: every `DIR/NAME.wgsl` replaces the module `NAME` (e.g. `DIR/stack.wgsl` replaces
 //!   `shaders/stack.wgsl`), the others are shipped ones;
 //! - a git revision: every module as `git show REV:shaders/NAME.wgsl` has it. `C^ C` measures
-//!   exactly what commit C changed in the shaders.
+//!   exactly what commit C changed in the shaders. The modules run on this checkout's framework
+//!   (its prelude and uniform), so revisions from before the scene's objects became constants
+//!   of the prelude no longer compose; `cargo bench --bench versus` builds a whole revision,
+//!   Rust side and all, and compares it with this one.
 //!
 //! A CASE is `stageN`, `stageN:SCENE` or `stageN:SCENE:DEPTH`. For each case it prints the
 //! median, min and max render time of both (dispatch plus wait, 512 x 512 unless `AB_SIZE` says

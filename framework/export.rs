@@ -164,7 +164,7 @@ fn scene_files(stage: &Stage, choice: &SceneChoice, dir: &str) -> Result<Vec<Fil
     let stack_sizes: Vec<u32> = (0..=MAX_DEPTH)
         .map(|depth| tracer::stack_size(knobs, &scene, depth))
         .collect();
-    let source = tracer::shader_source(stage.modules, stack_sizes[options.max_depth as usize]);
+    let source = tracer::shader_source(stage.modules, &scene, stack_sizes[options.max_depth as usize]);
     let uniform = tracer::uniform(&scene, &options, 0);
     let manifest = json!({
         "name": choice.name,

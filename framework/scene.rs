@@ -5,7 +5,7 @@
 use bytemuck::{Pod, Zeroable};
 use glam::{Mat4, Vec3};
 
-/// Capacities of the uniform's arrays (the shaders read them from [`wgsl_constants`]).
+/// Capacities: how many of each a scene may hold (the shaders read them from [`wgsl_constants`]).
 pub const MAX_MATERIALS: usize = 8;
 pub const MAX_SPHERES: usize = 3;
 pub const MAX_BOXES: usize = 2;
@@ -215,32 +215,23 @@ impl Frame {
     }
 }
 
-/// The uniform buffer's contents: `Scene` in `scene.wgsl`.
+/// The uniform buffer's contents: `Scene` in `scene.wgsl`. What changes while a stage runs (the
+/// camera, the light, the frame's knobs) and the materials, which each pixel indexes with its
+/// own hit; the objects are constants of the shader ([`Scene::wgsl_objects`]).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
 pub struct SceneUniform {
     pub camera: Camera,
     pub light: Light,
     pub frame: Frame,
-    pub room: Room,
     pub materials: [Material; MAX_MATERIALS],
-    pub spheres: [Sphere; MAX_SPHERES],
-    pub boxes: [OrientedBox; MAX_BOXES],
-    pub planes: [Plane; MAX_PLANES],
 }
 
 /// The constants above that the shaders read, as WGSL declarations: the framework prepends them
 /// to every ray-stage shader (`tracer::shader_source`), so that each value is written once.
 pub fn wgsl_constants() -> String {
     let mut wgsl = String::from("// The scene's constants, from framework/scene.rs.\n");
-    for (name, value) in [
-        ("MAX_MATERIALS", MAX_MATERIALS),
-        ("MAX_SPHERES", MAX_SPHERES),
-        ("MAX_BOXES", MAX_BOXES),
-        ("MAX_PLANES", MAX_PLANES),
-    ] {
-        wgsl += &format!("const {name}: u32 = {value}u;\n");
-    }
+    wgsl += &format!("const MAX_MATERIALS: u32 = {MAX_MATERIALS}u;\n");
     for (name, value) in [
         ("PATTERN_COLOR", PATTERN_COLOR),
         ("PATTERN_TEXTURE", PATTERN_TEXTURE),
@@ -276,14 +267,7 @@ pub fn placement(position: Vec3, degrees: Vec3) -> (Mat4, Mat4) {
     (world_from_object, object_from_world)
 }
 
-/// Copies what fits of `src` into `dst`.
-fn fill<T: Copy>(dst: &mut [T], src: &[T]) {
-    let n = src.len().min(dst.len());
-    dst[..n].copy_from_slice(&src[..n]);
-}
-
-/// How many of each object a scene has: the shaders are specialised for it, through the pipeline
-/// constants `SPHERES`, `BOXES`, `PLANES` and `ROOM` of `scene.wgsl`.
+/// How many of each object a scene has (what fits).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct ObjectCounts {
     pub spheres: u32,
@@ -292,16 +276,34 @@ pub struct ObjectCounts {
     pub room: bool,
 }
 
-impl ObjectCounts {
-    /// The pipeline constants.
-    pub fn constants(self) -> [(&'static str, f64); 4] {
-        [
-            ("SPHERES", f64::from(self.spheres)),
-            ("BOXES", f64::from(self.boxes)),
-            ("PLANES", f64::from(self.planes)),
-            ("ROOM", f64::from(u8::from(self.room))),
-        ]
-    }
+/// An f32 as a WGSL literal that names exactly the same value: Rust writes the shortest
+/// decimal that reads back as this f32, and the `f` suffix has naga read it as an f32 too.
+fn wgsl_f32(x: f32) -> String {
+    format!("{x:?}f")
+}
+
+fn wgsl_vec3(v: Vec3) -> String {
+    format!("vec3f({}, {}, {})", wgsl_f32(v.x), wgsl_f32(v.y), wgsl_f32(v.z))
+}
+
+fn wgsl_mat4(m: Mat4) -> String {
+    let columns: Vec<String> = m.to_cols_array().iter().map(|&x| wgsl_f32(x)).collect();
+    format!("mat4x4f({})", columns.join(", "))
+}
+
+/// A WGSL array constant of the struct `ty`, one constructor per object; WGSL has no empty
+/// arrays, so no objects is one zeroed entry, which the count keeps every loop from reading.
+fn wgsl_array(name: &str, ty: &str, items: &[String]) -> String {
+    let items = if items.is_empty() {
+        vec![format!("{ty}()")]
+    } else {
+        items.to_vec()
+    };
+    format!(
+        "const {name} = array<{ty}, {}>(\n    {},\n);\n",
+        items.len(),
+        items.join(",\n    ")
+    )
 }
 
 /// A scene as the stages build it.
@@ -411,7 +413,7 @@ impl Scene {
         });
     }
 
-    /// How many of each object the uniform carries (what fits).
+    /// How many of each object the shader holds (what fits).
     pub fn counts(&self) -> ObjectCounts {
         let n = |len: usize, max: usize| len.min(max) as u32;
         ObjectCounts {
@@ -439,7 +441,7 @@ impl Scene {
         let over = |what: &str, n: usize, max: usize| {
             if n > max {
                 Err(format!(
-                    "the scene has {n} {what}, more than the {max} the uniform holds"
+                    "the scene has {n} {what}, more than the {max} a scene may hold"
                 ))
             } else {
                 Ok(())
@@ -469,19 +471,82 @@ impl Scene {
         Ok(())
     }
 
-    /// The uniform for one render. Call [`Scene::check`] first; extra objects are dropped.
+    /// The uniform for one render. Call [`Scene::check`] first.
     pub fn uniform(&self, frame: Frame) -> SceneUniform {
         let mut u = SceneUniform::zeroed();
         u.camera = self.camera;
         u.light = self.light;
         u.frame = frame;
-        fill(&mut u.spheres, &self.spheres);
-        fill(&mut u.boxes, &self.boxes);
-        fill(&mut u.planes, &self.planes);
-        fill(&mut u.materials, &self.materials);
-        if let Some(room) = self.room {
-            u.room = room;
-        }
+        let n = self.materials.len().min(MAX_MATERIALS);
+        u.materials[..n].copy_from_slice(&self.materials[..n]);
         u
+    }
+
+    /// Whether `other` has the same objects and materials, so that the same shader traces it:
+    /// only the camera or the light differ.
+    pub fn same_objects(&self, other: &Scene) -> bool {
+        (&self.materials, &self.spheres, &self.boxes, &self.planes, &self.room)
+            == (&other.materials, &other.spheres, &other.boxes, &other.planes, &other.room)
+    }
+
+    /// The objects as WGSL constants, which the framework puts in the shader's prelude: the
+    /// driver then compiles the values into the code and folds what they make constant (an
+    /// axis-aligned box's identity transforms, a sphere's squared radius), as it would for a
+    /// shader written for this one scene. `spheres`, `boxes`, `planes` and `room`, with the
+    /// counts `SPHERES`, `BOXES`, `PLANES` and `ROOM` that the loops over them run to, and
+    /// `material_patterns`, each material's pattern, for code that knows its object (and so its
+    /// material) when it is compiled. A scene with other objects or materials is another
+    /// shader; the camera, the light and the materials themselves stay in the uniform, which
+    /// each pixel indexes with its own hit.
+    pub fn wgsl_objects(&self) -> String {
+        let c = self.counts();
+        let mut wgsl = String::from("// The scene's objects, from the stage's scene (framework/scene.rs).\n");
+        wgsl += &format!(
+            "const SPHERES: u32 = {}u;\nconst BOXES: u32 = {}u;\nconst PLANES: u32 = {}u;\nconst ROOM: bool = {};\n",
+            c.spheres, c.boxes, c.planes, c.room
+        );
+        let spheres: Vec<String> = self.spheres[..c.spheres as usize]
+            .iter()
+            .map(|s| format!("Sphere({}, {}, {}u, 0u, 0u, 0u)", wgsl_vec3(s.center), wgsl_f32(s.radius), s.material))
+            .collect();
+        let boxes: Vec<String> = self.boxes[..c.boxes as usize]
+            .iter()
+            .map(|b| {
+                format!(
+                    "OrientedBox({}, {}, {}, {}u, {}, 0u)",
+                    wgsl_mat4(b.world_from_box),
+                    wgsl_mat4(b.box_from_world),
+                    wgsl_vec3(b.mins),
+                    b.material,
+                    wgsl_vec3(b.maxs)
+                )
+            })
+            .collect();
+        let planes: Vec<String> = self.planes[..c.planes as usize]
+            .iter()
+            .map(|p| {
+                format!(
+                    "Plane({}, {}, {}, {}, {}u, 0u)",
+                    wgsl_mat4(p.world_from_plane),
+                    wgsl_mat4(p.plane_from_world),
+                    wgsl_f32(p.width),
+                    wgsl_f32(p.depth),
+                    p.material
+                )
+            })
+            .collect();
+        let patterns: Vec<String> = self.materials[..self.materials.len().min(MAX_MATERIALS)]
+            .iter()
+            .map(|m| format!("{}u", m.pattern))
+            .collect();
+        wgsl += &wgsl_array("material_patterns", "u32", &patterns);
+        wgsl += &wgsl_array("spheres", "Sphere", &spheres);
+        wgsl += &wgsl_array("boxes", "OrientedBox", &boxes);
+        wgsl += &wgsl_array("planes", "Plane", &planes);
+        wgsl += &match self.room {
+            Some(r) => format!("const room = Room({}, {}u, 0u, 0u);\n", wgsl_f32(r.half), r.material),
+            None => "const room = Room();\n".to_string(),
+        };
+        wgsl
     }
 }

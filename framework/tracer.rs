@@ -10,7 +10,7 @@ use wgpu::util::DeviceExt;
 
 use crate::error::{Error, Result};
 use crate::gpu::{self, Gpu};
-use crate::scene::{Frame, ObjectCounts, Scene, SceneUniform};
+use crate::scene::{Frame, Scene, SceneUniform};
 use crate::settings::{Method, RenderOptions, SEED, sample_grid};
 use crate::shader::{self, Composed, Knobs, Module};
 
@@ -110,8 +110,6 @@ struct PipelineKey {
     sample_grid: u32,
     /// Bands of rows past the first (`BANDED`).
     banded: bool,
-    /// The scene's object counts, which the pipeline is specialised for.
-    objects: ObjectCounts,
 }
 
 impl PipelineKey {
@@ -123,7 +121,6 @@ impl PipelineKey {
             method: options.method,
             count_rays: gpu_knobs.count_rays,
             sample_grid: sample_grid(options.samples),
-            objects: scene.counts(),
         }
     }
 
@@ -142,7 +139,6 @@ impl PipelineKey {
         if self.banded {
             constants.push(("BANDED", 1.0));
         }
-        constants.extend(self.objects.constants());
         constants
     }
 }
@@ -188,22 +184,24 @@ pub struct Tracer {
     /// The modules' texts as `--watch` last read them, in the modules' order; None for the
     /// texts built into the binary.
     texts: Option<Vec<String>>,
-    /// Counts the texts' changes, so that a pipeline compiled from older texts is not adopted.
+    /// Counts the shader's changes (its texts or the scene's objects), so that a pipeline
+    /// compiled from an older shader is not adopted.
     generation: u64,
 }
 
-/// The whole shader for `modules`: the prelude of the constants that Rust owns (the scene's, and
-/// the stack sized for `stack_size` waiting rays, at least 1 since WGSL has no empty arrays),
-/// then the modules.
-pub fn shader_source(modules: &[Module], stack_size: u32) -> Composed {
-    shader::compose(&prelude(stack_size), modules)
+/// The whole shader for `modules` tracing `scene`: the prelude of the constants that Rust owns
+/// (the framework's, the scene's objects, and the stack sized for `stack_size` waiting rays, at
+/// least 1 since WGSL has no empty arrays), then the modules.
+pub fn shader_source(modules: &[Module], scene: &Scene, stack_size: u32) -> Composed {
+    shader::compose(&prelude(scene, stack_size), modules)
 }
 
 /// What [`shader_source`] puts before the modules.
-fn prelude(stack_size: u32) -> String {
+fn prelude(scene: &Scene, stack_size: u32) -> String {
     format!(
-        "{}// The ray stack's size, from the scene and the depth (framework/tracer.rs).\nconst STACK_SIZE: u32 = {}u;\n",
+        "{}{}// The ray stack's size, from the scene and the depth (framework/tracer.rs).\nconst STACK_SIZE: u32 = {}u;\n",
         crate::scene::wgsl_constants(),
+        scene.wgsl_objects(),
         stack_size.max(1)
     )
 }
@@ -304,10 +302,15 @@ impl Tracer {
         &self.scene
     }
 
-    /// Replaces the scene (a moved camera or light); the objects' count may not grow past the
-    /// uniform's capacity.
+    /// Replaces the scene. A moved camera or light, or other materials, are uniform values; other
+    /// objects are another shader, compiled at the next render.
     pub fn set_scene(&mut self, scene: Scene) -> Result<()> {
         scene.check().map_err(Error::runtime)?;
+        if !self.scene.same_objects(&scene) {
+            self.shaders.clear();
+            self.pipelines.clear();
+            self.generation += 1;
+        }
         self.scene = scene;
         Ok(())
     }
@@ -410,9 +413,9 @@ impl Tracer {
     /// The whole shader for `stack_size` waiting rays, from the modules' current texts.
     fn source(&self, stack_size: u32) -> Composed {
         match &self.texts {
-            None => shader_source(self.modules, stack_size),
+            None => shader_source(self.modules, &self.scene, stack_size),
             Some(texts) => shader::compose_texts(
-                &prelude(stack_size),
+                &prelude(&self.scene, stack_size),
                 self.modules.iter().zip(texts).map(|(m, t)| (m.name, t.as_str())),
             ),
         }

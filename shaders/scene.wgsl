@@ -85,54 +85,34 @@ struct Frame {
     first_row: u32,
 }
 
-// The arrays' capacities, MAX_MATERIALS, MAX_SPHERES, MAX_BOXES and MAX_PLANES, are constants of
-// `framework/scene.rs`, which the framework prepends to the shader (the prelude).
+// The materials' capacity, MAX_MATERIALS, is a constant of `framework/scene.rs`, which the
+// framework prepends to the shader (the prelude).
 
-// How many spheres, boxes and planes are live, and whether there is a room: pipeline constants
-// from the scene, not uniform values, so that the driver compiles loops of known length
-// (docs/speed.md, rule 5).
-override SPHERES: u32 = 0u;
-override BOXES: u32 = 0u;
-override PLANES: u32 = 0u;
-override ROOM: bool = false;
+// The objects are constants of the prelude too: `spheres`, `boxes`, `planes` and `room`, with
+// the counts SPHERES, BOXES, PLANES and ROOM, and each material's pattern, written from the
+// stage's scene (`Scene::wgsl_objects` in framework/scene.rs). The driver compiles their values
+// into the code and folds what they make constant, and the loops over the objects have a known
+// length and unroll (docs/speed.md, rule 5). The uniform holds what changes while a stage runs
+// (the camera, the light and the knobs) and the materials, which each pixel indexes with its
+// own hit.
 
 struct Scene {
     camera: Camera,
     light: Light,
     frame: Frame,
-    room: Room,
     materials: array<Material, MAX_MATERIALS>,
-    spheres: array<Sphere, MAX_SPHERES>,
-    boxes: array<OrientedBox, MAX_BOXES>,
-    planes: array<Plane, MAX_PLANES>,
 }
 
 @group(0) @binding(1) var<uniform> scene: Scene;
 
-// The objects, the room, the light and the frame knobs, copied out of the uniform by
-// `copy_scene` at the very start of each invocation, before any branch, and read from these
-// copies from then on. The materials stay in the uniform: each pixel indexes them with its own
-// hit. On lavapipe a uniform read inside a loop or a branch is made lane by lane, once per pixel
-// of a group of 8; read up front it is made once and stays in registers (docs/speed.md, rule 3).
-var<private> spheres: array<Sphere, MAX_SPHERES>;
-var<private> boxes: array<OrientedBox, MAX_BOXES>;
-var<private> planes: array<Plane, MAX_PLANES>;
-var<private> room: Room;
+// The light and the frame knobs, copied out of the uniform by `copy_scene` at the very start of
+// each invocation, before any branch, and read from these copies from then on. On lavapipe a
+// uniform read inside a loop or a branch is made lane by lane, once per pixel of a group of 8;
+// read up front it is made once and stays in registers (docs/speed.md, rule 3).
 var<private> light: Light;
 var<private> frame: Frame;
 
-// Only the live objects: the counts are pipeline constants, so these loops unroll.
 fn copy_scene() {
-    for (var i = 0u; i < SPHERES; i += 1u) {
-        spheres[i] = scene.spheres[i];
-    }
-    for (var i = 0u; i < BOXES; i += 1u) {
-        boxes[i] = scene.boxes[i];
-    }
-    for (var i = 0u; i < PLANES; i += 1u) {
-        planes[i] = scene.planes[i];
-    }
-    room = scene.room;
     light = scene.light;
     frame = scene.frame;
 }

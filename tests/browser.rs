@@ -65,7 +65,7 @@ fn session() -> Option<(MutexGuard<'static, ()>, Session)> {
 /// The shader the binary composes for `choice` at `depth`.
 fn binary_source(stage: &Stage, choice: &SceneChoice, depth: u32) -> String {
     let (scene, _) = choice.load(None).expect("the scene loads");
-    tracer::shader_source(stage.modules, tracer::stack_size(stage.knobs(), &scene, depth)).source
+    tracer::shader_source(stage.modules, &scene, tracer::stack_size(stage.knobs(), &scene, depth)).source
 }
 
 /// The camera the page last traced with is the window's for `orbit` (to within a few f32

@@ -64,7 +64,7 @@ fn the_export_is_what_the_binaries_trace() {
             let composed = shader::compose_texts(prelude, stage.modules.iter().map(|m| (m.name, m.source)));
             assert_eq!(
                 composed.source,
-                tracer::shader_source(stage.modules, stack).source,
+                tracer::shader_source(stage.modules, tracer.scene(), stack).source,
                 "{dir}: the WGSL"
             );
 

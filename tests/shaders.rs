@@ -12,16 +12,14 @@ use raystages::shader;
 #[test]
 fn every_stage_validates() {
     for stage in RAY_STAGES {
-        for depth in [1, 4, 14, 64] {
-            let stack = stage
-                .scenes
-                .iter()
-                .map(|s| (s.build)().stack_size(depth))
-                .max()
-                .unwrap_or(1);
-            let composed = raystages::tracer::shader_source(stage.modules, stack);
-            if let Err(e) = composed.validate() {
-                panic!("{} (stack {stack}): {e}", stage.name);
+        for choice in stage.scenes {
+            let scene = (choice.build)();
+            for depth in [1, 4, 14, 64] {
+                let stack = scene.stack_size(depth);
+                let composed = raystages::tracer::shader_source(stage.modules, &scene, stack);
+                if let Err(e) = composed.validate() {
+                    panic!("{} {} (stack {stack}): {e}", stage.name, choice.name);
+                }
             }
         }
     }
@@ -168,11 +166,7 @@ fn the_uniform_matches_wgsl_layout() {
             camera,
             light,
             frame,
-            room,
-            materials,
-            spheres,
-            boxes,
-            planes
+            materials
         }),
     ];
     for (name, size, fields) in rust {
@@ -204,13 +198,74 @@ fn the_uniform_matches_wgsl_layout() {
     }
 }
 
+/// The objects in the prelude are the scene's bit for bit: naga reads each constant back from the
+/// composed shader, and every word of it (floats as their bits, the padding too) equals the
+/// Rust struct's, for every stage and scene. So the literals round-trip exactly, and the
+/// constructors' arguments come in the structs' field order.
+#[test]
+fn the_prelude_holds_the_scene_exactly() {
+    fn words(module: &naga::Module, e: naga::Handle<naga::Expression>, out: &mut Vec<u32>) {
+        match &module.global_expressions[e] {
+            naga::Expression::Compose { components, .. } => {
+                for &c in components {
+                    words(module, c, out);
+                }
+            }
+            naga::Expression::Literal(naga::Literal::F32(x)) => out.push(x.to_bits()),
+            naga::Expression::Literal(naga::Literal::U32(x)) => out.push(*x),
+            naga::Expression::Literal(naga::Literal::I32(x)) => out.push(*x as u32),
+            naga::Expression::Literal(naga::Literal::Bool(x)) => out.push(u32::from(*x)),
+            other => panic!("a constant that is not a literal: {other:?}"),
+        }
+    }
+    for stage in RAY_STAGES {
+        for choice in stage.scenes {
+            let scene = (choice.build)();
+            let (module, _) = raystages::tracer::shader_source(stage.modules, &scene, 1)
+                .validate()
+                .unwrap_or_else(|e| panic!("{}: {e}", stage.name));
+            let constant = |name: &str| {
+                let (_, c) = module
+                    .constants
+                    .iter()
+                    .find(|(_, c)| c.name.as_deref() == Some(name))
+                    .unwrap_or_else(|| panic!("{}: no constant {name}", stage.name));
+                let mut out = Vec::new();
+                words(&module, c.init, &mut out);
+                out
+            };
+            let rust = |bytes: &[u8]| bytemuck::cast_slice::<u8, u32>(bytes).to_vec();
+            let what = format!("{} {}", stage.name, choice.name);
+            let counts = scene.counts();
+            assert_eq!(constant("SPHERES"), [counts.spheres], "{what}");
+            assert_eq!(constant("BOXES"), [counts.boxes], "{what}");
+            assert_eq!(constant("PLANES"), [counts.planes], "{what}");
+            assert_eq!(constant("ROOM"), [u32::from(counts.room)], "{what}");
+            if !scene.spheres.is_empty() {
+                assert_eq!(constant("spheres"), rust(bytemuck::cast_slice(&scene.spheres)), "{what}");
+            }
+            if !scene.boxes.is_empty() {
+                assert_eq!(constant("boxes"), rust(bytemuck::cast_slice(&scene.boxes)), "{what}");
+            }
+            if !scene.planes.is_empty() {
+                assert_eq!(constant("planes"), rust(bytemuck::cast_slice(&scene.planes)), "{what}");
+            }
+            if let Some(room) = &scene.room {
+                assert_eq!(constant("room"), rust(bytemuck::bytes_of(room)), "{what}");
+            }
+            let patterns: Vec<u32> = scene.materials.iter().map(|m| m.pattern).collect();
+            assert_eq!(constant("material_patterns"), patterns, "{what}");
+        }
+    }
+}
+
 /// The resources' `@binding`s in the tracer's shader are `tracer::binding`'s, and stage 1's
 /// workgroup is `add::WORKGROUP`: both sides of each pair are read, not typed twice.
 #[test]
 fn bindings_and_workgroups_match_rust() {
     use raystages::tracer::binding;
     let stage = &stages::stage10::STAGE;
-    let (module, _) = raystages::tracer::shader_source(stage.modules, 1)
+    let (module, _) = raystages::tracer::shader_source(stage.modules, &(stage.scenes[0].build)(), 1)
         .validate()
         .expect("stage 10 validates");
     let bound = |name: &str| {

@@ -69,10 +69,9 @@ pub fn probe(
     scene.check().map_err(Error::runtime)?;
     let mut list: Vec<Module> = modules.iter().copied().filter(|m| *m != shader::MAIN).collect();
     list.push(shader::PROBE);
-    let composed = raystages::tracer::shader_source(&list, 1);
+    let composed = raystages::tracer::shader_source(&list, scene, 1);
     let uniform = scene.uniform(Frame::new(1, 0.0, 0));
-    let mut constants = vec![method.constant(), ("PROBE_KIND", f64::from(kind as u32))];
-    constants.extend(scene.counts().constants());
+    let constants = vec![method.constant(), ("PROBE_KIND", f64::from(kind as u32))];
     let device = &gpu.device;
     let scene_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
         label: Some("probe scene"),

@@ -189,7 +189,8 @@ impl<'a, T: Real> CpuTracer<'a, T> {
     ) -> CpuTracer<'a, T> {
         let (o, stack_entries) = (&options.render, options.stack_entries);
         scene.check().unwrap_or_else(|e| panic!("{e}"));
-        // Built from the uniform, so that the reference sees what the shader sees.
+        // Built from the uniform and the objects the shader's prelude holds (what fits), so that
+        // the reference sees what the shader sees.
         let u = scene.uniform(Frame::new(o.max_depth, o.threshold, SEED));
         let counts = scene.counts();
         let l = u.light;
@@ -204,8 +205,8 @@ impl<'a, T: Real> CpuTracer<'a, T> {
                 specular: T::of_f32(l.specular),
                 global_ambient: T::of_f32(l.global_ambient),
             },
-            materials: u.materials.iter().map(material).collect(),
-            spheres: u.spheres[..counts.spheres as usize]
+            materials: scene.materials.iter().map(material).collect(),
+            spheres: scene.spheres[..counts.spheres as usize]
                 .iter()
                 .map(|s| Sphere {
                     center: V3::from_vec3(s.center),
@@ -213,7 +214,7 @@ impl<'a, T: Real> CpuTracer<'a, T> {
                     material: s.material,
                 })
                 .collect(),
-            boxes: u.boxes[..counts.boxes as usize]
+            boxes: scene.boxes[..counts.boxes as usize]
                 .iter()
                 .map(|b| OrientedBox {
                     world_from_box: M4::from_mat4(b.world_from_box),
@@ -223,7 +224,7 @@ impl<'a, T: Real> CpuTracer<'a, T> {
                     material: b.material,
                 })
                 .collect(),
-            planes: u.planes[..counts.planes as usize]
+            planes: scene.planes[..counts.planes as usize]
                 .iter()
                 .map(|p| Plane {
                     world_from_plane: M4::from_mat4(p.world_from_plane),
@@ -233,9 +234,9 @@ impl<'a, T: Real> CpuTracer<'a, T> {
                     material: p.material,
                 })
                 .collect(),
-            room: counts.room.then(|| Room {
-                half: T::of_f32(u.room.half),
-                material: u.room.material,
+            room: scene.room.map(|r| Room {
+                half: T::of_f32(r.half),
+                material: r.material,
             }),
             layers,
             white: RgbaImage::from_pixel(1, 1, image::Rgba([255; 4])),
