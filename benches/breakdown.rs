@@ -10,8 +10,6 @@
 //! - `store`: a render whose shader stores black without tracing, less the empty one;
 //! - `trace`: a render that traces every pixel but stores nothing, less the empty one;
 //! - `rest`: what the parts do not add up to;
-//! - `shipped`: the render as shipped, which skips the clear (`Tracer::clears`); every other
-//!   column clears, so that the parts add up to `frame`;
 //! - and the whole render at 1 x 1 and at 128 x 128 beside the 512 x 512 one.
 //!
 //! Then the whole render at 512 x 512 for each workgroup shape of `SHAPES`, as a share of the
@@ -133,7 +131,7 @@ fn main() {
         .collect();
     let bar = common::progress(cases.len() as u64, "breakdown");
     let names = [
-        "frame", "submit", "upload", "clear", "launch", "store", "trace", "rest", "shipped", "at 1x1", "at 128²",
+        "frame", "submit", "upload", "clear", "launch", "store", "trace", "rest", "at 1x1", "at 128²",
     ];
     let mut table = format!(
         "{:<20}{}\n",
@@ -158,16 +156,11 @@ fn main() {
     );
     for (stage, choice) in &cases {
         let (scene, layers) = choice.load(None).unwrap_or_else(|e| panic!("{e}"));
-        // Every variant clears, as a render did before the shipped shader skipped the clear, so
-        // that the parts add up; the last is the render as shipped.
-        let bodies = [Body::Shipped, Body::Empty, Body::StoreOnly, Body::TraceOnly, Body::Shipped];
+        let bodies = [Body::Shipped, Body::Empty, Body::StoreOnly, Body::TraceOnly];
         let mut tracers: Vec<Tracer> = bodies
             .iter()
             .map(|&b| Tracer::new(&gpu, modules(stage, b), scene.clone(), &layers).unwrap_or_else(|e| panic!("{e}")))
             .collect();
-        for t in &mut tracers[..4] {
-            t.gpu_knobs.always_clear = true;
-        }
         let options = |size: u32| RenderOptions {
             width: size,
             height: size,
@@ -195,7 +188,7 @@ fn main() {
         });
         let bytes = raystages::tracer::uniform(&scene, &options(SIZE), 0);
         // Two untimed rounds: compiles, and the first dispatch of each pipeline.
-        let mut times: Vec<Vec<f64>> = vec![Vec::new(); 10];
+        let mut times: Vec<Vec<f64>> = vec![Vec::new(); 9];
         for round in 0..RUNS + 2 {
             let mut sample = Vec::new();
             for t in &mut tracers {
@@ -217,7 +210,7 @@ fn main() {
                 }
             }
         }
-        let [frame, empty, store_only, trace_only, shipped, at1, at128, submit_ms, upload_ms, clear_ms] = times
+        let [frame, empty, store_only, trace_only, at1, at128, submit_ms, upload_ms, clear_ms] = times
             .into_iter()
             .map(|mut t| {
                 t.sort_by(f64::total_cmp);
@@ -225,14 +218,14 @@ fn main() {
             })
             .collect::<Vec<_>>()
             .try_into()
-            .expect("ten timings");
+            .expect("nine timings");
         let upload = upload_ms - submit_ms;
         let clear = clear_ms - submit_ms;
         let launch = empty - submit_ms - upload - clear;
         let store = store_only - empty;
         let trace = trace_only - empty;
         let rest = frame - (submit_ms + upload + clear + launch + store + trace);
-        let parts = [frame, submit_ms, upload, clear, launch, store, trace, rest, shipped, at1, at128];
+        let parts = [frame, submit_ms, upload, clear, launch, store, trace, rest, at1, at128];
         let _ = writeln!(
             table,
             "{:<20}{}",
@@ -284,9 +277,9 @@ fn main() {
             let bound = flop as f64 / flops * 1e3;
             let _ = writeln!(
                 flop_table,
-                "{:<20}{per_pixel:>12.0}{bound:>12.3}{shipped:>12.3}{:>12.3}",
+                "{:<20}{per_pixel:>12.0}{bound:>12.3}{frame:>12.3}{:>12.3}",
                 format!("{} {}", stage.name, choice.name),
-                bound / shipped
+                bound / frame
             );
             let _ = writeln!(csv, "{},{},flop bound,{bound:.4},{:.4}", stage.name, choice.name, bound / frame);
         }

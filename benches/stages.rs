@@ -62,7 +62,6 @@ fn main() {
             tracer.gpu_knobs = GpuKnobs {
                 workgroup,
                 count_rays: true,
-                ..GpuKnobs::default()
             };
             let rays = tracer.render(&gpu, &options).expect("renders").rays;
             tracer.gpu_knobs.count_rays = false;

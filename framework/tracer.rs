@@ -43,9 +43,6 @@ pub struct GpuKnobs {
     pub workgroup: [u32; 2],
     /// Record the rays traced per pixel (`COUNT_RAYS`); the speed benchmarks turn it off.
     pub count_rays: bool,
-    /// Clear to pink before every render, even when the shader is known to store every pixel
-    /// (see [`Tracer::clears`]); the breakdown benchmark turns it on to time the clear.
-    pub always_clear: bool,
 }
 
 impl Default for GpuKnobs {
@@ -54,7 +51,6 @@ impl Default for GpuKnobs {
             // Measured best or level with 8 x 8 for most stages on lavapipe (benches/stages.rs).
             workgroup: [16, 16],
             count_rays: true,
-            always_clear: false,
         }
     }
 }
@@ -540,30 +536,14 @@ impl Tracer {
         Ok(())
     }
 
-    /// Whether a render starts with the pink clear. The lecture clears so that a pixel the shader
-    /// never wrote shows; the shipped `main.wgsl` stores every pixel of the image (its
-    /// invocations past the edge trace and store nothing, the others always store), so with it
-    /// the clear would only be overwritten, and on lavapipe it is a large share of a simple
-    /// stage's render (docs/speed.md). Any other `main` (an edited one under `--watch`, a
-    /// benchmark's or a test's variant) gets the clear, and pink shows what it leaves out.
-    pub fn clears(&self) -> bool {
-        let shipped_main = match self.modules.iter().position(|m| *m == shader::MAIN) {
-            None => false,
-            Some(i) => self.texts.as_ref().is_none_or(|texts| texts[i] == shader::MAIN.source),
-        };
-        self.gpu_knobs.always_clear || !shipped_main
-    }
-
-    /// Records the pink clear (where [`Tracer::clears`]) and the ray-tracing dispatch into
-    /// `encoder`.
+    /// Records the pink clear and the ray-tracing dispatch into `encoder`.
     pub fn encode(&mut self, gpu: &Gpu, encoder: &mut wgpu::CommandEncoder, options: &RenderOptions) -> Result<()> {
         self.encode_rows(gpu, encoder, options, 0..options.height)
     }
 
-    /// Records the dispatch that traces image rows `rows` only, after the pink clear (where
-    /// [`Tracer::clears`], or where later bands are to come) if they start at row 0, so that a
-    /// long render can go band by band. The uniform is written for these rows: submit each band
-    /// before encoding the next.
+    /// Records the dispatch that traces image rows `rows` only, after the pink clear if they
+    /// start at row 0, so that a long render can go band by band. The uniform is written for
+    /// these rows: submit each band before encoding the next.
     pub fn encode_rows(
         &mut self,
         gpu: &Gpu,
@@ -582,9 +562,7 @@ impl Tracer {
         let pipeline = self.pipeline(gpu, options, rows.start)?.clone();
         let target = self.target.as_ref().expect("ensure_target made it");
         let [r, g, b, a] = PINK.map(|c| f64::from(c) / 255.0);
-        // A band that stops short of the bottom leaves rows for later bands: they show pink
-        // meanwhile, whatever the shader.
-        if rows.start == 0 && (self.clears() || rows.end < options.height) {
+        if rows.start == 0 {
             encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("pink clear"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {

@@ -3,7 +3,7 @@
 mod common;
 
 use common::{RAY_STAGES, gpu, pink_pixels, render, stages, tracer};
-use raystages::{Method, RenderOptions, shader};
+use raystages::{Method, RenderOptions};
 
 /// 301 x 203 is a multiple of neither workgroup side: the partial workgroups at the right and
 /// bottom edges must still write their pixels, and no more. Both methods, and antialiasing.
@@ -43,57 +43,6 @@ fn a_single_pixel_renders() {
     let rendered = render(&stages::stage2::STAGE, "lecture", 1, 1);
     assert_eq!(pink_pixels(&rendered.image), 0);
     assert_eq!(rendered.rays.total, 1);
-}
-
-/// The pink clear is skipped only where it cannot show: with the shipped `main.wgsl` a render
-/// that clears first is byte for byte the one that does not, for every stage and scene (at a
-/// size that leaves partial workgroups, with antialiasing too); a `main` that leaves a pixel out
-/// gets the clear, and that one pixel shows pink.
-#[test]
-fn the_clear_is_skipped_only_where_it_cannot_show() {
-    for stage in RAY_STAGES {
-        for scene in stage.scenes {
-            let mut t = tracer(stage, scene.name);
-            assert!(!t.clears(), "{}: the shipped main stores every pixel", stage.name);
-            for samples in [1, 4] {
-                let options = RenderOptions {
-                    width: 67,
-                    height: 45,
-                    max_depth: scene.depth,
-                    samples,
-                    ..Default::default()
-                };
-                let skipped = t.render(gpu(), &options).expect("renders").image;
-                t.gpu_knobs.always_clear = true;
-                let cleared = t.render(gpu(), &options).expect("renders").image;
-                t.gpu_knobs.always_clear = false;
-                assert!(skipped == cleared, "{} {} x{samples}", stage.name, scene.name);
-            }
-        }
-    }
-    let guard = "if any(pixel >= size) {";
-    assert!(shader::MAIN.source.contains(guard));
-    let leaky = shader::Module {
-        source: Box::leak(
-            shader::MAIN
-                .source
-                .replace(guard, "if any(pixel >= size) || all(pixel == vec2u(3u, 2u)) {")
-                .into_boxed_str(),
-        ),
-        ..shader::MAIN
-    };
-    let stage = &stages::stage4::STAGE;
-    let modules: Vec<shader::Module> = stage
-        .modules
-        .iter()
-        .map(|&m| if m == shader::MAIN { leaky } else { m })
-        .collect();
-    let (scene, layers) = stage.scenes[0].load(None).expect("loads");
-    let mut t = raystages::Tracer::new(gpu(), Box::leak(modules.into_boxed_slice()), scene, &layers).expect("a tracer");
-    assert!(t.clears());
-    let image = t.render(gpu(), &RenderOptions::default()).expect("renders").image;
-    assert_eq!(pink_pixels(&image), 1);
-    assert_eq!(image.get_pixel(3, 2).0, raystages::tracer::PINK);
 }
 
 /// The book's stack loop miscompiles on Mesa 22.3.6 and turns every mirror black. The hall of
