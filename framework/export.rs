@@ -78,7 +78,7 @@ pub fn uniform_fields() -> Result<Vec<Field>> {
 pub type File = (String, Vec<u8>);
 
 /// The render the page starts with: the lecture's 512 x 512, at the scene's depth, counting rays
-/// (the page shows the rays per pixel), on 16 x 16 workgroups, as the binary renders it.
+/// (the page shows the rays per pixel), on the default workgroups, as the binary renders it.
 pub fn page_options(choice: &SceneChoice) -> RenderOptions {
     RenderOptions {
         max_depth: choice.depth,

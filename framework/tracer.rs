@@ -39,7 +39,7 @@ pub mod binding {
 /// change these, nothing else does.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct GpuKnobs {
-    /// Invocations per workgroup, x by y: 16 x 16 unless a benchmark says otherwise.
+    /// Invocations per workgroup, x by y: 64 x 4 unless a benchmark says otherwise.
     pub workgroup: [u32; 2],
     /// Record the rays traced per pixel (`COUNT_RAYS`); the speed benchmarks turn it off.
     pub count_rays: bool,
@@ -48,8 +48,10 @@ pub struct GpuKnobs {
 impl Default for GpuKnobs {
     fn default() -> Self {
         GpuKnobs {
-            // Measured best or level with 8 x 8 for most stages on lavapipe (benches/stages.rs).
-            workgroup: [16, 16],
+            // Rows of 64: measured best or level with every shape of at most 256 invocations on
+            // lavapipe, for every stage (cargo bench --bench breakdown, docs/speed.md); 256 is
+            // also what WebGPU allows everywhere.
+            workgroup: [64, 4],
             count_rays: true,
         }
     }

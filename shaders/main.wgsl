@@ -16,9 +16,10 @@ override SAMPLE_GRID: u32 = 1u;
 // On for the pipeline that traces the bands of a long render after its first.
 override BANDED: bool = false;
 
-// Overridable so that the benchmark can run the lecture's 1 x 1 beside 8 x 8 and 16 x 16.
-override WORKGROUP_X: u32 = 16u;
-override WORKGROUP_Y: u32 = 16u;
+// Overridable so that the benchmarks can run the lecture's 1 x 1 beside other shapes; the
+// framework's default is 64 x 4 (`GpuKnobs` in framework/tracer.rs).
+override WORKGROUP_X: u32 = 64u;
+override WORKGROUP_Y: u32 = 4u;
 
 @compute @workgroup_size(WORKGROUP_X, WORKGROUP_Y)
 fn main(@builtin(global_invocation_id) id: vec3u) {

@@ -36,8 +36,8 @@ fn odd_sizes_leave_no_pixel_unwritten() {
     }
 }
 
-/// The clear is really pink and really overwritten: a 1 x 1 image is one invocation of an
-/// 16 x 16 workgroup, the other 255 skipped by the bounds check.
+/// The clear is really pink and really overwritten: a 1 x 1 image is one invocation of a
+/// 64 x 4 workgroup, the other 255 skipped by the bounds check.
 #[test]
 fn a_single_pixel_renders() {
     let rendered = render(&stages::stage2::STAGE, "lecture", 1, 1);
