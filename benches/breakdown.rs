@@ -68,7 +68,10 @@ enum Body {
 fn main_module(shipped: &str, body: Body) -> String {
     let start = shipped.find("fn main(").expect("main.wgsl has fn main");
     let open = start + shipped[start..].find('{').expect("a body");
-    let close = open + shipped[open..].find("\n}\n").expect("main's body ends at a closing brace");
+    let close = open
+        + shipped[open..]
+            .find("\n}\n")
+            .expect("main's body ends at a closing brace");
     // The overrides that the tracer always sets must stay in use, or naga drops them and the
     // pipeline refuses the constants.
     let keep = "    _ = COUNT_RAYS; _ = SAMPLE_GRID; _ = BANDED;\n";
@@ -152,7 +155,10 @@ fn main() {
     let mut shape_table = format!(
         "{:<20}{}\n",
         "share of the default",
-        shapes.iter().map(|[x, y]| format!("{:>9}", format!("{x}x{y}"))).collect::<String>()
+        shapes
+            .iter()
+            .map(|[x, y]| format!("{:>9}", format!("{x}x{y}")))
+            .collect::<String>()
     );
     for (stage, choice) in &cases {
         let (scene, layers) = choice.load(None).unwrap_or_else(|e| panic!("{e}"));
@@ -210,7 +216,17 @@ fn main() {
                 }
             }
         }
-        let [frame, empty, store_only, trace_only, at1, at128, submit_ms, upload_ms, clear_ms] = times
+        let [
+            frame,
+            empty,
+            store_only,
+            trace_only,
+            at1,
+            at128,
+            submit_ms,
+            upload_ms,
+            clear_ms,
+        ] = times
             .into_iter()
             .map(|mut t| {
                 t.sort_by(f64::total_cmp);
@@ -265,10 +281,19 @@ fn main() {
             shape_table,
             "{:<20}{}",
             format!("{} {}", stage.name, choice.name),
-            shape_medians.iter().map(|m| format!("{:>9.3}", m / base)).collect::<String>()
+            shape_medians
+                .iter()
+                .map(|m| format!("{:>9.3}", m / base))
+                .collect::<String>()
         );
         for ([x, y], m) in shapes.iter().zip(&shape_medians) {
-            let _ = writeln!(csv, "{},{},workgroup {x}x{y},{m:.4},{:.4}", stage.name, choice.name, m / frame);
+            let _ = writeln!(
+                csv,
+                "{},{},workgroup {x}x{y},{m:.4},{:.4}",
+                stage.name,
+                choice.name,
+                m / frame
+            );
         }
         let features = raystages_lab::reference::Features::from_modules(stage.modules);
         let flop = raystages_lab::reference::count_flop(features, &scene, &layers, &(&options(SIZE)).into());
@@ -281,7 +306,13 @@ fn main() {
                 format!("{} {}", stage.name, choice.name),
                 bound / frame
             );
-            let _ = writeln!(csv, "{},{},flop bound,{bound:.4},{:.4}", stage.name, choice.name, bound / frame);
+            let _ = writeln!(
+                csv,
+                "{},{},flop bound,{bound:.4},{:.4}",
+                stage.name,
+                choice.name,
+                bound / frame
+            );
         }
         let _ = writeln!(csv, "{},{},flop per pixel,{per_pixel:.1},", stage.name, choice.name);
         for (name, value) in names.iter().zip(parts) {
@@ -315,27 +346,11 @@ fn timed(f: impl FnOnce()) -> f64 {
 
 /// Submits a command buffer, with the pink clear of `clear` if given, and waits.
 fn submit(gpu: &Gpu, clear: Option<&wgpu::TextureView>) {
-    let mut encoder = gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
-        label: Some("timed"),
-    });
+    let mut encoder = gpu
+        .device
+        .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("timed") });
     if let Some(view) = clear {
-        let [r, g, b, a] = raystages::tracer::PINK.map(|c| f64::from(c) / 255.0);
-        encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("pink clear, timed"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view,
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
-                    store: wgpu::StoreOp::Store,
-                },
-            })],
-            depth_stencil_attachment: None,
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
+        raystages::tracer::encode_pink_clear(&mut encoder, view);
     }
     gpu.queue.submit([encoder.finish()]);
     gpu.wait().expect("the device answers");

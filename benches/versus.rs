@@ -105,7 +105,9 @@ impl Plan {
             match arg.as_str() {
                 "--size" => {
                     let v = value("--size")?;
-                    let parsed = v.split_once('x').and_then(|(w, h)| Some((w.parse().ok()?, h.parse().ok()?)));
+                    let parsed = v
+                        .split_once('x')
+                        .and_then(|(w, h)| Some((w.parse().ok()?, h.parse().ok()?)));
                     match parsed {
                         Some((w, h)) if w > 0 && h > 0 => (width, height) = (w, h),
                         _ => return Err(format!("--size {v}: give WIDTHxHEIGHT, such as 1280x720")),
@@ -190,7 +192,9 @@ impl Case {
         }
         .ok_or(format!("{word}: {name} has no such scene"))?;
         let depth = match parts.next() {
-            Some(d) => d.parse().map_err(|_| format!("{word}: the depth {d} is not a number"))?,
+            Some(d) => d
+                .parse()
+                .map_err(|_| format!("{word}: the depth {d} is not a number"))?,
             None => choice.depth,
         };
         Ok(Case {
@@ -220,7 +224,9 @@ impl Worker {
         if let Some(backend) = &arg.backend {
             command.env("WGPU_BACKEND", backend);
         }
-        let mut process = command.spawn().map_err(|e| format!("cannot start {}: {e}", exe.display()))?;
+        let mut process = command
+            .spawn()
+            .map_err(|e| format!("cannot start {}: {e}", exe.display()))?;
         let input = process.stdin.take().expect("piped");
         let output = BufReader::new(process.stdout.take().expect("piped"));
         let mut worker = Worker {
@@ -349,11 +355,9 @@ fn compare(plan: &Plan) -> Result<(), String> {
 /// Builds this file against revision `rev` (once) and returns the executable.
 fn build_revision(rev: &str) -> Result<PathBuf, String> {
     let repo = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let hash = run(
-        Command::new("git")
-            .args(["rev-parse", "--short=7", &format!("{rev}^{{commit}}")])
-            .current_dir(repo),
-    )
+    let hash = run(Command::new("git")
+        .args(["rev-parse", "--short=7", &format!("{rev}^{{commit}}")])
+        .current_dir(repo))
     .map_err(|e| format!("{rev} is not `this` or a git revision here ({e})"))?;
     let root = repo.join("target/versus").join(hash.trim());
     let src = root.join("src");
@@ -383,7 +387,11 @@ fn build_revision(rev: &str) -> Result<PathBuf, String> {
     let knobs = ["src/tracer.rs", "framework/tracer.rs"]
         .iter()
         .any(|f| std::fs::read_to_string(src.join(f)).is_ok_and(|s| s.contains("pub gpu_knobs")));
-    let compat = if knobs { include_str!("versus/compat.rs") } else { OLD_COMPAT };
+    let compat = if knobs {
+        include_str!("versus/compat.rs")
+    } else {
+        OLD_COMPAT
+    };
     write_if_changed(&benches.join("versus.rs"), include_str!("versus.rs"))?;
     write_if_changed(&benches.join("versus/compat.rs"), compat)?;
     let manifest = src.join("Cargo.toml");
@@ -397,20 +405,34 @@ fn build_revision(rev: &str) -> Result<PathBuf, String> {
     println!("building {rev} ({}) in {}", hash.trim(), root.display());
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
     let out = Command::new(cargo)
-        .args(["bench", "--no-run", "--bench", "versus", "--message-format=json-render-diagnostics"])
+        .args([
+            "bench",
+            "--no-run",
+            "--bench",
+            "versus",
+            "--message-format=json-render-diagnostics",
+        ])
         .env("CARGO_TARGET_DIR", repo.join("target/versus/target"))
         .current_dir(&src)
         .stderr(Stdio::inherit())
         .output()
         .map_err(|e| format!("cargo: {e}"))?;
     if !out.status.success() {
-        return Err(format!("{rev} did not build with this bench (above); its API may be too old"));
+        return Err(format!(
+            "{rev} did not build with this bench (above); its API may be too old"
+        ));
     }
     // The last artifact message of the `versus` bench names its executable.
     String::from_utf8_lossy(&out.stdout)
         .lines()
         .filter(|l| l.contains("\"name\":\"versus\""))
-        .filter_map(|l| l.split("\"executable\":\"").nth(1)?.split('"').next().map(PathBuf::from))
+        .filter_map(|l| {
+            l.split("\"executable\":\"")
+                .nth(1)?
+                .split('"')
+                .next()
+                .map(PathBuf::from)
+        })
         .next_back()
         .ok_or_else(|| format!("cargo built {rev} but named no executable for the versus bench"))
 }
@@ -501,16 +523,19 @@ fn load(
         width: number(width)?,
         height: number(height)?,
         max_depth: number(depth)?,
-        method: if method == "robust" { Method::Robust } else { Method::Lecture },
+        method: if method == "robust" {
+            Method::Robust
+        } else {
+            Method::Lecture
+        },
         ..RenderOptions::default()
     };
     let counted = compat::counted(&mut tracer, options);
     let image = tracer.render(gpu, &counted).map_err(|e| e.to_string())?.image;
     // FNV-1a over the pixels: equal images, equal hashes.
-    let hash = image
-        .as_raw()
-        .iter()
-        .fold(0xcbf2_9ce4_8422_2325_u64, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x100_0000_01b3));
+    let hash = image.as_raw().iter().fold(0xcbf2_9ce4_8422_2325_u64, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x100_0000_01b3)
+    });
     let timed = compat::timed(&mut tracer, options);
     for _ in 0..2 {
         tracer.dispatch(gpu, &timed).map_err(|e| e.to_string())?;

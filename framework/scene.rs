@@ -486,7 +486,13 @@ impl Scene {
     /// only the camera or the light differ.
     pub fn same_objects(&self, other: &Scene) -> bool {
         (&self.materials, &self.spheres, &self.boxes, &self.planes, &self.room)
-            == (&other.materials, &other.spheres, &other.boxes, &other.planes, &other.room)
+            == (
+                &other.materials,
+                &other.spheres,
+                &other.boxes,
+                &other.planes,
+                &other.room,
+            )
     }
 
     /// The objects as WGSL constants, which the framework puts in the shader's prelude: the
@@ -507,7 +513,14 @@ impl Scene {
         );
         let spheres: Vec<String> = self.spheres[..c.spheres as usize]
             .iter()
-            .map(|s| format!("Sphere({}, {}, {}u, 0u, 0u, 0u)", wgsl_vec3(s.center), wgsl_f32(s.radius), s.material))
+            .map(|s| {
+                format!(
+                    "Sphere({}, {}, {}u, 0u, 0u, 0u)",
+                    wgsl_vec3(s.center),
+                    wgsl_f32(s.radius),
+                    s.material
+                )
+            })
             .collect();
         let boxes: Vec<String> = self.boxes[..c.boxes as usize]
             .iter()

@@ -563,24 +563,8 @@ impl Tracer {
         // A handle (wgpu pipelines are reference-counted), so that `self` is free again.
         let pipeline = self.pipeline(gpu, options, rows.start)?.clone();
         let target = self.target.as_ref().expect("ensure_target made it");
-        let [r, g, b, a] = PINK.map(|c| f64::from(c) / 255.0);
         if rows.start == 0 {
-            encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("pink clear"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &target.view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: None,
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
+            encode_pink_clear(encoder, &target.view);
         }
         let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
             label: Some("ray trace"),
@@ -672,6 +656,27 @@ impl Tracer {
             rays,
         })
     }
+}
+
+/// Records the lecture's pink clear of `view` into `encoder`: a render pass that only clears.
+pub fn encode_pink_clear(encoder: &mut wgpu::CommandEncoder, view: &wgpu::TextureView) {
+    let [r, g, b, a] = PINK.map(|c| f64::from(c) / 255.0);
+    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some("pink clear"),
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view,
+            depth_slice: None,
+            resolve_target: None,
+            ops: wgpu::Operations {
+                load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
+                store: wgpu::StoreOp::Store,
+            },
+        })],
+        depth_stencil_attachment: None,
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    });
 }
 
 /// The compute pipeline for `key`, from the stage's shader `module`.

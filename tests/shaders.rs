@@ -242,7 +242,11 @@ fn the_prelude_holds_the_scene_exactly() {
             assert_eq!(constant("PLANES"), [counts.planes], "{what}");
             assert_eq!(constant("ROOM"), [u32::from(counts.room)], "{what}");
             if !scene.spheres.is_empty() {
-                assert_eq!(constant("spheres"), rust(bytemuck::cast_slice(&scene.spheres)), "{what}");
+                assert_eq!(
+                    constant("spheres"),
+                    rust(bytemuck::cast_slice(&scene.spheres)),
+                    "{what}"
+                );
             }
             if !scene.boxes.is_empty() {
                 assert_eq!(constant("boxes"), rust(bytemuck::cast_slice(&scene.boxes)), "{what}");
