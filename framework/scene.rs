@@ -231,7 +231,14 @@ pub struct SceneUniform {
 /// to every ray-stage shader (`tracer::shader_source`), so that each value is written once.
 pub fn wgsl_constants() -> String {
     let mut wgsl = String::from("// The scene's constants, from framework/scene.rs.\n");
-    wgsl += &format!("const MAX_MATERIALS: u32 = {MAX_MATERIALS}u;\n");
+    for (name, value) in [
+        ("MAX_MATERIALS", MAX_MATERIALS),
+        ("MAX_SPHERES", MAX_SPHERES),
+        ("MAX_BOXES", MAX_BOXES),
+        ("MAX_PLANES", MAX_PLANES),
+    ] {
+        wgsl += &format!("const {name}: u32 = {value}u;\n");
+    }
     for (name, value) in [
         ("PATTERN_COLOR", PATTERN_COLOR),
         ("PATTERN_TEXTURE", PATTERN_TEXTURE),
@@ -499,7 +506,7 @@ impl Scene {
     /// driver then compiles the values into the code and folds what they make constant (an
     /// axis-aligned box's identity transforms, a sphere's squared radius), as it would for a
     /// shader written for this one scene. `spheres`, `boxes`, `planes` and `room`, with the
-    /// counts `SPHERES`, `BOXES`, `PLANES` and `ROOM` that the loops over them run to, and
+    /// counts `SPHERES`, `BOXES`, `PLANES` and `ROOM` that the calls for them stop at, and
     /// `material_patterns`, each material's pattern, for code that knows its object (and so its
     /// material) when it is compiled. A scene with other objects or materials is another
     /// shader; the camera, the light and the materials themselves stay in the uniform, which

@@ -1,14 +1,23 @@
 // Axis-aligned boxes: the slab test straight in world space (Program 16.2).
 
+// One call per object the scene may hold, not a loop, as in `sphere.wgsl`.
 fn hit_boxes(r: Ray, best: ptr<function, Hit>) {
-    for (var i = 0u; i < BOXES; i += 1u) {
-        let b = boxes[i];
-        let s = slab_t(r, b.mins, b.maxs);
-        if s.t < 0.0 || s.t >= (*best).t {
-            continue;
-        }
-        let p = slab_point(r, s, b.mins, b.maxs);
-        let uv = box_uv(p.p, b.mins, b.maxs, s.axis);
-        *best = Hit(s.t, p.p, slab_normal(s, r.dir), uv, b.material, s.axis, OBJECT_BOX + i32(i), s.inside, p.err);
+    const_assert MAX_BOXES == 2u;
+    if BOXES > 0u {
+        hit_box(r, 0u, best);
     }
+    if BOXES > 1u {
+        hit_box(r, 1u, best);
+    }
+}
+
+fn hit_box(r: Ray, i: u32, best: ptr<function, Hit>) {
+    let b = boxes[i];
+    let s = slab_t(r, b.mins, b.maxs);
+    if s.t < 0.0 || s.t >= (*best).t {
+        return;
+    }
+    let p = slab_point(r, s, b.mins, b.maxs);
+    let uv = box_uv(p.p, b.mins, b.maxs, s.axis);
+    *best = Hit(s.t, p.p, slab_normal(s, r.dir), uv, b.material, s.axis, OBJECT_BOX + i32(i), s.inside, p.err);
 }

@@ -1,25 +1,34 @@
 // Oriented boxes (Program 16.5): move the ray into box space, run the slab test there, and move
 // the normal back. Both transforms come from the CPU; nothing is inverted per pixel.
 
+// One call per object the scene may hold, not a loop, as in `sphere.wgsl`.
 fn hit_boxes(r: Ray, best: ptr<function, Hit>) {
-    for (var i = 0u; i < BOXES; i += 1u) {
-        let b = boxes[i];
-        // The direction is not renormalised, so t means the same distance in both spaces.
-        let local = Ray((b.box_from_world * vec4f(r.origin, 1.0)).xyz, (b.box_from_world * vec4f(r.dir, 0.0)).xyz);
-        let s = slab_t(local, b.mins, b.maxs);
-        if s.t < 0.0 || s.t >= (*best).t {
-            continue;
-        }
-        let p_local = slab_point(local, s, b.mins, b.maxs);
-        // Normals go back with the inverse transpose of world_from_box, i.e. box_from_world transposed.
-        let n = normalize((transpose(b.box_from_world) * vec4f(slab_normal(s, local.dir), 0.0)).xyz);
-        let uv = box_uv(p_local.p, b.mins, b.maxs, s.axis);
-        // The lecture's point is on the world ray; the robust one is the box-space point moved
-        // back, with its bound.
-        var p = Bounded(r.origin + s.t * r.dir, vec3f(0.0));
-        if ROBUST {
-            p = to_world(b.world_from_box, b.box_from_world, p_local);
-        }
-        *best = Hit(s.t, p.p, n, uv, b.material, s.axis, OBJECT_BOX + i32(i), s.inside, p.err);
+    const_assert MAX_BOXES == 2u;
+    if BOXES > 0u {
+        hit_box(r, 0u, best);
     }
+    if BOXES > 1u {
+        hit_box(r, 1u, best);
+    }
+}
+
+fn hit_box(r: Ray, i: u32, best: ptr<function, Hit>) {
+    let b = boxes[i];
+    // The direction is not renormalised, so t means the same distance in both spaces.
+    let local = Ray((b.box_from_world * vec4f(r.origin, 1.0)).xyz, (b.box_from_world * vec4f(r.dir, 0.0)).xyz);
+    let s = slab_t(local, b.mins, b.maxs);
+    if s.t < 0.0 || s.t >= (*best).t {
+        return;
+    }
+    let p_local = slab_point(local, s, b.mins, b.maxs);
+    // Normals go back with the inverse transpose of world_from_box, i.e. box_from_world transposed.
+    let n = normalize((transpose(b.box_from_world) * vec4f(slab_normal(s, local.dir), 0.0)).xyz);
+    let uv = box_uv(p_local.p, b.mins, b.maxs, s.axis);
+    // The lecture's point is on the world ray; the robust one is the box-space point moved
+    // back, with its bound.
+    var p = Bounded(r.origin + s.t * r.dir, vec3f(0.0));
+    if ROBUST {
+        p = to_world(b.world_from_box, b.box_from_world, p_local);
+    }
+    *best = Hit(s.t, p.p, n, uv, b.material, s.axis, OBJECT_BOX + i32(i), s.inside, p.err);
 }

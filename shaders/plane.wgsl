@@ -1,35 +1,44 @@
 // A bounded, two-sided plane (Program 16.8's floor): y = 0 in its own space.
 
+// One call per object the scene may hold, not a loop, as in `sphere.wgsl`.
 fn hit_planes(r: Ray, best: ptr<function, Hit>) {
-    for (var i = 0u; i < PLANES; i += 1u) {
-        let pl = planes[i];
-        let o = (pl.plane_from_world * vec4f(r.origin, 1.0)).xyz;
-        let d = (pl.plane_from_world * vec4f(r.dir, 0.0)).xyz;
-        // A ray parallel to the plane never crosses it (robustly: nor one so nearly parallel
-        // that t would overflow).
-        if select(d.y == 0.0, abs(d.y) < 1.0e-30, ROBUST) {
-            continue;
-        }
-        let t = -o.y / d.y;
-        if t <= 0.0 || t >= (*best).t {
-            continue;
-        }
-        let q = o + t * d;
-        if abs(q.x) > 0.5 * pl.width || abs(q.z) > 0.5 * pl.depth {
-            continue;
-        }
-        // Two-sided: the normal faces the side the ray came from.
-        let n_local = vec3f(0.0, -sign(d.y), 0.0);
-        let n = normalize((transpose(pl.plane_from_world) * vec4f(n_local, 0.0)).xyz);
-        let extent = max(pl.width, pl.depth);
-        let uv = vec2f(q.x + 0.5 * pl.width, q.z + 0.5 * pl.depth) / extent;
-        // As for an oriented box: the robust point is the plane-space one, on y = 0 exactly and
-        // with its other coordinates off by four roundings, moved back.
-        var p = Bounded(r.origin + t * r.dir, vec3f(0.0));
-        if ROBUST {
-            let local = Bounded(vec3f(q.x, 0.0, q.z), gamma(4.0) * (abs(o) + abs(t * d)) * vec3f(1.0, 0.0, 1.0));
-            p = to_world(pl.world_from_plane, pl.plane_from_world, local);
-        }
-        *best = Hit(t, p.p, n, uv, pl.material, 0u, OBJECT_PLANE + i32(i), false, p.err);
+    const_assert MAX_PLANES == 2u;
+    if PLANES > 0u {
+        hit_plane(r, 0u, best);
     }
+    if PLANES > 1u {
+        hit_plane(r, 1u, best);
+    }
+}
+
+fn hit_plane(r: Ray, i: u32, best: ptr<function, Hit>) {
+    let pl = planes[i];
+    let o = (pl.plane_from_world * vec4f(r.origin, 1.0)).xyz;
+    let d = (pl.plane_from_world * vec4f(r.dir, 0.0)).xyz;
+    // A ray parallel to the plane never crosses it (robustly: nor one so nearly parallel
+    // that t would overflow).
+    if select(d.y == 0.0, abs(d.y) < 1.0e-30, ROBUST) {
+        return;
+    }
+    let t = -o.y / d.y;
+    if t <= 0.0 || t >= (*best).t {
+        return;
+    }
+    let q = o + t * d;
+    if abs(q.x) > 0.5 * pl.width || abs(q.z) > 0.5 * pl.depth {
+        return;
+    }
+    // Two-sided: the normal faces the side the ray came from.
+    let n_local = vec3f(0.0, -sign(d.y), 0.0);
+    let n = normalize((transpose(pl.plane_from_world) * vec4f(n_local, 0.0)).xyz);
+    let extent = max(pl.width, pl.depth);
+    let uv = vec2f(q.x + 0.5 * pl.width, q.z + 0.5 * pl.depth) / extent;
+    // As for an oriented box: the robust point is the plane-space one, on y = 0 exactly and
+    // with its other coordinates off by four roundings, moved back.
+    var p = Bounded(r.origin + t * r.dir, vec3f(0.0));
+    if ROBUST {
+        let local = Bounded(vec3f(q.x, 0.0, q.z), gamma(4.0) * (abs(o) + abs(t * d)) * vec3f(1.0, 0.0, 1.0));
+        p = to_world(pl.world_from_plane, pl.plane_from_world, local);
+    }
+    *best = Hit(t, p.p, n, uv, pl.material, 0u, OBJECT_PLANE + i32(i), false, p.err);
 }

@@ -91,8 +91,8 @@ struct Frame {
 // The objects are constants of the prelude too: `spheres`, `boxes`, `planes` and `room`, with
 // the counts SPHERES, BOXES, PLANES and ROOM, and each material's pattern, written from the
 // stage's scene (`Scene::wgsl_objects` in framework/scene.rs). The driver compiles their values
-// into the code and folds what they make constant, and the loops over the objects have a known
-// length and unroll (docs/speed.md, rule 5). The uniform holds what changes while a stage runs
+// into the code and folds what they make constant, and drops the code for objects past the
+// counts (docs/speed.md, rule 5). The uniform holds what changes while a stage runs
 // (the camera, the light and the knobs) and the materials, which each pixel indexes with its
 // own hit.
 

@@ -45,35 +45,52 @@ fn sphere_t(r: Ray, s: Sphere, inside: ptr<function, bool>) -> f32 {
     return select(t_near, t_far, *inside);
 }
 
+// One call per sphere the scene may hold, each kept only where the count reaches it (the
+// count is a constant of the prelude, so the others compile to nothing), rather than a loop.
+// Vulkan's compiler unrolls the loop as well, but a WGSL `for` reaches OpenGL as `while (true)`
+// with a first-pass flag, which Mesa's GLSL compiler keeps as a loop, and then reads the
+// objects from memory (docs/speed.md, rule 7). The assert keeps the calls in step with the
+// capacity in framework/scene.rs.
 fn hit_spheres(r: Ray, best: ptr<function, Hit>) {
-    for (var i = 0u; i < SPHERES; i += 1u) {
-        let s = spheres[i];
-        var inside = false;
-        let t = sphere_t(r, s, &inside);
-        if t < 0.0 || t >= (*best).t {
-            continue;
-        }
-        var p = r.origin + t * r.dir;
-        var n = normalize(p - s.center);
-        var err = vec3f(0.0);
-        if ROBUST {
-            // In the sphere's own frame, so that the point's error is of the radius, not of the
-            // centre's distance from the world origin: put back on the sphere, it is off by a
-            // few roundings of r n (the normalisation and the product), and then by one more of
-            // each coordinate where the centre is added.
-            n = normalize((r.origin - s.center) + t * r.dir);
-            let on_sphere = s.radius * n;
-            p = s.center + on_sphere;
-            err = gamma(6.0) * abs(on_sphere) + gamma(1.0) * abs(p);
-        }
-        // The lecture's spherical texture coordinates, from the outward normal; atan2 and asin
-        // are dear on a CPU driver, so only for a surface that is textured.
-        var uv = vec2f(0.0);
-        if material_patterns[s.material] != PATTERN_COLOR {
-            uv = vec2f(0.5 + atan2(-n.z, n.x) / (2.0 * PI), 0.5 - asin(-n.y) / PI);
-        }
-        *best = Hit(t, p, select(n, -n, inside), uv, s.material, 0u, OBJECT_SPHERE + i32(i), inside, err);
+    const_assert MAX_SPHERES == 3u;
+    if SPHERES > 0u {
+        hit_sphere(r, 0u, best);
     }
+    if SPHERES > 1u {
+        hit_sphere(r, 1u, best);
+    }
+    if SPHERES > 2u {
+        hit_sphere(r, 2u, best);
+    }
+}
+
+fn hit_sphere(r: Ray, i: u32, best: ptr<function, Hit>) {
+    let s = spheres[i];
+    var inside = false;
+    let t = sphere_t(r, s, &inside);
+    if t < 0.0 || t >= (*best).t {
+        return;
+    }
+    var p = r.origin + t * r.dir;
+    var n = normalize(p - s.center);
+    var err = vec3f(0.0);
+    if ROBUST {
+        // In the sphere's own frame, so that the point's error is of the radius, not of the
+        // centre's distance from the world origin: put back on the sphere, it is off by a
+        // few roundings of r n (the normalisation and the product), and then by one more of
+        // each coordinate where the centre is added.
+        n = normalize((r.origin - s.center) + t * r.dir);
+        let on_sphere = s.radius * n;
+        p = s.center + on_sphere;
+        err = gamma(6.0) * abs(on_sphere) + gamma(1.0) * abs(p);
+    }
+    // The lecture's spherical texture coordinates, from the outward normal; atan2 and asin
+    // are dear on a CPU driver, so only for a surface that is textured.
+    var uv = vec2f(0.0);
+    if material_patterns[s.material] != PATTERN_COLOR {
+        uv = vec2f(0.5 + atan2(-n.z, n.x) / (2.0 * PI), 0.5 - asin(-n.y) / PI);
+    }
+    *best = Hit(t, p, select(n, -n, inside), uv, s.material, 0u, OBJECT_SPHERE + i32(i), inside, err);
 }
 
 const PI: f32 = 3.14159265358979;
