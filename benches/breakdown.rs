@@ -141,7 +141,9 @@ fn main() {
         "median ms",
         names.iter().map(|n| format!("{n:>9}")).collect::<String>()
     );
-    let mut csv = String::from("stage,scene,part,median_ms,share_of_frame\n");
+    // `share`: of the frame for the parts, of the default shape's time for the workgroup shapes,
+    // and the bound over the frame for the FLOP bound.
+    let mut csv = String::from("stage,scene,part,median_ms,share\n");
     let limits = gpu.device.limits();
     let shapes: Vec<[u32; 2]> = SHAPES
         .into_iter()
@@ -292,7 +294,7 @@ fn main() {
                 "{},{},workgroup {x}x{y},{m:.4},{:.4}",
                 stage.name,
                 choice.name,
-                m / frame
+                m / base
             );
         }
         let features = raystages_lab::reference::Features::from_modules(stage.modules);

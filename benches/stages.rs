@@ -1,6 +1,7 @@
 //! `cargo bench --bench stages`: every stage's render time (dispatch plus wait) and readback
-//! time, each the median of 10 after 2 warm-up renders, at three sizes; then, side by side at
-//! 512 x 512, the lecture's 1 x 1 workgroups against 8 x 8 and 16 x 16, and the GPU against the
+//! time, each the median of 10 after 2 warm-up renders, at three sizes (on the default
+//! workgroups); then, side by side at 512 x 512, the lecture's 1 x 1 workgroups against 8 x 8
+//! and 16 x 16, and the GPU against the
 //! same scene on the CPU (the reference tracer in f32, rayon over rows). Prints a table, names
 //! the adapter and writes `target/bench/stages.csv`. A word after `--` keeps only the cases whose
 //! "stage scene" contains it: `cargo bench --bench stages -- stage4`.
@@ -33,8 +34,10 @@ fn main() {
         .flat_map(|s| s.scenes.iter().map(move |c| (*s, c)))
         .filter(|(s, c)| format!("{} {}", s.name, c.name).contains(&filter))
         .collect();
-    // Each size at the default workgroups, and the other two workgroup sizes at 512 x 512.
-    let total = cases.len() * (SIZES.len() + WORKGROUPS.len() - 1);
+    // Each size at the default workgroups, and the other workgroup sizes at 512 x 512.
+    let default = GpuKnobs::default().workgroup;
+    let others = WORKGROUPS.iter().filter(|&&wg| wg != default).count();
+    let total = cases.len() * (SIZES.len() + others);
     let bar = progress(total as u64, "stages");
     let mut rows = Vec::new();
     // Kept for the CPU comparison below, so the textures are read once.
@@ -42,7 +45,6 @@ fn main() {
     for (stage, choice) in &cases {
         let (scene, layers, mut tracer) = common::tracer(&gpu, stage, choice);
         let mut runs = Vec::new();
-        let default = GpuKnobs::default().workgroup;
         for (width, height) in SIZES {
             runs.push((width, height, default));
         }

@@ -307,14 +307,22 @@ fn compare(plan: &Plan) -> Result<(), String> {
             }
         };
         let mut times = [Vec::new(), Vec::new()];
-        for run in 0..plan.runs {
-            for k in [run % 2, 1 - run % 2] {
-                let ms: f64 = workers[k]
-                    .ask("time")?
-                    .parse()
-                    .map_err(|_| format!("{}: a time that is not a number", workers[k].label))?;
-                times[k].push(ms);
+        let mut timing = || -> Result<(), String> {
+            for run in 0..plan.runs {
+                for k in [run % 2, 1 - run % 2] {
+                    let ms: f64 = workers[k]
+                        .ask("time")?
+                        .parse()
+                        .map_err(|_| format!("{}: a time that is not a number", workers[k].label))?;
+                    times[k].push(ms);
+                }
             }
+            Ok(())
+        };
+        // A render that fails skips its case; the cases done so far still reach the CSV.
+        if let Err(e) = timing() {
+            println!("{:<22} skipped: {e}", case.label());
+            continue;
         }
         let mut ratios: Vec<f64> = times[1].iter().zip(&times[0]).map(|(y, x)| y / x).collect();
         let [sa, sb] = times.map(|mut t| {

@@ -286,6 +286,8 @@ pub struct ObjectCounts {
 /// An f32 as a WGSL literal that names exactly the same value: Rust writes the shortest
 /// decimal that reads back as this f32, and the `f` suffix has naga read it as an f32 too.
 fn wgsl_f32(x: f32) -> String {
+    // WGSL has no literal for inf or NaN, and a scene has neither.
+    debug_assert!(x.is_finite(), "a scene value that is not finite: {x}");
     format!("{x:?}f")
 }
 

@@ -300,8 +300,9 @@ impl Tracer {
         &self.scene
     }
 
-    /// Replaces the scene. A moved camera or light, or other materials, are uniform values; other
-    /// objects are another shader, compiled at the next render.
+    /// Replaces the scene. A moved camera or light are uniform values; other objects or
+    /// materials are another shader (the prelude holds the objects and the materials' patterns),
+    /// compiled at the next render.
     pub fn set_scene(&mut self, scene: Scene) -> Result<()> {
         scene.check().map_err(Error::runtime)?;
         if !self.scene.same_objects(&scene) {

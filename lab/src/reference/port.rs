@@ -189,8 +189,8 @@ impl<'a, T: Real> CpuTracer<'a, T> {
     ) -> CpuTracer<'a, T> {
         let (o, stack_entries) = (&options.render, options.stack_entries);
         scene.check().unwrap_or_else(|e| panic!("{e}"));
-        // Built from the uniform and the objects the shader's prelude holds (what fits), so that
-        // the reference sees what the shader sees.
+        // Built from the uniform and the objects the shader's prelude holds, so that the
+        // reference sees what the shader sees.
         let u = scene.uniform(Frame::new(o.max_depth, o.threshold, SEED));
         let counts = scene.counts();
         let l = u.light;
