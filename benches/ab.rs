@@ -46,25 +46,11 @@ impl Source {
 
     /// `modules` as this version has them.
     fn modules(&self, modules: &'static [Module]) -> &'static [Module] {
-        let replaced: Vec<Module> = modules
-            .iter()
-            .map(|m| {
-                let source = match self {
-                    Source::Shipped => return *m,
-                    Source::Folder(dir) => match std::fs::read_to_string(format!("{dir}/{}.wgsl", m.name)) {
-                        Ok(source) => source,
-                        Err(_) => return *m,
-                    },
-                    Source::Revision(rev) => without_prelude_constants(&git_show(rev, m.name)),
-                };
-                // Leaked: a module's source is `&'static`, and this process is short.
-                Module {
-                    source: Box::leak(source.into_boxed_str()),
-                    ..*m
-                }
-            })
-            .collect();
-        Box::leak(replaced.into_boxed_slice())
+        common::replaced(modules, |m| match self {
+            Source::Shipped => None,
+            Source::Folder(dir) => std::fs::read_to_string(format!("{dir}/{}.wgsl", m.name)).ok(),
+            Source::Revision(rev) => Some(without_prelude_constants(&git_show(rev, m.name))),
+        })
     }
 }
 

@@ -93,22 +93,9 @@ fn main_module(shipped: &str, body: Body) -> String {
 
 /// The stage's modules with `main` changed.
 fn modules(stage: &raystages::Stage, body: Body) -> &'static [Module] {
-    let changed: Vec<Module> = stage
-        .modules
-        .iter()
-        .map(|m| {
-            if m.name == "main" {
-                // Leaked: a module's source is `&'static`, and this process is short.
-                Module {
-                    source: Box::leak(main_module(m.source, body).into_boxed_str()),
-                    ..*m
-                }
-            } else {
-                *m
-            }
-        })
-        .collect();
-    Box::leak(changed.into_boxed_slice())
+    common::replaced(stage.modules, |m| {
+        (m.name == "main").then(|| main_module(m.source, body))
+    })
 }
 
 fn main() {

@@ -19,6 +19,25 @@ pub fn tracer(
     (scene, layers, tracer)
 }
 
+/// `modules` with each module's text replaced where `text` gives one. Leaked: a module's source
+/// is `&'static`, and a benchmark's process is short.
+pub fn replaced(
+    modules: &'static [raystages::shader::Module],
+    text: impl Fn(&raystages::shader::Module) -> Option<String>,
+) -> &'static [raystages::shader::Module] {
+    let changed: Vec<_> = modules
+        .iter()
+        .map(|m| match text(m) {
+            Some(source) => raystages::shader::Module {
+                source: Box::leak(source.into_boxed_str()),
+                ..*m
+            },
+            None => *m,
+        })
+        .collect();
+    Box::leak(changed.into_boxed_slice())
+}
+
 /// Median, min and max of some timings, in ms.
 #[derive(Clone, Copy, Debug)]
 pub struct Summary {

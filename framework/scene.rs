@@ -301,13 +301,12 @@ fn wgsl_mat4(m: Mat4) -> String {
 }
 
 /// A WGSL array constant of the struct `ty`, one constructor per object; WGSL has no empty
-/// arrays, so no objects is one zeroed entry, which the count keeps every loop from reading.
-fn wgsl_array(name: &str, ty: &str, items: &[String]) -> String {
-    let items = if items.is_empty() {
-        vec![format!("{ty}()")]
-    } else {
-        items.to_vec()
-    };
+/// arrays, so no objects is one zeroed entry, which the count keeps every call from reading.
+fn wgsl_array(name: &str, ty: &str, items: impl IntoIterator<Item = String>) -> String {
+    let mut items: Vec<String> = items.into_iter().collect();
+    if items.is_empty() {
+        items.push(format!("{ty}()"));
+    }
     format!(
         "const {name} = array<{ty}, {}>(\n    {},\n);\n",
         items.len(),
@@ -491,19 +490,6 @@ impl Scene {
         u
     }
 
-    /// Whether `other` has the same objects and materials, so that the same shader traces it:
-    /// only the camera or the light differ.
-    pub fn same_objects(&self, other: &Scene) -> bool {
-        (&self.materials, &self.spheres, &self.boxes, &self.planes, &self.room)
-            == (
-                &other.materials,
-                &other.spheres,
-                &other.boxes,
-                &other.planes,
-                &other.room,
-            )
-    }
-
     /// The objects as WGSL constants, which the framework puts in the shader's prelude: the
     /// driver then compiles the values into the code and folds what they make constant (an
     /// axis-aligned box's identity transforms, a sphere's squared radius), as it would for a
@@ -520,51 +506,41 @@ impl Scene {
             "const SPHERES: u32 = {}u;\nconst BOXES: u32 = {}u;\nconst PLANES: u32 = {}u;\nconst ROOM: bool = {};\n",
             c.spheres, c.boxes, c.planes, c.room
         );
-        let spheres: Vec<String> = self.spheres[..c.spheres as usize]
+        let patterns = self.materials[..self.materials.len().min(MAX_MATERIALS)]
             .iter()
-            .map(|s| {
-                format!(
-                    "Sphere({}, {}, {}u, 0u, 0u, 0u)",
-                    wgsl_vec3(s.center),
-                    wgsl_f32(s.radius),
-                    s.material
-                )
-            })
-            .collect();
-        let boxes: Vec<String> = self.boxes[..c.boxes as usize]
-            .iter()
-            .map(|b| {
-                format!(
-                    "OrientedBox({}, {}, {}, {}u, {}, 0u)",
-                    wgsl_mat4(b.world_from_box),
-                    wgsl_mat4(b.box_from_world),
-                    wgsl_vec3(b.mins),
-                    b.material,
-                    wgsl_vec3(b.maxs)
-                )
-            })
-            .collect();
-        let planes: Vec<String> = self.planes[..c.planes as usize]
-            .iter()
-            .map(|p| {
-                format!(
-                    "Plane({}, {}, {}, {}, {}u, 0u)",
-                    wgsl_mat4(p.world_from_plane),
-                    wgsl_mat4(p.plane_from_world),
-                    wgsl_f32(p.width),
-                    wgsl_f32(p.depth),
-                    p.material
-                )
-            })
-            .collect();
-        let patterns: Vec<String> = self.materials[..self.materials.len().min(MAX_MATERIALS)]
-            .iter()
-            .map(|m| format!("{}u", m.pattern))
-            .collect();
-        wgsl += &wgsl_array("material_patterns", "u32", &patterns);
-        wgsl += &wgsl_array("spheres", "Sphere", &spheres);
-        wgsl += &wgsl_array("boxes", "OrientedBox", &boxes);
-        wgsl += &wgsl_array("planes", "Plane", &planes);
+            .map(|m| format!("{}u", m.pattern));
+        let spheres = self.spheres[..c.spheres as usize].iter().map(|s| {
+            format!(
+                "Sphere({}, {}, {}u, 0u, 0u, 0u)",
+                wgsl_vec3(s.center),
+                wgsl_f32(s.radius),
+                s.material
+            )
+        });
+        let boxes = self.boxes[..c.boxes as usize].iter().map(|b| {
+            format!(
+                "OrientedBox({}, {}, {}, {}u, {}, 0u)",
+                wgsl_mat4(b.world_from_box),
+                wgsl_mat4(b.box_from_world),
+                wgsl_vec3(b.mins),
+                b.material,
+                wgsl_vec3(b.maxs)
+            )
+        });
+        let planes = self.planes[..c.planes as usize].iter().map(|p| {
+            format!(
+                "Plane({}, {}, {}, {}, {}u, 0u)",
+                wgsl_mat4(p.world_from_plane),
+                wgsl_mat4(p.plane_from_world),
+                wgsl_f32(p.width),
+                wgsl_f32(p.depth),
+                p.material
+            )
+        });
+        wgsl += &wgsl_array("material_patterns", "u32", patterns);
+        wgsl += &wgsl_array("spheres", "Sphere", spheres);
+        wgsl += &wgsl_array("boxes", "OrientedBox", boxes);
+        wgsl += &wgsl_array("planes", "Plane", planes);
         wgsl += &match self.room {
             Some(r) => format!("const room = Room({}, {}u, 0u, 0u);\n", wgsl_f32(r.half), r.material),
             None => "const room = Room();\n".to_string(),

@@ -85,8 +85,8 @@ struct Frame {
     first_row: u32,
 }
 
-// The materials' capacity, MAX_MATERIALS, is a constant of `framework/scene.rs`, which the
-// framework prepends to the shader (the prelude).
+// The capacities, MAX_MATERIALS, MAX_SPHERES, MAX_BOXES and MAX_PLANES, are constants of
+// `framework/scene.rs`, which the framework prepends to the shader (the prelude).
 
 // The objects are constants of the prelude too: `spheres`, `boxes`, `planes` and `room`, with
 // the counts SPHERES, BOXES, PLANES and ROOM, and each material's pattern, written from the

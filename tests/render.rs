@@ -45,6 +45,32 @@ fn a_single_pixel_renders() {
     assert_eq!(rendered.rays.total, 1);
 }
 
+/// The objects are constants of the shader, so a scene with other objects is another shader:
+/// after `set_scene` the tracer renders the moved sphere, byte for byte as a tracer made for
+/// that scene does, not the shader it had compiled.
+#[test]
+fn set_scene_with_other_objects_recompiles() {
+    let stage = &stages::stage4::STAGE;
+    let (scene, layers) = stage.scenes[0].load(None).expect("loads");
+    let options = RenderOptions {
+        width: 64,
+        height: 64,
+        ..RenderOptions::default()
+    };
+    let mut t = raystages::Tracer::new(gpu(), stage.modules, scene.clone(), &layers).expect("a tracer");
+    let before = t.render(gpu(), &options).expect("renders").image;
+    let mut moved = scene;
+    moved.spheres[0].center.x += 0.5;
+    t.set_scene(moved.clone()).expect("the scene fits");
+    let after = t.render(gpu(), &options).expect("renders").image;
+    let fresh = raystages::Tracer::new(gpu(), stage.modules, moved, &layers)
+        .and_then(|mut f| f.render(gpu(), &options))
+        .expect("renders")
+        .image;
+    assert!(after != before, "the sphere moved");
+    assert!(after == fresh, "the moved sphere, as a new tracer renders it");
+}
+
 /// The book's stack loop miscompiles on Mesa 22.3.6 and turns every mirror black. The hall of
 /// mirrors is all mirrors and cyan walls: a black pixel there means a lost ray.
 #[test]
