@@ -6,14 +6,15 @@
 //! - `upload`: the scene uniform written, submitted and waited for, less `submit`;
 //! - `clear`: the pink clear alone, less `submit`;
 //! - `launch`: a render whose shader returns at once, less the three above: what the driver
-//!   spends to run 1024 workgroups that do nothing;
+//!   spends to run the workgroups of the image when they do nothing;
 //! - `store`: a render whose shader stores black without tracing, less the empty one;
 //! - `trace`: a render that traces every pixel but stores nothing, less the empty one;
 //! - `rest`: what the parts do not add up to;
 //! - and the whole render at 1 x 1 and at 128 x 128 beside the 512 x 512 one.
 //!
-//! Then the whole render at 512 x 512 for each workgroup shape of `SHAPES`, as a share of the
-//! default's time (`GpuKnobs::default`), the shapes again in turn, round after round.
+//! Then the whole render at 512 x 512 for each workgroup shape of `SHAPES`, and at the default
+//! shape for each count of pixels per invocation of `ROWS`, as a share of the default's time
+//! (`GpuKnobs::default`), all in turn, round after round.
 //!
 //! Last, how far each stage is from what the CPU's arithmetic allows: its floating-point
 //! operations per pixel, counted on the f32 reference port of its shader
@@ -48,6 +49,8 @@ const SHAPES: [[u32; 2]; 9] = [
     [32, 32],
     [64, 16],
 ];
+/// Pixels per invocation to try at the default workgroup shape, beside the default's.
+const ROWS: [u32; 4] = [1, 2, 3, 4];
 const SIZE: u32 = 512;
 
 /// How `main`'s body is changed for a variant.
@@ -64,28 +67,37 @@ enum Body {
     TraceOnly,
 }
 
-/// `main.wgsl` with its entry point's body changed as `body` says.
+/// `main.wgsl` with its entry point's body, or its one pixel's (`trace_pixel`), changed as
+/// `body` says.
 fn main_module(shipped: &str, body: Body) -> String {
-    let start = shipped.find("fn main(").expect("main.wgsl has fn main");
-    let open = start + shipped[start..].find('{').expect("a body");
-    let close = open
-        + shipped[open..]
-            .find("\n}\n")
-            .expect("main's body ends at a closing brace");
+    let body_of = |function: &str| {
+        let start = shipped
+            .find(function)
+            .unwrap_or_else(|| panic!("main.wgsl has {function}"));
+        let open = start + shipped[start..].find('{').expect("a body");
+        let close = open + shipped[open..].find("\n}\n").expect("the body ends at a closing brace");
+        (open, close)
+    };
     // The overrides that the tracer always sets must stay in use, or naga drops them and the
     // pipeline refuses the constants.
-    let keep = "    _ = COUNT_RAYS; _ = SAMPLE_GRID; _ = BANDED;\n";
-    let new_body = match body {
+    let keep = "    _ = COUNT_RAYS; _ = SAMPLE_GRID; _ = BANDED; _ = ROWS_PER_INVOCATION;\n";
+    let ((open, close), new_body) = match body {
         Body::Shipped => return shipped.to_string(),
-        Body::Empty => format!("{{\n{keep}    _ = id;"),
-        Body::StoreOnly => format!(
-            "{{\n{keep}    let size = textureDimensions(output);\n    if any(id.xy >= size) {{\n        return;\n    }}\n    textureStore(output, id.xy, vec4f(0.0, 0.0, 0.0, 1.0));"
+        Body::Empty => (body_of("fn main("), format!("{{\n{keep}    _ = id;")),
+        // Every pixel of the invocation is still stored, black.
+        Body::StoreOnly => (
+            body_of("fn trace_pixel("),
+            format!(
+                "{{\n{keep}    if all(pixel < size) {{\n        textureStore(output, pixel, vec4f(0.0, 0.0, 0.0, 1.0));\n    }}"
+            ),
         ),
         Body::TraceOnly => {
-            let guard = "if any(pixel >= size) {";
+            let (open, close) = body_of("fn trace_pixel(");
+            let guard = "if all(pixel < size) {";
             let body = &shipped[open..close];
             assert!(body.contains(guard), "main.wgsl guards its store with {guard}");
-            body.replace(guard, "if any(pixel >= size) || all(color != vec3f(-1.0)) {")
+            let traced = body.replace(guard, "if all(pixel < size) && all(color == vec3f(-1.0)) {");
+            ((open, close), traced)
         }
     };
     format!("{}{}{}", &shipped[..open], new_body, &shipped[close..])
@@ -140,13 +152,31 @@ fn main() {
                 && y <= limits.max_compute_workgroup_size_y
         })
         .collect();
-    let default = raystages::tracer::GpuKnobs::default().workgroup;
+    let default = raystages::tracer::GpuKnobs::default();
+    // Each layout: a workgroup shape and the pixels per invocation, named `XxY`, or `XxY/R` where
+    // R is not the default's.
+    let layouts: Vec<([u32; 2], u32)> = shapes
+        .iter()
+        .map(|&s| (s, default.rows_per_invocation))
+        .chain(
+            ROWS.into_iter()
+                .filter(|&r| r != default.rows_per_invocation)
+                .map(|r| (default.workgroup, r)),
+        )
+        .collect();
+    let layout_name = |([x, y], rows): ([u32; 2], u32)| {
+        if rows == default.rows_per_invocation {
+            format!("{x}x{y}")
+        } else {
+            format!("{x}x{y}/{rows}")
+        }
+    };
     let mut shape_table = format!(
         "{:<20}{}\n",
         "share of the default",
-        shapes
+        layouts
             .iter()
-            .map(|[x, y]| format!("{:>9}", format!("{x}x{y}")))
+            .map(|&l| format!("{:>9}", layout_name(l)))
             .collect::<String>()
     );
     for (stage, choice) in &cases {
@@ -237,16 +267,17 @@ fn main() {
             format!("{} {}", stage.name, choice.name),
             parts.iter().map(|p| format!("{p:>9.3}")).collect::<String>()
         );
-        let mut by_shape: Vec<Tracer> = shapes
+        let mut by_shape: Vec<Tracer> = layouts
             .iter()
-            .map(|&workgroup| {
+            .map(|&(workgroup, rows)| {
                 let mut t = Tracer::new(&gpu, stage.modules, scene.clone(), &layers).unwrap_or_else(|e| panic!("{e}"));
                 t.gpu_knobs.count_rays = false;
                 t.gpu_knobs.workgroup = workgroup;
+                t.gpu_knobs.rows_per_invocation = rows;
                 t
             })
             .collect();
-        let mut shape_times = vec![Vec::new(); shapes.len()];
+        let mut shape_times = vec![Vec::new(); layouts.len()];
         for round in 0..RUNS + 2 {
             for (t, all) in by_shape.iter_mut().zip(&mut shape_times) {
                 let ms = timed(|| t.dispatch(&gpu, &options(SIZE)).expect("renders"));
@@ -262,9 +293,9 @@ fn main() {
                 median_of_sorted(&t)
             })
             .collect();
-        let base = shapes
+        let base = layouts
             .iter()
-            .position(|&s| s == default)
+            .position(|&l| l == (default.workgroup, default.rows_per_invocation))
             .map_or(f64::NAN, |i| shape_medians[i]);
         let _ = writeln!(
             shape_table,
@@ -275,12 +306,13 @@ fn main() {
                 .map(|m| format!("{:>9.3}", m / base))
                 .collect::<String>()
         );
-        for ([x, y], m) in shapes.iter().zip(&shape_medians) {
+        for (&layout, m) in layouts.iter().zip(&shape_medians) {
             let _ = writeln!(
                 csv,
-                "{},{},workgroup {x}x{y},{m:.4},{:.4}",
+                "{},{},workgroup {},{m:.4},{:.4}",
                 stage.name,
                 choice.name,
+                layout_name(layout),
                 m / base
             );
         }

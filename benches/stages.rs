@@ -1,7 +1,7 @@
 //! `cargo bench --bench stages`: every stage's render time (dispatch plus wait) and readback
 //! time, each the median of 10 after 2 warm-up renders, at three sizes (on the default
-//! workgroups); then, side by side at 512 x 512, the lecture's 1 x 1 workgroups against 8 x 8
-//! and 16 x 16, and the GPU against the same scene on the CPU (the reference tracer in f32,
+//! workgroups); then, side by side at 512 x 512, the lecture's 1 x 1 workgroups of one pixel
+//! against 8 x 8 and 16 x 16 (at the default pixels per invocation), and the GPU against the same scene on the CPU (the reference tracer in f32,
 //! rayon over rows). Prints a table, names the adapter and writes `target/bench/stages.csv`. A
 //! word after `--` keeps only the cases whose "stage scene" contains it: `cargo bench --bench
 //! stages -- stage4`.
@@ -64,6 +64,12 @@ fn main() {
             tracer.gpu_knobs = GpuKnobs {
                 workgroup,
                 count_rays: true,
+                // The lecture's one pixel per invocation goes with its 1 x 1 workgroup.
+                rows_per_invocation: if workgroup == [1, 1] {
+                    1
+                } else {
+                    GpuKnobs::default().rows_per_invocation
+                },
             };
             let rays = tracer.render(&gpu, &options).expect("renders").rays;
             tracer.gpu_knobs.count_rays = false;

@@ -146,7 +146,7 @@ enum Plan {
 /// for the later bands (`BANDED`) is compiled before the render is timed.
 fn plan(name: &str, gpu: &Gpu, tracer: &mut Tracer, options: &RenderOptions) -> Result<(Plan, f64)> {
     let height = options.height;
-    let group = tracer.gpu_knobs.workgroup[1].max(1);
+    let group = tracer.gpu_knobs.tile()[1].max(1);
     tracer.dispatch_rows(gpu, options, 0..0)?;
     let first = group.min(height);
     let start = Instant::now();

@@ -134,7 +134,7 @@ pub fn stage_files(stage: &Stage, previous: &[Module]) -> Result<Vec<File>> {
         },
         "keys": keys,
         "pink": tracer::PINK,
-        "workgroup": GpuKnobs::default().workgroup,
+        "tile": GpuKnobs::default().tile(),
         "bindings": {
             "output": tracer::binding::OUTPUT,
             "scene": tracer::binding::SCENE,

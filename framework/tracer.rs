@@ -43,6 +43,21 @@ pub struct GpuKnobs {
     pub workgroup: [u32; 2],
     /// Record the rays traced per pixel (`COUNT_RAYS`); the speed benchmarks turn it off.
     pub count_rays: bool,
+    /// Pixels each invocation traces, one under the other (`ROWS_PER_INVOCATION`): 1 to
+    /// [`MAX_ROWS_PER_INVOCATION`], 4 unless a benchmark says otherwise; 1 is the lecture's one
+    /// invocation per pixel.
+    pub rows_per_invocation: u32,
+}
+
+/// The most pixels one invocation of `main.wgsl` traces.
+pub const MAX_ROWS_PER_INVOCATION: u32 = 4;
+
+impl GpuKnobs {
+    /// The pixels one workgroup covers, x by y: its invocations, and their rows.
+    pub fn tile(&self) -> [u32; 2] {
+        let [x, y] = self.workgroup;
+        [x, y * self.rows_per_invocation]
+    }
 }
 
 impl Default for GpuKnobs {
@@ -53,6 +68,10 @@ impl Default for GpuKnobs {
             // also what WebGPU allows everywhere.
             workgroup: [64, 4],
             count_rays: true,
+            // Four pixels share an invocation's fixed cost: 0.83-0.96 of one pixel each on
+            // stages 2-5, level on the others (docs/speed.md, rule 8); more would add little and
+            // lengthen the driver's compile, which grows with the code written out.
+            rows_per_invocation: 4,
         }
     }
 }
@@ -103,6 +122,7 @@ struct Target {
 struct PipelineKey {
     stack_size: u32,
     workgroup: [u32; 2],
+    rows_per_invocation: u32,
     method: Method,
     count_rays: bool,
     sample_grid: u32,
@@ -116,6 +136,7 @@ impl PipelineKey {
             banded: first_row > 0,
             stack_size: stack_size(knobs, scene, options.max_depth),
             workgroup: gpu_knobs.workgroup,
+            rows_per_invocation: gpu_knobs.rows_per_invocation,
             method: options.method,
             count_rays: gpu_knobs.count_rays,
             sample_grid: sample_grid(options.samples),
@@ -128,6 +149,7 @@ impl PipelineKey {
         let mut constants = vec![
             ("WORKGROUP_X", f64::from(x)),
             ("WORKGROUP_Y", f64::from(y)),
+            ("ROWS_PER_INVOCATION", f64::from(self.rows_per_invocation)),
             self.method.constant(),
             ("COUNT_RAYS", f64::from(u8::from(self.count_rays))),
             ("SAMPLE_GRID", f64::from(self.sample_grid)),
@@ -554,13 +576,14 @@ impl Tracer {
         options: &RenderOptions,
         rows: std::ops::Range<u32>,
     ) -> Result<()> {
+        check_rows(self.gpu_knobs.rows_per_invocation)?;
         self.ensure_target(gpu, options.width, options.height)?;
         gpu.queue.write_buffer(
             &self.uniform,
             0,
             bytemuck::bytes_of(&uniform(&self.scene, options, rows.start)),
         );
-        let [wx, wy] = self.gpu_knobs.workgroup;
+        let [wx, wy] = self.gpu_knobs.tile();
         // A handle (wgpu pipelines are reference-counted), so that `self` is free again.
         let pipeline = self.pipeline(gpu, options, rows.start)?.clone();
         let target = self.target.as_ref().expect("ensure_target made it");
@@ -573,7 +596,7 @@ impl Tracer {
         });
         pass.set_pipeline(&pipeline);
         pass.set_bind_group(0, &target.bind_group, &[]);
-        // Round up to whole workgroups; the shader skips the invocations past the edge.
+        // Round up to whole workgroups; the shader stores none of the pixels past the edge.
         let height = rows.end.min(target.height).saturating_sub(rows.start);
         pass.dispatch_workgroups(target.width.div_ceil(wx), height.div_ceil(wy), 1);
         Ok(())
@@ -680,6 +703,16 @@ pub fn encode_pink_clear(encoder: &mut wgpu::CommandEncoder, view: &wgpu::Textur
     });
 }
 
+/// Refuses more pixels per invocation than `main.wgsl` writes out, which would leave rows pink.
+fn check_rows(rows_per_invocation: u32) -> Result<()> {
+    if (1..=MAX_ROWS_PER_INVOCATION).contains(&rows_per_invocation) {
+        return Ok(());
+    }
+    Err(Error::runtime(format!(
+        "GpuKnobs::rows_per_invocation is {rows_per_invocation}; main.wgsl traces 1 to {MAX_ROWS_PER_INVOCATION} rows per invocation"
+    )))
+}
+
 /// The compute pipeline for `key`, from the stage's shader `module`.
 fn make_pipeline(
     gpu: &Gpu,
@@ -687,6 +720,7 @@ fn make_pipeline(
     layout: &wgpu::PipelineLayout,
     key: &PipelineKey,
 ) -> Result<wgpu::ComputePipeline> {
+    check_rows(key.rows_per_invocation)?;
     let constants = key.constants();
     gpu.compute_pipeline("tracer", module, Some(layout), "main", &constants)
 }

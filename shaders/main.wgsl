@@ -1,4 +1,4 @@
-// The compute entry point: one invocation per pixel.
+// The compute entry point: one invocation per column of ROWS_PER_INVOCATION pixels.
 // GLSL's `imageStore` becomes `textureStore`; `layout(local_size_x = ...)` becomes `@workgroup_size`.
 
 @group(0) @binding(0) var output: texture_storage_2d<rgba8unorm, write>;
@@ -21,19 +21,41 @@ override BANDED: bool = false;
 override WORKGROUP_X: u32 = 64u;
 override WORKGROUP_Y: u32 = 4u;
 
+// Pixels each invocation traces, one under the other: 4 unless a benchmark says otherwise
+// (`GpuKnobs` in framework/tracer.rs), 1 for the lecture's one invocation per pixel. On a CPU
+// driver every invocation has a fixed cost of its own, before and after the code it runs, and
+// four pixels share it (docs/speed.md, rule 8).
+override ROWS_PER_INVOCATION: u32 = 4u;
+
 @compute @workgroup_size(WORKGROUP_X, WORKGROUP_Y)
 fn main(@builtin(global_invocation_id) id: vec3u) {
     copy_scene();
     let size = textureDimensions(output);
+    var first = vec2u(id.x, id.y * ROWS_PER_INVOCATION);
     // A long render is traced in bands of rows, each dispatch starting at `frame.first_row`
     // (BANDED); other renders leave the offset out of their pipeline altogether.
-    var pixel = id.xy;
     if BANDED {
-        pixel.y += frame.first_row;
+        first.y += frame.first_row;
     }
-    // The single sample is traced outside any loop. lavapipe's compiler unrolls a loop only when
-    // its body is small; a whole ray tracer is not, and straight-line code inside a loop that
-    // is left as a loop runs slower there, even with one pass (docs/speed.md, rule 1).
+    // Written out rather than a loop: lavapipe's compiler unrolls a loop only when its body is
+    // small; a whole ray tracer is not, and straight-line code inside a loop that is left as a
+    // loop runs slower there (docs/speed.md, rule 1).
+    trace_pixel(first, size);
+    if ROWS_PER_INVOCATION > 1u {
+        trace_pixel(first + vec2u(0u, 1u), size);
+    }
+    if ROWS_PER_INVOCATION > 2u {
+        trace_pixel(first + vec2u(0u, 2u), size);
+    }
+    if ROWS_PER_INVOCATION > 3u {
+        trace_pixel(first + vec2u(0u, 3u), size);
+    }
+}
+
+// What the lecture's shader does for its one pixel: trace it and store its colour.
+fn trace_pixel(pixel: vec2u, size: vec2u) {
+    rays_traced = 0u;
+    // The single sample is traced outside any loop (rule 1 again).
     var color = vec3f(0.0);
     if SAMPLE_GRID == 1u {
         color = raytrace(primary_ray(pixel, size, vec2f(0.0)));
@@ -45,17 +67,16 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
         }
         color /= f32(samples);
     }
-    // The grid is rounded up to whole workgroups; the invocations past the edge draw nothing.
-    // They still trace (a ray from outside the image, never stored) rather than return early:
-    // after an early return every later instruction runs under a per-lane mask, and lavapipe
+    // The grid is rounded up to whole workgroups; the pixels past the edge draw nothing. They
+    // are still traced (a ray from outside the image, never stored) rather than skipped with an
+    // early return: after one, every later instruction runs under a per-lane mask, and lavapipe
     // then reads each uniform value lane by lane instead of once (docs/speed.md, rule 3).
-    if any(pixel >= size) {
-        return;
-    }
-    // No gamma and no tone mapping, as in the lecture; colours above 1 clamp here.
-    textureStore(output, pixel, vec4f(clamp(color, vec3f(0.0), vec3f(1.0)), 1.0));
-    if COUNT_RAYS {
-        textureStore(ray_counts, pixel, vec4u(rays_traced));
+    if all(pixel < size) {
+        // No gamma and no tone mapping, as in the lecture; colours above 1 clamp here.
+        textureStore(output, pixel, vec4f(clamp(color, vec3f(0.0), vec3f(1.0)), 1.0));
+        if COUNT_RAYS {
+            textureStore(ray_counts, pixel, vec4u(rays_traced));
+        }
     }
 }
 

@@ -36,13 +36,53 @@ fn odd_sizes_leave_no_pixel_unwritten() {
     }
 }
 
-/// The clear is really pink and really overwritten: a 1 x 1 image is one invocation of a
-/// 64 x 4 workgroup, the other 255 skipped by the bounds check.
+/// The clear is really pink and really overwritten: a 1 x 1 image is the first pixel of the
+/// first invocation of a 64 x 4 workgroup, the other pixels it covers skipped by the bounds check.
 #[test]
 fn a_single_pixel_renders() {
     let rendered = render(&stages::stage2::STAGE, "lecture", 1, 1);
     assert_eq!(pink_pixels(&rendered.image), 0);
     assert_eq!(rendered.rays.total, 1);
+}
+
+/// An invocation traces `rows_per_invocation` pixels, one under the other: every count the
+/// shader takes gives the lecture's image of one pixel per invocation, byte for byte, with rays
+/// counted, at a height (203) that no count divides, for the last rows of an invocation fall
+/// past the edge; and a count past what `main.wgsl` writes out is refused before any work.
+#[test]
+fn every_rows_per_invocation_traces_the_same_image() {
+    use raystages::tracer::MAX_ROWS_PER_INVOCATION;
+    for (stage, scene) in [
+        (&stages::stage4::STAGE, "lecture"),
+        (&stages::stage10::STAGE, "combined"),
+    ] {
+        let mut t = tracer(stage, scene);
+        let options = RenderOptions {
+            width: 67,
+            height: 203,
+            max_depth: stage.scene(scene).map_or(1, |s| s.depth),
+            ..RenderOptions::default()
+        };
+        t.gpu_knobs.rows_per_invocation = 1;
+        let one = t.render(gpu(), &options).expect("renders");
+        assert_eq!(pink_pixels(&one.image), 0, "{}: unwritten pixels", stage.name);
+        for rows in 2..=MAX_ROWS_PER_INVOCATION {
+            t.gpu_knobs.rows_per_invocation = rows;
+            let r = t.render(gpu(), &options).expect("renders");
+            assert!(
+                r.image == one.image,
+                "{} {scene}: {rows} rows per invocation",
+                stage.name
+            );
+            assert_eq!(r.rays, one.rays, "{} {scene}: {rows} rows per invocation", stage.name);
+        }
+        t.gpu_knobs.rows_per_invocation = MAX_ROWS_PER_INVOCATION + 1;
+        let e = t
+            .render(gpu(), &options)
+            .expect_err("too many rows per invocation")
+            .to_string();
+        assert!(e.contains("rows_per_invocation"), "{e}");
+    }
 }
 
 /// The objects are constants of the shader, so a scene with other objects is another shader:

@@ -271,8 +271,9 @@ async function frame() {
   const pass = encoder.beginComputePass({ label: 'ray trace' });
   pass.setPipeline(traced);
   pass.setBindGroup(0, bindGroup);
-  const [wx, wy] = stage.workgroup;
-  pass.dispatchWorkgroups(Math.ceil(width / wx), Math.ceil(height / wy));
+  // The pixels one workgroup covers: its invocations, each tracing a column of rows.
+  const [tx, ty] = stage.tile;
+  pass.dispatchWorkgroups(Math.ceil(width / tx), Math.ceil(height / ty));
   pass.end();
   const shown = encoder.beginRenderPass({
     label: 'display',
