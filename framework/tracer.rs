@@ -68,9 +68,9 @@ impl Default for GpuKnobs {
             // also what WebGPU allows everywhere.
             workgroup: [64, 4],
             count_rays: true,
-            // Four pixels share an invocation's fixed cost: 0.83-0.96 of one pixel each on
-            // stages 2-5, level on the others (docs/speed.md, rule 8); more would add little and
-            // lengthen the driver's compile, which grows with the code written out.
+            // Four pixels share an invocation's fixed cost, which pays on the simple stages and
+            // is level on the others (docs/speed.md, rule 8); more would add little and lengthen
+            // the driver's compile, which grows with the code written out.
             rows_per_invocation: 4,
         }
     }
