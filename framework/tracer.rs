@@ -63,14 +63,14 @@ impl GpuKnobs {
 impl Default for GpuKnobs {
     fn default() -> Self {
         GpuKnobs {
-            // Rows of 64: measured best or level with every shape of at most 256 invocations on
-            // lavapipe, for every stage (cargo bench --bench breakdown, docs/speed.md); 256 is
-            // also what WebGPU allows everywhere.
+            // Rows of 64: measured best or within a few per cent of the best shape of at most
+            // 256 invocations on lavapipe, for every stage (cargo bench --bench breakdown,
+            // docs/speed.md); 256 is also what WebGPU allows everywhere.
             workgroup: [64, 4],
             count_rays: true,
-            // Four pixels share an invocation's fixed cost, which pays on the simple stages and
-            // is level on the others (docs/speed.md, rule 8); more would add little and lengthen
-            // the driver's compile, which grows with the code written out.
+            // Four pixels share an invocation's fixed cost, which pays on stages 2-6 and is level
+            // on 8-10; stage 7 alone is slower for it (docs/speed.md, rule 8). More would add
+            // little and lengthen the driver's compile, which grows with the code written out.
             rows_per_invocation: 4,
         }
     }
@@ -149,7 +149,6 @@ impl PipelineKey {
         let mut constants = vec![
             ("WORKGROUP_X", f64::from(x)),
             ("WORKGROUP_Y", f64::from(y)),
-            ("ROWS_PER_INVOCATION", f64::from(self.rows_per_invocation)),
             self.method.constant(),
             ("COUNT_RAYS", f64::from(u8::from(self.count_rays))),
             ("SAMPLE_GRID", f64::from(self.sample_grid)),
@@ -158,6 +157,11 @@ impl PipelineKey {
         // revisions) still takes the constants of an ordinary render.
         if self.banded {
             constants.push(("BANDED", 1.0));
+        }
+        // Likewise only where it is not the shader's own 1 (the lecture's one pixel), which
+        // shaders from before it take.
+        if self.rows_per_invocation != 1 {
+            constants.push(("ROWS_PER_INVOCATION", f64::from(self.rows_per_invocation)));
         }
         constants
     }
@@ -566,8 +570,8 @@ impl Tracer {
         self.encode_rows(gpu, encoder, options, 0..options.height)
     }
 
-    /// Records the dispatch that traces image rows `rows` only, after the pink clear if they
-    /// start at row 0, so that a long render can go band by band. The uniform is written for
+    /// Records the dispatch that traces image rows `rows` (and the rest of their last tile of
+    /// rows, [`GpuKnobs::tile`]), after the pink clear if they start at row 0, so that a long render can go band by band. The uniform is written for
     /// these rows: submit each band before encoding the next.
     pub fn encode_rows(
         &mut self,

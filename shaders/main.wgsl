@@ -17,15 +17,17 @@ override SAMPLE_GRID: u32 = 1u;
 override BANDED: bool = false;
 
 // Overridable so that the benchmarks can run the lecture's 1 x 1 beside other shapes; the
-// framework's default is 64 x 4 (`GpuKnobs` in framework/tracer.rs).
+// framework's default is 64 x 4 (`GpuKnobs` in framework/tracer.rs), which covers 64 x 16 pixels
+// at four pixels per invocation.
 override WORKGROUP_X: u32 = 64u;
 override WORKGROUP_Y: u32 = 4u;
 
-// Pixels each invocation traces, one under the other: 4 unless a benchmark says otherwise
-// (`GpuKnobs` in framework/tracer.rs), 1 for the lecture's one invocation per pixel. On a CPU
-// driver every invocation has a fixed cost of its own, before and after the code it runs, and
-// four pixels share it (docs/speed.md, rule 8).
-override ROWS_PER_INVOCATION: u32 = 4u;
+// Pixels each invocation traces, one under the other: 1 here, the lecture's one invocation per
+// pixel, and 4 as the framework makes its pipelines (`GpuKnobs` in framework/tracer.rs, which
+// also dispatches a quarter of the rows of invocations). On a CPU driver every invocation has a
+// fixed cost of its own, before and after the code it runs, and four pixels share it
+// (docs/speed.md, rule 8).
+override ROWS_PER_INVOCATION: u32 = 1u;
 
 @compute @workgroup_size(WORKGROUP_X, WORKGROUP_Y)
 fn main(@builtin(global_invocation_id) id: vec3u) {
@@ -39,7 +41,9 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
     }
     // Written out rather than a loop: lavapipe's compiler unrolls a loop only when its body is
     // small; a whole ray tracer is not, and straight-line code inside a loop that is left as a
-    // loop runs slower there (docs/speed.md, rule 1).
+    // loop runs slower there (docs/speed.md, rule 1). The tests are on a pipeline constant, so
+    // they are decided when the pipeline is made and cost nothing per pixel. Four calls, as
+    // MAX_ROWS_PER_INVOCATION in framework/tracer.rs says.
     trace_pixel(first, size);
     if ROWS_PER_INVOCATION > 1u {
         trace_pixel(first + vec2u(0u, 1u), size);
@@ -54,6 +58,7 @@ fn main(@builtin(global_invocation_id) id: vec3u) {
 
 // What the lecture's shader does for its one pixel: trace it and store its colour.
 fn trace_pixel(pixel: vec2u, size: vec2u) {
+    // The counter is the invocation's, and so counts this pixel's rays only from here.
     rays_traced = 0u;
     // The single sample is traced outside any loop (rule 1 again).
     var color = vec3f(0.0);
@@ -81,7 +86,7 @@ fn trace_pixel(pixel: vec2u, size: vec2u) {
 }
 
 // Where in the pixel sample (sx, sy) of the grid falls: a seeded random point in its stratum.
-// (With one sample, `main` takes the pixel's corner instead, as the lecture does.)
+// (With one sample, `trace_pixel` takes the pixel's corner instead, as the lecture does.)
 fn sample_offset(pixel: vec2u, sx: u32, sy: u32) -> vec2f {
     let h = hash(hash(hash(pixel.x ^ frame.seed) ^ pixel.y) ^ (sy * SAMPLE_GRID + sx));
     let jitter = vec2f(f32(h & 0xffffu), f32(h >> 16u)) / 65536.0;

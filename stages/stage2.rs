@@ -1,7 +1,7 @@
 //! Stage 2: plain ray casting (the book's Program 16.2).
 //!
-//! Builds on stage 1's compute dispatch: one invocation per pixel casts a ray from the lecture's
-//! pinhole camera and writes the colour of the closest hit, a sphere (the quadratic) or an
+//! Builds on stage 1's compute dispatch: an invocation casts a ray for each of its pixels (one in
+//! the lecture, four here) from the lecture's pinhole camera and writes the colour of the closest hit, a sphere (the quadratic) or an
 //! axis-aligned box (the slab test), into a storage texture. The texture is cleared to pink
 //! first, so a pixel the shader never wrote shows; a miss is black.
 

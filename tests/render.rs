@@ -47,8 +47,8 @@ fn a_single_pixel_renders() {
 
 /// An invocation traces `rows_per_invocation` pixels, one under the other: every count the
 /// shader takes gives the lecture's image of one pixel per invocation, byte for byte, with rays
-/// counted, at a height (203) that no count divides, for the last rows of an invocation fall
-/// past the edge; and a count past what `main.wgsl` writes out is refused before any work.
+/// counted, at a height (203) that no workgroup's rows (4 times the count) divide, so that the
+/// last rows of some invocations fall past the edge; and a count past what `main.wgsl` writes out is refused before any work.
 #[test]
 fn every_rows_per_invocation_traces_the_same_image() {
     use raystages::tracer::MAX_ROWS_PER_INVOCATION;
