@@ -215,16 +215,15 @@ impl Frame {
     }
 }
 
-/// The uniform buffer's contents: `Scene` in `scene.wgsl`. What changes while a stage runs (the
-/// camera, the light, the frame's knobs) and the materials, which each pixel indexes with its
-/// own hit; the objects are constants of the shader ([`Scene::wgsl_objects`]).
+/// The uniform buffer's contents: `Scene` in `scene.wgsl`. What changes while a stage runs: the
+/// camera, the light and the frame's knobs; the objects and the materials are constants of the
+/// shader ([`Scene::wgsl_objects`]).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
 pub struct SceneUniform {
     pub camera: Camera,
     pub light: Light,
     pub frame: Frame,
-    pub materials: [Material; MAX_MATERIALS],
 }
 
 /// The constants above that the shaders read, as WGSL declarations: the framework prepends them
@@ -481,13 +480,11 @@ impl Scene {
 
     /// The uniform for one render. Call [`Scene::check`] first.
     pub fn uniform(&self, frame: Frame) -> SceneUniform {
-        let mut u = SceneUniform::zeroed();
-        u.camera = self.camera;
-        u.light = self.light;
-        u.frame = frame;
-        let n = self.materials.len().min(MAX_MATERIALS);
-        u.materials[..n].copy_from_slice(&self.materials[..n]);
-        u
+        SceneUniform {
+            camera: self.camera,
+            light: self.light,
+            frame,
+        }
     }
 
     /// The objects as WGSL constants, which the framework puts in the shader's prelude: the
@@ -495,10 +492,9 @@ impl Scene {
     /// axis-aligned box's identity transforms, a sphere's squared radius), as it would for a
     /// shader written for this one scene. `spheres`, `boxes`, `planes` and `room`, with the
     /// counts `SPHERES`, `BOXES`, `PLANES` and `ROOM` that the calls for them stop at, and
-    /// `material_patterns`, each material's pattern, for code that knows its object (and so its
-    /// material) when it is compiled. A scene with other objects or materials is another
-    /// shader; the camera, the light and the materials themselves stay in the uniform, which
-    /// each pixel indexes with its own hit.
+    /// `materials` (all `MAX_MATERIALS`, zero past the scene's) with their count `MATERIALS`,
+    /// which `material()` in `scene.wgsl` chooses from. A scene with other objects or materials
+    /// is another shader; the camera and the light stay in the uniform.
     pub fn wgsl_objects(&self) -> String {
         let c = self.counts();
         let mut wgsl = String::from("// The scene's objects, from the stage's scene (framework/scene.rs).\n");
@@ -506,9 +502,6 @@ impl Scene {
             "const SPHERES: u32 = {}u;\nconst BOXES: u32 = {}u;\nconst PLANES: u32 = {}u;\nconst ROOM: bool = {};\n",
             c.spheres, c.boxes, c.planes, c.room
         );
-        let patterns = self.materials[..self.materials.len().min(MAX_MATERIALS)]
-            .iter()
-            .map(|m| format!("{}u", m.pattern));
         let spheres = self.spheres[..c.spheres as usize].iter().map(|s| {
             format!(
                 "Sphere({}, {}, {}u, 0u, 0u, 0u)",
@@ -537,7 +530,28 @@ impl Scene {
                 p.material
             )
         });
-        wgsl += &wgsl_array("material_patterns", "u32", patterns);
+        // Every entry of the capacity, so that `material()` may name each; zero past the scene's.
+        let unused = Material::zeroed();
+        let materials = (0..MAX_MATERIALS).map(|i| {
+            let m = self.materials.get(i).unwrap_or(&unused);
+            format!(
+                "Material({}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}u, {}u, 0u, 0u)",
+                wgsl_vec3(m.color),
+                m.texture,
+                wgsl_f32(m.ambient),
+                wgsl_f32(m.diffuse),
+                wgsl_f32(m.specular),
+                wgsl_f32(m.shininess),
+                wgsl_f32(m.base),
+                wgsl_f32(m.reflect),
+                wgsl_f32(m.refract),
+                wgsl_f32(m.ior_ratio),
+                m.pattern,
+                m.unlit
+            )
+        });
+        wgsl += &format!("const MATERIALS: u32 = {}u;\n", self.materials.len().min(MAX_MATERIALS));
+        wgsl += &wgsl_array("materials", "Material", materials);
         wgsl += &wgsl_array("spheres", "Sphere", spheres);
         wgsl += &wgsl_array("boxes", "OrientedBox", boxes);
         wgsl += &wgsl_array("planes", "Plane", planes);

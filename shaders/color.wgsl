@@ -1,5 +1,5 @@
 // A surface's colour: its material's flat colour.
 
 fn albedo(h: Hit) -> vec3f {
-    return scene.materials[h.material].color;
+    return material(h.material).color;
 }

@@ -2,7 +2,7 @@
 
 // The lighting factor at a hit, which the surface's colour is multiplied by.
 fn lighting(r: Ray, h: Hit) -> vec3f {
-    let m = scene.materials[h.material];
+    let m = material(h.material);
     // A sky box is not lit: it shows its image as it is.
     if m.unlit != 0u {
         return vec3f(1.0);

@@ -23,6 +23,38 @@ struct Hit {
     err: vec3f,
 }
 
+// A hit's material, of index i, from the prelude's constants: one test per material the scene
+// holds rather than `materials[i]`, for a constant array indexed by a value that differs from
+// pixel to pixel is copied whole into every invocation (docs/speed.md, rule 9). The tests on
+// MATERIALS are decided when the shader is made; the assert keeps them in step with the
+// capacity in framework/scene.rs.
+fn material(i: u32) -> Material {
+    const_assert MAX_MATERIALS == 8u;
+    var m = materials[0];
+    if MATERIALS > 1u && i == 1u {
+        m = materials[1];
+    }
+    if MATERIALS > 2u && i == 2u {
+        m = materials[2];
+    }
+    if MATERIALS > 3u && i == 3u {
+        m = materials[3];
+    }
+    if MATERIALS > 4u && i == 4u {
+        m = materials[4];
+    }
+    if MATERIALS > 5u && i == 5u {
+        m = materials[5];
+    }
+    if MATERIALS > 6u && i == 6u {
+        m = materials[6];
+    }
+    if MATERIALS > 7u && i == 7u {
+        m = materials[7];
+    }
+    return m;
+}
+
 // A point, and a bound on the rounding error of each of its coordinates.
 struct Bounded {
     p: vec3f,

@@ -5,7 +5,7 @@ fn raytrace(r: Ray) -> vec3f {
     if h.object < 0 {
         return vec3f(0.0);
     }
-    if scene.materials[h.material].reflect == 0.0 {
+    if material(h.material).reflect == 0.0 {
         return shade(r, h);
     }
     // The secondary ray starts just off the surface, on the side the primary ray came from.

@@ -6,7 +6,7 @@ fn raytrace(r: Ray) -> vec3f {
     if h.object < 0 {
         return vec3f(0.0);
     }
-    let m = scene.materials[h.material];
+    let m = material(h.material);
     if m.refract == 0.0 {
         return shade(r, h);
     }

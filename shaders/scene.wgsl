@@ -89,18 +89,16 @@ struct Frame {
 // `framework/scene.rs`, which the framework prepends to the shader (the prelude).
 
 // The objects are constants of the prelude too: `spheres`, `boxes`, `planes` and `room`, with
-// the counts SPHERES, BOXES, PLANES and ROOM, and each material's pattern, written from the
-// stage's scene (`Scene::wgsl_objects` in framework/scene.rs). The driver compiles their values
-// into the code and folds what they make constant, and drops the code for objects past the
-// counts (docs/speed.md, rule 5). The uniform holds what changes while a stage runs
-// (the camera, the light and the knobs) and the materials, which each pixel indexes with its
-// own hit.
+// the counts SPHERES, BOXES, PLANES and ROOM, and the `materials` with their count MATERIALS,
+// written from the stage's scene (`Scene::wgsl_objects` in framework/scene.rs). The driver
+// compiles their values into the code and folds what they make constant, and drops the code for
+// objects past the counts (docs/speed.md, rule 5). The uniform holds what changes while a stage
+// runs: the camera, the light and the knobs.
 
 struct Scene {
     camera: Camera,
     light: Light,
     frame: Frame,
-    materials: array<Material, MAX_MATERIALS>,
 }
 
 @group(0) @binding(1) var<uniform> scene: Scene;

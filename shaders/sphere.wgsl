@@ -87,7 +87,7 @@ fn hit_sphere(r: Ray, i: u32, best: ptr<function, Hit>) {
     // The lecture's spherical texture coordinates, from the outward normal; atan2 and asin
     // are dear on a CPU driver, so only for a surface that is textured.
     var uv = vec2f(0.0);
-    if material_patterns[s.material] != PATTERN_COLOR {
+    if materials[s.material].pattern != PATTERN_COLOR {
         uv = vec2f(0.5 + atan2(-n.z, n.x) / (2.0 * PI), 0.5 - asin(-n.y) / PI);
     }
     *best = Hit(t, p, select(n, -n, inside), uv, s.material, 0u, OBJECT_SPHERE + i32(i), inside, err);

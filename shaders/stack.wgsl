@@ -39,7 +39,7 @@ fn raytrace(primary: Ray) -> vec3f {
         let h = trace(e.ray);
         // A miss is black.
         if h.object >= 0 {
-            let m = scene.materials[h.material];
+            let m = material(h.material);
             let w = e.weight * lighting(e.ray, h);
             if m.base != 0.0 {
                 color += w * m.base * albedo(h);

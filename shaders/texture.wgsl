@@ -8,7 +8,7 @@
 @group(0) @binding(3) var linear_repeat: sampler;
 
 fn albedo(h: Hit) -> vec3f {
-    let m = scene.materials[h.material];
+    let m = material(h.material);
     if m.pattern == PATTERN_COLOR {
         return m.color;
     }

@@ -251,10 +251,7 @@ fn an_edit_recompiles_and_a_mistake_keeps_the_image() {
     assert!(page.image() == first, "the mended module traces another image");
 
     let color = page.module_text("color");
-    let red = color.replace(
-        "return scene.materials[h.material].color;",
-        "return vec3f(1.0, 0.0, 0.0);",
-    );
+    let red = color.replace("return material(h.material).color;", "return vec3f(1.0, 0.0, 0.0);");
     assert_ne!(red, color, "color.wgsl's albedo is not as this test expects");
     let frames = page.idle();
     let start = Instant::now();

@@ -162,12 +162,7 @@ fn the_uniform_matches_wgsl_layout() {
             seed,
             first_row
         }),
-        rust_layout!(SceneUniform {
-            camera,
-            light,
-            frame,
-            materials
-        }),
+        rust_layout!(SceneUniform { camera, light, frame }),
     ];
     for (name, size, fields) in rust {
         let wgsl_name = if name == "SceneUniform" { "Scene" } else { name };
@@ -257,8 +252,11 @@ fn the_prelude_holds_the_scene_exactly() {
             if let Some(room) = &scene.room {
                 assert_eq!(constant("room"), rust(bytemuck::bytes_of(room)), "{what}");
             }
-            let patterns: Vec<u32> = scene.materials.iter().map(|m| m.pattern).collect();
-            assert_eq!(constant("material_patterns"), patterns, "{what}");
+            // Every capacity's entry, the scene's materials and zeros past them.
+            let mut materials = [<Material as bytemuck::Zeroable>::zeroed(); raystages::scene::MAX_MATERIALS];
+            materials[..scene.materials.len()].copy_from_slice(&scene.materials);
+            assert_eq!(constant("MATERIALS"), [scene.materials.len() as u32], "{what}");
+            assert_eq!(constant("materials"), rust(bytemuck::cast_slice(&materials)), "{what}");
         }
     }
 }

@@ -180,7 +180,7 @@ fn watch_traces_an_edited_module_and_keeps_the_image_on_a_mistake() {
     for module in raystages::shader::ALL {
         std::fs::write(shaders.join(format!("{}.wgsl", module.name)), module.source).expect("copy a module");
     }
-    let albedo = "return scene.materials[h.material].color;";
+    let albedo = "return material(h.material).color;";
     assert!(
         raystages::shader::COLOR.source.contains(albedo),
         "color.wgsl is not as this test expects"
