@@ -62,8 +62,9 @@ enum Body {
     Empty,
     /// Stores black at every pixel, traces nothing.
     StoreOnly,
-    /// Traces every pixel, stores nothing (the store is behind a test no colour passes, so the
-    /// compiler cannot drop the tracing).
+    /// Traces every pixel, stores nothing: the store is behind a test no colour passes, against
+    /// a value of the uniform, which the compiler cannot know (with the scene's materials in the
+    /// shader it can tell that no colour is -1, and would drop the tracing).
     TraceOnly,
 }
 
@@ -96,7 +97,10 @@ fn main_module(shipped: &str, body: Body) -> String {
             let guard = "if all(pixel < size) {";
             let body = &shipped[open..close];
             assert!(body.contains(guard), "main.wgsl guards its store with {guard}");
-            let traced = body.replace(guard, "if all(pixel < size) && all(color == vec3f(-1.0)) {");
+            let traced = body.replace(
+                guard,
+                "if all(pixel < size) && all(color == vec3f(-1.0 - f32(frame.seed))) {",
+            );
             ((open, close), traced)
         }
     };
