@@ -326,9 +326,8 @@ impl Tracer {
         &self.scene
     }
 
-    /// Replaces the scene. A moved camera or light, or a material's lighting, are uniform values;
-    /// a scene whose prelude differs (other objects, or materials' patterns) is another shader,
-    /// compiled at the next render.
+    /// Replaces the scene. A moved camera or light are uniform values; a scene whose prelude
+    /// differs (other objects or materials) is another shader, compiled at the next render.
     pub fn set_scene(&mut self, scene: Scene) -> Result<()> {
         scene.check().map_err(Error::runtime)?;
         if self.scene.wgsl_objects() != scene.wgsl_objects() {
