@@ -8,8 +8,8 @@
 //!   `shaders/stack.wgsl`), the others are shipped ones;
 //! - a git revision: every module as `git show REV:shaders/NAME.wgsl` has it. `C^ C` measures
 //!   exactly what commit C changed in the shaders. The modules run on this checkout's framework
-//!   (its prelude and uniform), so revisions from before the scene's objects became constants
-//!   of the prelude no longer compose; `cargo bench --bench versus` builds a whole revision,
+//!   (its prelude and uniform), so revisions from before the scene's objects and materials
+//!   became constants of the prelude no longer compose; `cargo bench --bench versus` builds a whole revision,
 //!   Rust side and all, and compares it with this one.
 //!
 //! A `main.wgsl` from before `ROWS_PER_INVOCATION` is run at one pixel per invocation, as it was

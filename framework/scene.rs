@@ -493,8 +493,8 @@ impl Scene {
     /// shader written for this one scene. `spheres`, `boxes`, `planes` and `room`, with the
     /// counts `SPHERES`, `BOXES`, `PLANES` and `ROOM` that the calls for them stop at, and
     /// `materials` (all `MAX_MATERIALS`, zero past the scene's) with their count `MATERIALS`,
-    /// which `material()` in `scene.wgsl` chooses from. A scene with other objects or materials
-    /// is another shader; the camera and the light stay in the uniform.
+    /// which `material()` in `ray.wgsl` chooses from. A scene with other objects or materials
+    /// is another shader; the camera, the light and the frame's knobs stay in the uniform.
     pub fn wgsl_objects(&self) -> String {
         let c = self.counts();
         let mut wgsl = String::from("// The scene's objects, from the stage's scene (framework/scene.rs).\n");

@@ -1,4 +1,4 @@
-// Rays and hits.
+// Rays and hits, and a hit's material.
 
 struct Ray {
     origin: vec3f,

@@ -1,5 +1,6 @@
-// The scene uniform. Mirrored field for field by `framework/scene.rs` (`#[repr(C)]`); a test checks
-// every size and offset against naga's layouter, so the two cannot drift apart.
+// The scene: its structs, the uniform (`Scene`: the camera, the light and the frame) and its copy.
+// Mirrored field for field by `framework/scene.rs` (`#[repr(C)]`); a test checks every size and
+// offset against naga's layouter, so the two cannot drift apart.
 
 struct Camera {
     // A pinhole at the origin of camera space, looking down -z with the image plane at z = -1.
@@ -92,7 +93,8 @@ struct Frame {
 // the counts SPHERES, BOXES, PLANES and ROOM, and the `materials` with their count MATERIALS,
 // written from the stage's scene (`Scene::wgsl_objects` in framework/scene.rs). The driver
 // compiles their values into the code and folds what they make constant, and drops the code for
-// objects past the counts (docs/speed.md, rule 5). The uniform holds what changes while a stage
+// objects past the counts (docs/speed.md, rule 5); a hit's material is `material()` in
+// `ray.wgsl`. The uniform holds what changes while a stage
 // runs: the camera, the light and the knobs.
 
 struct Scene {

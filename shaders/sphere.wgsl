@@ -87,6 +87,8 @@ fn hit_sphere(r: Ray, i: u32, best: ptr<function, Hit>) {
     // The lecture's spherical texture coordinates, from the outward normal; atan2 and asin
     // are dear on a CPU driver, so only for a surface that is textured.
     var uv = vec2f(0.0);
+    // The sphere is known when the shader is compiled (`i` is a constant at each call), and so
+    // is its material: indexed directly, it folds away.
     if materials[s.material].pattern != PATTERN_COLOR {
         uv = vec2f(0.5 + atan2(-n.z, n.x) / (2.0 * PI), 0.5 - asin(-n.y) / PI);
     }

@@ -157,7 +157,8 @@ struct Room<T> {
 }
 
 /// The uniform's contents in `T`, the texture layers and the stage's features.
-/// The scene in `T`, as the shader reads its uniform, and the render's settings.
+/// The scene in `T`, as the shader reads its uniform and its prelude's constants, and the
+/// render's settings.
 pub(super) struct CpuTracer<'a, T> {
     features: Features,
     method: Method,
@@ -189,8 +190,8 @@ impl<'a, T: Real> CpuTracer<'a, T> {
     ) -> CpuTracer<'a, T> {
         let (o, stack_entries) = (&options.render, options.stack_entries);
         scene.check().unwrap_or_else(|e| panic!("{e}"));
-        // Built from the uniform and the objects the shader's prelude holds, so that the
-        // reference sees what the shader sees.
+        // Built from the uniform and the objects and materials the shader's prelude holds, so
+        // that the reference sees what the shader sees.
         let u = scene.uniform(Frame::new(o.max_depth, o.threshold, SEED));
         let counts = scene.counts();
         let l = u.light;
