@@ -9,11 +9,8 @@
 //! - a git revision: every module as `git show REV:shaders/NAME.wgsl` has it. `C^ C` measures
 //!   exactly what commit C changed in the shaders. The modules run on this checkout's framework
 //!   (its prelude and uniform), so revisions from before the scene's objects and materials
-//!   became constants of the prelude no longer compose; `cargo bench --bench versus` builds a whole revision,
-//!   Rust side and all, and compares it with this one.
-//!
-//! A `main.wgsl` from before `ROWS_PER_INVOCATION` is run at one pixel per invocation, as it was
-//! written for.
+//!   became constants of the prelude no longer compose; `cargo bench --bench versus` builds a
+//!   whole revision, Rust side and all, and compares it with this one.
 //!
 //! A CASE is `stageN`, `stageN:SCENE` or `stageN:SCENE:DEPTH`. For each case it prints the
 //! median, min and max render time of both (dispatch plus wait, 512 x 512 unless `AB_SIZE` says
@@ -128,16 +125,8 @@ fn main() {
             .map(|(a, _)| a.name)
             .collect();
         let (scene, layers) = choice.load(None).unwrap_or_else(|e| panic!("{e}"));
-        let mut tracers = modules.map(|m| {
-            let mut t = Tracer::new(&gpu, m, scene.clone(), &layers).unwrap_or_else(|e| panic!("{e}"));
-            // A `main.wgsl` from before `ROWS_PER_INVOCATION` traces one pixel per invocation.
-            if m.iter()
-                .any(|m| m.name == "main" && !m.source.contains("ROWS_PER_INVOCATION"))
-            {
-                t.gpu_knobs.rows_per_invocation = 1;
-            }
-            t
-        });
+        let mut tracers =
+            modules.map(|m| Tracer::new(&gpu, m, scene.clone(), &layers).unwrap_or_else(|e| panic!("{e}")));
         let options = RenderOptions {
             width: size,
             height: size,

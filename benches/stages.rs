@@ -2,9 +2,9 @@
 //! time, each the median of 10 after 2 warm-up renders, at three sizes (on the default
 //! workgroups); then, side by side at 512 x 512, the lecture's 1 x 1 workgroups of one pixel
 //! against 8 x 8 and 16 x 16 (at the default pixels per invocation), and the GPU against the
-//! same scene on the CPU (the reference tracer in f32, rayon over rows). Prints a table, names the adapter and writes `target/bench/stages.csv`. A
-//! word after `--` keeps only the cases whose "stage scene" contains it: `cargo bench --bench
-//! stages -- stage4`.
+//! same scene on the CPU (the reference tracer in f32, rayon over rows). Prints a table, names
+//! the adapter and writes `target/bench/stages.csv`. A word after `--` keeps only the cases whose
+//! "stage scene" contains it: `cargo bench --bench stages -- stage4`.
 
 mod common;
 

@@ -231,14 +231,10 @@ pub struct SceneUniform {
 pub fn wgsl_constants() -> String {
     let mut wgsl = String::from("// The scene's constants, from framework/scene.rs.\n");
     for (name, value) in [
-        ("MAX_MATERIALS", MAX_MATERIALS),
-        ("MAX_SPHERES", MAX_SPHERES),
-        ("MAX_BOXES", MAX_BOXES),
-        ("MAX_PLANES", MAX_PLANES),
-    ] {
-        wgsl += &format!("const {name}: u32 = {value}u;\n");
-    }
-    for (name, value) in [
+        ("MAX_MATERIALS", MAX_MATERIALS as u32),
+        ("MAX_SPHERES", MAX_SPHERES as u32),
+        ("MAX_BOXES", MAX_BOXES as u32),
+        ("MAX_PLANES", MAX_PLANES as u32),
         ("PATTERN_COLOR", PATTERN_COLOR),
         ("PATTERN_TEXTURE", PATTERN_TEXTURE),
         ("PATTERN_CHECKER", PATTERN_CHECKER),

@@ -149,6 +149,7 @@ impl PipelineKey {
         let mut constants = vec![
             ("WORKGROUP_X", f64::from(x)),
             ("WORKGROUP_Y", f64::from(y)),
+            ("ROWS_PER_INVOCATION", f64::from(self.rows_per_invocation)),
             self.method.constant(),
             ("COUNT_RAYS", f64::from(u8::from(self.count_rays))),
             ("SAMPLE_GRID", f64::from(self.sample_grid)),
@@ -157,11 +158,6 @@ impl PipelineKey {
         // revisions) still takes the constants of an ordinary render.
         if self.banded {
             constants.push(("BANDED", 1.0));
-        }
-        // Likewise only where it is not the shader's own 1 (the lecture's one pixel), which
-        // shaders from before it take.
-        if self.rows_per_invocation != 1 {
-            constants.push(("ROWS_PER_INVOCATION", f64::from(self.rows_per_invocation)));
         }
         constants
     }
@@ -570,8 +566,9 @@ impl Tracer {
     }
 
     /// Records the dispatch that traces image rows `rows` (and the rest of their last tile of
-    /// rows, [`GpuKnobs::tile`]), after the pink clear if they start at row 0, so that a long render can go band by band. The uniform is written for
-    /// these rows: submit each band before encoding the next.
+    /// rows, [`GpuKnobs::tile`]), after the pink clear if they start at row 0, so that a long
+    /// render can go band by band. The uniform is written for these rows: submit each band
+    /// before encoding the next.
     pub fn encode_rows(
         &mut self,
         gpu: &Gpu,
