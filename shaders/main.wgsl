@@ -3,7 +3,8 @@
 
 @group(0) @binding(0) var output: texture_storage_2d<rgba8unorm, write>;
 // Rays of the ray tree traced for each pixel. A texture of its own rather than a shared atomic
-// counter: on lavapipe a workgroup barrier and atomics cost a third of a simple stage's time.
+// counter: on lavapipe a workgroup barrier and atomics cost more than the texture (the README's
+// table of what paid).
 @group(0) @binding(4) var ray_counts: texture_storage_2d<r32uint, write>;
 
 // Off for the speed benchmarks, which count rays in a render of their own.

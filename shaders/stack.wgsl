@@ -29,63 +29,62 @@ struct Pending {
 fn raytrace(primary: Ray) -> vec3f {
     var stack: array<Pending, STACK_SIZE>;
     var top = 0u;
-    // The ray being traced. Keeping it out of the array matters on lavapipe, where the array's
-    // traffic was a third of the stage's time (docs/speed.md, rule 2).
+    // The ray being traced, kept out of the array, which matters on lavapipe (docs/speed.md,
+    // rule 2).
     var e = Pending(primary, vec3f(1.0), 1u);
     var color = vec3f(0.0);
     loop {
-        var has_next = false;
-        var next: Pending;
         let h = trace(e.ray);
-        // A miss is black.
+        // Whether the next ray comes off the stack: after a miss (which is black), or a hit that
+        // sends no ray on.
+        var from_stack = true;
         if h.object >= 0 {
             let m = material(h.material);
             let w = e.weight * lighting(e.ray, h);
             if m.base != 0.0 {
                 color += w * m.base * albedo(h);
             }
-            if e.depth < frame.max_depth {
-                var reflect_weight = w * m.reflect;
-                var refracted: Pending;
-                var has_refracted = false;
-                if m.refract != 0.0 {
-                    let ratio = select(m.ior_ratio, 1.0 / m.ior_ratio, h.inside);
-                    let t = refract(e.ray.dir, h.n, ratio);
-                    if dot(t, t) == 0.0 {
-                        // Total internal reflection: the refracted share goes to the mirror ray.
-                        reflect_weight += w * m.refract;
-                    } else if worth_tracing(w * m.refract) {
-                        refracted = Pending(Ray(offset_origin(h, -h.n, 0.001), normalize(t)), w * m.refract, e.depth + 1u);
-                        has_refracted = true;
-                    }
-                }
-                // The mirror ray is traced next and the refracted one waits, if there are both.
-                if worth_tracing(reflect_weight) {
-                    next = Pending(Ray(offset_origin(h, h.n, 0.001), reflect(e.ray.dir, h.n)), reflect_weight, e.depth + 1u);
-                    has_next = true;
-                    if has_refracted && top < STACK_SIZE {
-                        // stack[top] = refracted, written so that every index is a constant
-                        // once the loop is unrolled (see the pop below).
-                        if STACK_SIZE <= REGISTER_STACK {
-                            for (var i = 0u; i < STACK_SIZE; i += 1u) {
-                                if i == top {
-                                    stack[i] = refracted;
-                                }
-                            }
-                        } else {
-                            stack[top] = refracted;
+            // Both children are worked out first, as values, and then one is chosen: a SIMD CPU
+            // driver runs every branch anyway, and variables set under nested tests inside a loop
+            // cost it more than the values (docs/speed.md, rule 10).
+            let deeper = e.depth < frame.max_depth;
+            let refracts = deeper && m.refract != 0.0;
+            let ratio = select(m.ior_ratio, 1.0 / m.ior_ratio, h.inside);
+            let t = refract(e.ray.dir, h.n, ratio);
+            // Total internal reflection: the refracted share goes to the mirror ray.
+            let total = dot(t, t) == 0.0;
+            let reflect_weight = select(w * m.reflect, w * m.reflect + w * m.refract, refracts && total);
+            let reflected = Pending(Ray(offset_origin(h, h.n, 0.001), reflect(e.ray.dir, h.n)), reflect_weight, e.depth + 1u);
+            let refracted = Pending(Ray(offset_origin(h, -h.n, 0.001), normalize(t)), w * m.refract, e.depth + 1u);
+            let reflects = deeper && worth_tracing(reflected.weight);
+            let has_refracted = refracts && !total && worth_tracing(refracted.weight);
+            // The mirror ray is traced next and the refracted one waits, if there are both.
+            if reflects && has_refracted && top < STACK_SIZE {
+                // stack[top] = refracted, written so that every index is a constant once the
+                // loop is unrolled (see the pop below).
+                if STACK_SIZE <= REGISTER_STACK {
+                    for (var i = 0u; i < STACK_SIZE; i += 1u) {
+                        if i == top {
+                            stack[i] = refracted;
                         }
-                        top += 1u;
                     }
-                } else if has_refracted {
-                    next = refracted;
-                    has_next = true;
+                } else {
+                    stack[top] = refracted;
                 }
+                top += 1u;
+            }
+            if reflects {
+                e = reflected;
+                from_stack = false;
+            } else if has_refracted {
+                e = refracted;
+                from_stack = false;
             }
         }
-        if has_next {
-            e = next;
-        } else if top > 0u {
+        if from_stack {
+            if top == 0u {
+                break;
+            }
             top -= 1u;
             // e = stack[top]. An array indexed by a per-pixel value lives in memory on a SIMD
             // CPU driver, and each access is a gather or scatter lane by lane; with constant
@@ -99,8 +98,6 @@ fn raytrace(primary: Ray) -> vec3f {
             } else {
                 e = stack[top];
             }
-        } else {
-            break;
         }
     }
     return color;
