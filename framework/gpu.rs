@@ -131,11 +131,25 @@ impl Gpu {
         composed: &crate::shader::Composed,
     ) -> Result<(wgpu::ShaderModule, naga::Module)> {
         let (ir, _) = composed.validate()?;
+        // wgpu otherwise adds a counter to every loop, so that the driver's compiler never meets
+        // one that does not end, which it may assume away; inside the ray stack's loop those
+        // counters take a measurable share of stage 10's time on lavapipe (docs/speed.md,
+        // rule 11).
+        let checks = wgpu::ShaderRuntimeChecks {
+            force_loop_bounding: !composed.loops_end,
+            ..wgpu::ShaderRuntimeChecks::checked()
+        };
         let module = self.scoped(&format!("the {label} shader did not compile"), |d| {
-            d.create_shader_module(wgpu::ShaderModuleDescriptor {
+            let desc = wgpu::ShaderModuleDescriptor {
                 label: Some(label),
                 source: wgpu::ShaderSource::Wgsl(composed.source.as_str().into()),
-            })
+            };
+            // SAFETY: the only check left out is the loop counter, and only where every loop
+            // ends (`Composed::loops_end`). The built-in modules' loops run over a constant count
+            // (the stack's entries) or a validated one (the samples), and the ray stack's loop
+            // traces each node of a ray tree of at most `--depth` levels once. Bounds checks
+            // stay on.
+            unsafe { d.create_shader_module_trusted(desc, checks) }
         })?;
         Ok((module, ir))
     }

@@ -202,15 +202,23 @@ pub struct Composed {
     pub source: String,
     /// (first line, module name) for each part, to name where an error is.
     parts: Vec<(u32, &'static str)>,
+    /// Whether every loop in the shader is known to end, so that the driver's compiler need not
+    /// be guarded against one that does not ([`crate::Gpu::shader`]): true for modules built
+    /// into a program, false for texts read while a learner edits them (`--watch`).
+    pub loops_end: bool,
 }
 
 /// Joins `modules`, after `prelude` (constants the framework owns or computes, such as
 /// `STACK_SIZE`).
 pub fn compose(prelude: &str, modules: &[Module]) -> Composed {
-    compose_texts(prelude, modules.iter().map(|m| (m.name, m.source)))
+    Composed {
+        loops_end: true,
+        ..compose_texts(prelude, modules.iter().map(|m| (m.name, m.source)))
+    }
 }
 
-/// [`compose`], with each module's text given (`--watch` reads them from `shaders/`).
+/// [`compose`], with each module's text given (`--watch` reads them from `shaders/`), and so
+/// with every loop guarded.
 pub fn compose_texts<'a>(prelude: &'a str, modules: impl IntoIterator<Item = (&'static str, &'a str)>) -> Composed {
     let mut source = String::new();
     let mut parts = Vec::new();
@@ -226,7 +234,11 @@ pub fn compose_texts<'a>(prelude: &'a str, modules: impl IntoIterator<Item = (&'
         }
         line += text.lines().count() as u32;
     }
-    Composed { source, parts }
+    Composed {
+        source,
+        parts,
+        loops_end: false,
+    }
 }
 
 impl Composed {

@@ -85,6 +85,32 @@ fn every_rows_per_invocation_traces_the_same_image() {
     }
 }
 
+/// The framework makes its own shaders without wgpu's loop counters (`Composed::loops_end`), and
+/// the texts `--watch` reads with them: the same modules given as texts trace each of stage 10's
+/// scenes, whose ray stack is a loop, byte for byte as the built-in ones do, with the same rays.
+#[test]
+fn loops_without_their_counters_trace_the_same_image() {
+    let stage = &stages::stage10::STAGE;
+    for choice in stage.scenes {
+        let mut t = tracer(stage, choice.name);
+        let options = RenderOptions {
+            width: 96,
+            height: 80,
+            max_depth: choice.depth,
+            ..RenderOptions::default()
+        };
+        assert!(raystages::tracer::shader_source(stage.modules, t.scene(), 1).loops_end);
+        let built_in = t.render(gpu(), &options).expect("renders");
+        let texts = stage.modules.iter().map(|m| m.source.to_string()).collect();
+        t.set_texts(texts, &options).expect("the same texts compile");
+        let counted = t.render(gpu(), &options).expect("renders");
+        assert!(counted.image == built_in.image, "{}: the images differ", choice.name);
+        assert_eq!(counted.rays, built_in.rays, "{}", choice.name);
+    }
+    let texts = raystages::shader::compose_texts("", [("main", "")]);
+    assert!(!texts.loops_end, "texts read from disk keep their loop counters");
+}
+
 /// The objects are constants of the shader, so a scene with other objects is another shader:
 /// after `set_scene` the tracer renders the moved sphere, byte for byte as a tracer made for
 /// that scene does, not the shader it had compiled.
