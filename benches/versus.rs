@@ -6,7 +6,8 @@
 //!
 //! A revision is exported with `git archive` to `target/versus/HASH/src` and built there, with
 //! one target folder for all revisions, `target/versus/target`, so that only the first build
-//! compiles the dependencies (minutes); a revision already built starts at once. Each build then runs as a child
+//! compiles the dependencies (minutes), and its executable is copied to `target/versus/HASH`,
+//! so that a revision already built starts at once. Each build then runs as a child
 //! process of this one: this same file, compiled against that revision's library. The parent
 //! asks the two in turn for one render each (which goes first alternates), so the machine's
 //! drift hits both alike, and the other child waits idle meanwhile.
@@ -369,6 +370,14 @@ fn build_revision(rev: &str) -> Result<PathBuf, String> {
     .map_err(|e| format!("{rev} is not `this` or a git revision here ({e})"))?;
     let root = repo.join("target/versus").join(hash.trim());
     let src = root.join("src");
+    // This revision's executable, copied out of the shared target folder: there every
+    // revision's has the same name (cargo names a workspace's own package by its path within
+    // the workspace, the same in every export), so the next revision built overwrites it. The
+    // name also carries this file's text, the protocol it speaks.
+    let exe = root.join(format!("versus-{:016x}", protocol_hash()));
+    if exe.exists() {
+        return Ok(exe);
+    }
     if !src.join("Cargo.toml").exists() {
         std::fs::create_dir_all(&src).map_err(|e| e.to_string())?;
         let mut archive = Command::new("git")
@@ -410,6 +419,9 @@ fn build_revision(rev: &str) -> Result<PathBuf, String> {
             &format!("{toml}\n[[bench]]\nname = \"versus\"\nharness = false\n"),
         )?;
     }
+    // `git archive` dates every file at its commit, which may be older than the last build in
+    // the shared folder, and cargo would then take that build for this one's: date them now.
+    touch_all(&src).map_err(|e| format!("dating {}: {e}", src.display()))?;
     println!("building {rev} ({}) in {}", hash.trim(), root.display());
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
     let out = Command::new(cargo)
@@ -431,7 +443,7 @@ fn build_revision(rev: &str) -> Result<PathBuf, String> {
         ));
     }
     // The last artifact message of the `versus` bench names its executable.
-    String::from_utf8_lossy(&out.stdout)
+    let built = String::from_utf8_lossy(&out.stdout)
         .lines()
         .filter(|l| l.contains("\"name\":\"versus\""))
         .filter_map(|l| {
@@ -442,7 +454,32 @@ fn build_revision(rev: &str) -> Result<PathBuf, String> {
                 .map(PathBuf::from)
         })
         .next_back()
-        .ok_or_else(|| format!("cargo built {rev} but named no executable for the versus bench"))
+        .ok_or_else(|| format!("cargo built {rev} but named no executable for the versus bench"))?;
+    std::fs::copy(&built, &exe).map_err(|e| format!("copying {} to {}: {e}", built.display(), exe.display()))?;
+    Ok(exe)
+}
+
+/// A hash of this file and its compat modules, which a child built from them speaks.
+fn protocol_hash() -> u64 {
+    use std::hash::{Hash, Hasher};
+    // SipHash with fixed keys: the same text gives the same name in every run.
+    let mut h = std::hash::DefaultHasher::new();
+    (include_str!("versus.rs"), include_str!("versus/compat.rs"), OLD_COMPAT).hash(&mut h);
+    h.finish()
+}
+
+/// Sets the modification time of every file under `dir` to now.
+fn touch_all(dir: &Path) -> std::io::Result<()> {
+    let now = std::time::SystemTime::now();
+    for entry in std::fs::read_dir(dir)? {
+        let path = entry?.path();
+        if path.is_dir() {
+            touch_all(&path)?;
+        } else {
+            std::fs::File::options().write(true).open(&path)?.set_modified(now)?;
+        }
+    }
+    Ok(())
 }
 
 fn write_if_changed(path: &Path, text: &str) -> Result<(), String> {
