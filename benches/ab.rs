@@ -127,6 +127,13 @@ fn main() {
         let (scene, layers) = choice.load(None).unwrap_or_else(|e| panic!("{e}"));
         let mut tracers =
             modules.map(|m| Tracer::new(&gpu, m, scene.clone(), &layers).unwrap_or_else(|e| panic!("{e}")));
+        // A changed `main.wgsl` is not known to store every pixel, so its renders clear to pink
+        // first, which the shipped one's skip (`Tracer::clears`): then both clear, so that the
+        // ratio is the shaders' alone.
+        let clear = tracers.iter().any(Tracer::clears);
+        for t in &mut tracers {
+            t.gpu_knobs.always_clear = clear;
+        }
         let options = RenderOptions {
             width: size,
             height: size,
@@ -164,13 +171,14 @@ fn main() {
             .collect();
         ratios.sort_by(f64::total_cmp);
         println!(
-            "{case} at {size}x{size}, depth {depth}, {} method; modules that differ: {}",
+            "{case} at {size}x{size}, depth {depth}, {} method; modules that differ: {}{}",
             method.name(),
             if changed.is_empty() {
                 "none".to_string()
             } else {
                 changed.join(", ")
-            }
+            },
+            if clear { "; both clear to pink first" } else { "" }
         );
         println!(
             "  before  median {:8.2} ms (min {:.2}, max {:.2})",

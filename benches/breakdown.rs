@@ -1,6 +1,7 @@
 //! `cargo bench --bench breakdown [-- FILTER]`: where a render's time goes, stage by stage, at
 //! 512 x 512 with rays not counted. A render (`Tracer::dispatch`) writes the uniform, clears the
-//! image to pink, dispatches the tracer and waits. Each part is timed on its own:
+//! image to pink (here always, `GpuKnobs::always_clear`, though the framework skips the clear
+//! where the shipped `main.wgsl` stores every pixel), dispatches the tracer and waits. Each part is timed on its own:
 //!
 //! - `submit`: an empty command buffer submitted and waited for, the fixed cost of any render;
 //! - `upload`: the scene uniform written, submitted and waited for, less `submit`;
@@ -196,8 +197,12 @@ fn main() {
             max_depth: choice.depth,
             ..RenderOptions::default()
         };
+        // Every render here clears to pink first, the shipped shader's too, which the framework's
+        // own renders skip (`Tracer::clears`): the variants' changed `main` clears, and the parts
+        // are differences between their times, so they add up only if all clear.
         for t in &mut tracers {
             t.gpu_knobs.count_rays = false;
+            t.gpu_knobs.always_clear = true;
         }
         // The shipped shader at three sizes: the small ones in tracers of their own, so that
         // each keeps its image and pipeline.
@@ -206,6 +211,7 @@ fn main() {
             .map(|_| {
                 let mut t = Tracer::new(&gpu, stage.modules, scene.clone(), &layers).unwrap_or_else(|e| panic!("{e}"));
                 t.gpu_knobs.count_rays = false;
+                t.gpu_knobs.always_clear = true;
                 t
             })
             .collect();

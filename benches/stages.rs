@@ -70,6 +70,7 @@ fn main() {
                 } else {
                     GpuKnobs::default().rows_per_invocation
                 },
+                ..GpuKnobs::default()
             };
             let rays = tracer.render(&gpu, &options).expect("renders").rays;
             tracer.gpu_knobs.count_rays = false;

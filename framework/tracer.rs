@@ -47,6 +47,10 @@ pub struct GpuKnobs {
     /// [`MAX_ROWS_PER_INVOCATION`], 4 unless a benchmark says otherwise; 1 is the lecture's one
     /// invocation per pixel.
     pub rows_per_invocation: u32,
+    /// Clear to pink before every render, even where the shader is known to store every pixel
+    /// ([`Tracer::clears`]): for the tests that look for pink, and for benchmarks that time a
+    /// changed `main.wgsl`, which always clears, against the shipped one.
+    pub always_clear: bool,
 }
 
 /// The most pixels one invocation of `main.wgsl` traces.
@@ -72,6 +76,7 @@ impl Default for GpuKnobs {
             // on 8-10; stage 7 alone is slower for it (docs/speed.md, rule 8). More would add
             // little and lengthen the driver's compile, which grows with the code written out.
             rows_per_invocation: 4,
+            always_clear: false,
         }
     }
 }
@@ -560,14 +565,31 @@ impl Tracer {
         Ok(())
     }
 
-    /// Records the pink clear and the ray-tracing dispatch into `encoder`.
+    /// Whether a render starts with the pink clear. The lecture clears so that a pixel the shader
+    /// never wrote shows; the shipped `main.wgsl` stores every pixel of the image (its
+    /// invocations past the edge trace and store nothing, the others always store), so with it
+    /// the clear would only be overwritten, and on lavapipe it is a measurable share of a simple
+    /// stage's render (docs/speed.md, rule 12). Any other `main` (an edited one under `--watch`, a
+    /// benchmark's or a test's variant) gets the clear, and pink shows what it leaves out.
+    pub fn clears(&self) -> bool {
+        let shipped_main = self
+            .modules
+            .iter()
+            .position(|m| *m == shader::MAIN)
+            .is_some_and(|i| self.texts.as_ref().is_none_or(|texts| texts[i] == shader::MAIN.source));
+        self.gpu_knobs.always_clear || !shipped_main
+    }
+
+    /// Records the pink clear (where [`Tracer::clears`]) and the ray-tracing dispatch into
+    /// `encoder`.
     pub fn encode(&mut self, gpu: &Gpu, encoder: &mut wgpu::CommandEncoder, options: &RenderOptions) -> Result<()> {
         self.encode_rows(gpu, encoder, options, 0..options.height)
     }
 
     /// Records the dispatch that traces image rows `rows` (and the rest of their last tile of
-    /// rows, [`GpuKnobs::tile`]), after the pink clear if they start at row 0, so that a long
-    /// render can go band by band. The uniform is written for these rows: submit each band
+    /// rows, [`GpuKnobs::tile`]), after the pink clear if they start at row 0 and the render
+    /// clears ([`Tracer::clears`]) or leaves rows to later bands, so that a long render can go
+    /// band by band. The uniform is written for these rows: submit each band
     /// before encoding the next.
     pub fn encode_rows(
         &mut self,
@@ -587,7 +609,9 @@ impl Tracer {
         // A handle (wgpu pipelines are reference-counted), so that `self` is free again.
         let pipeline = self.pipeline(gpu, options, rows.start)?.clone();
         let target = self.target.as_ref().expect("ensure_target made it");
-        if rows.start == 0 {
+        // A band that stops short of the bottom leaves rows to later bands, which show pink
+        // meanwhile, whatever the shader.
+        if rows.start == 0 && (self.clears() || rows.end < options.height) {
             encode_pink_clear(encoder, &target.view);
         }
         let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {

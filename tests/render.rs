@@ -3,15 +3,17 @@
 mod common;
 
 use common::{RAY_STAGES, gpu, pink_pixels, render, stages, tracer};
-use raystages::{Method, RenderOptions};
+use raystages::{Method, RenderOptions, shader};
 
 /// 301 x 203 is a multiple of neither workgroup side: the partial workgroups at the right and
 /// bottom edges must still write their pixels, and no more. Both methods, and antialiasing.
+/// With the pink clear, which the shipped `main.wgsl` skips, so that a pixel left out shows.
 #[test]
 fn odd_sizes_leave_no_pixel_unwritten() {
     for stage in RAY_STAGES {
         for scene in stage.scenes {
             let mut t = tracer(stage, scene.name);
+            t.gpu_knobs.always_clear = true;
             for (method, samples) in [(Method::Lecture, 1), (Method::Robust, 1), (Method::Lecture, 4)] {
                 let options = RenderOptions {
                     width: 301,
@@ -40,9 +42,73 @@ fn odd_sizes_leave_no_pixel_unwritten() {
 /// first invocation of a 64 x 4 workgroup, the other pixels it covers skipped by the bounds check.
 #[test]
 fn a_single_pixel_renders() {
-    let rendered = render(&stages::stage2::STAGE, "lecture", 1, 1);
+    let mut t = tracer(&stages::stage2::STAGE, "lecture");
+    t.gpu_knobs.always_clear = true;
+    let options = RenderOptions {
+        width: 1,
+        height: 1,
+        ..RenderOptions::default()
+    };
+    let rendered = t.render(gpu(), &options).expect("renders");
     assert_eq!(pink_pixels(&rendered.image), 0);
     assert_eq!(rendered.rays.total, 1);
+}
+
+/// The pink clear is skipped only where it cannot show: with the shipped `main.wgsl` a render
+/// that clears first is byte for byte the one that does not, for every stage and scene (at a
+/// size that leaves partial tiles, with antialiasing too), the same shipped text under
+/// `--watch` skips it as well; and a `main` that leaves a pixel out gets the clear, and that one
+/// pixel shows pink.
+#[test]
+fn the_clear_is_skipped_only_where_it_cannot_show() {
+    for stage in RAY_STAGES {
+        for scene in stage.scenes {
+            let mut t = tracer(stage, scene.name);
+            assert!(!t.clears(), "{}: the shipped main stores every pixel", stage.name);
+            for samples in [1, 4] {
+                let options = RenderOptions {
+                    width: 67,
+                    height: 45,
+                    max_depth: scene.depth,
+                    samples,
+                    ..Default::default()
+                };
+                let skipped = t.render(gpu(), &options).expect("renders").image;
+                t.gpu_knobs.always_clear = true;
+                let cleared = t.render(gpu(), &options).expect("renders").image;
+                t.gpu_knobs.always_clear = false;
+                assert!(skipped == cleared, "{} {} x{samples}", stage.name, scene.name);
+            }
+        }
+    }
+    let stage = &stages::stage4::STAGE;
+    let mut t = tracer(stage, "lecture");
+    let texts = stage.modules.iter().map(|m| m.source.to_string()).collect();
+    t.set_texts(texts, &RenderOptions::default())
+        .expect("the same texts compile");
+    assert!(!t.clears(), "the shipped main.wgsl read as a text");
+    let store = "if all(pixel < size) {";
+    assert!(shader::MAIN.source.contains(store));
+    let leaky = shader::Module {
+        source: Box::leak(
+            shader::MAIN
+                .source
+                .replace(store, "if all(pixel < size) && any(pixel != vec2u(3u, 2u)) {")
+                .into_boxed_str(),
+        ),
+        ..shader::MAIN
+    };
+    let modules: Vec<shader::Module> = stage
+        .modules
+        .iter()
+        .map(|&m| if m == shader::MAIN { leaky } else { m })
+        .collect();
+    let (scene, layers) = stage.scenes[0].load(None).expect("loads");
+    let mut t = raystages::Tracer::new(gpu(), Box::leak(modules.into_boxed_slice()), scene, &layers).expect("a tracer");
+    assert!(t.clears());
+    let image = t.render(gpu(), &RenderOptions::default()).expect("renders").image;
+    assert_eq!(pink_pixels(&image), 1);
+    assert_eq!(image.get_pixel(3, 2).0, raystages::tracer::PINK);
 }
 
 /// An invocation traces `rows_per_invocation` pixels, one under the other: every count the
@@ -57,6 +123,7 @@ fn every_rows_per_invocation_traces_the_same_image() {
         (&stages::stage10::STAGE, "combined"),
     ] {
         let mut t = tracer(stage, scene);
+        t.gpu_knobs.always_clear = true;
         let options = RenderOptions {
             width: 67,
             height: 203,
