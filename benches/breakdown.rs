@@ -21,7 +21,8 @@
 //! operations per pixel, counted on the f32 reference port of its shader
 //! (`reference::count_flop`), against this machine's peak, measured first with fused
 //! multiply-adds on every core (8-wide AVX2, two operations each); the bound is the time those
-//! operations would take at that peak, and its share is that bound over the render's time.
+//! operations would take at that peak, and its share is that bound over the time of the
+//! render as the framework makes it (the sweep's default layout, without the clear).
 //!
 //! All the variants of a stage are timed in turn, round after round (15 rounds, medians), so that
 //! the machine's drift hits them alike. Writes `target/bench/breakdown.csv`. A word after `--`
@@ -331,18 +332,20 @@ fn main() {
         let per_pixel = flop as f64 / f64::from(SIZE * SIZE);
         if let Some((_, flops)) = peak {
             let bound = flop as f64 / flops * 1e3;
+            // Against the render as the framework makes it, the sweep's default layout, which
+            // skips the clear that `frame` holds.
             let _ = writeln!(
                 flop_table,
-                "{:<20}{per_pixel:>12.0}{bound:>12.3}{frame:>12.3}{:>12.3}",
+                "{:<20}{per_pixel:>12.0}{bound:>12.3}{base:>12.3}{:>12.3}",
                 format!("{} {}", stage.name, choice.name),
-                bound / frame
+                bound / base
             );
             let _ = writeln!(
                 csv,
                 "{},{},flop bound,{bound:.4},{:.4}",
                 stage.name,
                 choice.name,
-                bound / frame
+                bound / base
             );
         }
         let _ = writeln!(csv, "{},{},flop per pixel,{per_pixel:.1},", stage.name, choice.name);
