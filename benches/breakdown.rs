@@ -1,7 +1,9 @@
 //! `cargo bench --bench breakdown [-- FILTER]`: where a render's time goes, stage by stage, at
-//! 512 x 512 with rays not counted. A render (`Tracer::dispatch`) writes the uniform, clears the
-//! image to pink (here always, `GpuKnobs::always_clear`, though the framework skips the clear
-//! where the shipped `main.wgsl` stores every pixel), dispatches the tracer and waits. Each part is timed on its own:
+//! 512 x 512 with rays not counted. A render (`Tracer::dispatch`) writes the uniform, dispatches
+//! the tracer and waits; the framework skips the lecture's pink clear where the shipped
+//! `main.wgsl` stores every pixel, but the variants below change `main` and clear, so the parts
+//! are of a render that clears too (`cleared`, with `GpuKnobs::always_clear`). Each part is
+//! timed on its own:
 //!
 //! - `submit`: an empty command buffer submitted and waited for, the fixed cost of any render;
 //! - `upload`: the scene uniform written, submitted and waited for, less `submit`;
@@ -10,8 +12,9 @@
 //!   spends to run the workgroups of the image when they do nothing;
 //! - `store`: a render whose shader stores black without tracing, less the empty one;
 //! - `trace`: a render that traces every pixel but stores nothing, less the empty one;
-//! - `rest`: what the parts do not add up to;
-//! - and the whole render at 1 x 1 and at 128 x 128 beside the 512 x 512 one.
+//! - `rest`: what the parts do not add up to in `cleared`;
+//! - and the render as the framework makes it, without the clear (`render`), at 512 x 512, at
+//!   1 x 1 and at 128 x 128.
 //!
 //! Then the whole render at 512 x 512 for each workgroup shape of `SHAPES`, and at the default
 //! shape for each count of pixels per invocation of `ROWS`, as a share of the default's time
@@ -21,8 +24,7 @@
 //! operations per pixel, counted on the f32 reference port of its shader
 //! (`reference::count_flop`), against this machine's peak, measured first with fused
 //! multiply-adds on every core (8-wide AVX2, two operations each); the bound is the time those
-//! operations would take at that peak, and its share is that bound over the time of the
-//! render as the framework makes it (the sweep's default layout, without the clear).
+//! operations would take at that peak, and its share is that bound over `render`.
 //!
 //! All the variants of a stage are timed in turn, round after round (15 rounds, medians), so that
 //! the machine's drift hits them alike. Writes `target/bench/breakdown.csv`. A word after `--`
@@ -139,15 +141,15 @@ fn main() {
         .collect();
     let bar = common::progress(cases.len() as u64, "breakdown");
     let names = [
-        "frame", "submit", "upload", "clear", "launch", "store", "trace", "rest", "at 1x1", "at 128²",
+        "render", "cleared", "submit", "upload", "clear", "launch", "store", "trace", "rest", "at 1x1", "at 128²",
     ];
     let mut table = format!(
         "{:<20}{}\n",
         "median ms",
         names.iter().map(|n| format!("{n:>9}")).collect::<String>()
     );
-    // `share`: of the frame for the parts, of the default shape's time for the workgroup shapes,
-    // and the bound over the frame for the FLOP bound.
+    // `share`: of `cleared` for the parts, of the default shape's time for the workgroup shapes,
+    // and the bound over `render` for the FLOP bound.
     let mut csv = String::from("stage,scene,part,median_ms,share\n");
     let limits = gpu.device.limits();
     let shapes: Vec<[u32; 2]> = SHAPES
@@ -198,13 +200,15 @@ fn main() {
             max_depth: choice.depth,
             ..RenderOptions::default()
         };
-        // Every render here clears to pink first, the shipped shader's too, which the framework's
-        // own renders skip (`Tracer::clears`): the variants' changed `main` clears, and the parts
-        // are differences between their times, so they add up only if all clear.
+        // The variants' changed `main` clears to pink first (`Tracer::clears`), and the parts are
+        // differences between their times, so the shipped shader's render they add up to clears
+        // too; `plain` is the render as the framework makes it, without the clear.
         for t in &mut tracers {
             t.gpu_knobs.count_rays = false;
             t.gpu_knobs.always_clear = true;
         }
+        let mut plain = Tracer::new(&gpu, stage.modules, scene.clone(), &layers).unwrap_or_else(|e| panic!("{e}"));
+        plain.gpu_knobs.count_rays = false;
         // The shipped shader at three sizes: the small ones in tracers of their own, so that
         // each keeps its image and pipeline.
         let mut small: Vec<Tracer> = [1, 128]
@@ -212,7 +216,6 @@ fn main() {
             .map(|_| {
                 let mut t = Tracer::new(&gpu, stage.modules, scene.clone(), &layers).unwrap_or_else(|e| panic!("{e}"));
                 t.gpu_knobs.count_rays = false;
-                t.gpu_knobs.always_clear = true;
                 t
             })
             .collect();
@@ -224,12 +227,13 @@ fn main() {
         });
         let bytes = raystages::tracer::uniform(&scene, &options(SIZE), 0);
         // Two untimed rounds: compiles, and the first dispatch of each pipeline.
-        let mut times: Vec<Vec<f64>> = vec![Vec::new(); 9];
+        let mut times: Vec<Vec<f64>> = vec![Vec::new(); 10];
         for round in 0..RUNS + 2 {
             let mut sample = Vec::new();
             for t in &mut tracers {
                 sample.push(timed(|| t.dispatch(&gpu, &options(SIZE)).expect("renders")));
             }
+            sample.push(timed(|| plain.dispatch(&gpu, &options(SIZE)).expect("renders")));
             for (t, size) in small.iter_mut().zip([1, 128]) {
                 sample.push(timed(|| t.dispatch(&gpu, &options(size)).expect("renders")));
             }
@@ -251,6 +255,7 @@ fn main() {
             empty,
             store_only,
             trace_only,
+            render,
             at1,
             at128,
             submit_ms,
@@ -264,14 +269,16 @@ fn main() {
             })
             .collect::<Vec<_>>()
             .try_into()
-            .expect("nine timings");
+            .expect("ten timings");
         let upload = upload_ms - submit_ms;
         let clear = clear_ms - submit_ms;
         let launch = empty - submit_ms - upload - clear;
         let store = store_only - empty;
         let trace = trace_only - empty;
         let rest = frame - (submit_ms + upload + clear + launch + store + trace);
-        let parts = [frame, submit_ms, upload, clear, launch, store, trace, rest, at1, at128];
+        let parts = [
+            render, frame, submit_ms, upload, clear, launch, store, trace, rest, at1, at128,
+        ];
         let _ = writeln!(
             table,
             "{:<20}{}",
@@ -332,20 +339,18 @@ fn main() {
         let per_pixel = flop as f64 / f64::from(SIZE * SIZE);
         if let Some((_, flops)) = peak {
             let bound = flop as f64 / flops * 1e3;
-            // Against the render as the framework makes it, the sweep's default layout, which
-            // skips the clear that `frame` holds.
             let _ = writeln!(
                 flop_table,
-                "{:<20}{per_pixel:>12.0}{bound:>12.3}{base:>12.3}{:>12.3}",
+                "{:<20}{per_pixel:>12.0}{bound:>12.3}{render:>12.3}{:>12.3}",
                 format!("{} {}", stage.name, choice.name),
-                bound / base
+                bound / render
             );
             let _ = writeln!(
                 csv,
                 "{},{},flop bound,{bound:.4},{:.4}",
                 stage.name,
                 choice.name,
-                bound / base
+                bound / render
             );
         }
         let _ = writeln!(csv, "{},{},flop per pixel,{per_pixel:.1},", stage.name, choice.name);
