@@ -131,8 +131,12 @@ fn main() {
         // first, which the shipped one's skip (`Tracer::clears`): then both clear, so that the
         // ratio is the shaders' alone.
         let clear = tracers.iter().any(Tracer::clears);
+        // Likewise wgpu's loop counters: the framework leaves them out of the modules it is built
+        // with, not out of others, whose loops it cannot vouch for, so both get them then.
+        let counters = modules.iter().any(|m| *m != stage.modules);
         for t in &mut tracers {
             t.gpu_knobs.always_clear = clear;
+            t.gpu_knobs.loop_counters = counters;
         }
         let options = RenderOptions {
             width: size,
@@ -178,7 +182,12 @@ fn main() {
             } else {
                 changed.join(", ")
             },
-            if clear { "; both clear to pink first" } else { "" }
+            match (clear, counters) {
+                (true, true) => "; both clear to pink first and count their loops",
+                (false, true) => "; both count their loops",
+                (true, false) => "; both clear to pink first",
+                (false, false) => "",
+            }
         );
         println!(
             "  before  median {:8.2} ms (min {:.2}, max {:.2})",

@@ -455,7 +455,11 @@ fn build_revision(rev: &str) -> Result<PathBuf, String> {
         })
         .next_back()
         .ok_or_else(|| format!("cargo built {rev} but named no executable for the versus bench"))?;
-    std::fs::copy(&built, &exe).map_err(|e| format!("copying {} to {}: {e}", built.display(), exe.display()))?;
+    // Copied beside it and then renamed, so that an interrupted copy is never taken for a build.
+    let partial = exe.with_extension("partial");
+    std::fs::copy(&built, &partial)
+        .map_err(|e| format!("copying {} to {}: {e}", built.display(), partial.display()))?;
+    std::fs::rename(&partial, &exe).map_err(|e| format!("renaming {}: {e}", partial.display()))?;
     Ok(exe)
 }
 

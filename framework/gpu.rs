@@ -136,7 +136,7 @@ impl Gpu {
         // counters take a measurable share of stage 10's time on lavapipe (docs/speed.md,
         // rule 11).
         let checks = wgpu::ShaderRuntimeChecks {
-            force_loop_bounding: !composed.loops_end,
+            force_loop_bounding: !composed.loops_end(),
             ..wgpu::ShaderRuntimeChecks::checked()
         };
         let module = self.scoped(&format!("the {label} shader did not compile"), |d| {
@@ -145,10 +145,12 @@ impl Gpu {
                 source: wgpu::ShaderSource::Wgsl(composed.source.as_str().into()),
             };
             // SAFETY: the only check left out is the loop counter, and only where every loop
-            // ends (`Composed::loops_end`). The built-in modules' loops run over a constant count
-            // (the stack's entries) or a validated one (the samples), and the ray stack's loop
-            // traces each node of a ray tree of at most `--depth` levels once. Bounds checks
-            // stay on.
+            // ends (`Composed::loops_end`, which only `shader::compose` sets, for the modules a
+            // program is built with). The course's modules' loops run over a constant count (the
+            // stack's entries) or a validated one (the samples), and the ray stack's loop traces
+            // each node of a ray tree of at most `--depth` levels once; a learner who edits
+            // `shaders/` and builds again takes that promise over, while `--watch` keeps the
+            // counters for what it reads. Bounds checks stay on.
             unsafe { d.create_shader_module_trusted(desc, checks) }
         })?;
         Ok((module, ir))

@@ -203,9 +203,10 @@ pub struct Composed {
     /// (first line, module name) for each part, to name where an error is.
     parts: Vec<(u32, &'static str)>,
     /// Whether every loop in the shader is known to end, so that the driver's compiler need not
-    /// be guarded against one that does not ([`crate::Gpu::shader`]): true for modules built
-    /// into a program, false for texts read while a learner edits them (`--watch`).
-    pub loops_end: bool,
+    /// be guarded against one that does not ([`crate::Gpu::shader`]): true for the modules a
+    /// program is built with, false for texts read while a learner edits them (`--watch`) and
+    /// after [`Composed::with_loop_counters`].
+    loops_end: bool,
 }
 
 /// Joins `modules`, after `prelude` (constants the framework owns or computes, such as
@@ -242,6 +243,20 @@ pub fn compose_texts<'a>(prelude: &'a str, modules: impl IntoIterator<Item = (&'
 }
 
 impl Composed {
+    /// See the field: whether the shader is made without wgpu's loop counters.
+    pub fn loops_end(&self) -> bool {
+        self.loops_end
+    }
+
+    /// The same shader, with wgpu's counter in every loop: as `--watch` makes an edited one,
+    /// for a comparison with one.
+    pub fn with_loop_counters(self) -> Composed {
+        Composed {
+            loops_end: false,
+            ..self
+        }
+    }
+
     /// "stack.wgsl line 12" for a line of the composed source.
     pub fn locate(&self, line: u32) -> String {
         match self.parts.iter().rev().find(|(first, _)| *first <= line) {

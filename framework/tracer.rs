@@ -51,6 +51,10 @@ pub struct GpuKnobs {
     /// ([`Tracer::clears`]): for the tests that look for pink, and for benchmarks that time a
     /// changed `main.wgsl`, which always clears, against the shipped one.
     pub always_clear: bool,
+    /// Make even the framework's own shader with wgpu's loop counters, as an edited text gets
+    /// ([`Composed::loops_end`]): for benchmarks that time modules of their own against the
+    /// program's, and tests. Set it before the first render, for the shader is made once.
+    pub loop_counters: bool,
 }
 
 /// The most pixels one invocation of `main.wgsl` traces.
@@ -77,6 +81,7 @@ impl Default for GpuKnobs {
             // little and lengthen the driver's compile, which grows with the code written out.
             rows_per_invocation: 4,
             always_clear: false,
+            loop_counters: false,
         }
     }
 }
@@ -437,13 +442,26 @@ impl Tracer {
 
     /// The whole shader for `stack_size` waiting rays, from the modules' current texts.
     fn source(&self, stack_size: u32) -> Composed {
-        match &self.texts {
-            None => shader_source(self.modules, &self.scene, stack_size),
-            Some(texts) => shader::compose_texts(
+        let composed = match &self.texts {
+            // Texts that are the modules' own, as `--watch` reads them before any edit, make the
+            // program's own shader, without the loop counters an edited one gets.
+            Some(texts) if !self.modules.iter().zip(texts).all(|(m, t)| m.source == t) => shader::compose_texts(
                 &prelude(&self.scene, stack_size),
                 self.modules.iter().zip(texts).map(|(m, t)| (m.name, t.as_str())),
             ),
+            _ => shader_source(self.modules, &self.scene, stack_size),
+        };
+        if self.gpu_knobs.loop_counters {
+            composed.with_loop_counters()
+        } else {
+            composed
         }
+    }
+
+    /// Whether the tracer's shader gets wgpu's loop counters: when a text differs from its
+    /// module's (`--watch` after an edit), or with [`GpuKnobs::loop_counters`].
+    pub fn loop_counters(&self) -> bool {
+        !self.source(1).loops_end()
     }
 
     /// Replaces the modules' texts (one per module, in order), as `--watch` reads them: checked
@@ -567,7 +585,7 @@ impl Tracer {
 
     /// Whether a render starts with the pink clear. The lecture clears so that a pixel the shader
     /// never wrote shows; the shipped `main.wgsl` stores every pixel of the image (its
-    /// invocations past the edge trace and store nothing, the others always store), so with it
+    /// invocations past the edge trace but store nothing, the others always store), so with it
     /// the clear would only be overwritten, and on lavapipe it is a measurable share of a simple
     /// stage's render (docs/speed.md, rule 12). Any other `main` (an edited one under `--watch`, a
     /// benchmark's or a test's variant) gets the clear, and pink shows what it leaves out.

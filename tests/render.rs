@@ -63,9 +63,11 @@ fn a_single_pixel_renders() {
 fn the_clear_is_skipped_only_where_it_cannot_show() {
     for stage in RAY_STAGES {
         for scene in stage.scenes {
-            let mut t = tracer(stage, scene.name);
-            assert!(!t.clears(), "{}: the shipped main stores every pixel", stage.name);
             for samples in [1, 4] {
+                // A tracer of its own for each, so that the render without the clear is the
+                // first into its image and cannot show an earlier render's pixels.
+                let mut t = tracer(stage, scene.name);
+                assert!(!t.clears(), "{}: the shipped main stores every pixel", stage.name);
                 let options = RenderOptions {
                     width: 67,
                     height: 45,
@@ -76,7 +78,6 @@ fn the_clear_is_skipped_only_where_it_cannot_show() {
                 let skipped = t.render(gpu(), &options).expect("renders").image;
                 t.gpu_knobs.always_clear = true;
                 let cleared = t.render(gpu(), &options).expect("renders").image;
-                t.gpu_knobs.always_clear = false;
                 assert!(skipped == cleared, "{} {} x{samples}", stage.name, scene.name);
             }
         }
@@ -152,30 +153,40 @@ fn every_rows_per_invocation_traces_the_same_image() {
     }
 }
 
-/// The framework makes its own shaders without wgpu's loop counters (`Composed::loops_end`), and
-/// the texts `--watch` reads with them: the same modules given as texts trace each of stage 10's
-/// scenes, whose ray stack is a loop, byte for byte as the built-in ones do, with the same rays.
+/// The framework makes the shaders of the modules it is built with without wgpu's loop counters
+/// (`Composed::loops_end`), and an edited text with them: with the counters
+/// (`GpuKnobs::loop_counters`, as an edited text gets them), each of stage 10's scenes, whose ray
+/// stack is a loop, traces byte for byte as without, with the same rays. `--watch`'s texts are
+/// made without the counters while they are the modules' own, and with them once edited.
 #[test]
 fn loops_without_their_counters_trace_the_same_image() {
     let stage = &stages::stage10::STAGE;
     for choice in stage.scenes {
-        let mut t = tracer(stage, choice.name);
         let options = RenderOptions {
             width: 96,
             height: 80,
             max_depth: choice.depth,
             ..RenderOptions::default()
         };
-        assert!(raystages::tracer::shader_source(stage.modules, t.scene(), 1).loops_end);
-        let built_in = t.render(gpu(), &options).expect("renders");
-        let texts = stage.modules.iter().map(|m| m.source.to_string()).collect();
-        t.set_texts(texts, &options).expect("the same texts compile");
-        let counted = t.render(gpu(), &options).expect("renders");
+        let mut plain = tracer(stage, choice.name);
+        assert!(raystages::tracer::shader_source(stage.modules, plain.scene(), 1).loops_end());
+        let built_in = plain.render(gpu(), &options).expect("renders");
+        let mut counting = tracer(stage, choice.name);
+        counting.gpu_knobs.loop_counters = true;
+        let counted = counting.render(gpu(), &options).expect("renders");
         assert!(counted.image == built_in.image, "{}: the images differ", choice.name);
         assert_eq!(counted.rays, built_in.rays, "{}", choice.name);
     }
-    let texts = raystages::shader::compose_texts("", [("main", "")]);
-    assert!(!texts.loops_end, "texts read from disk keep their loop counters");
+    let mut watched = tracer(stage, "combined");
+    let mut texts: Vec<String> = stage.modules.iter().map(|m| m.source.to_string()).collect();
+    let options = RenderOptions::default();
+    watched
+        .set_texts(texts.clone(), &options)
+        .expect("the same texts compile");
+    assert!(!watched.loop_counters(), "the modules' own texts");
+    texts[0].push_str("// an edit\n");
+    watched.set_texts(texts, &options).expect("the edited texts compile");
+    assert!(watched.loop_counters(), "an edited text");
 }
 
 /// The objects are constants of the shader, so a scene with other objects is another shader:

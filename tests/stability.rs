@@ -923,6 +923,8 @@ fn refraction_cases() {
     // image is the same to within a few levels.
     let render = |method| {
         let mut t = common::tracer(&stages::stage9::STAGE, "lecture");
+        // With the pink clear, which the shipped main.wgsl skips, so that a pixel left out shows.
+        t.gpu_knobs.always_clear = true;
         t.render(
             gpu(),
             &RenderOptions {
@@ -968,6 +970,8 @@ fn refraction_cases() {
     // as the f64 reference does, not pass it straight on or hand back a zero direction.
     let stage9 = &stages::stage9::STAGE;
     let mut t9 = Tracer::new(gpu(), stage9.modules, scene.clone(), &[]).expect("a tracer");
+    // With the pink clear, which the shipped main.wgsl skips, so that a pixel left out shows.
+    t9.gpu_knobs.always_clear = true;
     for method in [Method::Lecture, Method::Robust] {
         let options = RenderOptions {
             width: 96,
@@ -998,6 +1002,8 @@ fn refraction_cases() {
         );
     }
     let mut t = Tracer::new(gpu(), stages::stage10::STAGE.modules, scene, &[]).expect("a tracer");
+    // With the pink clear, which the shipped main.wgsl skips, so that a pixel left out shows.
+    t.gpu_knobs.always_clear = true;
     for method in [Method::Lecture, Method::Robust] {
         let r = t
             .render(
@@ -1036,6 +1042,8 @@ fn refraction_cases() {
 #[test]
 fn facing_mirrors_to_depth_64() {
     let mut t: Tracer = common::tracer(&stages::stage10::STAGE, "mirrors");
+    // With the pink clear, which the shipped main.wgsl skips, so that a pixel left out shows.
+    t.gpu_knobs.always_clear = true;
     let mut previous: Option<image::RgbaImage> = None;
     let mut last_change = u8::MAX;
     for depth in [1, 2, 3, 4, 8, 14, 16, 24, 32, 48, 63, 64] {
