@@ -77,8 +77,8 @@ impl Default for GpuKnobs {
             workgroup: [64, 4],
             count_rays: true,
             // Four pixels share an invocation's fixed cost, which pays on stages 2-6 and is level
-            // on 8-10; stage 7 alone is slower for it (docs/speed.md, rule 8). More would add
-            // little and lengthen the driver's compile, which grows with the code written out.
+            // or a little slower on 7-10 (docs/speed.md, rule 8). More would add little and
+            // lengthen the driver's compile, which grows with the code written out.
             rows_per_invocation: 4,
             always_clear: false,
             loop_counters: false,
