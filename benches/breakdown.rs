@@ -251,7 +251,7 @@ fn main() {
             }
         }
         let [
-            frame,
+            cleared,
             empty,
             store_only,
             trace_only,
@@ -275,9 +275,9 @@ fn main() {
         let launch = empty - submit_ms - upload - clear;
         let store = store_only - empty;
         let trace = trace_only - empty;
-        let rest = frame - (submit_ms + upload + clear + launch + store + trace);
+        let rest = cleared - (submit_ms + upload + clear + launch + store + trace);
         let parts = [
-            render, frame, submit_ms, upload, clear, launch, store, trace, rest, at1, at128,
+            render, cleared, submit_ms, upload, clear, launch, store, trace, rest, at1, at128,
         ];
         let _ = writeln!(
             table,
@@ -360,7 +360,7 @@ fn main() {
                 "{},{},{name},{value:.4},{:.4}",
                 stage.name,
                 choice.name,
-                value / frame
+                value / cleared
             );
         }
         bar.inc(1);

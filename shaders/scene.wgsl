@@ -94,8 +94,8 @@ struct Frame {
 // written from the stage's scene (`Scene::wgsl_objects` in framework/scene.rs). The driver
 // compiles their values into the code and folds what they make constant, and drops the code for
 // objects past the counts (docs/speed.md, rule 5); a hit's material is `material()` in
-// `ray.wgsl`. The uniform holds what changes while a stage
-// runs: the camera, the light and the knobs.
+// `ray.wgsl`. The uniform holds what changes while a stage runs: the camera, the light and the
+// knobs.
 
 struct Scene {
     camera: Camera,

@@ -173,6 +173,7 @@ fn loops_without_their_counters_trace_the_same_image() {
         let built_in = plain.render(gpu(), &options).expect("renders");
         let mut counting = tracer(stage, choice.name);
         counting.gpu_knobs.loop_counters = true;
+        assert!(counting.loop_counters(), "the knob puts the counters in");
         let counted = counting.render(gpu(), &options).expect("renders");
         assert!(counted.image == built_in.image, "{}: the images differ", choice.name);
         assert_eq!(counted.rays, built_in.rays, "{}", choice.name);
