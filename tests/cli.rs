@@ -298,30 +298,6 @@ const CASES: &[Case] = &[
         code: 2,
         says: "--watch needs a window, and there is no display",
     },
-    Case {
-        what: "web build into a folder of files",
-        bin: "web",
-        args: &["build", "{dir}"],
-        env: &[],
-        code: 2,
-        says: "is not empty and no earlier `web build` wrote it; give a new or empty folder",
-    },
-    Case {
-        what: "web build onto a file",
-        bin: "web",
-        args: &["build", "{dir}/readonly.png"],
-        env: &[],
-        code: 2,
-        says: "readonly.png is a file; give a new or empty folder",
-    },
-    Case {
-        what: "web on no port",
-        bin: "web",
-        args: &["--port", "70000"],
-        env: &[],
-        code: 2,
-        says: "70000 is not in 0..=65535",
-    },
 ];
 
 fn bin(name: &str) -> &'static str {
@@ -331,7 +307,6 @@ fn bin(name: &str) -> &'static str {
         "stage4" => env!("CARGO_BIN_EXE_stage4"),
         "stage6" => env!("CARGO_BIN_EXE_stage6"),
         "stage10" => env!("CARGO_BIN_EXE_stage10"),
-        "web" => env!("CARGO_BIN_EXE_web"),
         other => panic!("no binary {other}"),
     }
 }

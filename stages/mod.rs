@@ -1,7 +1,8 @@
-//! Every stage, in the lecture's order: the one list that the tests, the benchmarks and the
-//! documentation checks read (`#[path]`-included from `tests/common` and `benches/common`).
-//! Each stage is also a binary, named in `Cargo.toml`; a test checks that `Cargo.toml`, the
+//! Every stage, in the lecture's order: the one list, compiled into the library as
+//! `raystages::stages`, that the tests, the benchmarks and the browser course read. Each stage
+//! file is also its own binary, named in `Cargo.toml`; a test checks that `Cargo.toml`, the
 //! README's stage table and the guide's pages follow this list.
+#![allow(dead_code, reason = "a stage file's main is its binary's; the library takes its STAGE")]
 
 #[path = "stage1.rs"]
 pub mod stage1;
@@ -48,3 +49,4 @@ pub fn names() -> Vec<&'static str> {
         .chain(RAY_STAGES.iter().map(|s| s.name))
         .collect()
 }
+

@@ -6,7 +6,7 @@
 mod common;
 
 use common::RAY_STAGES;
-use raystages::export;
+use raystages_web as export;
 use raystages::scene::{Camera, Frame, Light, SceneUniform};
 use raystages::{shader, tracer};
 

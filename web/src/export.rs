@@ -1,4 +1,4 @@
-//! What the browser pages (`web/`) need from the framework, computed here and nowhere else: for
+//! What the browser pages (`web/pages/`) need from the framework, computed here and nowhere else: for
 //! each stage and scene, the shader's modules and prelude exactly as [`tracer::shader_source`]
 //! composes them, the pipeline constants, the scene uniform's bytes, the texture layers, and
 //! where in the uniform the fields that the controls change lie (from naga's layouter, as the
@@ -7,14 +7,14 @@
 
 use serde_json::{Value, json};
 
-use crate::error::{Error, Result};
-use crate::scene::Scene;
-use crate::settings::{MAX_DEPTH, Method, RenderOptions};
-use crate::shader::{self, Module};
-use crate::stage::{SceneChoice, Stage};
-use crate::tracer::{self, GpuKnobs};
-use crate::window::input::{self, Orbit};
-use crate::{add, png};
+use raystages::error::{Error, Result};
+use raystages::scene::Scene;
+use raystages::settings::{MAX_DEPTH, Method, RenderOptions};
+use raystages::shader::{self, Module};
+use raystages::stage::{SceneChoice, Stage};
+use raystages::tracer::{self, GpuKnobs};
+use raystages::window::input::{self, Orbit};
+use raystages::{add, png};
 
 /// The uniform's fields that the page's controls write: the camera (drag, scroll, R), the
 /// light (the arrow keys), the depth (`[`, `]`) and the threshold.
@@ -35,7 +35,7 @@ pub struct Field {
 
 /// The [`CONTROLLED`] fields, laid out by naga from `scene.wgsl`.
 pub fn uniform_fields() -> Result<Vec<Field>> {
-    let composed = shader::compose(&crate::scene::wgsl_constants(), &[shader::SCENE]);
+    let composed = shader::compose(&raystages::scene::wgsl_constants(), &[shader::SCENE]);
     let (module, _) = composed.validate()?;
     let mut layouter = naga::proc::Layouter::default();
     layouter
@@ -120,7 +120,7 @@ pub fn stage_files(stage: &Stage, previous: &[Module]) -> Result<Vec<File>> {
         "has_stack": knobs.stack,
         "scenes": stage.scenes.iter().map(|s| json!({"name": s.name, "about": s.about})).collect::<Vec<_>>(),
         "fields": fields,
-        "uniform_size": std::mem::size_of::<crate::scene::SceneUniform>(),
+        "uniform_size": std::mem::size_of::<raystages::scene::SceneUniform>(),
         "constants": {"method": Method::Robust.constant().0, "samples": "SAMPLE_GRID", "count_rays": "COUNT_RAYS"},
         "methods": Method::ALL.map(|m| json!({"name": m.name(), "value": m.constant().1})),
         "max_depth": MAX_DEPTH,

@@ -95,7 +95,7 @@ pub fn command(stage: &Stage) -> Command {
                 .long("watch")
                 .help(format!(
                     "In the window, trace the modules as they are in {} and again whenever one changes; a mistake is shown in the title and the last image stays",
-                    crate::window::shaders_dir().display()
+                    crate::paths::shaders().display()
                 ))
                 .action(ArgAction::SetTrue)
                 .conflicts_with("headless"),

@@ -1,30 +1,27 @@
 //! The course in the browser: `web` serves every stage as a WebGPU page on 127.0.0.1, and
 //! `web build DIR` writes the same site as plain files that any static host can serve.
 //!
-//! The pages are plain JavaScript (`web/*.js`, no build step) over data that the framework
-//! exports ([`raystages::export`]): the same WGSL modules, pipeline constants, uniform bytes and
+//! The pages are plain JavaScript (`web/pages/*.js`, no build step) over data that the framework
+//! exports ([`raystages_web`], `web/src/export.rs`): the same WGSL modules, pipeline constants, uniform bytes and
 //! textures as the binaries trace.
-
-#[path = "../stages/list.rs"]
-#[allow(dead_code, reason = "the list's stage files each have a main of their own")]
-mod list;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use clap::{Arg, ArgAction, Command};
 use raystages::error::{Error, Result};
-use raystages::export;
+use raystages::stages as list;
+use raystages_web as export;
 
 /// The files under `web/` that every page loads, built into the binary.
 const STATIC: [(&str, &str); 4] = [
-    ("common.js", include_str!("common.js")),
-    ("app.js", include_str!("app.js")),
-    ("add.js", include_str!("add.js")),
-    ("style.css", include_str!("style.css")),
+    ("common.js", include_str!("../pages/common.js")),
+    ("app.js", include_str!("../pages/app.js")),
+    ("add.js", include_str!("../pages/add.js")),
+    ("style.css", include_str!("../pages/style.css")),
 ];
 
-const PAGE: &str = include_str!("page.html");
+const PAGE: &str = include_str!("../pages/page.html");
 
 /// Marks a folder that `web build` wrote, so that building again may overwrite it.
 const MARKER: &str = ".raystages-site";
@@ -147,11 +144,10 @@ fn index() -> String {
 
 /// The guide's pages (`docs/*.md`) as HTML under `guide/`, with the snapshots they show.
 fn guide() -> Result<Vec<(String, Vec<u8>)>> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut files = Vec::new();
     let read =
         |path: &Path| std::fs::read(path).map_err(|e| Error::runtime(format!("cannot read {}: {e}", path.display())));
-    for entry in std::fs::read_dir(root.join("docs")).map_err(|e| Error::runtime(format!("cannot read docs/: {e}")))? {
+    for entry in std::fs::read_dir(raystages::paths::docs()).map_err(|e| Error::runtime(format!("cannot read docs/: {e}")))? {
         let path = entry.map_err(|e| Error::runtime(e.to_string()))?.path();
         let Some(stem) = path
             .file_stem()
@@ -164,7 +160,7 @@ fn guide() -> Result<Vec<(String, Vec<u8>)>> {
         files.push((format!("guide/{stem}.html"), guide_page(stem, &markdown).into_bytes()));
     }
     for entry in
-        std::fs::read_dir(root.join("snapshots")).map_err(|e| Error::runtime(format!("cannot read snapshots/: {e}")))?
+        std::fs::read_dir(raystages::paths::snapshots()).map_err(|e| Error::runtime(format!("cannot read snapshots/: {e}")))?
     {
         let path = entry.map_err(|e| Error::runtime(e.to_string()))?.path();
         if path.to_string_lossy().ends_with(".snap.png") {

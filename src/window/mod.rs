@@ -40,14 +40,6 @@ impl From<Error> for WindowError {
     }
 }
 
-/// Where `--watch` reads the modules: this checkout's `shaders/`, or the folder that
-/// `RAYSTAGES_SHADERS` names.
-pub fn shaders_dir() -> PathBuf {
-    std::env::var_os("RAYSTAGES_SHADERS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders"))
-}
-
 /// Opens the stage's window and runs until it is closed.
 pub fn run(stage: &Stage, args: &Args) -> Result<(), WindowError> {
     // winit prefixes the reason with its source location; the reason is the last part.
@@ -557,12 +549,12 @@ impl State {
                 let _ = proxy.send_event(Wake::ShadersChanged);
             }
         })
-        .map_err(|e| Error::runtime(format!("--watch cannot watch {}: {e}", shaders_dir().display())))?;
+        .map_err(|e| Error::runtime(format!("--watch cannot watch {}: {e}", crate::paths::shaders().display())))?;
         watcher
-            .watch(&shaders_dir(), notify::RecursiveMode::NonRecursive)
-            .map_err(|e| Error::runtime(format!("--watch cannot watch {}: {e}", shaders_dir().display())))?;
+            .watch(&crate::paths::shaders(), notify::RecursiveMode::NonRecursive)
+            .map_err(|e| Error::runtime(format!("--watch cannot watch {}: {e}", crate::paths::shaders().display())))?;
         self.watch = Some((watcher, Vec::new()));
-        println!("{}: watching {} for changes", stage.name, shaders_dir().display());
+        println!("{}: watching {} for changes", stage.name, crate::paths::shaders().display());
         self.reload(stage);
         Ok(())
     }
@@ -579,7 +571,7 @@ impl State {
             .modules()
             .iter()
             .map(|m| {
-                let path = shaders_dir().join(format!("{}.wgsl", m.name));
+                let path = crate::paths::shaders().join(format!("{}.wgsl", m.name));
                 std::fs::read_to_string(&path).map_err(|e| {
                     std::io::Error::new(
                         e.kind(),

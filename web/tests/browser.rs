@@ -16,7 +16,8 @@ use std::time::Instant;
 
 use browser::{Page, Session, chromium};
 use common::{RAY_STAGES, pixels_off, snapshot_image, snapshot_name};
-use raystages::{SceneChoice, Stage, export, tracer};
+use raystages::{SceneChoice, Stage, tracer};
+use raystages_web as export;
 
 /// How far a page's image may be from the stage's snapshot on SwiftShader (Chromium 156): the
 /// FLIP mean and the pixels with a channel more than 10% off, about twice what was measured
@@ -135,7 +136,7 @@ fn every_stage_page_matches_its_snapshot() {
             let snapshot = snapshot_image(&name);
             let d = raystages_lab::compare::compare(&snapshot, &image);
             let off = pixels_off(&snapshot, &image);
-            let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/browser");
+            let out = raystages_lab::root().join("target/browser");
             std::fs::create_dir_all(&out).expect("target/ is writable");
             raystages::png::save(&image, &out.join(format!("{name}.png"))).expect("write the page's image");
             println!(
@@ -162,7 +163,7 @@ fn stage1_page_adds_the_arrays() {
     page.idle();
     let sum = page.eval("raystages.sum()");
     let snap =
-        std::fs::read_to_string(format!("{}/snapshots/stage1.snap", env!("CARGO_MANIFEST_DIR"))).expect("stage1.snap");
+        std::fs::read_to_string(raystages_lab::root().join("snapshots/stage1.snap")).expect("stage1.snap");
     let expected = snap.splitn(3, "---\n").nth(2).expect("insta's header").trim_end();
     assert_eq!(sum.as_str(), Some(expected));
     page.assert_console_clean("stage1.html");

@@ -17,7 +17,8 @@ mod browser;
 mod common;
 
 use common::{RAY_STAGES, median_of_sorted, summarize, time};
-use raystages::{Gpu, export};
+use raystages::Gpu;
+use raystages_web as export;
 
 const WARM: usize = 2;
 const RUNS: usize = 7;
@@ -83,7 +84,7 @@ fn main() {
 /// Stage 4's page as it is, after `shadow.wgsl` loses its offset (shadow acne), and after a
 /// typing mistake in it, into `docs/`.
 fn write_screenshots(session: &browser::Session) {
-    let docs = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs");
+    let docs = raystages_lab::root().join("docs");
     let page = browser::Page::open(session, "stage4.html");
     page.idle();
     let save = |name: &str| {

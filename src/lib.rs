@@ -17,8 +17,8 @@ pub mod app;
 pub mod assets;
 pub mod cli;
 pub mod error;
-pub mod export;
 pub mod gpu;
+pub mod paths;
 pub mod png;
 pub mod rng;
 pub mod scene;
@@ -26,8 +26,14 @@ pub mod scenes;
 pub mod settings;
 pub mod shader;
 pub mod stage;
+#[path = "../stages/mod.rs"]
+pub mod stages;
 pub mod tracer;
 pub mod window;
+
+// So that the stage files, which are binaries too, name the framework `raystages` in the
+// library as well.
+extern crate self as raystages;
 
 pub use app::{exit_on_error, run, run_with_args};
 pub use error::{Error, Result};

@@ -2,7 +2,7 @@
 //!
 //! They are made by `cargo run --bin make-assets` from `raystages_lab::asset_gen` (in `lab/`), deterministic code
 //! (nothing can be downloaded), and committed. The folder is found from any working directory:
-//! `RAYSTAGES_ASSETS` if set, else the `assets/` beside this crate's `Cargo.toml`.
+//! `RAYSTAGES_ASSETS` if set, else the checkout's `assets/` ([`crate::paths`]).
 
 use std::path::{Path, PathBuf};
 
@@ -16,10 +16,9 @@ pub const LAYER_SIZE: u32 = 512;
 /// The most memory a texture may take to decode (RGBA8): the image crate's default limit.
 pub const MAX_DECODE_BYTES: u64 = 512 << 20;
 
+/// The folder of the textures ([`crate::paths::assets`]).
 pub fn dir() -> PathBuf {
-    std::env::var_os("RAYSTAGES_ASSETS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("assets"))
+    crate::paths::assets()
 }
 
 /// Loads any image file as RGBA at the layer size.

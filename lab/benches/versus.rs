@@ -363,7 +363,7 @@ fn compare(plan: &Plan) -> Result<(), String> {
 
 /// Builds this file against revision `rev` (once) and returns the executable.
 fn build_revision(rev: &str) -> Result<PathBuf, String> {
-    let repo = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let repo = raystages_lab::root();
     let hash = run(Command::new("git")
         .args(["rev-parse", "--short=7", &format!("{rev}^{{commit}}")])
         .current_dir(repo))

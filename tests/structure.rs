@@ -1,4 +1,4 @@
-//! The house's rules, checked: the stage list in `stages/list.rs` is the one that `Cargo.toml`,
+//! The house's rules, checked: the stage list in `stages/mod.rs` is the one that `Cargo.toml`,
 //! the README's stage table and the guide follow; the stage binaries link none of the lab; and
 //! no timing or commit hash stands outside `docs/speed.md` and the README, where measurements
 //! live.
@@ -41,15 +41,14 @@ fn binaries() -> Vec<(String, String)> {
         .collect()
 }
 
-/// The stages' binaries, in the list's order, and the browser course's `web` after them.
+/// The stages' binaries, in the list's order (the browser course's `web` is its own crate's).
 #[test]
 fn the_binaries_are_the_stage_list() {
     let expected: Vec<(String, String)> = stages::names()
         .into_iter()
         .map(|n| (n.to_string(), format!("stages/{n}.rs")))
-        .chain([("web".to_string(), "web/main.rs".to_string())])
         .collect();
-    assert_eq!(binaries(), expected, "Cargo.toml's [[bin]]s against stages/list.rs");
+    assert_eq!(binaries(), expected, "Cargo.toml's [[bin]]s against stages/mod.rs");
 }
 
 /// The README's stage table: a row per stage in the list's order, each with the stage's book
@@ -136,7 +135,7 @@ fn the_stages_link_none_of_the_lab() {
 /// Every tracked source and page but the two that hold measurements.
 fn sources() -> Vec<PathBuf> {
     let mut files = Vec::new();
-    let mut folders: Vec<PathBuf> = ["framework", "lab", "stages", "shaders", "tests", "benches", "docs"]
+    let mut folders: Vec<PathBuf> = ["src", "lab", "stages", "shaders", "tests", "benches", "web", "docs"]
         .iter()
         .map(|f| root().join(f))
         .collect();
@@ -207,7 +206,7 @@ fn measurements_live_in_speed_md_and_the_readme() {
         }
     }
     // This file's own examples above are the finders' test cases.
-    found.retain(|f| !f.starts_with("tests/house.rs"));
+    found.retain(|f| !f.starts_with("tests/structure.rs"));
     assert!(
         found.is_empty(),
         "measurements belong in docs/speed.md or the README:\n{}",
