@@ -24,6 +24,7 @@ use std::time::Instant;
 
 use common::{RAY_STAGES, median_of_sorted, summarize};
 use raystages::shader::Module;
+use raystages::tracer::Tuning;
 use raystages::{Gpu, Method, RenderOptions, Tracer};
 
 /// Where a version of the shaders comes from.
@@ -55,9 +56,9 @@ impl Source {
 }
 
 /// An older revision's module with its own copies of the constants that the framework now
-/// prepends (`scene::wgsl_constants`) left out, since WGSL refuses a second declaration.
+/// prepends (`generated::wgsl_constants`) left out, since WGSL refuses a second declaration.
 fn without_prelude_constants(source: &str) -> String {
-    let prelude = raystages::scene::wgsl_constants();
+    let prelude = raystages::generated::wgsl_constants();
     let declared = |line: &str| {
         line.strip_prefix("const ")
             .and_then(|rest| rest.split(':').next())
@@ -125,19 +126,21 @@ fn main() {
             .map(|(a, _)| a.name)
             .collect();
         let (scene, layers) = choice.load(None).unwrap_or_else(|e| panic!("{e}"));
-        let mut tracers =
-            modules.map(|m| Tracer::new(&gpu, m, scene.clone(), &layers).unwrap_or_else(|e| panic!("{e}")));
+        let tracer =
+            |m, tuning| Tracer::with_tuning(&gpu, m, scene.clone(), &layers, tuning).unwrap_or_else(|e| panic!("{e}"));
         // A changed `main.wgsl` is not known to store every pixel, so its renders clear to pink
-        // first, which the shipped one's skip (`Tracer::clears`): then both clear, so that the
-        // ratio is the shaders' alone.
-        let clear = tracers.iter().any(Tracer::clears);
+        // first, which the shipped one's skip (`Tracer::clears_to_pink`): then both clear, so that
+        // the ratio is the shaders' alone.
+        let clear = modules.iter().any(|&m| tracer(m, Tuning::default()).clears_to_pink());
         // Likewise wgpu's loop counters: the framework leaves them out of the modules it is built
         // with, not out of others, whose loops it cannot vouch for, so both get them then.
         let counters = modules.iter().any(|m| *m != stage.modules);
-        for t in &mut tracers {
-            t.gpu_knobs.always_clear = clear;
-            t.gpu_knobs.loop_counters = counters;
-        }
+        let tuning = Tuning {
+            always_clear: clear,
+            loop_counters: counters,
+            ..Tuning::default()
+        };
+        let mut tracers = modules.map(|m| tracer(m, tuning));
         let options = RenderOptions {
             width: size,
             height: size,
@@ -151,7 +154,7 @@ fn main() {
             .collect();
         let timed = options;
         for t in &mut tracers {
-            t.gpu_knobs.count_rays = false;
+            t.count_rays(false);
         }
         for _ in 0..2 {
             for t in &mut tracers {

@@ -87,9 +87,9 @@ fn main() {
     let bar = progress(settings.len() as u64 + 2, "settings");
     let mut points = Vec::new();
     for (group, label, options) in settings {
-        tracer.gpu_knobs.count_rays = true;
+        tracer.count_rays(true);
         let image = tracer.render(&gpu, &options).expect("renders").image;
-        tracer.gpu_knobs.count_rays = false;
+        tracer.count_rays(false);
         let ms = summarize(&time(1, 5, || tracer.dispatch(&gpu, &options).expect("renders"))).median;
         let flip = f64::from(raystages_lab::compare::compare(&truth, &image).flip_mean);
         points.push(Point { group, label, ms, flip });
@@ -176,7 +176,7 @@ fn cost_growth(gpu: &Gpu, out: &std::path::Path) {
     for stage in [&common::stage4::STAGE, &common::stage10::STAGE] {
         let choice = &stage.scenes[0];
         let (_, _, mut tracer) = common::tracer(gpu, stage, choice);
-        tracer.gpu_knobs.count_rays = false;
+        tracer.count_rays(false);
         for side in [128, 256, 512, 1024, 2048] {
             let options = RenderOptions {
                 width: side,
@@ -205,9 +205,9 @@ fn cost_growth(gpu: &Gpu, out: &std::path::Path) {
                 threshold,
                 ..Default::default()
             };
-            tracer.gpu_knobs.count_rays = true;
+            tracer.count_rays(true);
             let rays = tracer.render(gpu, &options).expect("renders").rays;
-            tracer.gpu_knobs.count_rays = false;
+            tracer.count_rays(false);
             let ms = summarize(&time(1, 5, || tracer.dispatch(gpu, &options).expect("renders"))).median;
             line += &format!("  {name}: {ms:>7.2} ms, {:.2} rays/px (max {})", rays.mean(), rays.max);
             let _ = writeln!(csv, "depth,stage10,{name} {depth},512,512,{ms:.3},,{:.3}", rays.mean());

@@ -11,7 +11,7 @@ mod common;
 use std::fmt::Write as _;
 
 use common::{RAY_STAGES, progress, summarize, time};
-use raystages::tracer::GpuKnobs;
+use raystages::tracer::Tuning;
 use raystages::{Gpu, RenderOptions};
 
 const SIZES: [(u32, u32); 3] = [(512, 512), (1280, 720), (1920, 1080)];
@@ -35,7 +35,7 @@ fn main() {
         .filter(|(s, c)| format!("{} {}", s.name, c.name).contains(&filter))
         .collect();
     // Each size at the default workgroups, and the other workgroup sizes at 512 x 512.
-    let default = GpuKnobs::default().workgroup;
+    let default = Tuning::default().workgroup;
     let others = WORKGROUPS.iter().filter(|&&wg| wg != default).count();
     let total = cases.len() * (SIZES.len() + others);
     let bar = progress(total as u64, "stages");
@@ -43,7 +43,7 @@ fn main() {
     // Kept for the CPU comparison below, so the textures are read once.
     let mut loaded = Vec::new();
     for (stage, choice) in &cases {
-        let (scene, layers, mut tracer) = common::tracer(&gpu, stage, choice);
+        let (scene, layers, _) = common::tracer(&gpu, stage, choice);
         let mut runs = Vec::new();
         for (width, height) in SIZES {
             runs.push((width, height, default));
@@ -61,19 +61,20 @@ fn main() {
                 max_depth: choice.depth,
                 ..RenderOptions::default()
             };
-            tracer.gpu_knobs = GpuKnobs {
+            let tuning = Tuning {
                 workgroup,
-                count_rays: true,
                 // The lecture's one pixel per invocation goes with its 1 x 1 workgroup.
                 rows_per_invocation: if workgroup == [1, 1] {
                     1
                 } else {
-                    GpuKnobs::default().rows_per_invocation
+                    Tuning::default().rows_per_invocation
                 },
-                ..GpuKnobs::default()
+                ..Tuning::default()
             };
+            let mut tracer = raystages::Tracer::with_tuning(&gpu, stage.modules, scene.clone(), &layers, tuning)
+                .unwrap_or_else(|e| panic!("{e}"));
             let rays = tracer.render(&gpu, &options).expect("renders").rays;
-            tracer.gpu_knobs.count_rays = false;
+            tracer.count_rays(false);
             let render = summarize(&time(2, RUNS, || tracer.dispatch(&gpu, &options).expect("renders")));
             let readback = summarize(&time(1, RUNS, || {
                 tracer.read_back(&gpu).expect("reads");
@@ -161,7 +162,7 @@ fn main() {
             .map(|r| r.5.median)
     };
     for (stage, scene, cpu) in &cpu_rows {
-        let gpu_ms = median_at(stage, scene, GpuKnobs::default().workgroup).unwrap_or(f64::NAN);
+        let gpu_ms = median_at(stage, scene, Tuning::default().workgroup).unwrap_or(f64::NAN);
         println!(
             "{stage:8} {scene:9} GPU {gpu_ms:9.2}  CPU f32 {:9.2} ({:.2}-{:.2})  CPU/GPU {:.1}x",
             cpu.median,

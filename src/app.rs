@@ -42,7 +42,7 @@ where
         png::check_writable(path)?;
     }
     if !args.headless {
-        match window::run(stage, &args) {
+        match window::run(stage, &args.window()) {
             Err(window::WindowError::NoDisplay(why)) if args.watch => {
                 return Err(Error::usage(format!(
                     "--watch needs a window, and there is no display ({why}); run it on a desktop, or drop --watch"
@@ -146,7 +146,7 @@ enum Plan {
 /// for the later bands (`BANDED`) is compiled before the render is timed.
 fn plan(name: &str, gpu: &Gpu, tracer: &mut Tracer, options: &RenderOptions) -> Result<(Plan, f64)> {
     let height = options.height;
-    let group = tracer.gpu_knobs.tile()[1].max(1);
+    let group = tracer.tuning().tile()[1].max(1);
     tracer.dispatch_rows(gpu, options, 0..0)?;
     let first = group.min(height);
     let start = Instant::now();

@@ -6,10 +6,11 @@ use std::path::PathBuf;
 
 use clap::{Arg, ArgAction, ArgMatches, Command, value_parser};
 
+use crate::controls::KEYS;
 use crate::error::{Error, Result};
 use crate::settings::{DEFAULT_THRESHOLD, MAX_DEPTH, MAX_SAMPLES, Method, RenderOptions, sample_grid};
 use crate::stage::Stage;
-use crate::window::input::KEYS;
+use crate::window::WindowOptions;
 /// The largest `--frames` for the window's test hook.
 pub const MAX_FRAMES: u64 = 100_000;
 
@@ -50,7 +51,7 @@ pub fn command(stage: &Stage) -> Command {
             stage.title,
             stage.program,
             KEYS.iter()
-                .filter(|k| stage.has_stack() || !k.stack_only)
+                .filter(|k| stage.features().stack || !k.stack_only)
                 .map(|k| format!("  {:<12} {}", k.keys, k.does))
                 .collect::<Vec<_>>()
                 .join("\n")
@@ -164,7 +165,7 @@ pub fn command(stage: &Stage) -> Command {
                 .default_value(stage.scenes[0].name),
         );
     }
-    if stage.has_stack() {
+    if stage.features().stack {
         cmd = cmd
             .arg(
                 Arg::new("depth")
@@ -187,7 +188,7 @@ pub fn command(stage: &Stage) -> Command {
                     .value_parser(parse_threshold),
             );
     }
-    if stage.knobs().textures {
+    if stage.features().textures {
         cmd = cmd.arg(
             Arg::new("texture")
                 .long("texture")
@@ -234,6 +235,20 @@ impl Args {
             threshold: self.threshold,
             method: self.method,
             samples: self.samples,
+        }
+    }
+
+    /// What the window is asked for.
+    pub fn window(&self) -> WindowOptions {
+        WindowOptions {
+            scene: self.scene.clone(),
+            texture: self.texture.clone(),
+            render: self.render_options(),
+            watch: self.watch,
+            output: self.output.clone(),
+            frames: self.frames,
+            screenshot: self.screenshot.clone(),
+            resize: self.resize.clone(),
         }
     }
 }

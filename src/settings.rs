@@ -1,6 +1,6 @@
 //! The render settings that the command line, the GPU tracer and the CPU reference share: what a
 //! render is asked for, whichever of them traces it. The knobs that only the GPU has (workgroup
-//! shape, ray counting) are the tracer's own ([`crate::tracer::GpuKnobs`]).
+//! shape, ray counting) are the tracer's own ([`crate::tracer::Tuning`]).
 
 /// The numerical methods a render uses: the lecture's, or the robust ones beside them
 /// (`ROBUST` in the shaders).

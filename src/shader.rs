@@ -111,18 +111,18 @@ impl Role {
     }
 }
 
-/// The knobs a stage's modules bring to its command line and window.
+/// What a stage's modules bring to its command line, window and shader.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct Knobs {
+pub struct Features {
     /// A ray stack, and so a depth and a threshold.
     pub stack: bool,
     /// Texture layers, which `--texture` can replace.
     pub textures: bool,
 }
 
-impl Knobs {
-    pub fn of(modules: &[Module]) -> Knobs {
-        Knobs {
+impl Features {
+    pub fn of(modules: &[Module]) -> Features {
+        Features {
             stack: modules.iter().any(|m| m.role == Role::Raytrace(Walk::Stack)),
             textures: modules.iter().any(|m| m.role == Role::Albedo(Albedo::Texture)),
         }

@@ -7,7 +7,7 @@ use image::RgbaImage;
 
 use crate::error::{Error, Result};
 use crate::scene::Scene;
-use crate::shader::{Knobs, Module};
+use crate::shader::{Features, Module};
 
 /// One scene a stage can trace.
 #[derive(Clone, Copy, Debug)]
@@ -49,14 +49,9 @@ impl Stage {
         self.scenes.iter().find(|s| s.name == name)
     }
 
-    /// The knobs its modules bring: a stack (and so a depth and a threshold), textures.
-    pub fn knobs(&self) -> Knobs {
-        Knobs::of(self.modules)
-    }
-
-    /// Whether the stage walks a ray tree with a stack, and so has a depth and threshold.
-    pub fn has_stack(&self) -> bool {
-        self.knobs().stack
+    /// What its modules bring: a stack (and so a depth and a threshold), textures.
+    pub fn features(&self) -> Features {
+        Features::of(self.modules)
     }
 
     /// The scene called `scene` and its texture layers; `texture` replaces the first layer.

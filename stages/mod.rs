@@ -2,7 +2,10 @@
 //! `raystages::stages`, that the tests, the benchmarks and the browser course read. Each stage
 //! file is also its own binary, named in `Cargo.toml`; a test checks that `Cargo.toml`, the
 //! README's stage table and the guide's pages follow this list.
-#![allow(dead_code, reason = "a stage file's main is its binary's; the library takes its STAGE")]
+#![allow(
+    dead_code,
+    reason = "a stage file's main is its binary's; the library takes its STAGE"
+)]
 
 #[path = "stage1.rs"]
 pub mod stage1;
@@ -49,4 +52,3 @@ pub fn names() -> Vec<&'static str> {
         .chain(RAY_STAGES.iter().map(|s| s.name))
         .collect()
 }
-

@@ -2,7 +2,8 @@
 
 mod common;
 
-use common::{RAY_STAGES, gpu, pink_pixels, render, stages, tracer};
+use common::{RAY_STAGES, clearing, gpu, pink_pixels, render, stages, tracer, tuned_tracer};
+use raystages::tracer::Tuning;
 use raystages::{Method, RenderOptions, shader};
 
 /// 301 x 203 is a multiple of neither workgroup side: the partial workgroups at the right and
@@ -12,8 +13,7 @@ use raystages::{Method, RenderOptions, shader};
 fn odd_sizes_leave_no_pixel_unwritten() {
     for stage in RAY_STAGES {
         for scene in stage.scenes {
-            let mut t = tracer(stage, scene.name);
-            t.gpu_knobs.always_clear = true;
+            let mut t = tuned_tracer(stage, scene.name, clearing());
             for (method, samples) in [(Method::Lecture, 1), (Method::Robust, 1), (Method::Lecture, 4)] {
                 let options = RenderOptions {
                     width: 301,
@@ -42,8 +42,7 @@ fn odd_sizes_leave_no_pixel_unwritten() {
 /// first invocation of a 64 x 4 workgroup, the other pixels it covers skipped by the bounds check.
 #[test]
 fn a_single_pixel_renders() {
-    let mut t = tracer(&stages::stage2::STAGE, "lecture");
-    t.gpu_knobs.always_clear = true;
+    let mut t = tuned_tracer(&stages::stage2::STAGE, "lecture", clearing());
     let options = RenderOptions {
         width: 1,
         height: 1,
@@ -67,7 +66,11 @@ fn the_clear_is_skipped_only_where_it_cannot_show() {
                 // A tracer of its own for each, so that the render without the clear is the
                 // first into its image and cannot show an earlier render's pixels.
                 let mut t = tracer(stage, scene.name);
-                assert!(!t.clears(), "{}: the shipped main stores every pixel", stage.name);
+                assert!(
+                    !t.clears_to_pink(),
+                    "{}: the shipped main stores every pixel",
+                    stage.name
+                );
                 let options = RenderOptions {
                     width: 67,
                     height: 45,
@@ -76,7 +79,7 @@ fn the_clear_is_skipped_only_where_it_cannot_show() {
                     ..Default::default()
                 };
                 let skipped = t.render(gpu(), &options).expect("renders").image;
-                t.gpu_knobs.always_clear = true;
+                let mut t = tuned_tracer(stage, scene.name, clearing());
                 let cleared = t.render(gpu(), &options).expect("renders").image;
                 assert!(skipped == cleared, "{} {} x{samples}", stage.name, scene.name);
             }
@@ -87,7 +90,7 @@ fn the_clear_is_skipped_only_where_it_cannot_show() {
     let texts = stage.modules.iter().map(|m| m.source.to_string()).collect();
     t.set_texts(texts, &RenderOptions::default())
         .expect("the same texts compile");
-    assert!(!t.clears(), "the shipped main.wgsl read as a text");
+    assert!(!t.clears_to_pink(), "the shipped main.wgsl read as a text");
     let store = "if all(pixel < size) {";
     assert!(shader::MAIN.source.contains(store));
     let leaky = shader::Module {
@@ -106,7 +109,7 @@ fn the_clear_is_skipped_only_where_it_cannot_show() {
         .collect();
     let (scene, layers) = stage.scenes[0].load(None).expect("loads");
     let mut t = raystages::Tracer::new(gpu(), Box::leak(modules.into_boxed_slice()), scene, &layers).expect("a tracer");
-    assert!(t.clears());
+    assert!(t.clears_to_pink());
     let image = t.render(gpu(), &RenderOptions::default()).expect("renders").image;
     assert_eq!(pink_pixels(&image), 1);
     assert_eq!(image.get_pixel(3, 2).0, raystages::tracer::PINK);
@@ -123,20 +126,25 @@ fn every_rows_per_invocation_traces_the_same_image() {
         (&stages::stage4::STAGE, "lecture"),
         (&stages::stage10::STAGE, "combined"),
     ] {
-        let mut t = tracer(stage, scene);
-        t.gpu_knobs.always_clear = true;
         let options = RenderOptions {
             width: 67,
             height: 203,
             max_depth: stage.scene(scene).map_or(1, |s| s.depth),
             ..RenderOptions::default()
         };
-        t.gpu_knobs.rows_per_invocation = 1;
-        let one = t.render(gpu(), &options).expect("renders");
+        let rows = |rows_per_invocation| Tuning {
+            rows_per_invocation,
+            ..clearing()
+        };
+        let one = tuned_tracer(stage, scene, rows(1))
+            .render(gpu(), &options)
+            .expect("renders");
         assert_eq!(pink_pixels(&one.image), 0, "{}: unwritten pixels", stage.name);
-        for rows in 2..=MAX_ROWS_PER_INVOCATION {
-            t.gpu_knobs.rows_per_invocation = rows;
-            let r = t.render(gpu(), &options).expect("renders");
+        for rows in (2..=MAX_ROWS_PER_INVOCATION).map(rows) {
+            let r = tuned_tracer(stage, scene, rows)
+                .render(gpu(), &options)
+                .expect("renders");
+            let rows = rows.rows_per_invocation;
             assert!(
                 r.image == one.image,
                 "{} {scene}: {rows} rows per invocation",
@@ -144,10 +152,11 @@ fn every_rows_per_invocation_traces_the_same_image() {
             );
             assert_eq!(r.rays, one.rays, "{} {scene}: {rows} rows per invocation", stage.name);
         }
-        t.gpu_knobs.rows_per_invocation = MAX_ROWS_PER_INVOCATION + 1;
-        let e = t
-            .render(gpu(), &options)
-            .expect_err("too many rows per invocation")
+        let (built, layers) = stage.scene(scene).expect("a scene").load(None).expect("loads");
+        let too_many = rows(MAX_ROWS_PER_INVOCATION + 1);
+        let e = raystages::Tracer::with_tuning(gpu(), stage.modules, built, &layers, too_many)
+            .err()
+            .expect("too many rows per invocation")
             .to_string();
         assert!(e.contains("rows_per_invocation"), "{e}");
     }
@@ -155,7 +164,7 @@ fn every_rows_per_invocation_traces_the_same_image() {
 
 /// The framework makes the shaders of the modules it is built with without wgpu's loop counters
 /// (`Composed::loops_end`), and an edited text with them: with the counters
-/// (`GpuKnobs::loop_counters`, as an edited text gets them), each of stage 10's scenes, whose ray
+/// (`Tuning::loop_counters`, as an edited text gets them), each of stage 10's scenes, whose ray
 /// stack is a loop, traces byte for byte as without, with the same rays. `--watch`'s texts are
 /// made without the counters while they are the modules' own, and with them once edited.
 #[test]
@@ -169,10 +178,13 @@ fn loops_without_their_counters_trace_the_same_image() {
             ..RenderOptions::default()
         };
         let mut plain = tracer(stage, choice.name);
-        assert!(raystages::tracer::shader_source(stage.modules, plain.scene(), 1).loops_end());
+        assert!(raystages::generated::shader_source(stage.modules, plain.scene(), 1).loops_end());
         let built_in = plain.render(gpu(), &options).expect("renders");
-        let mut counting = tracer(stage, choice.name);
-        counting.gpu_knobs.loop_counters = true;
+        let counters = Tuning {
+            loop_counters: true,
+            ..Tuning::default()
+        };
+        let mut counting = tuned_tracer(stage, choice.name, counters);
         assert!(counting.loop_counters(), "the knob puts the counters in");
         let counted = counting.render(gpu(), &options).expect("renders");
         assert!(counted.image == built_in.image, "{}: the images differ", choice.name);

@@ -6,7 +6,7 @@ mod common;
 
 use common::{RAY_STAGES, stages};
 use naga::proc::Layouter;
-use raystages::scene::{Camera, Frame, Light, Material, OrientedBox, Plane, Room, SceneUniform, Sphere};
+use raystages::scene::{Camera, Light, Material, OrientedBox, Plane, RenderParams, Room, SceneUniform, Sphere};
 use raystages::shader;
 
 #[test]
@@ -16,7 +16,7 @@ fn every_stage_validates() {
             let scene = (choice.build)();
             for depth in [1, 4, 14, 64] {
                 let stack = scene.stack_size(depth);
-                let composed = raystages::tracer::shader_source(stage.modules, &scene, stack);
+                let composed = raystages::generated::shader_source(stage.modules, &scene, stack);
                 if let Err(e) = composed.validate() {
                     panic!("{} {} (stack {stack}): {e}", stage.name, choice.name);
                 }
@@ -64,7 +64,7 @@ fn errors_name_the_module_and_line() {
         source: "fn f() -> f32 {\n    return undefined_thing;\n}\n",
         role: shader::Role::Entry,
     };
-    let err = shader::compose(&raystages::scene::wgsl_constants(), &[shader::SCENE, BROKEN])
+    let err = shader::compose(&raystages::generated::wgsl_constants(), &[shader::SCENE, BROKEN])
         .validate()
         .unwrap_err()
         .to_string();
@@ -104,7 +104,7 @@ macro_rules! rust_layout {
 
 #[test]
 fn the_uniform_matches_wgsl_layout() {
-    let composed = shader::compose(&raystages::scene::wgsl_constants(), &[shader::SCENE]);
+    let composed = shader::compose(&raystages::generated::wgsl_constants(), &[shader::SCENE]);
     let (module, _) = composed.validate().expect("scene.wgsl validates");
     let mut layouter = Layouter::default();
     layouter.update(module.to_ctx()).expect("layouts");
@@ -156,7 +156,7 @@ fn the_uniform_matches_wgsl_layout() {
             _pad
         }),
         rust_layout!(Room { half, material, _pad }),
-        rust_layout!(Frame {
+        rust_layout!(RenderParams {
             max_depth,
             threshold,
             seed,
@@ -216,7 +216,7 @@ fn the_prelude_holds_the_scene_exactly() {
     for stage in RAY_STAGES {
         for choice in stage.scenes {
             let scene = (choice.build)();
-            let (module, _) = raystages::tracer::shader_source(stage.modules, &scene, 1)
+            let (module, _) = raystages::generated::shader_source(stage.modules, &scene, 1)
                 .validate()
                 .unwrap_or_else(|e| panic!("{}: {e}", stage.name));
             let constant = |name: &str| {
@@ -267,7 +267,7 @@ fn the_prelude_holds_the_scene_exactly() {
 fn bindings_and_workgroups_match_rust() {
     use raystages::tracer::binding;
     let stage = &stages::stage10::STAGE;
-    let (module, _) = raystages::tracer::shader_source(stage.modules, &(stage.scenes[0].build)(), 1)
+    let (module, _) = raystages::generated::shader_source(stage.modules, &(stage.scenes[0].build)(), 1)
         .validate()
         .expect("stage 10 validates");
     let bound = |name: &str| {
@@ -322,10 +322,10 @@ fn modules_fill_the_slots_they_declare() {
             );
         }
         // The knobs follow from the roles: a stack brings a depth, textures bring --texture.
-        let knobs = stage.knobs();
-        assert_eq!(knobs.stack, stage.modules.contains(&shader::STACK), "{}", stage.name);
+        let features = stage.features();
+        assert_eq!(features.stack, stage.modules.contains(&shader::STACK), "{}", stage.name);
         assert_eq!(
-            knobs.textures,
+            features.textures,
             stage.modules.contains(&shader::TEXTURE),
             "{}",
             stage.name

@@ -84,11 +84,8 @@ fn check_on(gpu: &Gpu, stage: &Stage, scene: &str, name: &str, method: Method) {
         ..RenderOptions::default()
     };
     // With the pink clear, which the shipped main.wgsl skips, so that a pixel left out shows.
-    let rendered = Tracer::new(gpu, stage.modules, built, &layers)
-        .and_then(|mut t| {
-            t.gpu_knobs.always_clear = true;
-            t.render(gpu, &options)
-        })
+    let rendered = Tracer::with_tuning(gpu, stage.modules, built, &layers, common::clearing())
+        .and_then(|mut t| t.render(gpu, &options))
         .unwrap_or_else(|e| panic!("{name}: {e}"));
     assert_eq!(
         pink_pixels(&rendered.image),

@@ -922,9 +922,8 @@ fn refraction_cases() {
     // The full glass render in both methods: no NaN shows as a black or pink hole, and the
     // image is the same to within a few levels.
     let render = |method| {
-        let mut t = common::tracer(&stages::stage9::STAGE, "lecture");
         // With the pink clear, which the shipped main.wgsl skips, so that a pixel left out shows.
-        t.gpu_knobs.always_clear = true;
+        let mut t = common::tuned_tracer(&stages::stage9::STAGE, "lecture", common::clearing());
         t.render(
             gpu(),
             &RenderOptions {
@@ -969,9 +968,8 @@ fn refraction_cases() {
     // Stage 9's own `bend` meets the same edge: past the critical angle it must mirror the ray,
     // as the f64 reference does, not pass it straight on or hand back a zero direction.
     let stage9 = &stages::stage9::STAGE;
-    let mut t9 = Tracer::new(gpu(), stage9.modules, scene.clone(), &[]).expect("a tracer");
     // With the pink clear, which the shipped main.wgsl skips, so that a pixel left out shows.
-    t9.gpu_knobs.always_clear = true;
+    let mut t9 = Tracer::with_tuning(gpu(), stage9.modules, scene.clone(), &[], common::clearing()).expect("a tracer");
     for method in [Method::Lecture, Method::Robust] {
         let options = RenderOptions {
             width: 96,
@@ -1001,9 +999,9 @@ fn refraction_cases() {
             d.flip_mean
         );
     }
-    let mut t = Tracer::new(gpu(), stages::stage10::STAGE.modules, scene, &[]).expect("a tracer");
     // With the pink clear, which the shipped main.wgsl skips, so that a pixel left out shows.
-    t.gpu_knobs.always_clear = true;
+    let mut t =
+        Tracer::with_tuning(gpu(), stages::stage10::STAGE.modules, scene, &[], common::clearing()).expect("a tracer");
     for method in [Method::Lecture, Method::Robust] {
         let r = t
             .render(
@@ -1041,9 +1039,8 @@ fn refraction_cases() {
 /// itself is tested by `stack_never_drops_a_ray`.)
 #[test]
 fn facing_mirrors_to_depth_64() {
-    let mut t: Tracer = common::tracer(&stages::stage10::STAGE, "mirrors");
     // With the pink clear, which the shipped main.wgsl skips, so that a pixel left out shows.
-    t.gpu_knobs.always_clear = true;
+    let mut t: Tracer = common::tuned_tracer(&stages::stage10::STAGE, "mirrors", common::clearing());
     let mut previous: Option<image::RgbaImage> = None;
     let mut last_change = u8::MAX;
     for depth in [1, 2, 3, 4, 8, 14, 16, 24, 32, 48, 63, 64] {

@@ -1,7 +1,8 @@
 //! The house's rules, checked: the stage list in `stages/mod.rs` is the one that `Cargo.toml`,
 //! the README's stage table and the guide follow; the stage binaries link none of the lab; and
-//! no timing or commit hash stands outside `docs/speed.md` and the README, where measurements
-//! live.
+//! no timing or commit hash stands outside the pages of `docs/` where measurements live
+//! (`measurements.md`, `speed.md`, `accuracy.md`), and no commit hash in the README, whose
+//! figures those pages name the runs of.
 
 mod common;
 
@@ -132,7 +133,7 @@ fn the_stages_link_none_of_the_lab() {
     );
 }
 
-/// Every tracked source and page but the two that hold measurements.
+/// Every tracked source and page but the pages that hold measurements.
 fn sources() -> Vec<PathBuf> {
     let mut files = Vec::new();
     let mut folders: Vec<PathBuf> = ["src", "lab", "stages", "shaders", "tests", "benches", "web", "docs"]
@@ -149,7 +150,8 @@ fn sources() -> Vec<PathBuf> {
             }
         }
     }
-    files.retain(|p| !p.ends_with("docs/speed.md"));
+    const MEASUREMENTS: [&str; 3] = ["docs/measurements.md", "docs/speed.md", "docs/accuracy.md"];
+    files.retain(|p| !MEASUREMENTS.iter().any(|m| p.ends_with(m)));
     files.sort();
     files
 }
@@ -207,9 +209,16 @@ fn measurements_live_in_speed_md_and_the_readme() {
     }
     // This file's own examples above are the finders' test cases.
     found.retain(|f| !f.starts_with("tests/structure.rs"));
+    // The README quotes figures, but names no commit: the pages in docs/ say which run gave each.
+    for (n, line) in read("README.md").lines().enumerate() {
+        if let Some(what) = commit(line) {
+            found.push(format!("README.md:{}: {what:?}", n + 1));
+        }
+    }
     assert!(
         found.is_empty(),
-        "measurements belong in docs/speed.md or the README:\n{}",
+        "measurements and their commits belong in docs/measurements.md, docs/speed.md or \
+         docs/accuracy.md (the README may quote a figure, but names no commit):\n{}",
         found.join("\n")
     );
 }

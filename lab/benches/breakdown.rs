@@ -1,8 +1,8 @@
-//! `cargo bench --bench breakdown [-- FILTER]`: where a render's time goes, stage by stage, at
+//! `cargo bench -p raystages-lab --bench breakdown [-- FILTER]`: where a render's time goes, stage by stage, at
 //! 512 x 512 with rays not counted. A render (`Tracer::dispatch`) writes the uniform, dispatches
 //! the tracer and waits; the framework skips the lecture's pink clear where the shipped
 //! `main.wgsl` stores every pixel, but the variants below change `main` and clear, so the parts
-//! are of a render that clears too (`cleared`, with `GpuKnobs::always_clear`). Each part is
+//! are of a render that clears too (`cleared`, with `Tuning::always_clear`). Each part is
 //! timed on its own:
 //!
 //! - `submit`: an empty command buffer submitted and waited for, the fixed cost of any render;
@@ -18,7 +18,7 @@
 //!
 //! Then the whole render at 512 x 512 for each workgroup shape of `SHAPES`, and at the default
 //! shape for each count of pixels per invocation of `ROWS`, as a share of the default's time
-//! (`GpuKnobs::default`), all in turn, round after round.
+//! (`Tuning::default`), all in turn, round after round.
 //!
 //! Last, how far each stage is from what the CPU's arithmetic allows: its floating-point
 //! operations per pixel, counted on the f32 reference port of its shader
@@ -37,6 +37,7 @@ use std::time::Instant;
 
 use common::{RAY_STAGES, median_of_sorted};
 use raystages::shader::Module;
+use raystages::tracer::Tuning;
 use raystages::{Gpu, RenderOptions, Tracer};
 
 const RUNS: usize = 15;
@@ -160,7 +161,7 @@ fn main() {
                 && y <= limits.max_compute_workgroup_size_y
         })
         .collect();
-    let default = raystages::tracer::GpuKnobs::default();
+    let default = raystages::tracer::Tuning::default();
     // Each layout: a workgroup shape and the pixels per invocation, named `XxY`, or `XxY/R` where
     // R is not the default's.
     let layouts: Vec<([u32; 2], u32)> = shapes
@@ -190,9 +191,16 @@ fn main() {
     for (stage, choice) in &cases {
         let (scene, layers) = choice.load(None).unwrap_or_else(|e| panic!("{e}"));
         let bodies = [Body::Shipped, Body::Empty, Body::StoreOnly, Body::TraceOnly];
+        let clearing = Tuning {
+            always_clear: true,
+            ..Tuning::default()
+        };
         let mut tracers: Vec<Tracer> = bodies
             .iter()
-            .map(|&b| Tracer::new(&gpu, modules(stage, b), scene.clone(), &layers).unwrap_or_else(|e| panic!("{e}")))
+            .map(|&b| {
+                Tracer::with_tuning(&gpu, modules(stage, b), scene.clone(), &layers, clearing)
+                    .unwrap_or_else(|e| panic!("{e}"))
+            })
             .collect();
         let options = |size: u32| RenderOptions {
             width: size,
@@ -200,22 +208,21 @@ fn main() {
             max_depth: choice.depth,
             ..RenderOptions::default()
         };
-        // The variants' changed `main` clears to pink first (`Tracer::clears`), and the parts are
+        // The variants' changed `main` clears to pink first (`Tracer::clears_to_pink`), and the parts are
         // differences between their times, so the shipped shader's render they add up to clears
         // too; `plain` is the render as the framework makes it, without the clear.
         for t in &mut tracers {
-            t.gpu_knobs.count_rays = false;
-            t.gpu_knobs.always_clear = true;
+            t.count_rays(false);
         }
         let mut plain = Tracer::new(&gpu, stage.modules, scene.clone(), &layers).unwrap_or_else(|e| panic!("{e}"));
-        plain.gpu_knobs.count_rays = false;
+        plain.count_rays(false);
         // The shipped shader at three sizes: the small ones in tracers of their own, so that
         // each keeps its image and pipeline.
         let mut small: Vec<Tracer> = [1, 128]
             .iter()
             .map(|_| {
                 let mut t = Tracer::new(&gpu, stage.modules, scene.clone(), &layers).unwrap_or_else(|e| panic!("{e}"));
-                t.gpu_knobs.count_rays = false;
+                t.count_rays(false);
                 t
             })
             .collect();
@@ -288,10 +295,14 @@ fn main() {
         let mut by_shape: Vec<Tracer> = layouts
             .iter()
             .map(|&(workgroup, rows)| {
-                let mut t = Tracer::new(&gpu, stage.modules, scene.clone(), &layers).unwrap_or_else(|e| panic!("{e}"));
-                t.gpu_knobs.count_rays = false;
-                t.gpu_knobs.workgroup = workgroup;
-                t.gpu_knobs.rows_per_invocation = rows;
+                let tuning = Tuning {
+                    workgroup,
+                    rows_per_invocation: rows,
+                    ..Tuning::default()
+                };
+                let mut t = Tracer::with_tuning(&gpu, stage.modules, scene.clone(), &layers, tuning)
+                    .unwrap_or_else(|e| panic!("{e}"));
+                t.count_rays(false);
                 t
             })
             .collect();

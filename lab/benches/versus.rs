@@ -1,4 +1,4 @@
-//! `cargo bench --bench versus -- A B [CASE...]`: two builds of raystages timed side by side,
+//! `cargo bench -p raystages-lab --bench versus -- A B [CASE...]`: two builds of raystages timed side by side,
 //! Rust and shaders together (the `ab` bench swaps shaders only). A and B are each `this` (the
 //! build of this checkout) or a git revision, and may end in `@gl` or `@vulkan` to pick the
 //! backend (`WGPU_BACKEND`): `REV this` measures everything since commit REV, `this this@gl`
@@ -32,10 +32,24 @@ use std::time::Instant;
 use common::RAY_STAGES;
 use raystages::{Gpu, Method, RenderOptions, Tracer};
 
-const USAGE: &str = "usage: cargo bench --bench versus -- A B [stageN[:SCENE[:DEPTH]]...] [--size WxH] [--runs N] [--method lecture|robust]
+const USAGE: &str = "usage: cargo bench -p raystages-lab --bench versus -- A B [stageN[:SCENE[:DEPTH]]...] [--size WxH] [--runs N] [--method lecture|robust]
 A and B: `this` (this checkout) or a git revision, optionally ending in @gl or @vulkan";
 
-/// The compat module of revisions from before `GpuKnobs`, when `count_rays` was a render option.
+/// The compat module of revisions from before `Tuning`, when `count_rays` was a render option
+/// (`KNOBS_COMPAT` is that of the revisions with `GpuKnobs`).
+const KNOBS_COMPAT: &str = "use raystages::{RenderOptions, Tracer};
+
+pub fn timed(tracer: &mut Tracer, options: RenderOptions) -> RenderOptions {
+    tracer.gpu_knobs.count_rays = false;
+    options
+}
+
+pub fn counted(tracer: &mut Tracer, options: RenderOptions) -> RenderOptions {
+    tracer.gpu_knobs.count_rays = true;
+    options
+}
+";
+
 const OLD_COMPAT: &str = "use raystages::{RenderOptions, Tracer};
 
 pub fn timed(_tracer: &mut Tracer, options: RenderOptions) -> RenderOptions {
@@ -363,7 +377,8 @@ fn compare(plan: &Plan) -> Result<(), String> {
 
 /// Builds this file against revision `rev` (once) and returns the executable.
 fn build_revision(rev: &str) -> Result<PathBuf, String> {
-    let repo = raystages_lab::root();
+    // Not `raystages_lab::root()`: an older revision builds this file against a lab without it.
+    let repo = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/.."));
     let hash = run(Command::new("git")
         .args(["rev-parse", "--short=7", &format!("{rev}^{{commit}}")])
         .current_dir(repo))
@@ -401,11 +416,14 @@ fn build_revision(rev: &str) -> Result<PathBuf, String> {
     // This file and its compat module, as today's protocol; the library is the revision's.
     let benches = src.join("benches");
     std::fs::create_dir_all(benches.join("versus")).map_err(|e| e.to_string())?;
-    let knobs = ["src/tracer.rs", "framework/tracer.rs"]
+    let tracer: String = ["src/tracer/mod.rs", "framework/tracer.rs"]
         .iter()
-        .any(|f| std::fs::read_to_string(src.join(f)).is_ok_and(|s| s.contains("pub gpu_knobs")));
-    let compat = if knobs {
+        .filter_map(|f| std::fs::read_to_string(src.join(f)).ok())
+        .collect();
+    let compat = if tracer.contains("pub fn count_rays(") {
         include_str!("versus/compat.rs")
+    } else if tracer.contains("pub gpu_knobs") {
+        KNOBS_COMPAT
     } else {
         OLD_COMPAT
     };
@@ -468,7 +486,13 @@ fn protocol_hash() -> u64 {
     use std::hash::{Hash, Hasher};
     // SipHash with fixed keys: the same text gives the same name in every run.
     let mut h = std::hash::DefaultHasher::new();
-    (include_str!("versus.rs"), include_str!("versus/compat.rs"), OLD_COMPAT).hash(&mut h);
+    (
+        include_str!("versus.rs"),
+        include_str!("versus/compat.rs"),
+        KNOBS_COMPAT,
+        OLD_COMPAT,
+    )
+        .hash(&mut h);
     h.finish()
 }
 

@@ -6,7 +6,7 @@ use wgpu::util::DeviceExt;
 
 use raystages::error::{Error, Result};
 use raystages::gpu::Gpu;
-use raystages::scene::{Frame, Scene};
+use raystages::scene::{RenderParams, Scene};
 use raystages::settings::Method;
 use raystages::shader::{self, Module};
 
@@ -69,8 +69,8 @@ pub fn probe(
     scene.check().map_err(Error::runtime)?;
     let mut list: Vec<Module> = modules.iter().copied().filter(|m| *m != shader::MAIN).collect();
     list.push(shader::PROBE);
-    let composed = raystages::tracer::shader_source(&list, scene, 1);
-    let uniform = scene.uniform(Frame::new(1, 0.0, 0));
+    let composed = raystages::generated::shader_source(&list, scene, 1);
+    let uniform = scene.uniform(RenderParams::new(1, 0.0, 0));
     let constants = vec![method.constant(), ("PROBE_KIND", f64::from(kind as u32))];
     let device = &gpu.device;
     let scene_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {

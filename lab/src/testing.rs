@@ -3,6 +3,7 @@
 
 use std::sync::OnceLock;
 
+use raystages::tracer::Tuning;
 use raystages::{Gpu, RenderOptions, Rendered, Stage, Tracer};
 
 /// The device, made once per test binary.
@@ -103,11 +104,25 @@ pub fn has_xvfb() -> bool {
 
 /// A tracer for one scene of a stage, with the committed assets.
 pub fn tracer(stage: &Stage, scene: &str) -> Tracer {
+    tuned_tracer(stage, scene, Tuning::default())
+}
+
+/// A tracer for one scene of a stage that runs its renders as `tuning` says.
+pub fn tuned_tracer(stage: &Stage, scene: &str, tuning: Tuning) -> Tracer {
     let choice = stage
         .scene(scene)
         .unwrap_or_else(|| panic!("{} has no scene {scene}", stage.name));
     let (scene, layers) = choice.load(None).unwrap_or_else(|e| panic!("{e}"));
-    Tracer::new(gpu(), stage.modules, scene, &layers).unwrap_or_else(|e| panic!("{e}"))
+    Tracer::with_tuning(gpu(), stage.modules, scene, &layers, tuning).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Renders that clear to pink first, even with the shipped `main.wgsl`, which stores every
+/// pixel and so skips the clear: for the tests that look for a pixel left out.
+pub fn clearing() -> Tuning {
+    Tuning {
+        always_clear: true,
+        ..Tuning::default()
+    }
 }
 
 /// Renders one scene of a stage at its book depth.

@@ -18,8 +18,7 @@ use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop, EventLoopProxy}
 use winit::window::{Window, WindowId};
 
 use self::display::Display;
-use self::input::{Action, Orbit};
-use crate::cli::Args;
+use crate::controls::{self, Action, Orbit};
 use crate::error::{Error, Result};
 use crate::gpu::{self, Gpu};
 use crate::png;
@@ -40,8 +39,28 @@ impl From<Error> for WindowError {
     }
 }
 
+/// What the window is asked to show and do (the command line's `Args::window` fills it in).
+#[derive(Clone, Debug)]
+pub struct WindowOptions {
+    pub scene: String,
+    /// An image in place of the scene's first texture.
+    pub texture: Option<PathBuf>,
+    /// The first frame's size, method, samples, depth and threshold.
+    pub render: RenderOptions,
+    /// Read the modules from `shaders/` and trace them again when one changes.
+    pub watch: bool,
+    /// Where S saves, numbered; the stage's default name when None.
+    pub output: Option<PathBuf>,
+    /// Test hook: close the window after this many frames.
+    pub frames: Option<u64>,
+    /// Test hook: save the last frame the window showed.
+    pub screenshot: Option<PathBuf>,
+    /// Test hook: resize the window to these sizes, one per frame, before the last frames.
+    pub resize: Vec<(u32, u32)>,
+}
+
 /// Opens the stage's window and runs until it is closed.
-pub fn run(stage: &Stage, args: &Args) -> Result<(), WindowError> {
+pub fn run(stage: &Stage, options: &WindowOptions) -> Result<(), WindowError> {
     // winit prefixes the reason with its source location; the reason is the last part.
     let event_loop = EventLoop::<Wake>::with_user_event().build().map_err(|e| {
         let message = gpu::one_line(&e.to_string());
@@ -55,17 +74,17 @@ pub fn run(stage: &Stage, args: &Args) -> Result<(), WindowError> {
         )
     })?;
     // Only once there is a display: the headless fallback loads the scene itself.
-    let (scene, layers) = stage.load(&args.scene, args.texture.as_deref())?;
+    let (scene, layers) = stage.load(&options.scene, options.texture.as_deref())?;
     event_loop.set_control_flow(ControlFlow::Wait);
     let mut app = App {
         stage,
-        args,
+        options,
         scene,
         layers,
         proxy: event_loop.create_proxy(),
         state: None,
         error: None,
-        resizes: args.resize.iter().copied().collect(),
+        resizes: options.resize.iter().copied().collect(),
     };
     event_loop
         .run_app(&mut app)
@@ -86,7 +105,7 @@ enum Wake {
 
 struct App<'a> {
     stage: &'a Stage,
-    args: &'a Args,
+    options: &'a WindowOptions,
     /// Wakes the event loop when a pipeline compiled on another thread is ready.
     proxy: EventLoopProxy<Wake>,
     scene: Scene,
@@ -151,7 +170,7 @@ impl ApplicationHandler<Wake> for App<'_> {
         state.compiling = false;
         match compiled {
             Ok(compiled) => {
-                state.tracer.adopt(compiled);
+                state.tracer.add_compiled(compiled);
                 // The options may have moved on while it compiled: then the next frame starts
                 // the next compile, and this one's time is not the frame's.
                 if state.tracer.is_compiled(&state.options) {
@@ -177,7 +196,7 @@ impl ApplicationHandler<Wake> for App<'_> {
         }
         match self.open(event_loop) {
             Ok(mut state) => {
-                if self.args.watch
+                if self.options.watch
                     && let Err(e) = state.watch(self.stage)
                 {
                     return self.fail(event_loop, e);
@@ -206,7 +225,7 @@ impl App<'_> {
     fn open(&mut self, event_loop: &ActiveEventLoop) -> Result<State> {
         let attributes = Window::default_attributes()
             .with_title(self.stage.name)
-            .with_inner_size(PhysicalSize::new(self.args.width, self.args.height));
+            .with_inner_size(PhysicalSize::new(self.options.render.width, self.options.render.height));
         let window = Arc::new(
             event_loop
                 .create_window(attributes)
@@ -268,7 +287,7 @@ impl App<'_> {
             options: RenderOptions {
                 width: size.width,
                 height: size.height,
-                ..self.args.render_options()
+                ..self.options.render
             },
             home: self.scene.clone(),
             orbit,
@@ -280,14 +299,14 @@ impl App<'_> {
             heading: format!("{} ({})", self.stage.name, self.stage.title),
             title: self.stage.name.to_string(),
             status: None,
-            capture: self.args.screenshot.is_some(),
+            capture: self.options.screenshot.is_some(),
             captured: None,
             watch: None,
         })
     }
 
     fn handle(&mut self, event_loop: &ActiveEventLoop, event: WindowEvent) -> Result<()> {
-        let has_stack = self.stage.has_stack();
+        let has_stack = self.stage.features().stack;
         let Some(state) = self.state.as_mut() else {
             return Ok(());
         };
@@ -309,10 +328,10 @@ impl App<'_> {
                     }
                     Action::Save => {
                         let base = self
-                            .args
+                            .options
                             .output
                             .clone()
-                            .unwrap_or_else(|| PathBuf::from(self.stage.default_output(&self.args.scene)));
+                            .unwrap_or_else(|| PathBuf::from(self.stage.default_output(&self.options.scene)));
                         state.save(self.stage.name, &base);
                         return Ok(());
                     }
@@ -343,7 +362,7 @@ impl App<'_> {
             WindowEvent::MouseWheel { delta, .. } => {
                 let lines = match delta {
                     MouseScrollDelta::LineDelta(_, y) => y,
-                    MouseScrollDelta::PixelDelta(p) => (p.y / input::PIXELS_PER_LINE) as f32,
+                    MouseScrollDelta::PixelDelta(p) => (p.y / controls::PIXELS_PER_LINE) as f32,
                 };
                 state.orbit.zoom(lines);
                 state.changed()?;
@@ -358,7 +377,7 @@ impl App<'_> {
         let Some(state) = self.state.as_mut() else {
             return Ok(());
         };
-        let Some(frames) = self.args.frames else {
+        let Some(frames) = self.options.frames else {
             return Ok(());
         };
         // For a test driving the window from outside, which waits for each frame.
@@ -373,7 +392,7 @@ impl App<'_> {
                 state.resize(size);
             }
         } else if state.frames >= frames {
-            if let Some(path) = &self.args.screenshot {
+            if let Some(path) = &self.options.screenshot {
                 let image = state
                     .captured
                     .take()
@@ -392,7 +411,7 @@ impl App<'_> {
         // Through the resizes, keep tracing, so that the count advances even if the window
         // manager ignores a resize. Without resizes the frames come from the window's own events
         // (an expose, a restore), which show the last image again.
-        if !self.args.resize.is_empty() {
+        if !self.options.resize.is_empty() {
             state.dirty = true;
             state.window.request_redraw();
         }
@@ -497,7 +516,7 @@ impl State {
                 compile_ms.map_or(String::new(), |c| format!(" (after {c:.0} ms compiling)")),
                 self.options.method.name(),
                 rays,
-                if self.tracer.uses_stack() {
+                if self.tracer.features().stack {
                     format!("  depth {}", self.options.max_depth)
                 } else {
                     String::new()
@@ -549,12 +568,26 @@ impl State {
                 let _ = proxy.send_event(Wake::ShadersChanged);
             }
         })
-        .map_err(|e| Error::runtime(format!("--watch cannot watch {}: {e}", crate::paths::shaders().display())))?;
+        .map_err(|e| {
+            Error::runtime(format!(
+                "--watch cannot watch {}: {e}",
+                crate::paths::shaders().display()
+            ))
+        })?;
         watcher
             .watch(&crate::paths::shaders(), notify::RecursiveMode::NonRecursive)
-            .map_err(|e| Error::runtime(format!("--watch cannot watch {}: {e}", crate::paths::shaders().display())))?;
+            .map_err(|e| {
+                Error::runtime(format!(
+                    "--watch cannot watch {}: {e}",
+                    crate::paths::shaders().display()
+                ))
+            })?;
         self.watch = Some((watcher, Vec::new()));
-        println!("{}: watching {} for changes", stage.name, crate::paths::shaders().display());
+        println!(
+            "{}: watching {} for changes",
+            stage.name,
+            crate::paths::shaders().display()
+        );
         self.reload(stage);
         Ok(())
     }

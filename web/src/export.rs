@@ -1,5 +1,5 @@
 //! What the browser pages (`web/pages/`) need from the framework, computed here and nowhere else: for
-//! each stage and scene, the shader's modules and prelude exactly as [`tracer::shader_source`]
+//! each stage and scene, the shader's modules and prelude exactly as [`generated::shader_source`]
 //! composes them, the pipeline constants, the scene uniform's bytes, the texture layers, and
 //! where in the uniform the fields that the controls change lie (from naga's layouter, as the
 //! layout test reads them). The page only puts these together, as the binary does; Rust does not
@@ -7,13 +7,14 @@
 
 use serde_json::{Value, json};
 
+use raystages::controls::{self, Orbit};
 use raystages::error::{Error, Result};
+use raystages::generated;
 use raystages::scene::Scene;
 use raystages::settings::{MAX_DEPTH, Method, RenderOptions};
 use raystages::shader::{self, Module};
 use raystages::stage::{SceneChoice, Stage};
-use raystages::tracer::{self, GpuKnobs};
-use raystages::window::input::{self, Orbit};
+use raystages::tracer::{self, Tuning};
 use raystages::{add, png};
 
 /// The uniform's fields that the page's controls write: the camera (drag, scroll, R), the
@@ -35,7 +36,7 @@ pub struct Field {
 
 /// The [`CONTROLLED`] fields, laid out by naga from `scene.wgsl`.
 pub fn uniform_fields() -> Result<Vec<Field>> {
-    let composed = shader::compose(&raystages::scene::wgsl_constants(), &[shader::SCENE]);
+    let composed = shader::compose(&raystages::generated::wgsl_constants(), &[shader::SCENE]);
     let (module, _) = composed.validate()?;
     let mut layouter = naga::proc::Layouter::default();
     layouter
@@ -103,10 +104,10 @@ pub fn stage_files(stage: &Stage, previous: &[Module]) -> Result<Vec<File>> {
         .into_iter()
         .map(|f| (f.path.to_string(), json!({"offset": f.offset, "type": f.ty})))
         .collect();
-    let knobs = stage.knobs();
-    let keys: Vec<Value> = input::KEYS
+    let features = stage.features();
+    let keys: Vec<Value> = controls::KEYS
         .iter()
-        .filter(|b| knobs.stack || !b.stack_only)
+        .filter(|b| features.stack || !b.stack_only)
         .map(|b| json!([b.keys, b.does]))
         .collect();
     let manifest = json!({
@@ -117,24 +118,24 @@ pub fn stage_files(stage: &Stage, previous: &[Module]) -> Result<Vec<File>> {
         "modules": stage.modules.iter().map(|m| m.name).collect::<Vec<_>>(),
         "added": added,
         "removed": removed,
-        "has_stack": knobs.stack,
+        "has_stack": features.stack,
         "scenes": stage.scenes.iter().map(|s| json!({"name": s.name, "about": s.about})).collect::<Vec<_>>(),
         "fields": fields,
         "uniform_size": std::mem::size_of::<raystages::scene::SceneUniform>(),
         "constants": {"method": Method::Robust.constant().0, "samples": "SAMPLE_GRID", "count_rays": "COUNT_RAYS"},
         "methods": Method::ALL.map(|m| json!({"name": m.name(), "value": m.constant().1})),
         "max_depth": MAX_DEPTH,
-        "light_step": input::LIGHT_STEP,
+        "light_step": controls::LIGHT_STEP,
         "orbit": {
             "near": Orbit::NEAR,
-            "radians_per_pixel": input::RADIANS_PER_PIXEL,
-            "pitch_limit": input::PITCH_LIMIT,
-            "zoom_per_line": input::ZOOM_PER_LINE,
-            "pixels_per_line": input::PIXELS_PER_LINE,
+            "radians_per_pixel": controls::RADIANS_PER_PIXEL,
+            "pitch_limit": controls::PITCH_LIMIT,
+            "zoom_per_line": controls::ZOOM_PER_LINE,
+            "pixels_per_line": controls::PIXELS_PER_LINE,
         },
         "keys": keys,
         "pink": tracer::PINK,
-        "tile": GpuKnobs::default().tile(),
+        "tile": Tuning::default().tile(),
         "bindings": {
             "output": tracer::binding::OUTPUT,
             "scene": tracer::binding::SCENE,
@@ -154,17 +155,17 @@ pub fn stage_files(stage: &Stage, previous: &[Module]) -> Result<Vec<File>> {
 fn scene_files(stage: &Stage, choice: &SceneChoice, dir: &str) -> Result<Vec<File>> {
     let (scene, layers) = choice.load(None)?;
     let options = page_options(choice);
-    let knobs = stage.knobs();
+    let features = stage.features();
     let layers = tracer::padded_layers(&layers);
     let constants: serde_json::Map<String, Value> =
-        tracer::pipeline_constants(stage.modules, &scene, GpuKnobs::default(), &options)
+        tracer::pipeline_constants(stage.modules, &scene, Tuning::default(), &options)
             .into_iter()
             .map(|(name, value)| (name.to_string(), json!(value)))
             .collect();
     let stack_sizes: Vec<u32> = (0..=MAX_DEPTH)
-        .map(|depth| tracer::stack_size(knobs, &scene, depth))
+        .map(|depth| generated::stack_size(features, &scene, depth))
         .collect();
-    let source = tracer::shader_source(stage.modules, &scene, stack_sizes[options.max_depth as usize]);
+    let source = generated::shader_source(stage.modules, &scene, stack_sizes[options.max_depth as usize]);
     let uniform = tracer::uniform(&scene, &options, 0);
     let manifest = json!({
         "name": choice.name,

@@ -147,7 +147,9 @@ fn guide() -> Result<Vec<(String, Vec<u8>)>> {
     let mut files = Vec::new();
     let read =
         |path: &Path| std::fs::read(path).map_err(|e| Error::runtime(format!("cannot read {}: {e}", path.display())));
-    for entry in std::fs::read_dir(raystages::paths::docs()).map_err(|e| Error::runtime(format!("cannot read docs/: {e}")))? {
+    for entry in
+        std::fs::read_dir(raystages::paths::docs()).map_err(|e| Error::runtime(format!("cannot read docs/: {e}")))?
+    {
         let path = entry.map_err(|e| Error::runtime(e.to_string()))?.path();
         let Some(stem) = path
             .file_stem()
@@ -159,8 +161,8 @@ fn guide() -> Result<Vec<(String, Vec<u8>)>> {
         let markdown = String::from_utf8_lossy(&read(&path)?).into_owned();
         files.push((format!("guide/{stem}.html"), guide_page(stem, &markdown).into_bytes()));
     }
-    for entry in
-        std::fs::read_dir(raystages::paths::snapshots()).map_err(|e| Error::runtime(format!("cannot read snapshots/: {e}")))?
+    for entry in std::fs::read_dir(raystages::paths::snapshots())
+        .map_err(|e| Error::runtime(format!("cannot read snapshots/: {e}")))?
     {
         let path = entry.map_err(|e| Error::runtime(e.to_string()))?.path();
         if path.to_string_lossy().ends_with(".snap.png") {

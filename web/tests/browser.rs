@@ -16,7 +16,7 @@ use std::time::Instant;
 
 use browser::{Page, Session, chromium};
 use common::{RAY_STAGES, pixels_off, snapshot_image, snapshot_name};
-use raystages::{SceneChoice, Stage, tracer};
+use raystages::{SceneChoice, Stage, generated};
 use raystages_web as export;
 
 /// How far a page's image may be from the stage's snapshot on SwiftShader (Chromium 156): the
@@ -66,12 +66,17 @@ fn session() -> Option<(MutexGuard<'static, ()>, Session)> {
 /// The shader the binary composes for `choice` at `depth`.
 fn binary_source(stage: &Stage, choice: &SceneChoice, depth: u32) -> String {
     let (scene, _) = choice.load(None).expect("the scene loads");
-    tracer::shader_source(stage.modules, &scene, tracer::stack_size(stage.knobs(), &scene, depth)).source
+    generated::shader_source(
+        stage.modules,
+        &scene,
+        generated::stack_size(stage.features(), &scene, depth),
+    )
+    .source
 }
 
 /// The camera the page last traced with is the window's for `orbit` (to within a few f32
 /// roundings: the page takes sines and cosines in f64, glam in f32).
-fn assert_camera(page: &Page, orbit: &raystages::window::input::Orbit, what: &str) {
+fn assert_camera(page: &Page, orbit: &raystages::controls::Orbit, what: &str) {
     let bytes = page.bytes("raystages.uniform()");
     let at = export::uniform_fields()
         .expect("the fields")
@@ -162,8 +167,7 @@ fn stage1_page_adds_the_arrays() {
     let page = Page::open(&session, "stage1.html");
     page.idle();
     let sum = page.eval("raystages.sum()");
-    let snap =
-        std::fs::read_to_string(raystages_lab::root().join("snapshots/stage1.snap")).expect("stage1.snap");
+    let snap = std::fs::read_to_string(raystages_lab::root().join("snapshots/stage1.snap")).expect("stage1.snap");
     let expected = snap.splitn(3, "---\n").nth(2).expect("insta's header").trim_end();
     assert_eq!(sum.as_str(), Some(expected));
     page.assert_console_clean("stage1.html");
@@ -188,14 +192,14 @@ fn controls_change_the_image_and_reset_restores_it() {
     );
     let stage4 = stage("stage4");
     let (scene, _) = stage4.scenes[0].load(None).expect("the scene loads");
-    let mut orbit = raystages::window::input::Orbit::for_scene(&scene);
+    let mut orbit = raystages::controls::Orbit::for_scene(&scene);
     page.drag(60.0);
     let turned = page.image();
     assert!(turned != first, "the drag did not turn the camera");
     orbit.drag(60.0, 0.0);
     assert_camera(&page, &orbit, "after the drag");
     page.wheel(-100.0);
-    orbit.zoom(100.0 / raystages::window::input::PIXELS_PER_LINE as f32);
+    orbit.zoom(100.0 / raystages::controls::PIXELS_PER_LINE as f32);
     assert_camera(&page, &orbit, "after the wheel");
     page.key("r");
     assert!(page.image() == first, "R did not restore the image");

@@ -18,7 +18,10 @@ fn bad_input_is_one_clear_line() {
             vec!["build".to_string(), format!("{d}/readonly.png")],
             "readonly.png is a file; give a new or empty folder",
         ),
-        (vec!["--port".to_string(), "70000".to_string()], "70000 is not in 0..=65535"),
+        (
+            vec!["--port".to_string(), "70000".to_string()],
+            "70000 is not in 0..=65535",
+        ),
     ];
     for (args, says) in cases {
         let out = Command::new(env!("CARGO_BIN_EXE_web"))
@@ -27,8 +30,15 @@ fn bad_input_is_one_clear_line() {
             .expect("run web");
         let stderr = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "web {args:?}: {stderr}");
-        assert!(stderr.contains(says), "web {args:?} should say {says:?}, said {stderr:?}");
-        assert_eq!(stderr.trim_end().lines().count(), 1, "web {args:?}: one line, not {stderr:?}");
+        assert!(
+            stderr.contains(says),
+            "web {args:?} should say {says:?}, said {stderr:?}"
+        );
+        assert_eq!(
+            stderr.trim_end().lines().count(),
+            1,
+            "web {args:?}: one line, not {stderr:?}"
+        );
     }
     let left: Vec<_> = std::fs::read_dir(&dir).expect("readable").collect();
     assert_eq!(left.len(), 1, "web wrote into {d}");

@@ -6,9 +6,9 @@
 mod common;
 
 use common::RAY_STAGES;
+use raystages::scene::{Camera, Light, RenderParams, SceneUniform};
+use raystages::{generated, shader, tracer};
 use raystages_web as export;
-use raystages::scene::{Camera, Frame, Light, SceneUniform};
-use raystages::{shader, tracer};
 
 /// A file of `files` by path.
 fn file<'a>(files: &'a [export::File], path: &str) -> &'a [u8] {
@@ -64,7 +64,7 @@ fn the_export_is_what_the_binaries_trace() {
             let composed = shader::compose_texts(prelude, stage.modules.iter().map(|m| (m.name, m.source)));
             assert_eq!(
                 composed.source,
-                tracer::shader_source(stage.modules, tracer.scene(), stack).source,
+                generated::shader_source(stage.modules, tracer.scene(), stack).source,
                 "{dir}: the WGSL"
             );
 
@@ -104,11 +104,11 @@ fn the_fields_lie_where_rust_puts_them() {
     );
     assert_eq!(
         at("frame.max_depth"),
-        offset_of!(SceneUniform, frame) + offset_of!(Frame, max_depth)
+        offset_of!(SceneUniform, frame) + offset_of!(RenderParams, max_depth)
     );
     assert_eq!(
         at("frame.threshold"),
-        offset_of!(SceneUniform, frame) + offset_of!(Frame, threshold)
+        offset_of!(SceneUniform, frame) + offset_of!(RenderParams, threshold)
     );
     let types: Vec<&str> = fields.iter().map(|f| f.ty.as_str()).collect();
     assert_eq!(types, ["mat4x4<f32>", "vec3<f32>", "u32", "f32"]);

@@ -6,12 +6,12 @@ use raystages::{RenderOptions, Tracer};
 
 /// The options for a timed render: rays are not counted, as in every speed benchmark.
 pub fn timed(tracer: &mut Tracer, options: RenderOptions) -> RenderOptions {
-    tracer.gpu_knobs.count_rays = false;
+    tracer.count_rays(false);
     options
 }
 
 /// The options for the render whose image is compared: rays counted, as the binaries do.
 pub fn counted(tracer: &mut Tracer, options: RenderOptions) -> RenderOptions {
-    tracer.gpu_knobs.count_rays = true;
+    tracer.count_rays(true);
     options
 }

@@ -2,7 +2,7 @@
 //! a `// ---- file.wgsl ----` line naming its file.
 
 use image::RgbaImage;
-use raystages::scene::{self, Frame, OBJECT_BOX, OBJECT_PLANE, OBJECT_ROOM, OBJECT_SPHERE, Scene, T_FAR};
+use raystages::scene::{self, OBJECT_BOX, OBJECT_PLANE, OBJECT_ROOM, OBJECT_SPHERE, RenderParams, Scene, T_FAR};
 use raystages::settings::{SEED, sample_grid};
 
 use super::real::{M4, Real, V3, c, reflect, refract, sign};
@@ -192,7 +192,7 @@ impl<'a, T: Real> CpuTracer<'a, T> {
         scene.check().unwrap_or_else(|e| panic!("{e}"));
         // Built from the uniform and the objects and materials the shader's prelude holds, so
         // that the reference sees what the shader sees.
-        let u = scene.uniform(Frame::new(o.max_depth, o.threshold, SEED));
+        let u = scene.uniform(RenderParams::new(o.max_depth, o.threshold, SEED));
         let counts = scene.counts();
         let l = u.light;
         CpuTracer {

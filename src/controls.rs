@@ -1,0 +1,135 @@
+//! What the keys and the mouse do, in the window and on the page: the bindings, in the one
+//! table that `--help` prints too, each key's action, and the orbit the mouse drives. No window
+//! system here: the window turns its keys into the names used below ([`action`]).
+
+use glam::{Mat4, Vec3};
+
+use crate::scene::Scene;
+use crate::scenes;
+
+/// One line of the key table.
+pub struct Binding {
+    pub keys: &'static str,
+    pub does: &'static str,
+    /// Only for stages with a ray stack.
+    pub stack_only: bool,
+}
+
+const fn binding(keys: &'static str, does: &'static str) -> Binding {
+    Binding {
+        keys,
+        does,
+        stack_only: false,
+    }
+}
+
+/// The window's keys and mouse, as `--help` lists them.
+pub const KEYS: &[Binding] = &[
+    binding("Esc", "quit"),
+    binding("S", "save the image as a PNG"),
+    binding("drag", "orbit the camera"),
+    binding("scroll", "zoom"),
+    binding("R", "reset the camera"),
+    binding("arrow keys", "move the light"),
+    binding("M", "switch between the lecture's and the robust methods"),
+    Binding {
+        keys: "[ / ]",
+        does: "one level shallower / deeper",
+        stack_only: true,
+    },
+];
+
+/// What a key asks for.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Action {
+    Quit,
+    Save,
+    ResetCamera,
+    ToggleMethod,
+    MoveLight(Vec3),
+    /// Change the depth by this many levels.
+    Depth(i32),
+}
+
+/// How far one arrow key press moves the light, in world units.
+pub const LIGHT_STEP: f32 = 0.5;
+
+/// How far a mouse drag of one pixel turns the camera.
+pub const RADIANS_PER_PIXEL: f64 = 0.01;
+
+/// The pitch stops this short of the poles.
+pub const PITCH_LIMIT: f32 = 1.5;
+
+/// How much closer one line of scrolling takes the camera.
+pub const ZOOM_PER_LINE: f32 = 0.9;
+
+/// Pixels of a touchpad's scroll that make one line.
+pub const PIXELS_PER_LINE: f64 = 40.0;
+
+/// The action of the key named `key` in [`KEYS`], if it has one (the depth keys only with a
+/// stack): a character ("s", "[") or a named key as the browser calls it ("Escape", "ArrowLeft").
+pub fn action(key: &str, has_stack: bool) -> Option<Action> {
+    Some(match key {
+        "Escape" => Action::Quit,
+        "s" | "S" => Action::Save,
+        "r" | "R" => Action::ResetCamera,
+        "m" | "M" => Action::ToggleMethod,
+        "ArrowLeft" => Action::MoveLight(Vec3::NEG_X * LIGHT_STEP),
+        "ArrowRight" => Action::MoveLight(Vec3::X * LIGHT_STEP),
+        "ArrowUp" => Action::MoveLight(Vec3::Y * LIGHT_STEP),
+        "ArrowDown" => Action::MoveLight(Vec3::NEG_Y * LIGHT_STEP),
+        "[" if has_stack => Action::Depth(-1),
+        "]" if has_stack => Action::Depth(1),
+        _ => return None,
+    })
+}
+
+/// An orbit around the origin: the lecture's camera is yaw 0, pitch 0 at its distance.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Orbit {
+    pub yaw: f32,
+    pub pitch: f32,
+    pub distance: f32,
+    /// The farthest the camera may zoom out: inside the room, where the scene has one.
+    pub far: f32,
+}
+
+impl Orbit {
+    /// The closest the camera may zoom in.
+    pub const NEAR: f32 = 0.5;
+
+    /// The lecture's camera at `distance` from the origin, zooming out to at most `far`.
+    pub fn new(distance: f32, far: f32) -> Orbit {
+        Orbit {
+            yaw: 0.0,
+            pitch: 0.0,
+            distance,
+            far,
+        }
+    }
+
+    /// The orbit the window starts `scene` with: the camera's distance from the origin, zooming
+    /// out no further than a unit inside the room (the lecture's room where there is none).
+    pub fn for_scene(scene: &Scene) -> Orbit {
+        let distance = scene.camera.world_from_camera.w_axis.truncate().length();
+        let half = scene.room.map_or(scenes::ROOM_HALF, |r| r.half);
+        Orbit::new(distance, half - 1.0)
+    }
+
+    pub fn world_from_camera(&self) -> Mat4 {
+        Mat4::from_rotation_y(self.yaw)
+            * Mat4::from_rotation_x(self.pitch)
+            * Mat4::from_translation(Vec3::Z * self.distance)
+    }
+
+    /// A mouse drag of `dx`, `dy` pixels; the pitch stops short of the poles.
+    pub fn drag(&mut self, dx: f64, dy: f64) {
+        self.yaw -= (dx * RADIANS_PER_PIXEL) as f32;
+        self.pitch = (self.pitch - (dy * RADIANS_PER_PIXEL) as f32).clamp(-PITCH_LIMIT, PITCH_LIMIT);
+    }
+
+    /// Scrolling by `lines`: each line in takes the camera 10% closer.
+    pub fn zoom(&mut self, lines: f32) {
+        self.distance = (self.distance * ZOOM_PER_LINE.powf(lines)).clamp(Self::NEAR, self.far);
+    }
+}
