@@ -5,11 +5,11 @@
 
 pub mod display;
 pub mod input;
+mod state;
 
 use std::collections::VecDeque;
 use std::path::PathBuf;
 use std::sync::Arc;
-use std::time::Instant;
 
 use winit::application::ApplicationHandler;
 use winit::dpi::PhysicalSize;
@@ -18,6 +18,7 @@ use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop, EventLoopProxy}
 use winit::window::{Window, WindowId};
 
 use self::display::Display;
+use self::state::State;
 use crate::controls::{self, Action, Orbit};
 use crate::error::{Error, Result};
 use crate::gpu::{self, Gpu};
@@ -96,7 +97,7 @@ pub fn run(stage: &Stage, options: &WindowOptions) -> Result<(), WindowError> {
 }
 
 /// What wakes the event loop from elsewhere.
-enum Wake {
+pub(super) enum Wake {
     /// A pipeline compiled on another thread, and how long that took (or why it failed).
     Compiled(Result<tracer::Compiled>, f64),
     /// A file in `shaders/` changed (`--watch`).
@@ -114,43 +115,6 @@ struct App<'a> {
     error: Option<Error>,
     /// Test hook: sizes still to resize to.
     resizes: VecDeque<(u32, u32)>,
-}
-
-struct State {
-    window: Arc<Window>,
-    surface: wgpu::Surface<'static>,
-    config: wgpu::SurfaceConfiguration,
-    /// Shared with the thread that compiles a new pipeline.
-    gpu: Arc<Gpu>,
-    proxy: EventLoopProxy<Wake>,
-    /// A pipeline is being compiled on another thread; the window shows the last image.
-    compiling: bool,
-    /// How long the last pipeline compiled off the loop took, for the next title.
-    compile_ms: Option<f64>,
-    tracer: Tracer,
-    display: Display,
-    options: RenderOptions,
-    /// The scene as the stage made it, to reset to.
-    home: Scene,
-    orbit: Orbit,
-    home_orbit: Orbit,
-    drag_from: Option<(f64, f64)>,
-    cursor: (f64, f64),
-    /// Something changed since the last trace: the next frame traces again. A frame that is not
-    /// dirty presents the last traced image again (after an expose, a restore or a cover).
-    dirty: bool,
-    frames: u64,
-    /// "stage4 (shadows)", the title's start.
-    heading: String,
-    /// The title after the last trace, and what the last save said, if anything.
-    title: String,
-    status: Option<String>,
-    /// Test hook: keep a copy of each presented frame, for --screenshot.
-    capture: bool,
-    captured: Option<image::RgbaImage>,
-    /// `--watch`: what watches `shaders/` (dropping it stops the watching), and the texts last
-    /// read from there.
-    watch: Option<(notify::RecommendedWatcher, Vec<String>)>,
 }
 
 impl ApplicationHandler<Wake> for App<'_> {
@@ -417,289 +381,4 @@ impl App<'_> {
         }
         Ok(())
     }
-}
-
-impl State {
-    fn changed(&mut self) -> Result<()> {
-        let mut scene = self.home.clone();
-        scene.camera.world_from_camera = self.orbit.world_from_camera();
-        self.tracer.set_scene(scene)?;
-        self.dirty = true;
-        self.window.request_redraw();
-        Ok(())
-    }
-
-    fn resize(&mut self, size: PhysicalSize<u32>) {
-        // A minimised window is 0 x 0: nothing to configure or draw until it comes back.
-        if size.width > 0 && size.height > 0 {
-            self.config.width = size.width;
-            self.config.height = size.height;
-            self.surface.configure(&self.gpu.device, &self.config);
-            self.options.width = size.width;
-            self.options.height = size.height;
-            self.dirty = true;
-            self.window.request_redraw();
-        }
-    }
-
-    /// Presents a frame: traced again if anything changed, else the last traced image again, so
-    /// that an exposed, restored or uncovered window shows it rather than black. False if nothing
-    /// was presented.
-    fn draw(&mut self) -> Result<bool> {
-        if self.config.width == 0 || self.config.height == 0 {
-            return Ok(false);
-        }
-        let mut retrace = self.dirty || self.tracer.output_view().is_none();
-        // A new pipeline (another depth, method or sample count) compiles on another thread,
-        // which can take seconds at the deepest stacks: meanwhile the last image stays.
-        if retrace && self.tracer.output_view().is_some() && !self.tracer.is_compiled(&self.options) {
-            self.compile_in_background();
-            retrace = false;
-        }
-        let frame = match self.surface.get_current_texture() {
-            wgpu::CurrentSurfaceTexture::Success(f) | wgpu::CurrentSurfaceTexture::Suboptimal(f) => f,
-            wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => return Ok(false),
-            wgpu::CurrentSurfaceTexture::Outdated => {
-                self.surface.configure(&self.gpu.device, &self.config);
-                self.window.request_redraw();
-                return Ok(false);
-            }
-            wgpu::CurrentSurfaceTexture::Lost => {
-                self.surface = self
-                    .gpu
-                    .instance
-                    .create_surface(Arc::clone(&self.window))
-                    .map_err(|e| Error::runtime(format!("could not draw into the window again: {e}")))?;
-                self.surface.configure(&self.gpu.device, &self.config);
-                self.window.request_redraw();
-                return Ok(false);
-            }
-            wgpu::CurrentSurfaceTexture::Validation => {
-                return Err(Error::runtime("the window's surface reported a validation error"));
-            }
-        };
-        // A new pipeline (the first frame, another depth or method) is compiled at its first
-        // dispatch: a tiny one first keeps that out of the frame time, and it is shown apart.
-        // The first frame's pipeline is compiled here, with nothing to show before it.
-        let compile_ms = if retrace && !self.tracer.is_compiled(&self.options) {
-            let start = Instant::now();
-            self.tracer.compile(&self.gpu, &self.options)?;
-            Some(start.elapsed().as_secs_f64() * 1e3)
-        } else {
-            self.compile_ms.take()
-        };
-        let start = Instant::now();
-        let mut encoder = self
-            .gpu
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
-        if retrace {
-            self.tracer.encode(&self.gpu, &mut encoder, &self.options)?;
-        }
-        let image = self.tracer.output_view().expect("a frame was traced");
-        let view = frame.texture.create_view(&wgpu::TextureViewDescriptor::default());
-        self.display.draw(&self.gpu, &mut encoder, image, &view);
-        self.gpu.queue.submit([encoder.finish()]);
-        // Only what is read back needs the wait: a waiting present would also wait for a shader
-        // compiling on the other thread.
-        if retrace || self.capture {
-            self.gpu.wait()?;
-        }
-        if retrace {
-            let ms = start.elapsed().as_secs_f64() * 1e3;
-            let rays = self.tracer.read_rays(&self.gpu)?;
-            self.title = format!(
-                "{}  {}x{}  {ms:.1} ms{}  {}  {}{}",
-                self.heading,
-                self.options.width,
-                self.options.height,
-                compile_ms.map_or(String::new(), |c| format!(" (after {c:.0} ms compiling)")),
-                self.options.method.name(),
-                rays,
-                if self.tracer.features().stack {
-                    format!("  depth {}", self.options.max_depth)
-                } else {
-                    String::new()
-                }
-            );
-            self.status = None;
-            self.show_title();
-        }
-        if self.capture {
-            self.captured = Some(self.screenshot(&frame.texture)?);
-        }
-        self.gpu.queue.present(frame);
-        // A change waiting for its pipeline is still to be traced.
-        self.dirty &= !retrace;
-        Ok(true)
-    }
-
-    /// Starts compiling the pipeline the current options need on another thread, unless one is
-    /// being compiled already (the next frame after it starts the next one, if still needed).
-    fn compile_in_background(&mut self) {
-        if self.compiling {
-            return;
-        }
-        let Some(job) = self.tracer.compile_job(&self.options) else {
-            return;
-        };
-        self.compiling = true;
-        self.window
-            .set_title(&format!("{}  |  compiling a new shader...", self.title));
-        let (gpu, proxy) = (Arc::clone(&self.gpu), self.proxy.clone());
-        std::thread::spawn(move || {
-            let start = Instant::now();
-            // A panic must still end the compile, or the window would wait for it for good.
-            let compiled = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| job.run(&gpu)))
-                .unwrap_or_else(|_| Err(Error::runtime("compiling the shader panicked")));
-            let _ = proxy.send_event(Wake::Compiled(compiled, start.elapsed().as_secs_f64() * 1e3));
-        });
-    }
-
-    /// `--watch`: starts watching `shaders/`, and traces the modules as they are there now.
-    fn watch(&mut self, stage: &Stage) -> Result<()> {
-        use notify::Watcher as _;
-        let proxy = self.proxy.clone();
-        let mut watcher = notify::recommended_watcher(move |event: notify::Result<notify::Event>| {
-            if event.is_ok_and(|e| e.kind.is_modify() || e.kind.is_create()) {
-                // An editor's save is a truncate and a write, or a write and a rename: read the
-                // files a moment after, not between the steps.
-                std::thread::sleep(std::time::Duration::from_millis(50));
-                let _ = proxy.send_event(Wake::ShadersChanged);
-            }
-        })
-        .map_err(|e| {
-            Error::runtime(format!(
-                "--watch cannot watch {}: {e}",
-                crate::paths::shaders().display()
-            ))
-        })?;
-        watcher
-            .watch(&crate::paths::shaders(), notify::RecursiveMode::NonRecursive)
-            .map_err(|e| {
-                Error::runtime(format!(
-                    "--watch cannot watch {}: {e}",
-                    crate::paths::shaders().display()
-                ))
-            })?;
-        self.watch = Some((watcher, Vec::new()));
-        println!(
-            "{}: watching {} for changes",
-            stage.name,
-            crate::paths::shaders().display()
-        );
-        self.reload(stage);
-        Ok(())
-    }
-
-    /// Reads the stage's modules from `shaders/` and, where they changed and compile, traces
-    /// them. A mistake is said in one line, on the terminal and in the title, and the last
-    /// image stays.
-    fn reload(&mut self, stage: &Stage) {
-        let Some((_, last)) = &self.watch else {
-            return;
-        };
-        let texts: std::io::Result<Vec<String>> = self
-            .tracer
-            .modules()
-            .iter()
-            .map(|m| {
-                let path = crate::paths::shaders().join(format!("{}.wgsl", m.name));
-                std::fs::read_to_string(&path).map_err(|e| {
-                    std::io::Error::new(
-                        e.kind(),
-                        format!("{}: {e} (RAYSTAGES_SHADERS names the modules' folder)", path.display()),
-                    )
-                })
-            })
-            .collect();
-        let texts = match texts {
-            Ok(texts) if &texts == last => return,
-            Ok(texts) => texts,
-            Err(e) => {
-                self.status = Some(format!("cannot read the shaders: {e}"));
-                eprintln!("{}: --watch: cannot read the shaders: {e}", stage.name);
-                self.show_title();
-                return;
-            }
-        };
-        let first = last.is_empty();
-        if let Some((_, last)) = &mut self.watch {
-            *last = texts.clone();
-        }
-        match self.tracer.set_texts(texts, &self.options) {
-            Ok(()) => {
-                if !first {
-                    println!("{}: the shaders changed; tracing them", stage.name);
-                }
-                self.status = None;
-                self.dirty = true;
-                self.window.request_redraw();
-            }
-            Err(e) => {
-                eprintln!("{}: {e}", stage.name);
-                self.status = Some(e.to_string());
-                self.show_title();
-            }
-        }
-    }
-
-    fn show_title(&self) {
-        match &self.status {
-            Some(status) => self.window.set_title(&format!("{}  |  {status}", self.title)),
-            None => self.window.set_title(&self.title),
-        }
-    }
-
-    /// S: the last traced image to a fresh file named after `base` (`stage10-1.png`, then
-    /// `stage10-2.png`, ...), said on the terminal and in the title. A failure is said the same
-    /// way, and the window stays.
-    fn save(&mut self, name: &str, base: &std::path::Path) {
-        let path = fresh_name(base);
-        let saved = self
-            .tracer
-            .read_back(&self.gpu)
-            .and_then(|image| png::save(&image, &path));
-        self.status = Some(match saved {
-            Ok(()) => {
-                println!("{name}: saved {}", path.display());
-                format!("saved {}", path.display())
-            }
-            Err(e) => {
-                eprintln!("{name}: could not save {}: {e}", path.display());
-                format!("could not save {}: {e}", path.display())
-            }
-        });
-        self.show_title();
-    }
-
-    /// The frame about to be presented, read back from the surface where it allows that, or
-    /// else the traced texture it shows.
-    fn screenshot(&self, frame: &wgpu::Texture) -> Result<image::RgbaImage> {
-        if !self.config.usage.contains(wgpu::TextureUsages::COPY_SRC) {
-            return self.tracer.read_back(&self.gpu);
-        }
-        let mut image = self.gpu.read_texture(frame)?;
-        if matches!(
-            self.config.format,
-            wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb
-        ) {
-            for p in image.pixels_mut() {
-                p.0.swap(0, 2);
-            }
-        }
-        Ok(image)
-    }
-}
-
-/// The first of `stem-1.png`, `stem-2.png`, ... beside `base` that does not exist yet, so that S
-/// never overwrites a file.
-fn fresh_name(base: &std::path::Path) -> PathBuf {
-    let stem = base
-        .file_stem()
-        .map_or_else(|| "image".into(), |s| s.to_string_lossy().into_owned());
-    (1u64..)
-        .map(|n| base.with_file_name(format!("{stem}-{n}.png")))
-        .find(|p| !p.exists())
-        .expect("a free name")
 }
