@@ -1,16 +1,6 @@
 // Axis-aligned boxes: the slab test straight in world space (Program 16.2).
 
-// One call per object the scene may hold, not a loop, as in `sphere.wgsl`.
-fn hit_boxes(r: Ray, best: ptr<function, Hit>) {
-    const_assert MAX_BOXES == 2u;
-    if BOXES > 0u {
-        hit_box(r, 0u, best);
-    }
-    if BOXES > 1u {
-        hit_box(r, 1u, best);
-    }
-}
-
+// `hit_boxes`, one call of the function below per object, is generated (docs/speed.md, rule 7).
 fn hit_box(r: Ray, i: u32, best: ptr<function, Hit>) {
     let b = boxes[i];
     let s = slab_t(r, b.mins, b.maxs);

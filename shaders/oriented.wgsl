@@ -1,17 +1,7 @@
 // Oriented boxes (Program 16.5): move the ray into box space, run the slab test there, and move
 // the normal back. Both transforms come from the CPU; nothing is inverted per pixel.
 
-// One call per object the scene may hold, not a loop, as in `sphere.wgsl`.
-fn hit_boxes(r: Ray, best: ptr<function, Hit>) {
-    const_assert MAX_BOXES == 2u;
-    if BOXES > 0u {
-        hit_box(r, 0u, best);
-    }
-    if BOXES > 1u {
-        hit_box(r, 1u, best);
-    }
-}
-
+// `hit_boxes`, one call of the function below per object, is generated (docs/speed.md, rule 7).
 fn hit_box(r: Ray, i: u32, best: ptr<function, Hit>) {
     let b = boxes[i];
     // The direction is not renormalised, so t means the same distance in both spaces.

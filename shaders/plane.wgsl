@@ -1,16 +1,6 @@
 // A bounded, two-sided plane (Program 16.8's floor): y = 0 in its own space.
 
-// One call per object the scene may hold, not a loop, as in `sphere.wgsl`.
-fn hit_planes(r: Ray, best: ptr<function, Hit>) {
-    const_assert MAX_PLANES == 2u;
-    if PLANES > 0u {
-        hit_plane(r, 0u, best);
-    }
-    if PLANES > 1u {
-        hit_plane(r, 1u, best);
-    }
-}
-
+// `hit_planes`, one call of the function below per object, is generated (docs/speed.md, rule 7).
 fn hit_plane(r: Ray, i: u32, best: ptr<function, Hit>) {
     let pl = planes[i];
     let o = (pl.plane_from_world * vec4f(r.origin, 1.0)).xyz;

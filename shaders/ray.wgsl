@@ -23,37 +23,8 @@ struct Hit {
     err: vec3f,
 }
 
-// A hit's material, of index i, from the prelude's constants: one test per material the scene
-// holds rather than `materials[i]`, for a constant array indexed by a value that differs from
-// pixel to pixel is copied whole into every invocation (docs/speed.md, rule 9). The tests on
-// MATERIALS are decided when the shader is made; the assert keeps them in step with the
-// capacity in framework/scene.rs.
-fn material(i: u32) -> Material {
-    const_assert MAX_MATERIALS == 8u;
-    var m = materials[0];
-    if MATERIALS > 1u && i == 1u {
-        m = materials[1];
-    }
-    if MATERIALS > 2u && i == 2u {
-        m = materials[2];
-    }
-    if MATERIALS > 3u && i == 3u {
-        m = materials[3];
-    }
-    if MATERIALS > 4u && i == 4u {
-        m = materials[4];
-    }
-    if MATERIALS > 5u && i == 5u {
-        m = materials[5];
-    }
-    if MATERIALS > 6u && i == 6u {
-        m = materials[6];
-    }
-    if MATERIALS > 7u && i == 7u {
-        m = materials[7];
-    }
-    return m;
-}
+// A hit's material, of index i, is `material(i)`: the prelude's, generated for the scene's
+// materials (docs/speed.md, rule 9).
 
 // A point, and a bound on the rounding error of each of its coordinates.
 struct Bounded {
@@ -63,7 +34,7 @@ struct Bounded {
 
 // OBJECT_SPHERE, OBJECT_BOX, OBJECT_PLANE, OBJECT_ROOM and T_FAR (further than anything in a
 // scene, and finite: lavapipe compiles with fast math, so no inf) are constants of
-// `framework/scene.rs`, prepended to the shader.
+// `src/scene.rs`, in the prelude.
 
 fn no_hit() -> Hit {
     var h: Hit;

@@ -1,5 +1,5 @@
-// The scene: its structs, the uniform (`Scene`: the camera, the light and the frame) and its copy.
-// Mirrored field for field by `framework/scene.rs` (`#[repr(C)]`); a test checks every size and
+// The scene: its structs, the uniform (`Scene`: the camera, the light and the render's
+// parameters) and its copy. Mirrored field for field by `src/scene.rs` (`#[repr(C)]`); a test checks every size and
 // offset against naga's layouter, so the two cannot drift apart.
 
 struct Camera {
@@ -76,8 +76,8 @@ struct Room {
     _pad1: u32,
 }
 
-// Per-render knobs that are not part of the scene.
-struct Frame {
+// Per-render parameters that are not part of the scene.
+struct RenderParams {
     max_depth: u32,
     threshold: f32,
     // Seeds the antialiasing jitter.
@@ -86,33 +86,29 @@ struct Frame {
     first_row: u32,
 }
 
-// The capacities, MAX_MATERIALS, MAX_SPHERES, MAX_BOXES and MAX_PLANES, are constants of
-// `framework/scene.rs`, which the framework prepends to the shader (the prelude).
-
-// The objects are constants of the prelude too: `spheres`, `boxes`, `planes` and `room`, with
-// the counts SPHERES, BOXES, PLANES and ROOM, and the `materials` with their count MATERIALS,
-// written from the stage's scene (`Scene::wgsl_objects` in framework/scene.rs). The driver
-// compiles their values into the code and folds what they make constant, and drops the code for
-// objects past the counts (docs/speed.md, rule 5); a hit's material is `material()` in
-// `ray.wgsl`. The uniform holds what changes while a stage runs: the camera, the light and the
-// knobs.
+// The capacities (MAX_MATERIALS, MAX_SPHERES, MAX_BOXES, MAX_PLANES) and the objects are
+// constants of the prelude that Rust writes from the stage's scene (src/generated.rs):
+// `spheres`, `boxes`, `planes`, `room` and `materials`, with their counts SPHERES, BOXES,
+// PLANES, ROOM and MATERIALS. The driver compiles their values into the code (docs/speed.md,
+// rule 5). The uniform holds what changes while a stage runs: the camera, the light and the
+// render's parameters.
 
 struct Scene {
     camera: Camera,
     light: Light,
-    frame: Frame,
+    params: RenderParams,
 }
 
 @group(0) @binding(1) var<uniform> scene: Scene;
 
-// The light and the frame knobs, copied out of the uniform by `copy_scene` at the very start of
+// The light and the render's parameters, copied out of the uniform by `copy_scene` at the very start of
 // each invocation, before any branch, and read from these copies from then on. On lavapipe a
 // uniform read inside a loop or a branch is made lane by lane, once per pixel of a group of 8;
 // read up front it is made once and stays in registers (docs/speed.md, rule 3).
 var<private> light: Light;
-var<private> frame: Frame;
+var<private> params: RenderParams;
 
 fn copy_scene() {
     light = scene.light;
-    frame = scene.frame;
+    params = scene.params;
 }

@@ -1,5 +1,5 @@
-// Ray/sphere intersection: the lecture's quadratic, or the stable form of Ray Tracing Gems ch. 7
-// (Haines, Gunther, Akenine-Moller) when ROBUST.
+// Ray/sphere intersection: the lecture's quadratic, and beside it the stable form of Ray Tracing
+// Gems ch. 7 (Haines, Gunther, Akenine-Moller), when ROBUST.
 
 // The closest root of |o + t d - c|^2 = r^2 in front of the ray, or -1 when there is none.
 // Sets `inside` when the ray starts inside the sphere (t_near < 0 < t_far: the far root counts).
@@ -7,7 +7,19 @@ fn sphere_t(r: Ray, s: Sphere, inside: ptr<function, bool>) -> f32 {
     let oc = r.origin - s.center;
     var t_near: f32;
     var t_far: f32;
-    if ROBUST {
+    if !ROBUST {
+        // The lecture's form: a t^2 + b t + c = 0 with the discriminant b^2 - 4ac.
+        let a = dot(r.dir, r.dir);
+        let b = 2.0 * dot(r.dir, oc);
+        let c = dot(oc, oc) - s.radius * s.radius;
+        let disc = b * b - 4.0 * a * c;
+        if disc < 0.0 {
+            return -1.0;
+        }
+        let root = sqrt(disc);
+        t_near = (-b - root) / (2.0 * a);
+        t_far = (-b + root) / (2.0 * a);
+    } else {
         // The direction is unit length, so a = 1 and b is half the lecture's b. b^2 - c loses
         // every digit when the sphere is far away; the squared distance from the centre to the
         // ray keeps them.
@@ -25,18 +37,6 @@ fn sphere_t(r: Ray, s: Sphere, inside: ptr<function, bool>) -> f32 {
         }
         t_near = min(c / q, q);
         t_far = max(c / q, q);
-    } else {
-        // The lecture's form: a t^2 + b t + c = 0 with the discriminant b^2 - 4ac.
-        let a = dot(r.dir, r.dir);
-        let b = 2.0 * dot(r.dir, oc);
-        let c = dot(oc, oc) - s.radius * s.radius;
-        let disc = b * b - 4.0 * a * c;
-        if disc < 0.0 {
-            return -1.0;
-        }
-        let root = sqrt(disc);
-        t_near = (-b - root) / (2.0 * a);
-        t_far = (-b + root) / (2.0 * a);
     }
     if t_far < 0.0 {
         return -1.0;
@@ -45,25 +45,8 @@ fn sphere_t(r: Ray, s: Sphere, inside: ptr<function, bool>) -> f32 {
     return select(t_near, t_far, *inside);
 }
 
-// One call per sphere the scene may hold, each kept only where the count reaches it (the
-// count is a constant of the prelude, so the others compile to nothing), rather than a loop.
-// Vulkan's compiler unrolls the loop as well, but a WGSL `for` reaches OpenGL as `while (true)`
-// with a first-pass flag, which Mesa's GLSL compiler keeps as a loop, and then reads the
-// objects from memory (docs/speed.md, rule 7). The assert keeps the calls in step with the
-// capacity in framework/scene.rs.
-fn hit_spheres(r: Ray, best: ptr<function, Hit>) {
-    const_assert MAX_SPHERES == 3u;
-    if SPHERES > 0u {
-        hit_sphere(r, 0u, best);
-    }
-    if SPHERES > 1u {
-        hit_sphere(r, 1u, best);
-    }
-    if SPHERES > 2u {
-        hit_sphere(r, 2u, best);
-    }
-}
-
+// `hit_spheres`, one call of `hit_sphere` per sphere of the scene, is generated
+// (docs/speed.md, rule 7).
 fn hit_sphere(r: Ray, i: u32, best: ptr<function, Hit>) {
     let s = spheres[i];
     var inside = false;

@@ -14,21 +14,21 @@
 // STACK_SIZE from the scene's materials (B) and the maximum depth (D): 3 for `combined` at depth 4,
 // none (an array of 1) where no material sends two rays.
 
-// Up to this many entries the push and the pop are written over every entry with constant
-// indices, which keeps the stack in registers (docs/speed.md, rule 2). Past it they index the
-// array directly: the unrolled form's code grows with the stack, and so does the time the driver
-// takes to compile it, which at the deepest `--depth` would be many seconds.
-const REGISTER_STACK: u32 = 16u;
-
 struct Pending {
     ray: Ray,
     weight: vec3f,
     depth: u32,
 }
 
+// The stack, as the lecture keeps it: an array and its top, each invocation's own. `push(p)`
+// and `pop()` are generated, over every entry with constant indices (docs/speed.md, rule 2).
+var<private> stack: array<Pending, STACK_SIZE>;
+var<private> top: u32;
+
 fn raytrace(primary: Ray) -> vec3f {
-    var stack: array<Pending, STACK_SIZE>;
-    var top = 0u;
+    // Emptied for each primary ray, so that nothing of the last pixel's stays live.
+    stack = array<Pending, STACK_SIZE>();
+    top = 0u;
     // The ray being traced, kept out of the array, which matters on lavapipe (docs/speed.md,
     // rule 2).
     var e = Pending(primary, vec3f(1.0), 1u);
@@ -47,7 +47,7 @@ fn raytrace(primary: Ray) -> vec3f {
             // Both children are worked out first, as values, and then one is chosen: a SIMD CPU
             // driver runs every branch anyway, and variables set under nested tests inside a loop
             // cost it more than the values (docs/speed.md, rule 10).
-            let deeper = e.depth < frame.max_depth;
+            let deeper = e.depth < params.max_depth;
             let refracts = deeper && m.refract != 0.0;
             let ratio = select(m.ior_ratio, 1.0 / m.ior_ratio, h.inside);
             let t = refract(e.ray.dir, h.n, ratio);
@@ -60,18 +60,7 @@ fn raytrace(primary: Ray) -> vec3f {
             let has_refracted = refracts && !total && worth_tracing(refracted.weight);
             // The mirror ray is traced next and the refracted one waits, if there are both.
             if reflects && has_refracted && top < STACK_SIZE {
-                // stack[top] = refracted, written so that every index is a constant once the
-                // loop is unrolled (see the pop below).
-                if STACK_SIZE <= REGISTER_STACK {
-                    for (var i = 0u; i < STACK_SIZE; i += 1u) {
-                        if i == top {
-                            stack[i] = refracted;
-                        }
-                    }
-                } else {
-                    stack[top] = refracted;
-                }
-                top += 1u;
+                push(refracted);
             }
             if reflects {
                 e = reflected;
@@ -85,19 +74,7 @@ fn raytrace(primary: Ray) -> vec3f {
             if top == 0u {
                 break;
             }
-            top -= 1u;
-            // e = stack[top]. An array indexed by a per-pixel value lives in memory on a SIMD
-            // CPU driver, and each access is a gather or scatter lane by lane; with constant
-            // indices the array stays in registers (docs/speed.md, rule 2).
-            if STACK_SIZE <= REGISTER_STACK {
-                for (var i = 0u; i < STACK_SIZE; i += 1u) {
-                    if i == top {
-                        e = stack[i];
-                    }
-                }
-            } else {
-                e = stack[top];
-            }
+            e = pop();
         }
     }
     return color;
@@ -105,5 +82,5 @@ fn raytrace(primary: Ray) -> vec3f {
 
 // A ray whose largest weight is below the threshold cannot change the pixel by much: skip it.
 fn worth_tracing(weight: vec3f) -> bool {
-    return max(max(weight.x, weight.y), weight.z) > frame.threshold;
+    return max(max(weight.x, weight.y), weight.z) > params.threshold;
 }

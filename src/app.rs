@@ -9,7 +9,7 @@ use crate::gpu::{self, Gpu};
 use crate::settings::RenderOptions;
 use crate::stage::Stage;
 use crate::tracer::Tracer;
-use crate::{cli, png, window};
+use crate::{cli, generated, png, window};
 
 /// A stage's `main`: runs it and exits with 0, 1 (runtime error) or 2 (usage error).
 pub fn run(stage: &Stage) -> ! {
@@ -37,6 +37,12 @@ where
     let Some(args) = cli::parse(stage, args)? else {
         return Ok(());
     };
+    if args.print_shader {
+        let (scene, _) = stage.load(&args.scene, args.texture.as_deref())?;
+        let stack = generated::stack_size(stage.features(), &scene, args.depth);
+        print!("{}", generated::shader_source(stage.modules, &scene, stack).source);
+        return Ok(());
+    }
     // Refuse a bad output path before any work is done.
     for path in args.output.iter().chain(&args.screenshot) {
         png::check_writable(path)?;

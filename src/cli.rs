@@ -21,6 +21,8 @@ pub struct Args {
     pub height: u32,
     pub output: Option<PathBuf>,
     pub headless: bool,
+    /// Print the composed shader and exit.
+    pub print_shader: bool,
     pub scene: String,
     pub depth: u32,
     pub threshold: f32,
@@ -89,6 +91,12 @@ pub fn command(stage: &Stage) -> Command {
             Arg::new("headless")
                 .long("headless")
                 .help("Render once and write a PNG, with no window")
+                .action(ArgAction::SetTrue),
+        )
+        .arg(
+            Arg::new("print-shader")
+                .long("print-shader")
+                .help("Print the WGSL shader the stage traces with (the prelude Rust generates for the scene, then the modules) and exit")
                 .action(ArgAction::SetTrue),
         )
         .arg(
@@ -339,6 +347,7 @@ fn args_from(stage: &Stage, m: &ArgMatches) -> Args {
         height: *m.get_one::<u32>("height").expect("has a default"),
         output: get("output"),
         headless: m.get_flag("headless"),
+        print_shader: m.get_flag("print-shader"),
         watch: m.get_flag("watch"),
         scene: choice.name.to_string(),
         depth: m

@@ -1,6 +1,10 @@
 //! The WGSL that Rust writes, the prelude of every ray stage's shader: the constants Rust owns,
-//! the scene's objects, and the stack's size. `stage4 --print-shader` prints it before the
-//! modules, and the page shows it beside them.
+//! the scene's objects and the stack's size, and the code whose shape is the machine's rather
+//! than the lecture's: the entry point that traces several pixels per invocation, one call per
+//! object, one test per material, and the stack's push and pop over constant indices (each
+//! written out for this scene and tuning, for the reasons in docs/speed.md). The modules a
+//! learner reads state the algorithm; `stage4 --print-shader` prints the prelude before them,
+//! and the page shows it beside them.
 
 use bytemuck::Zeroable;
 use glam::{Mat4, Vec3};
@@ -8,20 +12,147 @@ use glam::{Mat4, Vec3};
 use crate::scene::*;
 use crate::shader::{self, Composed, Features, Module};
 
-/// The whole shader for `modules` tracing `scene`: the prelude, then the modules.
+/// Pixels each invocation traces, one under the other, unless a tracer is tuned otherwise
+/// (docs/speed.md, rule 8); the lecture's is 1.
+pub const ROWS_PER_INVOCATION: u32 = 4;
+
+/// The most pixels one invocation traces.
+pub const MAX_ROWS_PER_INVOCATION: u32 = 4;
+
+/// Up to this many entries the stack's push and pop are written over every entry with constant
+/// indices, which keeps the stack in registers (docs/speed.md, rule 2). Past it they index the
+/// array directly: the written-out form grows with the stack, and so does the driver's compile.
+pub const REGISTER_STACK: u32 = 16;
+
+/// The whole shader for `modules` tracing `scene`, as the framework's pipelines run it: the
+/// prelude, then the modules.
 pub fn shader_source(modules: &[Module], scene: &Scene, stack_size: u32) -> Composed {
-    shader::compose(&prelude(scene, stack_size), modules)
+    shader::compose(&prelude(modules, scene, stack_size, ROWS_PER_INVOCATION), modules)
 }
 
-/// What [`shader_source`] puts before the modules, with the stack sized for `stack_size`
-/// waiting rays (at least 1, since WGSL has no empty arrays).
-pub fn prelude(scene: &Scene, stack_size: u32) -> String {
-    format!(
-        "{}{}// The ray stack's size, from the scene and the depth (src/generated.rs).\nconst STACK_SIZE: u32 = {}u;\n",
-        wgsl_constants(),
-        objects(scene),
-        stack_size.max(1)
-    )
+/// What [`shader_source`] puts before `modules`, with the stack sized for `stack_size` waiting
+/// rays (at least 1, since WGSL has no empty arrays) and an entry point that traces `rows`
+/// pixels per invocation. Each generated function is written only where the modules it calls
+/// are in the list.
+pub fn prelude(modules: &[Module], scene: &Scene, stack_size: u32, rows: u32) -> String {
+    scene_prelude(modules, scene, rows) + &stack_prelude(modules, stack_size)
+}
+
+/// The part of the prelude that depends on the scene and the tuning, not on the depth.
+pub fn scene_prelude(modules: &[Module], scene: &Scene, rows: u32) -> String {
+    let has = |name: &str| modules.iter().any(|m| m.name == name);
+    let mut wgsl = wgsl_constants() + &objects(scene);
+    let c = scene.counts();
+    if has("scene") {
+        wgsl += &material_choice(scene.materials.len().min(MAX_MATERIALS) as u32);
+    }
+    if has("sphere") {
+        wgsl += &calls("hit_spheres", "hit_sphere", c.spheres);
+    }
+    if has("aligned") || has("oriented") {
+        wgsl += &calls("hit_boxes", "hit_box", c.boxes);
+    }
+    if has("plane") {
+        wgsl += &calls("hit_planes", "hit_plane", c.planes);
+    }
+    if has("main") {
+        wgsl += &entry_point(rows);
+    }
+    wgsl
+}
+
+/// The part of the prelude that depends on the depth: the stack's size (at least 1, since WGSL
+/// has no empty arrays), and its push and pop where the modules have a stack.
+pub fn stack_prelude(modules: &[Module], stack_size: u32) -> String {
+    let stack_size = stack_size.max(1);
+    let mut wgsl =
+        format!("\n// The ray stack's size, from the scene and the depth.\nconst STACK_SIZE: u32 = {stack_size}u;\n");
+    if modules.iter().any(|m| m.name == "stack") {
+        wgsl += &push_and_pop(stack_size);
+    }
+    wgsl
+}
+
+/// `material(i)`, a hit's material: one test per material the scene holds rather than
+/// `materials[i]`, for a constant array indexed by a value that differs from pixel to pixel is
+/// copied whole into every invocation (docs/speed.md, rule 9).
+fn material_choice(materials: u32) -> String {
+    let mut wgsl = String::from(
+        "\n// A hit's material: one test per material of the scene (docs/speed.md, rule 9).\nfn material(i: u32) -> Material {\n    var m = materials[0];\n",
+    );
+    for k in 1..materials {
+        wgsl += &format!("    if i == {k}u {{\n        m = materials[{k}];\n    }}\n");
+    }
+    wgsl + "    return m;\n}\n"
+}
+
+/// `all(r, best)`: one call of `one(r, k, best)` per object of the scene, rather than a loop,
+/// which a WGSL `for` becomes on OpenGL, where Mesa keeps it and reads the objects from memory
+/// (docs/speed.md, rule 7).
+fn calls(all: &str, one: &str, count: u32) -> String {
+    let mut wgsl = format!(
+        "\n// One call per object of the scene (docs/speed.md, rule 7).\nfn {all}(r: Ray, best: ptr<function, Hit>) {{\n"
+    );
+    for k in 0..count {
+        wgsl += &format!("    {one}(r, {k}u, best);\n");
+    }
+    wgsl + "}\n"
+}
+
+/// The ray stack's `push` and `pop` (its array and top are `stack.wgsl`'s): over every entry
+/// with constant indices up to [`REGISTER_STACK`] entries, directly indexed past it.
+fn push_and_pop(stack_size: u32) -> String {
+    let mut wgsl = String::from(
+        "\n// stack[top] = p, then top + 1; and top - 1, then stack[top]: with a constant index for each\n// entry, which keeps the stack in registers (docs/speed.md, rule 2).\nfn push(p: Pending) {\n",
+    );
+    if stack_size <= REGISTER_STACK {
+        for k in 0..stack_size {
+            wgsl += &format!("    if top == {k}u {{\n        stack[{k}] = p;\n    }}\n");
+        }
+    } else {
+        wgsl += "    stack[top] = p;\n";
+    }
+    wgsl += "    top += 1u;\n}\n\nfn pop() -> Pending {\n    top -= 1u;\n";
+    if stack_size <= REGISTER_STACK {
+        wgsl += "    var p = stack[0];\n";
+        for k in 1..stack_size {
+            wgsl += &format!("    if top == {k}u {{\n        p = stack[{k}];\n    }}\n");
+        }
+        wgsl += "    return p;\n}\n";
+    } else {
+        wgsl += "    return stack[top];\n}\n";
+    }
+    wgsl
+}
+
+/// The compute entry point: each invocation traces `rows` pixels of one column, one under the
+/// other, each with `main.wgsl`'s `trace_pixel`, written out rather than looped (docs/speed.md,
+/// rules 1 and 8). A long render goes in bands of rows, each dispatch from `params.first_row`
+/// (`BANDED`); other renders leave the offset out of their pipeline.
+fn entry_point(rows: u32) -> String {
+    let mut wgsl = format!(
+        "
+// The entry point: {rows} pixel(s) of one column per invocation (docs/speed.md, rules 1 and 8).
+override WORKGROUP_X: u32 = 64u;
+override WORKGROUP_Y: u32 = 4u;
+// On for the pipeline that traces the bands of a long render after its first.
+override BANDED: bool = false;
+
+@compute @workgroup_size(WORKGROUP_X, WORKGROUP_Y)
+fn main(@builtin(global_invocation_id) id: vec3u) {{
+    copy_scene();
+    let size = textureDimensions(output);
+    var first = vec2u(id.x, id.y * {rows}u);
+    if BANDED {{
+        first.y += params.first_row;
+    }}
+    trace_pixel(first, size);
+"
+    );
+    for k in 1..rows {
+        wgsl += &format!("    trace_pixel(first + vec2u(0u, {k}u), size);\n");
+    }
+    wgsl + "}\n"
 }
 
 /// The stack entries a render `max_depth` deep needs with `features` (1 for stages without a

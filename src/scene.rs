@@ -223,7 +223,7 @@ impl RenderParams {
 pub struct SceneUniform {
     pub camera: Camera,
     pub light: Light,
-    pub frame: RenderParams,
+    pub params: RenderParams,
 }
 
 /// `world_from_object = T(position) Ry Rx Rz`, the lecture's order, with angles in degrees;
@@ -416,11 +416,11 @@ impl Scene {
     }
 
     /// The uniform for one render. Call [`Scene::check`] first.
-    pub fn uniform(&self, frame: RenderParams) -> SceneUniform {
+    pub fn uniform(&self, params: RenderParams) -> SceneUniform {
         SceneUniform {
             camera: self.camera,
             light: self.light,
-            frame,
+            params,
         }
     }
 }

@@ -18,7 +18,7 @@ pub struct Module {
 /// What a module provides to the shader it is composed into.
 ///
 /// A ray stage's shader calls a few functions, the *slots*, that have more than one
-/// implementation: `hit_boxes`, `closest_hit`, `albedo`, `shade`, `light_visible` and
+/// implementation: `hit_box`, `closest_hit`, `albedo`, `shade`, `light_visible` and
 /// `raytrace`. Each module that defines one says so here, with which implementation it is, so
 /// that a stage's list says what the stage computes (the reference tracer reads it, and the
 /// command line offers the knobs it brings). A stage composes at most one module per slot.
@@ -27,7 +27,7 @@ pub enum Role {
     /// Declarations that every ray stage composes as they are (the scene, rays, the camera, the
     /// sphere and slab tests, the entry point); no alternative exists.
     Common,
-    /// `hit_boxes`: the boxes, aligned with the world's axes or placed anywhere.
+    /// `hit_box`: a box, aligned with the world's axes or placed anywhere.
     HitBoxes(Boxes),
     /// `closest_hit`: the nearest of the objects.
     ClosestHit(Closest),
@@ -100,7 +100,7 @@ impl Role {
     /// The slot's function, for a module that fills a slot.
     pub fn slot(self) -> Option<&'static str> {
         Some(match self {
-            Role::HitBoxes(_) => "hit_boxes",
+            Role::HitBoxes(_) => "hit_box",
             Role::ClosestHit(_) => "closest_hit",
             Role::Albedo(_) => "albedo",
             Role::Shade(_) => "shade",

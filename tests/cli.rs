@@ -466,3 +466,31 @@ fn help_explains_the_knobs() {
     assert!(!stage4.contains("[ / ]"), "nor the window's depth keys");
     assert!(stage4.contains("M            switch between"), "{stage4}");
 }
+
+/// `--print-shader` prints the shader the stage traces with: the generated prelude (with the
+/// entry point), then every module, and it validates.
+#[test]
+fn print_shader_prints_the_composed_shader() {
+    let out = Command::new(bin("stage4"))
+        .arg("--print-shader")
+        .output()
+        .expect("runs");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let printed = String::from_utf8(out.stdout).expect("UTF-8");
+    let stage = &raystages::stages::stage4::STAGE;
+    for m in stage.modules {
+        assert!(
+            printed.contains(&format!("// ---- {}.wgsl ----\n{}", m.name, m.source)),
+            "{}",
+            m.name
+        );
+    }
+    let prelude = printed.split("// ---- scene.wgsl ----").next().expect("a prelude");
+    for generated in ["fn main(", "fn material(", "fn hit_spheres(", "fn hit_boxes("] {
+        assert!(prelude.contains(generated), "the prelude lacks {generated}");
+    }
+    let module = naga::front::wgsl::parse_str(&printed).expect("parses");
+    naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
+        .validate(&module)
+        .expect("validates");
+}

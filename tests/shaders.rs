@@ -162,7 +162,7 @@ fn the_uniform_matches_wgsl_layout() {
             seed,
             first_row
         }),
-        rust_layout!(SceneUniform { camera, light, frame }),
+        rust_layout!(SceneUniform { camera, light, params }),
     ];
     for (name, size, fields) in rust {
         let wgsl_name = if name == "SceneUniform" { "Scene" } else { name };

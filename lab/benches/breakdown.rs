@@ -63,7 +63,7 @@ const SIZE: u32 = 512;
 enum Body {
     /// As shipped.
     Shipped,
-    /// Returns at once.
+    /// Each pixel returns at once: what the generated entry point costs.
     Empty,
     /// Stores black at every pixel, traces nothing.
     StoreOnly,
@@ -73,8 +73,8 @@ enum Body {
     TraceOnly,
 }
 
-/// `main.wgsl` with its entry point's body, or its one pixel's (`trace_pixel`), changed as
-/// `body` says.
+/// `main.wgsl` with its one pixel's body (`trace_pixel`) changed as `body` says; the generated
+/// entry point around it stays.
 fn main_module(shipped: &str, body: Body) -> String {
     let body_of = |function: &str| {
         let start = shipped
@@ -86,10 +86,13 @@ fn main_module(shipped: &str, body: Body) -> String {
     };
     // The overrides that the tracer always sets must stay in use, or naga drops them and the
     // pipeline refuses the constants.
-    let keep = "    _ = COUNT_RAYS; _ = SAMPLE_GRID; _ = BANDED; _ = ROWS_PER_INVOCATION;\n";
+    let keep = "    _ = COUNT_RAYS; _ = SAMPLE_GRID;\n";
     let ((open, close), new_body) = match body {
         Body::Shipped => return shipped.to_string(),
-        Body::Empty => (body_of("fn main("), format!("{{\n{keep}    _ = id;")),
+        Body::Empty => (
+            body_of("fn trace_pixel("),
+            format!("{{\n{keep}    _ = pixel; _ = size;"),
+        ),
         // Every pixel of the invocation is still stored, black.
         Body::StoreOnly => (
             body_of("fn trace_pixel("),
@@ -104,7 +107,7 @@ fn main_module(shipped: &str, body: Body) -> String {
             assert!(body.contains(guard), "main.wgsl guards its store with {guard}");
             let traced = body.replace(
                 guard,
-                "if all(pixel < size) && all(color == vec3f(-1.0 - f32(frame.seed))) {",
+                "if all(pixel < size) && all(color == vec3f(-1.0 - f32(params.seed))) {",
             );
             ((open, close), traced)
         }

@@ -18,9 +18,10 @@ use crate::scene::{RenderParams, Scene, SceneUniform};
 use crate::settings::{RenderOptions, SEED};
 use crate::shader::{self, Composed, Features, Module};
 
+pub use crate::generated::MAX_ROWS_PER_INVOCATION;
 pub use layers::{padded_layers, texture_layers};
 use pipelines::PipelineKey;
-pub use pipelines::{CompileJob, Compiled, MAX_ROWS_PER_INVOCATION, Tuning, binding, warm_up_size};
+pub use pipelines::{CompileJob, Compiled, Tuning, binding, warm_up_size};
 use target::Target;
 pub use target::{FORMAT, PINK, encode_pink_clear};
 
@@ -90,7 +91,7 @@ pub struct Tracer {
     target: Option<Target>,
     /// The modules' texts as `--watch` last read them, in the modules' order; None for the
     /// texts built into the binary.
-    texts: Option<Vec<String>>,
+    watched: Option<Vec<String>>,
     /// Counts the shader's changes (its texts or the scene's objects), so that a pipeline
     /// compiled from an older shader is not adopted.
     generation: u64,
@@ -150,7 +151,7 @@ impl Tracer {
             textures,
             sampler,
             target: None,
-            texts: None,
+            watched: None,
             generation: 0,
         })
     }
@@ -195,14 +196,15 @@ impl Tracer {
 
     /// The whole shader for `stack_size` waiting rays, from the modules' current texts.
     pub(super) fn source(&self, stack_size: u32) -> Composed {
-        let composed = match &self.texts {
+        let prelude = generated::prelude(self.modules, &self.scene, stack_size, self.tuning.rows_per_invocation);
+        let composed = match &self.watched {
             // Texts that are the modules' own, as `--watch` reads them before any edit, make the
             // program's own shader, without the loop counters an edited one gets.
             Some(texts) if !self.modules.iter().zip(texts).all(|(m, t)| m.source == t) => shader::compose_texts(
-                &generated::prelude(&self.scene, stack_size),
+                &prelude,
                 self.modules.iter().zip(texts).map(|(m, t)| (m.name, t.as_str())),
             ),
-            _ => generated::shader_source(self.modules, &self.scene, stack_size),
+            _ => shader::compose(&prelude, self.modules),
         };
         if self.tuning.loop_counters {
             composed.with_loop_counters()
@@ -224,9 +226,9 @@ impl Tracer {
         if texts.len() != self.modules.len() {
             return Err(Error::runtime("set_texts needs one text per module"));
         }
-        let old = self.texts.replace(texts);
+        let old = self.watched.replace(texts);
         if let Err(e) = self.source(self.stack_size(options)).check_one_line() {
-            self.texts = old;
+            self.watched = old;
             return Err(e);
         }
         self.shaders.clear();
@@ -264,11 +266,11 @@ impl Tracer {
     /// stage's render (docs/speed.md, rule 12). Any other `main` (an edited one under `--watch`, a
     /// benchmark's or a test's variant) gets the clear, and pink shows what it leaves out.
     pub fn clears_to_pink(&self) -> bool {
-        let shipped_main = self
-            .modules
-            .iter()
-            .position(|m| *m == shader::MAIN)
-            .is_some_and(|i| self.texts.as_ref().is_none_or(|texts| texts[i] == shader::MAIN.source));
+        let shipped_main = self.modules.iter().position(|m| *m == shader::MAIN).is_some_and(|i| {
+            self.watched
+                .as_ref()
+                .is_none_or(|texts| texts[i] == shader::MAIN.source)
+        });
         self.tuning.always_clear || !shipped_main
     }
 

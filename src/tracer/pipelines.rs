@@ -5,7 +5,7 @@
 use super::Tracer;
 use super::target::FORMAT;
 use crate::error::{Error, Result};
-use crate::generated::stack_size;
+use crate::generated::{MAX_ROWS_PER_INVOCATION, ROWS_PER_INVOCATION, stack_size};
 use crate::gpu::Gpu;
 use crate::scene::Scene;
 use crate::settings::{Method, RenderOptions, sample_grid};
@@ -47,9 +47,6 @@ pub struct Tuning {
     pub loop_counters: bool,
 }
 
-/// The most pixels one invocation of `main.wgsl` traces.
-pub const MAX_ROWS_PER_INVOCATION: u32 = 4;
-
 impl Tuning {
     /// The pixels one workgroup covers, x by y: its invocations, and their rows.
     pub fn tile(&self) -> [u32; 2] {
@@ -68,7 +65,7 @@ impl Default for Tuning {
             // Four pixels share an invocation's fixed cost, which pays on stages 2-6 and is level
             // or a little slower on 7-10 (docs/speed.md, rule 8). More would add little and
             // lengthen the driver's compile, which grows with the code written out.
-            rows_per_invocation: 4,
+            rows_per_invocation: ROWS_PER_INVOCATION,
             always_clear: false,
             loop_counters: false,
         }
@@ -110,19 +107,14 @@ impl PipelineKey {
     /// The pipeline-overridable constants of the shader, by name.
     pub(super) fn constants(&self) -> Vec<(&'static str, f64)> {
         let [x, y] = self.workgroup;
-        let mut constants = vec![
+        let constants = vec![
             ("WORKGROUP_X", f64::from(x)),
             ("WORKGROUP_Y", f64::from(y)),
-            ("ROWS_PER_INVOCATION", f64::from(self.rows_per_invocation)),
             self.method.constant(),
             ("COUNT_RAYS", f64::from(u8::from(self.count_rays))),
             ("SAMPLE_GRID", f64::from(self.sample_grid)),
+            ("BANDED", f64::from(u8::from(self.banded))),
         ];
-        // Only where it is on, so that a shader from before bands (the `ab` bench's older
-        // revisions) still takes the constants of an ordinary render.
-        if self.banded {
-            constants.push(("BANDED", 1.0));
-        }
         constants
     }
 }
@@ -210,13 +202,13 @@ impl Tracer {
     }
 }
 
-/// Refuses more pixels per invocation than `main.wgsl` writes out, which would leave rows pink.
+/// Refuses more pixels per invocation than [`MAX_ROWS_PER_INVOCATION`].
 pub(super) fn check_rows(rows_per_invocation: u32) -> Result<()> {
     if (1..=MAX_ROWS_PER_INVOCATION).contains(&rows_per_invocation) {
         return Ok(());
     }
     Err(Error::runtime(format!(
-        "Tuning::rows_per_invocation is {rows_per_invocation}; main.wgsl traces 1 to {MAX_ROWS_PER_INVOCATION} rows per invocation"
+        "Tuning::rows_per_invocation is {rows_per_invocation}; an invocation traces 1 to {MAX_ROWS_PER_INVOCATION} rows"
     )))
 }
 

@@ -93,7 +93,7 @@ function writeUniform(now) {
     uniform.set(home.subarray(camera, camera + 64), camera);
   }
   now.light.forEach((v, i) => view.setFloat32(field('light.position') + 4 * i, v, true));
-  view.setUint32(field('frame.max_depth'), now.depth, true);
+  view.setUint32(field('params.max_depth'), now.depth, true);
 }
 
 // The settings as they are now: a frame traces these, whatever a key changes meanwhile.
@@ -196,11 +196,10 @@ const displayGroup = device.createBindGroup({
   entries: [{ binding: 0, resource: output.createView() }],
 });
 
-// The composed shader for the current depth: the exported prelude with the stack sized for it
-// (sizes from the framework), then the modules as edited.
+// The composed shader for the current depth: the prelude the framework generated for the
+// scene, then its part for the stack at this depth, then the modules as edited.
 function composed(depth = state.depth) {
-  const stackSize = Math.max(1, scene.stack_sizes[depth]);
-  const prelude = scene.prelude.replace(/const STACK_SIZE: u32 = \d+u;/, `const STACK_SIZE: u32 = ${stackSize}u;`);
+  const prelude = scene.prelude + scene.stacks[String(scene.stack_sizes[depth])];
   return common.compose(prelude, stage.modules.map((name) => [name, sources.get(name)]));
 }
 

@@ -22,8 +22,8 @@ use raystages::{add, png};
 pub const CONTROLLED: [&str; 4] = [
     "camera.world_from_camera",
     "light.position",
-    "frame.max_depth",
-    "frame.threshold",
+    "params.max_depth",
+    "params.threshold",
 ];
 
 /// One field of the scene uniform: where it is and its WGSL type.
@@ -165,7 +165,10 @@ fn scene_files(stage: &Stage, choice: &SceneChoice, dir: &str) -> Result<Vec<Fil
     let stack_sizes: Vec<u32> = (0..=MAX_DEPTH)
         .map(|depth| generated::stack_size(features, &scene, depth))
         .collect();
-    let source = generated::shader_source(stage.modules, &scene, stack_sizes[options.max_depth as usize]);
+    let stacks: serde_json::Map<String, Value> = stack_sizes
+        .iter()
+        .map(|&size| (size.to_string(), json!(generated::stack_prelude(stage.modules, size))))
+        .collect();
     let uniform = tracer::uniform(&scene, &options, 0);
     let manifest = json!({
         "name": choice.name,
@@ -174,8 +177,9 @@ fn scene_files(stage: &Stage, choice: &SceneChoice, dir: &str) -> Result<Vec<Fil
         "height": options.height,
         "depth": options.max_depth,
         "threshold": options.threshold,
-        "prelude": prelude(&source.source),
+        "prelude": generated::scene_prelude(stage.modules, &scene, Tuning::default().rows_per_invocation),
         "stack_sizes": stack_sizes,
+        "stacks": stacks,
         "constants": constants,
         "uniform": "uniform.bin",
         "layers": (0..layers.len()).map(|i| format!("layer{i}.png")).collect::<Vec<_>>(),

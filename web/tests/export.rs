@@ -53,20 +53,20 @@ fn the_export_is_what_the_binaries_trace() {
                     max_depth: depth as u32,
                     ..options
                 };
+                let stack = tracer.stack_size(&deep);
+                assert_eq!(size.as_u64(), Some(u64::from(stack)), "{dir} depth {depth}");
+                // The page's composition, as app.js makes it, is the tracer's shader.
+                let stack_part = scene_manifest["stacks"][stack.to_string()]
+                    .as_str()
+                    .expect("a stack part");
+                let whole = format!("{prelude}{stack_part}");
+                let composed = shader::compose_texts(&whole, stage.modules.iter().map(|m| (m.name, m.source)));
                 assert_eq!(
-                    size.as_u64(),
-                    Some(u64::from(tracer.stack_size(&deep))),
-                    "{dir} depth {depth}"
+                    composed.source,
+                    generated::shader_source(stage.modules, tracer.scene(), stack).source,
+                    "{dir} depth {depth}: the WGSL"
                 );
             }
-            let stack = tracer.stack_size(&options);
-            assert!(prelude.contains(&format!("const STACK_SIZE: u32 = {}u;", stack.max(1))));
-            let composed = shader::compose_texts(prelude, stage.modules.iter().map(|m| (m.name, m.source)));
-            assert_eq!(
-                composed.source,
-                generated::shader_source(stage.modules, tracer.scene(), stack).source,
-                "{dir}: the WGSL"
-            );
 
             // The layers, as the scene's images padded for the tracer.
             let (_, layers) = choice.load(None).unwrap_or_else(|e| panic!("{e}"));
@@ -103,12 +103,12 @@ fn the_fields_lie_where_rust_puts_them() {
         offset_of!(SceneUniform, light) + offset_of!(Light, position)
     );
     assert_eq!(
-        at("frame.max_depth"),
-        offset_of!(SceneUniform, frame) + offset_of!(RenderParams, max_depth)
+        at("params.max_depth"),
+        offset_of!(SceneUniform, params) + offset_of!(RenderParams, max_depth)
     );
     assert_eq!(
-        at("frame.threshold"),
-        offset_of!(SceneUniform, frame) + offset_of!(RenderParams, threshold)
+        at("params.threshold"),
+        offset_of!(SceneUniform, params) + offset_of!(RenderParams, threshold)
     );
     let types: Vec<&str> = fields.iter().map(|f| f.ty.as_str()).collect();
     assert_eq!(types, ["mat4x4<f32>", "vec3<f32>", "u32", "f32"]);

@@ -57,7 +57,7 @@ impl Features {
     /// Reads what a stage's modules declare they are (their [`Role`]s).
     ///
     /// # Panics
-    /// If the list fills a slot twice or leaves one of `hit_boxes`, `closest_hit`, `albedo`,
+    /// If the list fills a slot twice or leaves one of `hit_box`, `closest_hit`, `albedo`,
     /// `shade` and `raytrace` empty, or combines `flat` with a walk that calls `lighting`
     /// (which only `phong.wgsl` defines): such a shader would not compile either.
     pub fn from_modules(modules: &[Module]) -> Features {
@@ -84,7 +84,7 @@ impl Features {
             _ => None,
         });
         let boxes = required(
-            "hit_boxes",
+            "hit_box",
             filled(modules, |r| match r {
                 Role::HitBoxes(b) => Some(b),
                 _ => None,

@@ -249,7 +249,7 @@ impl<'a, T: Real> CpuTracer<'a, T> {
                 None => 1,
             },
             grid: sample_grid(o.samples),
-            seed: u.frame.seed,
+            seed: u.params.seed,
         }
     }
 
