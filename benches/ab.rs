@@ -9,7 +9,7 @@
 //! - a git revision: every module as `git show REV:shaders/NAME.wgsl` has it. `C^ C` measures
 //!   exactly what commit C changed in the shaders. The modules run on this checkout's framework
 //!   (its prelude and uniform), so revisions from before the scene's objects and materials
-//!   became constants of the prelude no longer compose; `cargo bench --bench versus` builds a
+//!   became constants of the prelude no longer compose; `cargo bench -p raystages-lab --bench versus` builds a
 //!   whole revision, Rust side and all, and compares it with this one.
 //!
 //! A CASE is `stageN`, `stageN:SCENE` or `stageN:SCENE:DEPTH`. For each case it prints the

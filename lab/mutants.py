@@ -107,7 +107,7 @@ MUTANTS = [
     ),
     (
         "stack: one entry fewer than (D - 1)(B - 1)",
-        "framework/scene.rs",
+        "src/scene.rs",
         "max_depth.saturating_sub(1) * self.branching().saturating_sub(1)",
         "(max_depth.saturating_sub(1) * self.branching().saturating_sub(1)).saturating_sub(1)",
         ["stability"],

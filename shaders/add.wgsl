@@ -5,7 +5,7 @@
 @group(0) @binding(1) var<storage, read> rhs: array<i32>;
 @group(0) @binding(2) var<storage, read_write> sum: array<i32>;
 
-// WORKGROUP (invocations per workgroup) comes from `framework/add.rs`, which prepends it.
+// WORKGROUP (invocations per workgroup) comes from `src/add.rs`, which prepends it.
 
 @compute @workgroup_size(WORKGROUP)
 fn main(@builtin(global_invocation_id) id: vec3u, @builtin(num_workgroups) groups: vec3u) {

@@ -59,7 +59,7 @@ impl Default for Tuning {
     fn default() -> Self {
         Tuning {
             // Rows of 64: measured best or within a few per cent of the best shape of at most
-            // 256 invocations on lavapipe, for every stage (cargo bench --bench breakdown,
+            // 256 invocations on lavapipe, for every stage (cargo bench -p raystages-lab --bench breakdown,
             // docs/speed.md); 256 is also what WebGPU allows everywhere.
             workgroup: [64, 4],
             // Four pixels share an invocation's fixed cost, which pays on stages 2-6 and is level

@@ -1,11 +1,11 @@
-//! `cargo bench --bench web`: each stage's frame time in the browser (the `web` binary's pages on
+//! `cargo bench -p raystages-web --bench web`: each stage's frame time in the browser (the `web` binary's pages on
 //! headless Chromium's WebGPU, SwiftShader here) beside the native one (wgpu on this machine's
 //! adapter), measured in one run: the median of 7 frames after 2 warm-up frames each, at the
 //! pages' 512 x 512. A frame is the pink clear and the trace (natively: `Tracer::dispatch`; in
 //! the page: submit to `onSubmittedWorkDone`, with the display pass). Writes
 //! `target/bench/web.csv`.
 //!
-//! `cargo bench --bench web -- --screenshots` also writes the guide's pictures of the page
+//! `cargo bench -p raystages-web --bench web -- --screenshots` also writes the guide's pictures of the page
 //! (`docs/web-*.png`): stage 4 as it is, after an edit to `shadow.wgsl`, and after a mistake.
 
 #[path = "../tests/common/browser.rs"]

@@ -1,5 +1,5 @@
 // What every page shares: fetching the exported data, composing WGSL as the framework does
-// (framework/shader.rs, `compose`), naming the module and line of a compile error, and the
+// (src/shader.rs, `compose`), naming the module and line of a compile error, and the
 // editable module list.
 
 export const $ = (id) => document.getElementById(id);
@@ -136,6 +136,21 @@ export function moduleEditors(container, names, added, sources, onEdit) {
     details.append(summary, area);
     container.append(details);
   }
+}
+
+// A closed, read-only text view in `container`, under `title`; returns its text area.
+export function readOnlyView(container, title) {
+  const details = document.createElement('details');
+  const summary = document.createElement('summary');
+  summary.textContent = title;
+  const area = document.createElement('textarea');
+  area.readOnly = true;
+  area.spellcheck = false;
+  area.wrap = 'off';
+  area.rows = 20;
+  details.append(summary, area);
+  container.append(details);
+  return area;
 }
 
 // Bytes as base64, for the tests' readback through the DevTools protocol.

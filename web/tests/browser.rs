@@ -21,7 +21,7 @@ use raystages_web as export;
 
 /// How far a page's image may be from the stage's snapshot on SwiftShader (Chromium 156): the
 /// FLIP mean and the pixels with a channel more than 10% off, about twice what was measured
-/// (`cargo test --test browser -- --nocapture` prints the measurements). Stages 2-5 are
+/// (`cargo test -p raystages-web --test browser -- --nocapture` prints the measurements). Stages 2-5 are
 /// identical. Two kinds of pixel differ past them:
 /// - textured surfaces, by a few steps of 255: SwiftShader's bilinear filter weighs the texels
 ///   with less precision than lavapipe's;
@@ -223,10 +223,17 @@ fn controls_change_the_image_and_reset_restores_it() {
     let stage = stage("stage10");
     let choice = &stage.scenes[0];
     assert_eq!(page.eval("raystages.state().depth"), choice.depth + 1);
-    assert_same_source(
-        &page,
-        &binary_source(stage, choice, choice.depth + 1),
-        "stage10.html after ]",
+    let source = binary_source(stage, choice, choice.depth + 1);
+    assert_same_source(&page, &source, "stage10.html after ]");
+    // The generated prelude is shown read only, at the depth traced.
+    let view = "document.querySelector('#prelude textarea')";
+    assert_eq!(page.eval(&format!("{view}.readOnly")), true, "the prelude is read only");
+    let shown = page.eval(&format!("{view}.value"));
+    let prelude = source.split("// ---- scene.wgsl ----").next().expect("a prelude");
+    assert_eq!(
+        Some(prelude.strip_prefix("// ---- prelude.wgsl ----\n").unwrap_or(prelude)),
+        shown.as_str(),
+        "the page shows the prelude it traces with"
     );
     page.assert_console_clean("stage10.html");
 }
