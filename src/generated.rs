@@ -199,7 +199,7 @@ pub fn wgsl_constants() -> String {
 /// is another shader; the camera, the light and the frame's knobs stay in the uniform.
 pub fn objects(scene: &Scene) -> String {
     let c = scene.counts();
-    let mut wgsl = String::from("// The scene's objects, from the stage's scene (src/scene.rs).\n");
+    let mut wgsl = String::from("// The scene's objects, from the stage's scene (src/generated.rs).\n");
     wgsl += &format!(
         "const SPHERES: u32 = {}u;\nconst BOXES: u32 = {}u;\nconst PLANES: u32 = {}u;\nconst ROOM: bool = {};\n",
         c.spheres, c.boxes, c.planes, c.room

@@ -21,9 +21,9 @@ use crate::shader::{self, Composed, Features, Module};
 pub use crate::generated::MAX_ROWS_PER_INVOCATION;
 pub use layers::{padded_layers, texture_layers};
 use pipelines::PipelineKey;
-pub use pipelines::{CompileJob, Compiled, Tuning, binding, warm_up_size};
+pub use pipelines::{CompileJob, Compiled, FORMAT, Tuning, binding, warm_up_size};
 use target::Target;
-pub use target::{FORMAT, PINK, encode_pink_clear};
+pub use target::{PINK, encode_pink_clear};
 
 /// How many rays of the ray tree were traced.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

@@ -3,13 +3,15 @@
 //! from the render loop.
 
 use super::Tracer;
-use super::target::FORMAT;
 use crate::error::{Error, Result};
 use crate::generated::{MAX_ROWS_PER_INVOCATION, ROWS_PER_INVOCATION, stack_size};
 use crate::gpu::Gpu;
 use crate::scene::Scene;
 use crate::settings::{Method, RenderOptions, sample_grid};
 use crate::shader::{Composed, Features};
+
+/// The storage texture's format.
+pub const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
 /// Where the tracer's shader finds each resource: `@binding(N)` in `main.wgsl`, `scene.wgsl`
 /// and `texture.wgsl` (a test checks the WGSL against these).

@@ -2,15 +2,12 @@
 //! made for one size, and made again when the size changes.
 
 use super::Tracer;
-use super::pipelines::Resources;
+use super::pipelines::{FORMAT, Resources};
 use crate::error::{Error, Result};
 use crate::gpu::{self, Gpu};
 
 /// The lecture's clear colour, so that a pixel the shader never wrote shows.
 pub const PINK: [u8; 4] = [250, 128, 255, 255];
-
-/// The storage texture's format.
-pub const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
 /// The texture the shader draws into, and what reads it back; remade when the size changes.
 pub(super) struct Target {
