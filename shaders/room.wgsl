@@ -16,10 +16,14 @@ fn hit_room(r: Ray, best: ptr<function, Hit>) {
     let n = slab_normal(s, r.dir);
     let face = 2u * s.axis + select(0u, 1u, n[s.axis] < 0.0);
     let q = (p.p + half) / (2.0 * half);
-    // Face 0 (q.z, q.y), 1 (1 - q.z, q.y), 2 (q.x, q.z), 3 (q.x, 1 - q.z), 4 (1 - q.x, q.y),
-    // 5 (q.x, q.y); with selects rather than a switch, which a SIMD driver runs case by case.
-    let u = select(q.z, q.x, s.axis != 0u);
-    let v = select(q.y, q.z, s.axis == 1u);
-    let uv = vec2f(select(u, 1.0 - u, face == 1u || face == 4u), select(v, 1.0 - v, face == 3u));
-    *best = Hit(s.t, p.p, n, uv, room.material, face, OBJECT_ROOM, true, p.err);
+    *best = Hit(s.t, p.p, n, room_uv(q, s.axis, face), room.material, face, OBJECT_ROOM, true, p.err);
+}
+
+// Where on its face the room's point q (0 to 1 along each axis) falls, as the face's image
+// runs: face 0 (q.z, q.y), 1 (1 - q.z, q.y), 2 (q.x, q.z), 3 (q.x, 1 - q.z), 4 (1 - q.x, q.y),
+// 5 (q.x, q.y); with selects rather than a switch, which a SIMD driver runs case by case.
+fn room_uv(q: vec3f, axis: u32, face: u32) -> vec2f {
+    let u = select(q.z, q.x, axis != 0u);
+    let v = select(q.y, q.z, axis == 1u);
+    return vec2f(select(u, 1.0 - u, face == 1u || face == 4u), select(v, 1.0 - v, face == 3u));
 }

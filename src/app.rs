@@ -5,11 +5,12 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use crate::error::{Error, Result};
+use crate::exercise::{self, Exercise};
 use crate::gpu::{self, Gpu};
 use crate::settings::RenderOptions;
 use crate::stage::Stage;
 use crate::tracer::Tracer;
-use crate::{cli, generated, png, window};
+use crate::{check, cli, generated, png, window};
 
 /// A stage's `main`: runs it and exits with 0, 1 (runtime error) or 2 (usage error).
 pub fn run(stage: &Stage) -> ! {
@@ -43,18 +44,45 @@ where
         print!("{}", generated::shader_source(stage.modules, &scene, stack).source);
         return Ok(());
     }
+    let exercise = if args.exercise {
+        let exercise = exercise::for_stage(stage.name)
+            .ok_or_else(|| Error::usage(format!("{} has no exercise; stages 2 to 10 do", stage.name)))?;
+        // The snapshot first: without it there is nothing to check against.
+        check::snapshot(&check::snapshot_name(stage, &args.scene))?;
+        println!("{}", exercise.prepare()?);
+        Some(exercise)
+    } else {
+        None
+    };
     // Refuse a bad output path before any work is done.
     for path in args.output.iter().chain(&args.screenshot) {
         png::check_writable(path)?;
     }
+    if let (Some(exercise), true) = (exercise, args.headless) {
+        return headless_check(stage, exercise, &args.scene);
+    }
     if !args.headless {
-        match window::run(stage, &args.window()) {
+        let mut options = args.window();
+        if let Some(exercise) = exercise {
+            options.watch = Some(window::Watched {
+                dir: exercise::dir(),
+                only: Some(exercise.module),
+            });
+        }
+        match window::run(stage, &options) {
             Err(window::WindowError::NoDisplay(why)) if args.watch => {
                 return Err(Error::usage(format!(
                     "--watch needs a window, and there is no display ({why}); run it on a desktop, or drop --watch"
                 )));
             }
             Err(window::WindowError::NoDisplay(why)) => {
+                if let Some(exercise) = exercise {
+                    eprintln!(
+                        "{}: no display ({why}); checking the exercise headless instead",
+                        stage.name
+                    );
+                    return headless_check(stage, exercise, &args.scene);
+                }
                 eprintln!("{}: no display ({why}); writing a PNG instead", stage.name);
             }
             Err(window::WindowError::Failed(e)) => return Err(e),
@@ -62,6 +90,38 @@ where
         }
     }
     headless(stage, &args)
+}
+
+/// `--exercise --headless`: the learner's module traced at the snapshot's view, and the check
+/// printed; Ok only when it passes.
+fn headless_check(stage: &Stage, exercise: &Exercise, scene: &str) -> Result<()> {
+    let gpu = Gpu::headless()?;
+    let (built, layers) = stage.load(scene, None)?;
+    let mut tracer = Tracer::new(&gpu, stage.modules, built, &layers)?;
+    let options = check::snapshot_options(stage, scene);
+    let texts = stage
+        .modules
+        .iter()
+        .map(|m| {
+            Ok(if m.name == exercise.module {
+                exercise.read()?
+            } else {
+                m.source.to_string()
+            })
+        })
+        .collect::<Result<Vec<String>>>()?;
+    tracer.set_texts(texts, &options)?;
+    let image = tracer.render(&gpu, &options)?.image;
+    let name = check::snapshot_name(stage, scene);
+    let result = check::Check::new(&check::snapshot(&name)?, &image, check::tolerance(&gpu, &name));
+    println!("{}: {result}", stage.name);
+    if result.passes() {
+        return Ok(());
+    }
+    Err(Error::runtime(format!(
+        "not yet: edit {} and run again",
+        exercise.path().display()
+    )))
 }
 
 fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {

@@ -10,7 +10,7 @@ use crate::controls::KEYS;
 use crate::error::{Error, Result};
 use crate::settings::{DEFAULT_THRESHOLD, MAX_DEPTH, MAX_SAMPLES, Method, RenderOptions, sample_grid};
 use crate::stage::Stage;
-use crate::window::WindowOptions;
+use crate::window::{Watched, WindowOptions};
 /// The largest `--frames` for the window's test hook.
 pub const MAX_FRAMES: u64 = 100_000;
 
@@ -31,6 +31,8 @@ pub struct Args {
     pub texture: Option<PathBuf>,
     /// Read the modules from `shaders/` and reload them when one changes.
     pub watch: bool,
+    /// Trace the stage's exercise, as the learner wrote it, and check it.
+    pub exercise: bool,
     /// Test hook: close the window after this many frames.
     pub frames: Option<u64>,
     /// Test hook: save the last frame the window showed.
@@ -108,6 +110,18 @@ pub fn command(stage: &Stage) -> Command {
                 ))
                 .action(ArgAction::SetTrue)
                 .conflicts_with("headless"),
+        )
+        .arg(
+            Arg::new("exercise")
+                .long("exercise")
+                .help(format!(
+                    "Write this stage's new function yourself: copies its starting point into {} (never over your own file), \
+                     traces it as it is saved, and checks the image against the lecture's; with --headless, prints the check \
+                     and exits 0 when it matches, 1 otherwise",
+                    crate::exercise::dir().display()
+                ))
+                .action(ArgAction::SetTrue)
+                .conflicts_with("watch"),
         )
         .arg(
             Arg::new("method")
@@ -252,7 +266,10 @@ impl Args {
             scene: self.scene.clone(),
             texture: self.texture.clone(),
             render: self.render_options(),
-            watch: self.watch,
+            watch: self.watch.then(|| Watched {
+                dir: crate::paths::shaders(),
+                only: None,
+            }),
             output: self.output.clone(),
             frames: self.frames,
             screenshot: self.screenshot.clone(),
@@ -272,6 +289,30 @@ where
         return Ok(None);
     };
     let args = args_from(stage, &matched);
+    if args.exercise {
+        let given = |id: &str| {
+            matched.try_contains_id(id).unwrap_or(false)
+                && matched.value_source(id) == Some(clap::parser::ValueSource::CommandLine)
+        };
+        if let Some(id) = [
+            "width",
+            "height",
+            "method",
+            "samples",
+            "scene",
+            "depth",
+            "threshold",
+            "texture",
+            "output",
+        ]
+        .into_iter()
+        .find(|id| given(id))
+        {
+            return Err(Error::usage(format!(
+                "--exercise checks the image at the lecture's view, which --{id} changes; drop --{id}"
+            )));
+        }
+    }
     if args.headless && (args.frames.is_some() || args.screenshot.is_some() || !args.resize.is_empty()) {
         return Err(Error::usage(
             "--frames, --resize and --screenshot drive the window, and --headless opens none; drop one or the other",
@@ -349,6 +390,7 @@ fn args_from(stage: &Stage, m: &ArgMatches) -> Args {
         headless: m.get_flag("headless"),
         print_shader: m.get_flag("print-shader"),
         watch: m.get_flag("watch"),
+        exercise: m.get_flag("exercise"),
         scene: choice.name.to_string(),
         depth: m
             .try_get_one::<u32>("depth")

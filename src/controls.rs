@@ -29,7 +29,14 @@ pub const KEYS: &[Binding] = &[
     binding("S", "save the image as a PNG"),
     binding("drag", "orbit the camera"),
     binding("scroll", "zoom"),
-    binding("R", "reset the camera"),
+    binding(
+        "R",
+        "back to the lecture's view: its camera, light, method, samples and depth",
+    ),
+    binding(
+        "D",
+        "show the pixels that differ from the lecture's image (at the lecture's view)",
+    ),
     binding("arrow keys", "move the light"),
     binding("M", "switch between the lecture's and the robust methods"),
     Binding {
@@ -44,7 +51,10 @@ pub const KEYS: &[Binding] = &[
 pub enum Action {
     Quit,
     Save,
-    ResetCamera,
+    /// Back to the lecture's view, which the check compares.
+    ResetView,
+    /// Show or hide the difference from the lecture's image.
+    ToggleDifference,
     ToggleMethod,
     MoveLight(Vec3),
     /// Change the depth by this many levels.
@@ -72,7 +82,8 @@ pub fn action(key: &str, has_stack: bool) -> Option<Action> {
     Some(match key {
         "Escape" => Action::Quit,
         "s" | "S" => Action::Save,
-        "r" | "R" => Action::ResetCamera,
+        "r" | "R" => Action::ResetView,
+        "d" | "D" => Action::ToggleDifference,
         "m" | "M" => Action::ToggleMethod,
         "ArrowLeft" => Action::MoveLight(Vec3::NEG_X * LIGHT_STEP),
         "ArrowRight" => Action::MoveLight(Vec3::X * LIGHT_STEP),

@@ -15,9 +15,11 @@
 pub mod add;
 pub mod app;
 pub mod assets;
+pub mod check;
 pub mod cli;
 pub mod controls;
 pub mod error;
+pub mod exercise;
 pub mod generated;
 pub mod gpu;
 pub mod paths;

@@ -42,13 +42,12 @@ fn every_module_is_used() {
         assert!(used.contains(&module.name), "{}.wgsl is in no stage", module.name);
     }
     let files = std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/shaders")).expect("shaders/");
-    for file in files {
-        let name = file
-            .expect("a file")
-            .file_name()
-            .to_string_lossy()
-            .trim_end_matches(".wgsl")
-            .to_string();
+    // shaders/exercises/ holds the exercises' starting points (`raystages::exercise`).
+    for file in files
+        .map(|f| f.expect("a file"))
+        .filter(|f| f.file_name() != "exercises")
+    {
+        let name = file.file_name().to_string_lossy().trim_end_matches(".wgsl").to_string();
         assert!(
             shader::ALL.iter().any(|m| m.name == name),
             "shaders/{name}.wgsl is not in shader::ALL"

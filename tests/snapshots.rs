@@ -42,21 +42,26 @@ struct Tolerance {
 
 /// OpenGL on llvmpipe (Mesa 22.3.6, LLVM 15), the backend wgpu falls back to without a Vulkan
 /// driver, per snapshot: about twice what `cargo test --test snapshots -- --nocapture` measured
-/// (the README quotes the measurements). Stages 2-5 are identical; where a scene has the
-/// checkerboard floor, a few dozen pixels on the squares' edges take the neighbouring square's
-/// colour, since a last-bit difference in the floor's texture coordinate crosses the edge.
+/// (docs/accuracy.md quotes the measurements). The pixels and the channel are the check's
+/// (`raystages::check::opengl_tolerance`, which the binaries hold a render to); the FLIP bound
+/// is the tests' own. Stages 2-5 are identical; where a scene has the checkerboard floor, a few
+/// dozen pixels on the squares' edges take the neighbouring square's colour, since a last-bit
+/// difference in the floor's texture coordinate crosses the edge.
 fn opengl_tolerance(name: &str) -> Tolerance {
-    let (flip, pixels, channel) = match name {
-        "stage2" | "stage3" | "stage4" | "stage5" | "stage4-robust" => (0.0, 0, 0),
-        "stage6" | "stage10-mirrors" | "stage10-cubes" => (0.0001, 0, 2),
-        "stage7" => (0.0011, 90, 255),
-        "stage8" => (0.0011, 80, 255),
-        "stage9" => (0.0010, 70, 255),
-        "stage10" | "stage10-robust" => (0.0007, 50, 255),
-        "stage10-spheres" => (0.0007, 62, 255),
+    let flip = match name {
+        "stage2" | "stage3" | "stage4" | "stage5" | "stage4-robust" => 0.0,
+        "stage6" | "stage10-mirrors" | "stage10-cubes" => 0.0001,
+        "stage7" | "stage8" => 0.0011,
+        "stage9" => 0.0010,
+        "stage10" | "stage10-robust" | "stage10-spheres" => 0.0007,
         _ => panic!("no OpenGL tolerance measured for {name}"),
     };
-    Tolerance { flip, pixels, channel }
+    let check = raystages::check::opengl_tolerance(name).unwrap_or_else(|| panic!("no OpenGL tolerance for {name}"));
+    Tolerance {
+        flip,
+        pixels: check.pixels,
+        channel: check.channel,
+    }
 }
 
 /// Any other adapter (a learner's GPU). Not yet measured on one: a first guess, to be set from

@@ -150,9 +150,9 @@ pub fn pink_pixels(image: &image::RgbaImage) -> usize {
 }
 
 /// The snapshot of a stage's scene: `stage4`, or `stage10-mirrors` for a scene other than the
-/// first, as the stage's default output file is named.
+/// first ([`raystages::check::snapshot_name`]).
 pub fn snapshot_name(stage: &Stage, scene: &str) -> String {
-    stage.default_output(scene).trim_end_matches(".png").to_string()
+    raystages::check::snapshot_name(stage, scene)
 }
 
 /// The committed image of snapshot `name` (`snapshots/<name>.snap.png`).

@@ -19,6 +19,7 @@ use winit::window::{Window, WindowId};
 
 use self::display::Display;
 use self::state::State;
+use crate::check;
 use crate::controls::{self, Action, Orbit};
 use crate::error::{Error, Result};
 use crate::gpu::{self, Gpu};
@@ -48,8 +49,8 @@ pub struct WindowOptions {
     pub texture: Option<PathBuf>,
     /// The first frame's size, method, samples, depth and threshold.
     pub render: RenderOptions,
-    /// Read the modules from `shaders/` and trace them again when one changes.
-    pub watch: bool,
+    /// `--watch` or `--exercise`: the modules to read from a folder and trace again when one changes.
+    pub watch: Option<Watched>,
     /// Where S saves, numbered; the stage's default name when None.
     pub output: Option<PathBuf>,
     /// Test hook: close the window after this many frames.
@@ -58,6 +59,14 @@ pub struct WindowOptions {
     pub screenshot: Option<PathBuf>,
     /// Test hook: resize the window to these sizes, one per frame, before the last frames.
     pub resize: Vec<(u32, u32)>,
+}
+
+/// A folder whose modules the window traces as they are saved.
+#[derive(Clone, Debug)]
+pub struct Watched {
+    pub dir: PathBuf,
+    /// Only this module is read from there (`--exercise`); all of them when None (`--watch`).
+    pub only: Option<&'static str>,
 }
 
 /// Opens the stage's window and runs until it is closed.
@@ -160,8 +169,8 @@ impl ApplicationHandler<Wake> for App<'_> {
         }
         match self.open(event_loop) {
             Ok(mut state) => {
-                if self.options.watch
-                    && let Err(e) = state.watch(self.stage)
+                if let Some(watched) = &self.options.watch
+                    && let Err(e) = state.watch(self.stage, watched)
                 {
                     return self.fail(event_loop, e);
                 }
@@ -236,6 +245,7 @@ impl App<'_> {
             surface.configure(&gpu.device, &config);
         }
         let tracer = Tracer::new(&gpu, self.stage.modules, self.scene.clone(), &self.layers)?;
+        let lecture = self.lecture(&gpu);
         let display = Display::new(&gpu, format)?;
         let orbit = Orbit::for_scene(&self.scene);
         Ok(State {
@@ -266,6 +276,28 @@ impl App<'_> {
             capture: self.options.screenshot.is_some(),
             captured: None,
             watch: None,
+            lecture,
+            check_line: String::new(),
+            show_difference: false,
+            difference: None,
+        })
+    }
+
+    /// What the check compares with, where the window shows the stage's own scene: its
+    /// snapshot, read from the checkout (a missing one is said in one line, and the check is off).
+    fn lecture(&self, gpu: &Gpu) -> Option<state::Lecture> {
+        if self.options.texture.is_some() {
+            return None;
+        }
+        let name = check::snapshot_name(self.stage, &self.options.scene);
+        let image = check::snapshot(&name)
+            .inspect_err(|e| eprintln!("{}: {e}; the check is off", self.stage.name))
+            .ok()?;
+        Some(state::Lecture {
+            image,
+            tolerance: check::tolerance(gpu, &name),
+            options: check::snapshot_options(self.stage, &self.options.scene),
+            light: self.scene.light,
         })
     }
 
@@ -299,7 +331,11 @@ impl App<'_> {
                         state.save(self.stage.name, &base);
                         return Ok(());
                     }
-                    Action::ResetCamera => state.orbit = state.home_orbit,
+                    Action::ResetView => state.reset_view(),
+                    Action::ToggleDifference => {
+                        state.toggle_difference();
+                        return Ok(());
+                    }
                     Action::ToggleMethod => state.options.method = state.options.method.toggled(),
                     Action::MoveLight(by) => state.home.light.position += by,
                     Action::Depth(by) => {

@@ -9,13 +9,14 @@ use winit::dpi::PhysicalSize;
 use winit::event_loop::EventLoopProxy;
 use winit::window::Window;
 
-use super::Wake;
 use super::display::Display;
+use super::{Wake, Watched};
+use crate::check::{self, Check};
 use crate::controls::Orbit;
 use crate::error::{Error, Result};
 use crate::gpu::Gpu;
 use crate::png;
-use crate::scene::Scene;
+use crate::scene::{Light, Scene};
 use crate::settings::RenderOptions;
 use crate::stage::Stage;
 use crate::tracer::Tracer;
@@ -55,13 +56,41 @@ pub(super) struct State {
     pub(super) captured: Option<image::RgbaImage>,
     /// `--watch`: what watches `shaders/` (dropping it stops the watching), and the texts last
     /// read from there.
-    pub(super) watch: Option<(notify::RecommendedWatcher, Vec<String>)>,
+    pub(super) watch: Option<Watching>,
+    /// What the check compares with; None where there is no lecture's image to check against.
+    pub(super) lecture: Option<Lecture>,
+    /// The check's line after the last trace.
+    pub(super) check_line: String,
+    /// D: the difference view is shown in place of the image.
+    pub(super) show_difference: bool,
+    /// The last difference view, as an image and as the texture the display shows.
+    pub(super) difference: Option<(image::RgbaImage, wgpu::Texture)>,
+}
+
+/// `--watch` or `--exercise`: what watches the folder (dropping it stops the watching), what is
+/// read from there, and the texts last read.
+pub(super) struct Watching {
+    _watcher: notify::RecommendedWatcher,
+    watched: Watched,
+    last: Vec<String>,
+}
+
+/// The lecture's image of the stage's scene, and the view it was made at.
+pub(super) struct Lecture {
+    pub(super) image: image::RgbaImage,
+    pub(super) tolerance: Option<check::Tolerance>,
+    /// The render options and the light of the snapshot's view.
+    pub(super) options: RenderOptions,
+    pub(super) light: Light,
 }
 
 impl State {
     pub(super) fn changed(&mut self) -> Result<()> {
         let mut scene = self.home.clone();
-        scene.camera.world_from_camera = self.orbit.world_from_camera();
+        // At home the stage's own camera, bit for bit, which the lecture's image was made with.
+        if self.orbit != self.home_orbit {
+            scene.camera.world_from_camera = self.orbit.world_from_camera();
+        }
         self.tracer.set_scene(scene)?;
         self.dirty = true;
         self.window.request_redraw();
@@ -127,28 +156,20 @@ impl State {
         } else {
             self.compile_ms.take()
         };
-        let start = Instant::now();
-        let mut encoder = self
-            .gpu
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
         if retrace {
+            let start = Instant::now();
+            let mut encoder = self
+                .gpu
+                .device
+                .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("trace") });
             self.tracer.encode(&self.gpu, &mut encoder, &self.options)?;
-        }
-        let image = self.tracer.output_view().expect("a frame was traced");
-        let view = frame.texture.create_view(&wgpu::TextureViewDescriptor::default());
-        self.display.draw(&self.gpu, &mut encoder, image, &view);
-        self.gpu.queue.submit([encoder.finish()]);
-        // Only what is read back needs the wait: a waiting present would also wait for a shader
-        // compiling on the other thread.
-        if retrace || self.capture {
+            self.gpu.queue.submit([encoder.finish()]);
             self.gpu.wait()?;
-        }
-        if retrace {
             let ms = start.elapsed().as_secs_f64() * 1e3;
             let rays = self.tracer.read_rays(&self.gpu)?;
+            self.check_line = self.check()?;
             self.title = format!(
-                "{}  {}x{}  {ms:.1} ms{}  {}  {}{}",
+                "{}  {}x{}  {ms:.1} ms{}  {}  {}{}  |  {}",
                 self.heading,
                 self.options.width,
                 self.options.height,
@@ -159,10 +180,32 @@ impl State {
                     format!("  depth {}", self.options.max_depth)
                 } else {
                     String::new()
-                }
+                },
+                self.check_line
             );
             self.status = None;
             self.show_title();
+        }
+        let mut encoder = self
+            .gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
+        let difference = self
+            .difference
+            .as_ref()
+            .filter(|_| self.show_difference)
+            .map(|(_, texture)| texture.create_view(&wgpu::TextureViewDescriptor::default()));
+        let image = match &difference {
+            Some(view) => view,
+            None => self.tracer.output_view().expect("a frame was traced"),
+        };
+        let view = frame.texture.create_view(&wgpu::TextureViewDescriptor::default());
+        self.display.draw(&self.gpu, &mut encoder, image, &view);
+        self.gpu.queue.submit([encoder.finish()]);
+        // Only what is read back needs the wait: a waiting present would also wait for a shader
+        // compiling on the other thread.
+        if self.capture {
+            self.gpu.wait()?;
         }
         if self.capture {
             self.captured = Some(self.screenshot(&frame.texture)?);
@@ -195,8 +238,10 @@ impl State {
         });
     }
 
-    /// `--watch`: starts watching `shaders/`, and traces the modules as they are there now.
-    pub(super) fn watch(&mut self, stage: &Stage) -> Result<()> {
+    /// `--watch` or `--exercise`: starts watching the folder, and traces the modules as they are
+    /// there now.
+    pub(super) fn watch(&mut self, stage: &Stage, watched: &Watched) -> Result<()> {
+        let dir = watched.dir.clone();
         use notify::Watcher as _;
         let proxy = self.proxy.clone();
         let mut watcher = notify::recommended_watcher(move |event: notify::Result<notify::Event>| {
@@ -207,35 +252,25 @@ impl State {
                 let _ = proxy.send_event(Wake::ShadersChanged);
             }
         })
-        .map_err(|e| {
-            Error::runtime(format!(
-                "--watch cannot watch {}: {e}",
-                crate::paths::shaders().display()
-            ))
-        })?;
+        .map_err(|e| Error::runtime(format!("--watch cannot watch {}: {e}", dir.display())))?;
         watcher
-            .watch(&crate::paths::shaders(), notify::RecursiveMode::NonRecursive)
-            .map_err(|e| {
-                Error::runtime(format!(
-                    "--watch cannot watch {}: {e}",
-                    crate::paths::shaders().display()
-                ))
-            })?;
-        self.watch = Some((watcher, Vec::new()));
-        println!(
-            "{}: watching {} for changes",
-            stage.name,
-            crate::paths::shaders().display()
-        );
+            .watch(&dir, notify::RecursiveMode::NonRecursive)
+            .map_err(|e| Error::runtime(format!("--watch cannot watch {}: {e}", dir.display())))?;
+        self.watch = Some(Watching {
+            _watcher: watcher,
+            watched: watched.clone(),
+            last: Vec::new(),
+        });
+        println!("{}: watching {} for changes", stage.name, dir.display());
         self.reload(stage);
         Ok(())
     }
 
-    /// Reads the stage's modules from `shaders/` and, where they changed and compile, traces
+    /// Reads the watched modules from their folder and, where they changed and compile, traces
     /// them. A mistake is said in one line, on the terminal and in the title, and the last
     /// image stays.
     pub(super) fn reload(&mut self, stage: &Stage) {
-        let Some((_, last)) = &self.watch else {
+        let Some(Watching { watched, last, .. }) = &self.watch else {
             return;
         };
         let texts: std::io::Result<Vec<String>> = self
@@ -243,7 +278,10 @@ impl State {
             .modules()
             .iter()
             .map(|m| {
-                let path = crate::paths::shaders().join(format!("{}.wgsl", m.name));
+                if watched.only.is_some_and(|only| only != m.name) {
+                    return Ok(m.source.to_string());
+                }
+                let path = watched.dir.join(format!("{}.wgsl", m.name));
                 std::fs::read_to_string(&path).map_err(|e| {
                     std::io::Error::new(
                         e.kind(),
@@ -263,8 +301,8 @@ impl State {
             }
         };
         let first = last.is_empty();
-        if let Some((_, last)) = &mut self.watch {
-            *last = texts.clone();
+        if let Some(watching) = &mut self.watch {
+            watching.last = texts.clone();
         }
         match self.tracer.set_texts(texts, &self.options) {
             Ok(()) => {
@@ -281,6 +319,57 @@ impl State {
                 self.show_title();
             }
         }
+    }
+
+    /// The check's line for the image just traced: against the lecture's image at its view, or
+    /// how to get back to that view. Keeps the difference view for D.
+    fn check(&mut self) -> Result<String> {
+        let Some(lecture) = &self.lecture else {
+            return Ok("no lecture's image to check against".to_string());
+        };
+        if (self.options.width, self.options.height) != (lecture.options.width, lecture.options.height) {
+            return Ok(format!(
+                "the lecture's image is {} x {}: size the window so to check",
+                lecture.options.width, lecture.options.height
+            ));
+        }
+        let scene = self.tracer.scene();
+        let at_view = self.options == lecture.options && scene.light == lecture.light && self.orbit == self.home_orbit;
+        if !at_view {
+            self.difference = None;
+            return Ok("off the lecture's view: R goes back to it, and the check".to_string());
+        }
+        let image = self.tracer.read_back(&self.gpu)?;
+        let result = Check::new(&lecture.image, &image, lecture.tolerance);
+        let view = check::difference_view(&lecture.image, &image, lecture.tolerance);
+        let texture = upload(&self.gpu, &view);
+        self.difference = Some((view, texture));
+        Ok(result.to_string())
+    }
+
+    /// R: back to the lecture's view, where the check compares (the camera only where there is
+    /// no lecture's image).
+    pub(super) fn reset_view(&mut self) {
+        self.orbit = self.home_orbit;
+        if let Some(lecture) = &self.lecture {
+            self.home.light = lecture.light;
+            self.options = RenderOptions {
+                width: self.options.width,
+                height: self.options.height,
+                ..lecture.options
+            };
+        }
+    }
+
+    /// D: the difference view in place of the image, or back.
+    pub(super) fn toggle_difference(&mut self) {
+        self.show_difference = !self.show_difference;
+        if self.show_difference && self.difference.is_none() {
+            self.status = Some("D shows the difference at the lecture's view only: press R".to_string());
+            self.show_difference = false;
+            self.show_title();
+        }
+        self.window.request_redraw();
     }
 
     pub(super) fn show_title(&self) {
@@ -341,4 +430,28 @@ pub(super) fn fresh_name(base: &std::path::Path) -> PathBuf {
         .map(|n| base.with_file_name(format!("{stem}-{n}.png")))
         .find(|p| !p.exists())
         .expect("a free name")
+}
+
+/// An image as a texture the display can show.
+fn upload(gpu: &Gpu, image: &image::RgbaImage) -> wgpu::Texture {
+    use wgpu::util::DeviceExt as _;
+    gpu.device.create_texture_with_data(
+        &gpu.queue,
+        &wgpu::TextureDescriptor {
+            label: Some("difference view"),
+            size: wgpu::Extent3d {
+                width: image.width(),
+                height: image.height(),
+                depth_or_array_layers: 1,
+            },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: crate::tracer::FORMAT,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING,
+            view_formats: &[],
+        },
+        wgpu::util::TextureDataOrder::LayerMajor,
+        image.as_raw(),
+    )
 }

@@ -1,0 +1,113 @@
+//! The exercises are sound: every ray stage has one; its starting point composes, validates and
+//! renders, and does not pass the check; the course's module, the answer, passes it; and a
+//! deliberately wrong answer fails it. The check is exact on lavapipe, as the snapshots are.
+
+mod common;
+
+use common::{RAY_STAGES, gpu};
+use raystages::check::{self, Check};
+use raystages::exercise::{self, Exercise};
+use raystages::{Stage, Tracer};
+
+/// The stage's first scene traced at the snapshot's view with `text` as the exercise's module,
+/// and checked.
+fn check_text(stage: &Stage, exercise: &Exercise, text: &str) -> Check {
+    check_module(stage, exercise.module, text)
+}
+
+/// The stage's first scene traced at the snapshot's view with `text` as its module `module`.
+fn check_module(stage: &Stage, module: &str, text: &str) -> Check {
+    let scene = stage.scenes[0].name;
+    let (built, layers) = stage.load(scene, None).expect("the scene loads");
+    let mut tracer = Tracer::new(gpu(), stage.modules, built, &layers).expect("a tracer");
+    let options = check::snapshot_options(stage, scene);
+    let texts = stage
+        .modules
+        .iter()
+        .map(|m| {
+            if m.name == module {
+                text.to_string()
+            } else {
+                m.source.to_string()
+            }
+        })
+        .collect();
+    tracer
+        .set_texts(texts, &options)
+        .unwrap_or_else(|e| panic!("{}: {e}", stage.name));
+    let image = tracer.render(gpu(), &options).expect("renders").image;
+    let name = check::snapshot_name(stage, scene);
+    Check::new(
+        &check::snapshot(&name).expect("a snapshot"),
+        &image,
+        check::tolerance(gpu(), &name),
+    )
+}
+
+fn stage(name: &str) -> &'static Stage {
+    RAY_STAGES.iter().copied().find(|s| s.name == name).expect("a stage")
+}
+
+/// `text` with `from` replaced by `to`, which must be in it.
+fn changed(text: &str, from: &str, to: &str) -> String {
+    assert!(text.contains(from), "{from:?} is not in the module");
+    text.replacen(from, to, 1)
+}
+
+#[test]
+fn every_starting_point_fails_and_every_answer_passes() {
+    let stages: Vec<&str> = exercise::EXERCISES.iter().map(|e| e.stage).collect();
+    let ray_stages: Vec<&str> = RAY_STAGES.iter().map(|s| s.name).collect();
+    assert_eq!(stages, ray_stages, "one exercise per ray stage, in order");
+    for exercise in exercise::EXERCISES {
+        let stage = stage(exercise.stage);
+        assert!(
+            stage.modules.contains(&exercise.answer()),
+            "{}: {} is not one of its modules",
+            stage.name,
+            exercise.module
+        );
+        // The starting point is the course's module but for the functions to write.
+        let start = exercise.starting_point();
+        assert_eq!(
+            exercise::splice(&start, exercise.answer().source),
+            format!("{}\n\n{}", exercise.header(), exercise.answer().source),
+            "{}: the starting point is the module with only {:?} changed",
+            stage.name,
+            exercise.functions()
+        );
+        let failed = check_text(stage, exercise, &start);
+        assert!(!failed.passes(), "{}: the starting point passes the check", stage.name);
+        let passed = check_text(stage, exercise, exercise.answer().source);
+        assert!(passed.passes(), "{}: the answer does not pass: {passed}", stage.name);
+    }
+}
+
+/// Wrong answers that look right at a glance: the sphere's far root for its near one (in stage
+/// 3, whose lighting shows the far side's normals; stage 2's flat colours draw the same
+/// silhouette), the mirror ray reflected about the wrong normal, one sky box face mirrored.
+#[test]
+fn a_wrong_answer_fails_the_check() {
+    let wrong = [
+        (
+            "stage3",
+            "sphere",
+            "return select(t_near, t_far, *inside);",
+            "return select(t_far, t_near, *inside);",
+        ),
+        (
+            "stage8",
+            "reflect",
+            "reflect(r.dir, h.n)",
+            "reflect(r.dir, vec3f(0.0, 1.0, 0.0))",
+        ),
+        ("stage7", "room", "face == 1u || face == 4u", "face == 4u"),
+    ];
+    for (name, module, from, to) in wrong {
+        let stage = stage(name);
+        let answer = stage.modules.iter().find(|m| m.name == module).expect("the module");
+        let text = changed(answer.source, from, to);
+        let result = check_module(stage, module, &text);
+        assert!(!result.passes(), "{name}: {to:?} passes the check");
+    }
+}
