@@ -237,3 +237,46 @@ fn watch_traces_an_edited_module_and_keeps_the_image_on_a_mistake() {
     assert_shows(&shown, &edited, "the window after the edits");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `--exercise` in the window: the starting point's image fails the check, and once the answer
+/// is saved over it the window traces it and the check passes. The exercise folder is the
+/// test's own (`RAYSTAGES_EXERCISE`), a scratch copy of the learner's checkout.
+#[test]
+fn the_exercise_window_checks_each_save() {
+    if !common::has_xvfb() || !common::has_tools(&["timeout"], "apt-get install coreutils") {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("raystages-exercise-window-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("make the test folder");
+    let answer = dir.join("answer.wgsl");
+    std::fs::write(&answer, raystages::shader::SHADOW.source).expect("write the answer");
+    let script = format!(
+        r#"
+        export RAYSTAGES_EXERCISE="{dir}/exercise"
+        "$1" --exercise --frames 1000 > "$3" 2> "$3.err" &
+        app=$!
+        until grep -q "frame 1 presented" "$3"; do sleep 0.1; done
+        cp "{answer}" "{dir}/exercise/shadow.wgsl"
+        until grep -q "matches the lecture's image" "$3"; do sleep 0.1; done
+        kill "$app"
+        cat "$3.err" >&2
+    "#,
+        dir = dir.display(),
+        answer = answer.display()
+    );
+    let (out, frames) = drive(&script, env!("CARGO_BIN_EXE_stage4"), &dir);
+    assert!(
+        out.status.success(),
+        "the exercise window failed (exit {:?}); frames: {frames:?}; {}",
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let first = frames
+        .lines()
+        .find(|l| l.contains("frame 1 presented"))
+        .expect("a first frame");
+    assert!(first.contains("pixels differ"), "the starting point fails: {first}");
+    assert!(frames.contains("matches the lecture's image"), "{frames}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -382,10 +382,11 @@ impl App<'_> {
         };
         // For a test driving the window from outside, which waits for each frame.
         println!(
-            "{}: frame {} presented{}",
+            "{}: frame {} presented{}; {}",
             self.stage.name,
             state.frames,
-            if state.compiling { " while compiling" } else { "" }
+            if state.compiling { " while compiling" } else { "" },
+            state.check_line
         );
         if let Some((w, h)) = self.resizes.pop_front() {
             if let Some(size) = state.window.request_inner_size(PhysicalSize::new(w, h)) {
