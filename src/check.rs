@@ -46,6 +46,30 @@ pub fn opengl_tolerance(snapshot: &str) -> Option<Tolerance> {
     })
 }
 
+/// The tolerance the browser tests hold SwiftShader's WebGPU (headless Chromium) to, per
+/// snapshot (they add a FLIP bound): about twice the measured pixels and largest difference.
+/// Textured surfaces differ by a few steps, SwiftShader's bilinear filter weighing the texels
+/// with less precision; a few dozen pixels on the checkerboard's edges take the neighbour's
+/// colour, as on OpenGL.
+pub fn swiftshader_tolerance(snapshot: &str) -> Option<Tolerance> {
+    let (pixels, channel) = match snapshot {
+        "stage2" | "stage3" | "stage4" | "stage5" | "stage4-robust" => (0, 0),
+        "stage6" => (0, 10),
+        "stage7" => (90, 255),
+        "stage8" => (80, 255),
+        "stage9" => (70, 255),
+        "stage10" => (50, 255),
+        "stage10-mirrors" | "stage10-cubes" => (0, 2),
+        "stage10-spheres" => (62, 255),
+        _ => return None,
+    };
+    Some(Tolerance {
+        pixels,
+        channel,
+        measured_on: "SwiftShader's WebGPU",
+    })
+}
+
 /// Any other adapter (a learner's GPU): not measured on one yet, so a first guess of 1% of the
 /// lecture's 512 x 512 pixels.
 pub const OTHER_TOLERANCE: Tolerance = Tolerance {

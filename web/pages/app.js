@@ -24,6 +24,13 @@ await Promise.all(
   stage.modules.map(async (name) => sources.set(name, await common.text(`shaders/${name}.wgsl`))),
 );
 const displaySource = await common.text('shaders/display.wgsl');
+
+// The exercise (src/exercise.rs): the learner's text of its module is kept in the browser's
+// storage, so that a reload keeps it, until the course's module is brought back.
+const exercise = stage.exercise;
+const stored = exercise ? `raystages ${stageName} ${exercise.module}` : null;
+const course = new Map(sources);
+if (stored && localStorage.getItem(stored) !== null) sources.set(exercise.module, localStorage.getItem(stored));
 const home = new Uint8Array(await (await common.fetchOk(`${sceneDir}/${scene.uniform}`)).arrayBuffer());
 if (home.length !== stage.uniform_size) throw new Error(`uniform.bin has ${home.length} bytes, not ${stage.uniform_size}`);
 
@@ -259,6 +266,52 @@ async function rayStats() {
   return `${(total / (width * height)).toFixed(2)} rays per pixel (max ${max})`;
 }
 
+// The check (src/check.rs): the image against the lecture's, at the view it was made at: the
+// stage's camera and light, the lecture's method and the scene's depth. Exact where the tests
+// found the page identical, else within the tolerance they hold this adapter to.
+const lecture = await (async () => {
+  const blob = await (await fetch(scene.check.snapshot)).blob();
+  const bitmap = await createImageBitmap(blob, { colorSpaceConversion: 'none', premultiplyAlpha: 'none' });
+  const flat = new OffscreenCanvas(bitmap.width, bitmap.height).getContext('2d');
+  flat.drawImage(bitmap, 0, 0);
+  return flat.getImageData(0, 0, bitmap.width, bitmap.height).data;
+})();
+const info = gpu.adapter.info ?? {};
+const swiftshader = info.vendor === 'google' && info.architecture === 'swiftshader';
+const tolerance = swiftshader ? scene.check.swiftshader : scene.check.other;
+const atLectureView = (now) =>
+  !now.cameraMoved && now.method === 0 && now.depth === scene.depth && now.light.every((v, i) => v === homeLight[i]);
+function check(bytes) {
+  const limit = tolerance ? scene.check.far_off : 0;
+  let differing = 0;
+  let largest = 0;
+  const view = new Uint8ClampedArray(bytes.length);
+  for (let i = 0; i < bytes.length; i += 4) {
+    let most = 0;
+    for (let c = 0; c < 4; c++) most = Math.max(most, Math.abs(bytes[i + c] - lecture[i + c]));
+    largest = Math.max(largest, most);
+    const differs = most > limit;
+    if (differs) differing += 1;
+    // The difference view: differing pixels magenta over the image dimmed to a third.
+    view.set(differs ? [255, 0, 255, 255] : [bytes[i] / 3, bytes[i + 1] / 3, bytes[i + 2] / 3, 255], i);
+  }
+  const passes = tolerance ? differing <= tolerance.pixels && largest <= tolerance.channel : differing === 0;
+  const s = differing === 1 ? '' : 's';
+  let line = passes ? "matches the lecture's image" : `${differing} pixel${s} differ${s ? '' : 's'} (largest difference ${largest}/255)`;
+  if (tolerance) line += `; within the tolerance the tests hold ${tolerance.measured_on} to`;
+  return { passes, line, view };
+}
+const differenceCanvas = $('difference');
+differenceCanvas.width = width;
+differenceCanvas.height = height;
+let showDifference = false;
+function showView() {
+  const shown = showDifference && page.check?.view;
+  differenceCanvas.hidden = !shown;
+  canvas.hidden = !!shown;
+  if (shown) differenceCanvas.getContext('2d').putImageData(new ImageData(page.check.view, width, height), 0, 0);
+}
+
 const pink = { r: stage.pink[0] / 255, g: stage.pink[1] / 255, b: stage.pink[2] / 255, a: stage.pink[3] / 255 };
 const page = { frames: 0, ms: [], error: null, rays: '', traced: null, refetched: common.refetched };
 
@@ -301,7 +354,10 @@ async function frame() {
   const method = stage.methods[now.method].name;
   const depth = stage.has_stack ? ` · depth ${now.depth}` : '';
   const note = presents ? '' : ' · shown through a 2D canvas';
-  $('status').textContent = `${width}x${height} · ${ms.toFixed(1)} ms · ${page.rays} · ${method} method${depth}${note}`;
+  page.check = atLectureView(now) ? check(await pixels()) : null;
+  const checked = page.check ? page.check.line : "off the lecture's view: R goes back to it, and the check";
+  showView();
+  $('status').textContent = `${width}x${height} · ${ms.toFixed(1)} ms · ${page.rays} · ${method} method${depth}${note} · ${checked}`;
 }
 
 // Frames are traced one at a time, when something changed; a failed compile leaves the last
@@ -342,9 +398,16 @@ window.addEventListener('keydown', (e) => {
     state.light[axis] = f32(state.light[axis] + by);
     changed();
   } else if (e.key === 'r' || e.key === 'R') {
+    // Back to the lecture's view, as the window's R.
     state.orbit = { yaw: 0, pitch: 0, distance: f32(scene.orbit.distance) };
     state.cameraMoved = false;
+    state.light = [...homeLight];
+    state.method = 0;
+    state.depth = scene.depth;
     request();
+  } else if (e.key === 'd' || e.key === 'D') {
+    showDifference = !showDifference;
+    showView();
   } else if (e.key === 'm' || e.key === 'M') {
     state.method = (state.method + 1) % stage.methods.length;
     request();
@@ -424,9 +487,32 @@ async function save() {
 
 common.moduleEditors($('modules'), stage.modules, stage.added, sources, (name, edited) => {
   sources.set(name, edited);
+  if (stored && name === exercise.module) localStorage.setItem(stored, edited);
   pipelines = new Map();
   request();
 });
+
+// The exercise's buttons: the starting point into its module's editor, and back.
+function setModule(name, text) {
+  const area = document.querySelector(`textarea[data-module="${name}"]`);
+  area.value = text;
+  area.closest('details').open = true;
+  sources.set(name, text);
+  pipelines = new Map();
+  return request();
+}
+if (exercise) {
+  $('exercise').hidden = false;
+  $('exercise-start').textContent = `Start the exercise: write ${exercise.functions.join(' and ')} in ${exercise.module}.wgsl`;
+  $('exercise-start').addEventListener('click', () => {
+    localStorage.setItem(stored, exercise.start);
+    setModule(exercise.module, exercise.start);
+  });
+  $('exercise-restore').addEventListener('click', () => {
+    localStorage.removeItem(stored);
+    setModule(exercise.module, course.get(exercise.module));
+  });
+}
 
 // For the tests, through the DevTools protocol: wait for the frames asked for, read back.
 window.raystages = {
@@ -443,6 +529,8 @@ window.raystages = {
   // The WGSL of the last frame traced.
   source: () => composed(page.traced?.depth).source,
   state: () => ({ ...state, orbit: { ...state.orbit } }),
+  // The check's line after the last frame, and whether the difference view is shown.
+  check: () => ({ line: page.check?.line ?? null, passes: page.check?.passes ?? null, difference: !differenceCanvas.hidden }),
   // Renders `n` more frames of the same image and gives their times, for the speed table.
   time: async (n) => {
     const from = page.ms.length;

@@ -9,13 +9,13 @@ use serde_json::{Value, json};
 
 use raystages::controls::{self, Orbit};
 use raystages::error::{Error, Result};
-use raystages::generated;
 use raystages::scene::Scene;
 use raystages::settings::{MAX_DEPTH, Method, RenderOptions};
 use raystages::shader::{self, Module};
 use raystages::stage::{SceneChoice, Stage};
 use raystages::tracer::{self, Tuning};
 use raystages::{add, png};
+use raystages::{check, exercise, generated};
 
 /// The uniform's fields that the page's controls write: the camera (drag, scroll, R), the
 /// light (the arrow keys), the depth (`[`, `]`) and the threshold.
@@ -117,6 +117,11 @@ pub fn stage_files(stage: &Stage, previous: &[Module]) -> Result<Vec<File>> {
         "guide": format!("guide/{}.html", stage.name),
         "modules": stage.modules.iter().map(|m| m.name).collect::<Vec<_>>(),
         "added": added,
+        "exercise": exercise::for_stage(stage.name).map(|e| json!({
+            "module": e.module,
+            "functions": e.functions(),
+            "start": e.starting_point(),
+        })),
         "removed": removed,
         "has_stack": features.stack,
         "scenes": stage.scenes.iter().map(|s| json!({"name": s.name, "about": s.about})).collect::<Vec<_>>(),
@@ -185,6 +190,7 @@ fn scene_files(stage: &Stage, choice: &SceneChoice, dir: &str) -> Result<Vec<Fil
         "layers": (0..layers.len()).map(|i| format!("layer{i}.png")).collect::<Vec<_>>(),
         "layer_size": layers[0].dimensions(),
         "orbit": orbit_of(&scene),
+        "check": check_of(stage, choice.name),
     });
     let mut files = vec![
         (format!("{dir}/scene.json"), pretty(&manifest)),
@@ -194,6 +200,21 @@ fn scene_files(stage: &Stage, choice: &SceneChoice, dir: &str) -> Result<Vec<Fil
         files.push((format!("{dir}/layer{i}.png"), png::encode(layer)));
     }
     Ok(files)
+}
+
+/// What the page's check compares with (`raystages::check`): the snapshot, as the site serves
+/// it, and the tolerance on SwiftShader and elsewhere.
+fn check_of(stage: &Stage, scene: &str) -> Value {
+    let name = check::snapshot_name(stage, scene);
+    let tolerance = |t: Option<check::Tolerance>| {
+        t.map(|t| json!({"pixels": t.pixels, "channel": t.channel, "measured_on": t.measured_on}))
+    };
+    json!({
+        "snapshot": format!("snapshots/{name}.snap.png"),
+        "far_off": check::FAR_OFF,
+        "swiftshader": tolerance(check::swiftshader_tolerance(&name)),
+        "other": tolerance(Some(check::OTHER_TOLERANCE)),
+    })
 }
 
 /// The prelude of a composed shader: its text before the first module.

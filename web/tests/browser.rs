@@ -28,19 +28,23 @@ use raystages_web as export;
 /// - a few dozen pixels on the checkerboard's square edges and the floor's rim, which take the
 ///   neighbour's colour: a last-bit difference in the hit point crosses the edge there, as on
 ///   llvmpipe's OpenGL (`tests/snapshots.rs`).
+/// The pixels are the check's (`raystages::check::swiftshader_tolerance`, which the page holds
+/// its image to); the FLIP bound is the tests' own.
 fn swiftshader_tolerance(name: &str) -> (f32, usize) {
-    match name {
-        "stage2" | "stage3" | "stage4" | "stage5" | "stage4-robust" => (0.0, 0),
-        "stage6" => (0.0015, 0),
-        "stage7" => (0.0067, 90),
-        "stage8" => (0.0058, 80),
-        "stage9" => (0.0058, 70),
-        "stage10" => (0.0028, 50),
-        "stage10-mirrors" => (0.000005, 0),
-        "stage10-spheres" => (0.0063, 62),
-        "stage10-cubes" => (0.0035, 0),
+    let flip = match name {
+        "stage2" | "stage3" | "stage4" | "stage5" | "stage4-robust" => 0.0,
+        "stage6" => 0.0015,
+        "stage7" => 0.0067,
+        "stage8" | "stage9" => 0.0058,
+        "stage10" => 0.0028,
+        "stage10-mirrors" => 0.000005,
+        "stage10-spheres" => 0.0063,
+        "stage10-cubes" => 0.0035,
         _ => panic!("no SwiftShader tolerance measured for {name}"),
-    }
+    };
+    let check =
+        raystages::check::swiftshader_tolerance(name).unwrap_or_else(|| panic!("no SwiftShader tolerance for {name}"));
+    (flip, check.pixels)
 }
 
 /// A server and browser for one test, or None (after one line saying why) where no Chromium is
@@ -281,4 +285,69 @@ fn an_edit_recompiles_and_a_mistake_keeps_the_image() {
         took.as_millis()
     );
     page.assert_console_clean("stage4.html edits");
+}
+
+/// The exercise on the page: the page starts at the lecture's view and its image passes the
+/// check; the starting point fails it, D shows the difference view, typing the answer passes
+/// it again, and a reload keeps the learner's text until the course's module is brought back.
+#[test]
+fn the_exercise_checks_on_the_page() {
+    let Some((_one, session)) = session() else { return };
+    let page = Page::open(&session, "stage4.html");
+    let passes = |page: &Page| page.eval("raystages.check().passes");
+    assert_eq!(
+        passes(&page),
+        true,
+        "the course's modules: {}",
+        page.eval("raystages.check().line")
+    );
+    let frames = page.idle();
+    page.eval("document.getElementById('exercise-start').click()");
+    page.wait_until(&format!("raystages.page.frames > {frames}"), "the starting point");
+    page.idle();
+    assert_eq!(passes(&page), false, "the starting point passes the check");
+    let line = page.eval("raystages.check().line");
+    assert!(line.as_str().is_some_and(|l| l.contains("pixels differ")), "{line}");
+    page.key("d");
+    assert_eq!(
+        page.eval("raystages.check().difference"),
+        true,
+        "D shows the difference view"
+    );
+    let magenta = page.eval(
+        "(() => { const d = document.getElementById('difference').getContext('2d').getImageData(0, 0, 512, 512).data; \
+         let n = 0; for (let i = 0; i < d.length; i += 4) if (d[i] === 255 && d[i + 1] === 0 && d[i + 2] === 255) n++; return n; })()",
+    );
+    assert!(
+        magenta.as_u64().is_some_and(|n| n > 0),
+        "no differing pixel shown: {magenta}"
+    );
+    page.key("d");
+    // Reloading keeps the learner's text.
+    let page = Page::open(&session, "stage4.html");
+    let start = raystages::exercise::for_stage("stage4")
+        .expect("an exercise")
+        .starting_point();
+    assert_eq!(page.module_text("shadow"), start, "the reload lost the learner's text");
+    assert_eq!(passes(&page), false);
+    let frames = page.idle();
+    page.edit("shadow", raystages::shader::SHADOW.source);
+    page.wait_until(&format!("raystages.page.frames > {frames}"), "the answer");
+    page.idle();
+    assert_eq!(
+        passes(&page),
+        true,
+        "the answer: {}",
+        page.eval("raystages.check().line")
+    );
+    let frames = page.idle();
+    page.eval("document.getElementById('exercise-restore').click()");
+    page.wait_until(&format!("raystages.page.frames > {frames}"), "the course's module");
+    let page = Page::open(&session, "stage4.html");
+    assert_eq!(
+        page.module_text("shadow"),
+        raystages::shader::SHADOW.source,
+        "brought back"
+    );
+    page.assert_console_clean("stage4.html exercise");
 }
