@@ -47,8 +47,8 @@ fn swiftshader_tolerance(name: &str) -> (f32, usize) {
     (flip, check.pixels)
 }
 
-/// A server and browser for one test, or None (after one line saying why) where no Chromium is
-/// installed outside CI. The guard keeps the tests one at a time: each drives its own browser,
+/// A server and browser for one test, or None (after one line saying why) where, outside CI,
+/// no Chromium is installed or its WebGPU finds no adapter (in CI either fails at once). The guard keeps the tests one at a time: each drives its own browser,
 /// and SwiftShader shares the machine's cores. Not kept in a static, so that both end with the
 /// test.
 fn session() -> Option<(MutexGuard<'static, ()>, Session)> {
@@ -64,7 +64,20 @@ fn session() -> Option<(MutexGuard<'static, ()>, Session)> {
         );
         return None;
     };
-    Some((guard, Session::start(path)))
+    // Asked once per test binary: the tests after the first that found none skip at once.
+    static NO_ADAPTER: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+    let why = "Chromium's WebGPU finds no adapter on this machine (the page says \"WebGPU found no adapter\")";
+    if NO_ADAPTER.load(std::sync::atomic::Ordering::Relaxed) {
+        return None;
+    }
+    let session = Session::start(path);
+    if !session.has_adapter() {
+        assert!(std::env::var_os("CI").is_none(), "CI must run the browser tests: {why}");
+        NO_ADAPTER.store(true, std::sync::atomic::Ordering::Relaxed);
+        common::note_once(&format!("the browser tests are skipped: {why}"));
+        return None;
+    }
+    Some((guard, session))
 }
 
 /// The shader the binary composes for `choice` at `depth`.

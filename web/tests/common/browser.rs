@@ -65,6 +65,24 @@ impl Session {
         .expect("chromium starts");
         Session { server, url, browser }
     }
+
+    /// Whether this browser's WebGPU finds an adapter, asked on the site's index page (a secure
+    /// context) in a second or so, as the pages ask it.
+    pub fn has_adapter(&self) -> bool {
+        let tab = self.browser.new_tab().expect("a new tab");
+        tab.set_default_timeout(Duration::from_secs(30));
+        tab.navigate_to(&format!("{}index.html", self.url))
+            .and_then(|t| t.wait_until_navigated())
+            .expect("the index page loads");
+        let found = tab
+            .evaluate(
+                "(async () => !!(navigator.gpu && await navigator.gpu.requestAdapter()))()",
+                true,
+            )
+            .expect("asks for an adapter");
+        let _ = tab.close(true);
+        found.value == Some(serde_json::Value::Bool(true))
+    }
 }
 
 impl Drop for Session {
