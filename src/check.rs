@@ -149,12 +149,16 @@ impl std::fmt::Display for Check {
                 self.largest
             )?;
         }
-        if let Some(t) = self.tolerance {
-            write!(
+        match self.tolerance {
+            Some(t) if t.pixels == 0 && t.channel == 0 => {
+                write!(f, " (exact, as the tests hold {} to)", t.measured_on)?
+            }
+            Some(t) => write!(
                 f,
-                "; within the tolerance the tests hold {} to: {} pixels more than {}/255 off, {}/255 at most",
+                " (checked as the tests hold {} to: at most {} pixels more than {}/255 off, none more than {}/255)",
                 t.measured_on, t.pixels, FAR_OFF, t.channel
-            )?;
+            )?,
+            None => {}
         }
         Ok(())
     }

@@ -6,7 +6,9 @@
 //! `target/bench/web.csv`.
 //!
 //! `cargo bench -p raystages-web --bench web -- --screenshots` also writes the guide's pictures of the page
-//! (`docs/web-*.png`): stage 4 as it is, after an edit to `shadow.wgsl`, and after a mistake.
+//! (`docs/web-*.png`): stage 4 as it is, after an edit to `shadow.wgsl`, after a mistake, and its
+//! exercise failing the check (with the difference view) and passing it; `--only-screenshots`
+//! writes them without timing the pages.
 
 #[path = "../tests/common/browser.rs"]
 #[allow(
@@ -29,6 +31,10 @@ fn main() {
         eprintln!("web: the browser benchmark needs Chromium: apt-get install chromium, or set RAYSTAGES_CHROMIUM");
         std::process::exit(2);
     };
+    if std::env::args().any(|a| a == "--only-screenshots") {
+        write_screenshots(&browser::Session::start(chromium));
+        return;
+    }
     let gpu = Gpu::headless().unwrap_or_else(|e| panic!("{e}"));
     let cases: Vec<_> = RAY_STAGES
         .iter()
@@ -102,4 +108,21 @@ fn write_screenshots(session: &browser::Session) {
     page.edit("shadow", &shadow.replacen("return", "retrun", 1));
     page.wait_until("raystages.page.error !== null", "the mistake");
     save("web-shadow-error.png");
+    page.edit("shadow", &shadow);
+    page.wait_until("raystages.page.error === null", "the mended module");
+    // The exercise: its starting point fails the check, shown with D; the answer passes.
+    let frames = page.idle();
+    page.eval("document.getElementById('exercise-start').click()");
+    page.wait_until(&format!("raystages.page.frames > {frames}"), "the starting point");
+    page.idle();
+    page.key("d");
+    save("web-exercise-fails.png");
+    page.key("d");
+    let frames = page.idle();
+    page.edit("shadow", &shadow);
+    page.wait_until(&format!("raystages.page.frames > {frames}"), "the answer");
+    page.idle();
+    save("web-exercise-passes.png");
+    page.eval("document.getElementById('exercise-restore').click()");
+    page.idle();
 }

@@ -298,7 +298,11 @@ function check(bytes) {
   const passes = tolerance ? differing <= tolerance.pixels && largest <= tolerance.channel : differing === 0;
   const s = differing === 1 ? '' : 's';
   let line = passes ? "matches the lecture's image" : `${differing} pixel${s} differ${s ? '' : 's'} (largest difference ${largest}/255)`;
-  if (tolerance) line += `; within the tolerance the tests hold ${tolerance.measured_on} to`;
+  if (tolerance && tolerance.pixels === 0 && tolerance.channel === 0) {
+    line += ` (exact, as the tests hold ${tolerance.measured_on} to)`;
+  } else if (tolerance) {
+    line += ` (checked as the tests hold ${tolerance.measured_on} to: at most ${tolerance.pixels} pixels more than ${scene.check.far_off}/255 off, none more than ${tolerance.channel}/255)`;
+  }
   return { passes, line, view };
 }
 const differenceCanvas = $('difference');
