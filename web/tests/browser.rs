@@ -28,6 +28,7 @@ use raystages_web as export;
 /// - a few dozen pixels on the checkerboard's square edges and the floor's rim, which take the
 ///   neighbour's colour: a last-bit difference in the hit point crosses the edge there, as on
 ///   llvmpipe's OpenGL (`tests/snapshots.rs`).
+///
 /// The pixels are the check's (`raystages::check::swiftshader_tolerance`, which the page holds
 /// its image to); the FLIP bound is the tests' own.
 fn swiftshader_tolerance(name: &str) -> (f32, usize) {
