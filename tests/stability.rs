@@ -440,6 +440,44 @@ fn shadow_acne() {
     }
 }
 
+/// The robust claim at 16 times the rays: 384 x 384 primary rays, each jittered (seeded) inside
+/// its pixel, in every layout at every scale, and in eight seeded random rotations of stage 5's
+/// scene (moved off the axes) about a general axis: the robust method has no acne and loses no
+/// shadow. Through pixel corners, 96 x 96 or 384 x 384, it lost 6-9 shadows at every scale of
+/// the rotated box before light_visible took a face turned away from the light as shadowed: its
+/// shadow ray, started off the face within a few ulps of an edge, passed the edge to the light.
+#[test]
+fn robust_shadows_hold_at_384_rays_jittered() {
+    let mut rng = raystages::rng::SplitMix64(384);
+    let mut cases: Vec<(ShadowLayout, Option<(Vec3, f32)>)> = ShadowLayout::ALL.iter().map(|&l| (l, None)).collect();
+    for _ in 0..8 {
+        let axis = vec3(rng.next_f64() as f32, rng.next_f64() as f32, rng.next_f64() as f32) * 2.0 - Vec3::ONE;
+        let angle = (rng.next_f64() * std::f64::consts::TAU) as f32;
+        cases.push((ShadowLayout::RotatedMoved, Some((axis.normalize(), angle))));
+    }
+    let (mut points, mut shadowed) = (0, 0);
+    for (i, &(layout, rotation)) in cases.iter().enumerate() {
+        for (k, &scale) in SHADOW_SCALES.iter().enumerate() {
+            let sampling = Sampling {
+                n: 384,
+                jitter: Some((i * SHADOW_SCALES.len() + k) as u64),
+                rotation,
+            };
+            let study = ShadowStudy::sampled(layout, scale, sampling);
+            let robust = study.errors(Method::Robust);
+            let at = format!("{} rotated {rotation:?} at scale {scale:e}", layout.name());
+            assert!(study.shadowed > 2000, "{at}: {} shadowed points", study.shadowed);
+            assert_eq!((robust.acne, robust.lost), (0.0, 0.0), "{at}: acne or lost shadows");
+            points += study.lit + study.shadowed;
+            shadowed += study.shadowed;
+        }
+    }
+    println!(
+        "{} cases, {points} settled points ({shadowed} shadowed): no acne, no lost shadow",
+        cases.len() * SHADOW_SCALES.len()
+    );
+}
+
 /// Where a robust ray leaves a surface: the hit point's error bound holds (the exact distance of
 /// the GPU's point from the surface it hit is within it), and the next ray's origin is at least
 /// that bound off the point along the normal, on the side the normal faces. Every hit of the
@@ -534,8 +572,31 @@ struct ShadowErrors {
     other: usize,
 }
 
+/// How a [`ShadowStudy`] samples its scene: n x n primary rays, through the pixels' corners or
+/// jittered inside them (seeded), with the whole scene rotated about its centre or not.
+#[derive(Clone, Copy, Debug)]
+struct Sampling {
+    n: u32,
+    jitter: Option<u64>,
+    /// A unit axis and an angle in radians.
+    rotation: Option<(Vec3, f32)>,
+}
+
+impl Sampling {
+    /// The lecture's rays: 96 x 96 pixel corners.
+    const CORNERS: Sampling = Sampling {
+        n: 96,
+        jitter: None,
+        rotation: None,
+    };
+}
+
 impl ShadowStudy {
     fn new(layout: ShadowLayout, scale: f32) -> ShadowStudy {
+        ShadowStudy::sampled(layout, scale, Sampling::CORNERS)
+    }
+
+    fn sampled(layout: ShadowLayout, scale: f32, sampling: Sampling) -> ShadowStudy {
         let shift = layout.shift() * scale;
         let rotated = layout == ShadowLayout::RotatedMoved;
         let lecture = if rotated {
@@ -570,10 +631,15 @@ impl ShadowStudy {
                 scene.aabb(b.mins * scale + shift, b.maxs * scale + shift, b.material);
             }
         }
-        let n = 96;
+        if let Some((axis, angle)) = sampling.rotation {
+            rotate_about(&mut scene, shift, glam::Mat4::from_axis_angle(axis, angle));
+        }
+        let n = sampling.n;
+        let mut jitter = sampling.jitter.map(raystages::rng::SplitMix64);
         let rays: Vec<ProbeRay> = (0..n * n)
             .map(|i| {
-                let (o, d) = reference::primary_ray(&scene, i % n, i / n, n, n);
+                let offset = jitter.as_mut().map_or((0.0, 0.0), |j| (j.next_f64(), j.next_f64()));
+                let (o, d) = reference::primary_ray_at(&scene, i % n, i / n, n, n, offset);
                 ProbeRay::new(o.map(|c| c as f32), d.map(|c| c as f32))
             })
             .collect();
@@ -585,11 +651,14 @@ impl ShadowStudy {
                     [0, 1, 2].map(|k| f64::from(r.dir[k])),
                 );
                 let (_, p, n, id) = oracle_hit(&scene, o, d)?;
-                // On a box's edge the point belongs to two faces, lit and unlit alike.
+                // On a box's edge the point belongs to two faces, lit and unlit alike: within a
+                // millionth of the scene's size, or within a few ulps of the point's coordinates,
+                // where f32 cannot settle which face the GPU hits.
+                let ulps = 8.0 * f32_ulp(p.iter().fold(0.0f64, |m, c| m.max(c.abs())));
                 let on_edge = scene.boxes.iter().any(|b| {
                     let q = b.box_from_world.as_dmat4().transform_point3(glam::DVec3::from_array(p));
                     let (lo, hi) = (b.mins.as_dvec3(), b.maxs.as_dvec3());
-                    let near = |a: f64, b: f64| (a - b).abs() <= 1e-6 * f64::from(scale);
+                    let near = |a: f64, b: f64| (a - b).abs() <= (1e-6 * f64::from(scale)).max(ulps);
                     (0..3).filter(|&k| near(q[k], lo[k]) || near(q[k], hi[k])).count() >= 2
                 });
                 Some((id, if on_edge { None } else { oracle_lit(&scene, p, n) }))
@@ -597,7 +666,7 @@ impl ShadowStudy {
             .collect();
         let count = |want: Option<bool>| truth.iter().flatten().filter(|t| t.1 == want).count();
         ShadowStudy {
-            modules: if rotated {
+            modules: if rotated || sampling.rotation.is_some() {
                 stages::stage5::STAGE.modules
             } else {
                 stages::stage4::STAGE.modules
@@ -628,6 +697,23 @@ impl ShadowStudy {
             lost: lost as f64 / self.shadowed.max(1) as f64,
             other,
         }
+    }
+}
+
+/// The whole scene, camera and light too, turned by `rotation` about `centre`; its boxes become
+/// oriented ones (stage 5's modules trace them).
+fn rotate_about(scene: &mut Scene, centre: Vec3, rotation: glam::Mat4) {
+    let about = glam::Mat4::from_translation(centre) * rotation * glam::Mat4::from_translation(-centre);
+    scene.camera.world_from_camera = about * scene.camera.world_from_camera;
+    scene.light.position = about.transform_point3(scene.light.position);
+    for s in &mut scene.spheres {
+        s.center = about.transform_point3(s.center);
+    }
+    for b in &mut scene.boxes {
+        b.world_from_box = about * b.world_from_box;
+        // The inverse from the inverse factors, as `scene::placement` builds it.
+        let back = glam::Mat4::from_translation(centre) * rotation.transpose() * glam::Mat4::from_translation(-centre);
+        b.box_from_world *= back;
     }
 }
 

@@ -258,8 +258,20 @@ pub fn closest_hit<T: Real>(
 
 /// The primary ray through a pixel, as `camera.wgsl` makes it: (origin, unit direction).
 pub fn primary_ray(scene: &Scene, px: u32, py: u32, width: u32, height: u32) -> ([f64; 3], [f64; 3]) {
+    primary_ray_at(scene, px, py, width, height, (0.0, 0.0))
+}
+
+/// [`primary_ray`] through the point `offset` (in pixels, from its corner) of the pixel.
+pub fn primary_ray_at(
+    scene: &Scene,
+    px: u32,
+    py: u32,
+    width: u32,
+    height: u32,
+    offset: (f64, f64),
+) -> ([f64; 3], [f64; 3]) {
     let camera = M4::<f64>::from_mat4(scene.camera.world_from_camera);
-    let r = camera_ray(&camera, px, py, width, height, (0.0, 0.0));
+    let r = camera_ray(&camera, px, py, width, height, offset);
     (r.origin.to_f64(), r.dir.to_f64())
 }
 

@@ -689,6 +689,9 @@ impl<'a, T: Real> CpuTracer<'a, T> {
             return true;
         }
         let to_light = self.light.position - h.p;
+        if self.method == Method::Robust && h.n.dot(to_light) <= c(0.0) {
+            return false;
+        }
         let dir = to_light.normalize();
         let shadow_ray = Ray {
             origin: self.offset_origin(h, h.n, 0.01),
