@@ -25,6 +25,12 @@ pub struct Tolerance {
 /// A channel more than this far off counts a pixel as differing, under a tolerance.
 pub const FAR_OFF: u8 = 25;
 
+/// How far off a channel may be before its pixel counts as differing: not at all when exact,
+/// else [`FAR_OFF`] or the tolerance's largest difference, whichever is less.
+pub fn differs_past(tolerance: Option<Tolerance>) -> u8 {
+    tolerance.map_or(0, |t| FAR_OFF.min(t.channel))
+}
+
 /// The tolerance the tests hold llvmpipe's OpenGL to, per snapshot (`tests/snapshots.rs` adds a
 /// FLIP bound): stages 2-5 are identical; where a scene has the checkerboard floor, a few dozen
 /// pixels on the squares' edges take the neighbouring square's colour.
@@ -93,7 +99,7 @@ pub fn tolerance(gpu: &Gpu, snapshot: &str) -> Option<Tolerance> {
 /// What a comparison found.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Check {
-    /// Pixels that differ: in any channel when exact, by more than [`FAR_OFF`] under a tolerance.
+    /// Pixels that differ: in any channel when exact, past [`differs_past`] under a tolerance.
     pub differing: usize,
     /// The largest channel difference anywhere.
     pub largest: u8,
@@ -103,7 +109,7 @@ pub struct Check {
 impl Check {
     /// `actual` against the snapshot `expected`, exact or under `tolerance`.
     pub fn new(expected: &RgbaImage, actual: &RgbaImage, tolerance: Option<Tolerance>) -> Check {
-        let limit = if tolerance.is_some() { FAR_OFF } else { 0 };
+        let limit = differs_past(tolerance);
         let mut check = Check {
             differing: 0,
             largest: 0,
@@ -199,7 +205,7 @@ pub fn snapshot_options(stage: &Stage, scene: &str) -> RenderOptions {
 /// The difference view: the render dimmed to a third, with every differing pixel (as
 /// [`Check`] counts them) in bright magenta.
 pub fn difference_view(expected: &RgbaImage, actual: &RgbaImage, tolerance: Option<Tolerance>) -> RgbaImage {
-    let limit = if tolerance.is_some() { FAR_OFF } else { 0 };
+    let limit = differs_past(tolerance);
     let mut view = actual.clone();
     for (x, y, p) in view.enumerate_pixels_mut() {
         let differs = expected

@@ -289,6 +289,11 @@ where
         return Ok(None);
     };
     let args = args_from(stage, &matched);
+    if args.exercise && args.print_shader {
+        return Err(Error::usage(
+            "--print-shader prints the course's shader, and --exercise traces yours; drop one",
+        ));
+    }
     if args.exercise {
         let given = |id: &str| {
             matched.try_contains_id(id).unwrap_or(false)

@@ -192,11 +192,12 @@ pub fn wgsl_constants() -> String {
 /// A scene's objects as WGSL constants, which the framework puts in the shader's prelude: the
 /// driver then compiles the values into the code and folds what they make constant (an
 /// axis-aligned box's identity transforms, a sphere's squared radius), as it would for a
-/// shader written for this one scene. `spheres`, `boxes`, `planes` and `room`, with the
-/// counts `SPHERES`, `BOXES`, `PLANES` and `ROOM` that the calls for them stop at, and
-/// `materials` (all `MAX_MATERIALS`, zero past the scene's) with their count `MATERIALS`,
-/// which `material()` in `ray.wgsl` chooses from. A scene with other objects or materials
-/// is another shader; the camera, the light and the frame's knobs stay in the uniform.
+/// shader written for this one scene. `spheres`, `boxes`, `planes` and `room`, with their
+/// counts `SPHERES`, `BOXES`, `PLANES` and `ROOM` (`room.wgsl` reads `ROOM`; the calls for the
+/// others are written out per object, [`prelude`]), and `materials` (all `MAX_MATERIALS`, zero
+/// past the scene's) with their count `MATERIALS`, which the generated `material(i)` chooses
+/// from. A scene with other objects or materials is another shader; the camera, the light and
+/// the render's parameters stay in the uniform.
 pub fn objects(scene: &Scene) -> String {
     let c = scene.counts();
     let mut wgsl = String::from("// The scene's objects, from the stage's scene (src/generated.rs).\n");
@@ -285,7 +286,7 @@ fn wgsl_mat4(m: Mat4) -> String {
 }
 
 /// A WGSL array constant of the struct `ty`, one constructor per object; WGSL has no empty
-/// arrays, so no objects is one zeroed entry, which the count keeps every call from reading.
+/// arrays, so no objects is one zeroed entry, which no generated call reads.
 fn wgsl_array(name: &str, ty: &str, items: impl IntoIterator<Item = String>) -> String {
     let mut items: Vec<String> = items.into_iter().collect();
     if items.is_empty() {

@@ -5,12 +5,16 @@
 //! shader modules and its scene, and calls [`run`].
 //!
 //! - What a stage is: [`stage`], its shader modules ([`shader`]) and its scenes ([`scene`],
-//!   [`scenes`]).
+//!   [`scenes`]); every stage, in order: [`stages`].
 //! - What a render is asked for: [`settings`], shared with the command line ([`cli`]) and the
 //!   CPU reference tracer (in the `raystages-lab` crate, `lab/`).
-//! - The GPU: the device and readback ([`gpu`]), the compute ray tracer ([`tracer`]).
-//! - The ways a stage runs: [`app`] (headless or in the [`window`]), and stage 1's [`add`].
-//! - Files: [`png`] output, the textures in `assets/` ([`assets`]).
+//! - The shader's prelude that Rust writes ([`generated`]), the GPU ([`gpu`]) and the compute
+//!   ray tracer ([`tracer`]).
+//! - The ways a stage runs: [`app`] (headless or in the [`window`], with the keys of
+//!   [`controls`]), and stage 1's [`add`].
+//! - The learner's checker: the snapshots as the lecture's images ([`check`]) and each stage's
+//!   exercise ([`exercise`]).
+//! - Files: the checkout's folders ([`paths`]), [`png`] output, the textures ([`assets`]).
 
 pub mod add;
 pub mod app;

@@ -216,7 +216,7 @@ impl RenderParams {
 }
 
 /// The uniform buffer's contents: `Scene` in `scene.wgsl`. What changes while a stage runs: the
-/// camera, the light and the frame's knobs; the objects and the materials are constants of the
+/// camera, the light and the render's parameters; the objects and the materials are constants of the
 /// shader ([`crate::generated::objects`]).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]

@@ -291,6 +291,22 @@ const CASES: &[Case] = &[
         says: "'--watch' cannot be used with '--headless'",
     },
     Case {
+        what: "--exercise off the lecture's view",
+        bin: "stage4",
+        args: &["--exercise", "--width", "100"],
+        env: &[],
+        code: 2,
+        says: "--exercise checks the image at the lecture's view, which --width changes; drop --width",
+    },
+    Case {
+        what: "--exercise with --print-shader",
+        bin: "stage4",
+        args: &["--exercise", "--print-shader"],
+        env: &[],
+        code: 2,
+        says: "--print-shader prints the course's shader, and --exercise traces yours; drop one",
+    },
+    Case {
         what: "--watch with no display",
         bin: "stage4",
         args: &["--watch"],

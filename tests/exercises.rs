@@ -111,3 +111,29 @@ fn a_wrong_answer_fails_the_check() {
         assert!(!result.passes(), "{name}: {to:?} passes the check");
     }
 }
+
+/// The check's count and line: exact on the reference adapter, where one step of one channel
+/// fails; under a tolerance, a pixel counts as differing past the tolerance's largest
+/// difference (2/255 for stage 6 on OpenGL) even below the 25/255 that counts elsewhere.
+#[test]
+fn the_check_counts_what_its_tolerance_allows() {
+    let lecture = image::RgbaImage::from_pixel(4, 4, image::Rgba([100, 100, 100, 255]));
+    let mut off = lecture.clone();
+    off.put_pixel(1, 2, image::Rgba([112, 100, 100, 255]));
+    assert!(Check::new(&lecture, &lecture, None).passes());
+    let exact = Check::new(&lecture, &off, None);
+    assert!(!exact.passes());
+    assert_eq!(exact.to_string(), "1 pixel differs (largest difference 12/255)");
+    let gl = check::opengl_tolerance("stage6");
+    let small = Check::new(&lecture, &off, gl);
+    assert_eq!((small.differing, small.largest, small.passes()), (1, 12, false));
+    let view = check::difference_view(&lecture, &off, gl);
+    assert_eq!(
+        view.get_pixel(1, 2).0,
+        [255, 0, 255, 255],
+        "the differing pixel is shown"
+    );
+    assert_eq!(view.get_pixel(0, 0).0, [33, 33, 33, 255], "the rest is dimmed");
+    let wide = Check::new(&lecture, &off, check::opengl_tolerance("stage7"));
+    assert!(wide.passes(), "within stage 7's 90 pixels: {wide}");
+}

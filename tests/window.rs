@@ -238,9 +238,10 @@ fn watch_traces_an_edited_module_and_keeps_the_image_on_a_mistake() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// `--exercise` in the window: the starting point's image fails the check, and once the answer
-/// is saved over it the window traces it and the check passes. The exercise folder is the
-/// test's own (`RAYSTAGES_EXERCISE`), a scratch copy of the learner's checkout.
+/// `--exercise` in the window: a learner's file that does not compile is not checked (the
+/// image is still the course's), the starting point's image fails the check, and once the
+/// answer is saved over it the window traces it and the check passes. The exercise folder is
+/// the test's own (`RAYSTAGES_EXERCISE`), a scratch copy of the learner's checkout.
 #[test]
 fn the_exercise_window_checks_each_save() {
     if !common::has_xvfb() || !common::has_tools(&["timeout"], "apt-get install coreutils") {
@@ -251,19 +252,28 @@ fn the_exercise_window_checks_each_save() {
     std::fs::create_dir_all(&dir).expect("make the test folder");
     let answer = dir.join("answer.wgsl");
     std::fs::write(&answer, raystages::shader::SHADOW.source).expect("write the answer");
+    let start = dir.join("start.wgsl");
+    let exercise = raystages::exercise::for_stage("stage4").expect("an exercise");
+    std::fs::write(&start, exercise.starting_point()).expect("write the starting point");
+    std::fs::create_dir_all(dir.join("exercise")).expect("the exercise folder");
+    let broken = raystages::shader::SHADOW.source.replacen("return", "retrun", 1);
+    std::fs::write(dir.join("exercise/shadow.wgsl"), broken).expect("a file that does not compile");
     let script = format!(
         r#"
         export RAYSTAGES_EXERCISE="{dir}/exercise"
         "$1" --exercise --frames 1000 > "$3" 2> "$3.err" &
         app=$!
         until grep -q "frame 1 presented" "$3"; do sleep 0.1; done
+        cp "{start}" "{dir}/exercise/shadow.wgsl"
+        until grep -q "pixels differ" "$3"; do sleep 0.1; done
         cp "{answer}" "{dir}/exercise/shadow.wgsl"
         until grep -q "matches the lecture's image" "$3"; do sleep 0.1; done
         kill "$app"
         cat "$3.err" >&2
     "#,
         dir = dir.display(),
-        answer = answer.display()
+        answer = answer.display(),
+        start = start.display()
     );
     let (out, frames) = drive(&script, env!("CARGO_BIN_EXE_stage4"), &dir);
     assert!(
@@ -276,7 +286,11 @@ fn the_exercise_window_checks_each_save() {
         .lines()
         .find(|l| l.contains("frame 1 presented"))
         .expect("a first frame");
-    assert!(first.contains("pixels differ"), "the starting point fails: {first}");
+    assert!(
+        first.contains("not checked"),
+        "a file that does not compile is not checked: {first}"
+    );
+    assert!(frames.contains("pixels differ"), "the starting point fails: {frames}");
     assert!(frames.contains("matches the lecture's image"), "{frames}");
     let _ = std::fs::remove_dir_all(&dir);
 }

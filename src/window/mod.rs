@@ -1,7 +1,8 @@
 //! The window: winit shows the compute texture through [`display`], and the keys and mouse
-//! ([`input`], whose table `--help` prints) move the camera and the light and change the
-//! methods and the depth. The title shows the size, the ms per frame and the rays per pixel. A
-//! frame is traced only when something changed.
+//! (the table of [`crate::controls`], which `--help` prints; [`input`] names winit's keys) move
+//! the camera and the light and change the methods and the depth. The title shows the size,
+//! the ms per frame, the rays per pixel and the check ([`crate::check`]). A frame is traced
+//! only when something changed.
 
 pub mod display;
 pub mod input;

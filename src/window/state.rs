@@ -73,6 +73,9 @@ pub(super) struct Watching {
     _watcher: notify::RecommendedWatcher,
     watched: Watched,
     last: Vec<String>,
+    /// Whether the tracer traces the texts last read: false until they first compile, when it
+    /// traces the built-in modules, which the check must not take for the learner's.
+    traced: bool,
 }
 
 /// The lecture's image of the stage's scene, and the view it was made at.
@@ -183,7 +186,10 @@ impl State {
                 },
                 self.check_line
             );
-            self.status = None;
+            // A mistake in the watched texts stays said until they compile.
+            if self.watch.as_ref().is_none_or(|w| w.traced) {
+                self.status = None;
+            }
             self.show_title();
         }
         let mut encoder = self
@@ -260,6 +266,7 @@ impl State {
             _watcher: watcher,
             watched: watched.clone(),
             last: Vec::new(),
+            traced: false,
         });
         println!("{}: watching {} for changes", stage.name, dir.display());
         self.reload(stage);
@@ -282,12 +289,8 @@ impl State {
                     return Ok(m.source.to_string());
                 }
                 let path = watched.dir.join(format!("{}.wgsl", m.name));
-                std::fs::read_to_string(&path).map_err(|e| {
-                    std::io::Error::new(
-                        e.kind(),
-                        format!("{}: {e} (RAYSTAGES_SHADERS names the modules' folder)", path.display()),
-                    )
-                })
+                std::fs::read_to_string(&path)
+                    .map_err(|e| std::io::Error::new(e.kind(), format!("{}: {e}", path.display())))
             })
             .collect();
         let texts = match texts {
@@ -309,6 +312,9 @@ impl State {
                 if !first {
                     println!("{}: the shaders changed; tracing them", stage.name);
                 }
+                if let Some(watching) = &mut self.watch {
+                    watching.traced = true;
+                }
                 self.status = None;
                 self.dirty = true;
                 self.window.request_redraw();
@@ -327,6 +333,13 @@ impl State {
         let Some(lecture) = &self.lecture else {
             return Ok("no lecture's image to check against".to_string());
         };
+        self.difference = None;
+        if let Some(watching) = self.watch.as_ref().filter(|w| !w.traced) {
+            return Ok(format!(
+                "not checked: {} does not compile yet, and this is the course's image",
+                watching.watched.dir.display()
+            ));
+        }
         if (self.options.width, self.options.height) != (lecture.options.width, lecture.options.height) {
             return Ok(format!(
                 "the lecture's image is {} x {}: size the window so to check",
@@ -336,7 +349,6 @@ impl State {
         let scene = self.tracer.scene();
         let at_view = self.options == lecture.options && scene.light == lecture.light && self.orbit == self.home_orbit;
         if !at_view {
-            self.difference = None;
             return Ok("off the lecture's view: R goes back to it, and the check".to_string());
         }
         let image = self.tracer.read_back(&self.gpu)?;

@@ -269,8 +269,11 @@ async function rayStats() {
 // The check (src/check.rs): the image against the lecture's, at the view it was made at: the
 // stage's camera and light, the lecture's method and the scene's depth. Exact where the tests
 // found the page identical, else within the tolerance they hold this adapter to.
+// Without the snapshot the check is off, as in the window.
 const lecture = await (async () => {
-  const blob = await (await fetch(scene.check.snapshot)).blob();
+  const response = await fetch(scene.check.snapshot);
+  if (!response.ok) return null;
+  const blob = await response.blob();
   const bitmap = await createImageBitmap(blob, { colorSpaceConversion: 'none', premultiplyAlpha: 'none' });
   const flat = new OffscreenCanvas(bitmap.width, bitmap.height).getContext('2d');
   flat.drawImage(bitmap, 0, 0);
@@ -278,11 +281,15 @@ const lecture = await (async () => {
 })();
 const info = gpu.adapter.info ?? {};
 const swiftshader = info.vendor === 'google' && info.architecture === 'swiftshader';
-const tolerance = swiftshader ? scene.check.swiftshader : scene.check.other;
+const tolerance = swiftshader ? (scene.check.swiftshader ?? scene.check.other) : scene.check.other;
 const atLectureView = (now) =>
   !now.cameraMoved && now.method === 0 && now.depth === scene.depth && now.light.every((v, i) => v === homeLight[i]);
 function check(bytes) {
-  const limit = tolerance ? scene.check.far_off : 0;
+  if (!lecture || lecture.length !== bytes.length) {
+    return { passes: false, line: "no lecture's image to check against", view: null };
+  }
+  // As src/check.rs counts them: past the tolerance's largest difference or far_off.
+  const limit = tolerance ? Math.min(scene.check.far_off, tolerance.channel) : 0;
   let differing = 0;
   let largest = 0;
   const view = new Uint8ClampedArray(bytes.length);
@@ -410,7 +417,8 @@ window.addEventListener('keydown', (e) => {
     state.depth = scene.depth;
     request();
   } else if (e.key === 'd' || e.key === 'D') {
-    showDifference = !showDifference;
+    showDifference = !showDifference && !!page.check?.view;
+    if (!page.check) $('error').textContent = 'D shows the difference at the lecture\'s view only: press R';
     showView();
   } else if (e.key === 'm' || e.key === 'M') {
     state.method = (state.method + 1) % stage.methods.length;
@@ -491,7 +499,8 @@ async function save() {
 
 common.moduleEditors($('modules'), stage.modules, stage.added, sources, (name, edited) => {
   sources.set(name, edited);
-  if (stored && name === exercise.module) localStorage.setItem(stored, edited);
+  // Kept only once the exercise is started, so that other edits go with a reload as before.
+  if (stored && name === exercise.module && localStorage.getItem(stored) !== null) localStorage.setItem(stored, edited);
   pipelines = new Map();
   request();
 });
@@ -509,6 +518,8 @@ if (exercise) {
   $('exercise').hidden = false;
   $('exercise-start').textContent = `Start the exercise: write ${exercise.functions.join(' and ')} in ${exercise.module}.wgsl`;
   $('exercise-start').addEventListener('click', () => {
+    const mine = localStorage.getItem(stored);
+    if (mine !== null && mine !== exercise.start && !confirm('Replace your text with the starting point?')) return;
     localStorage.setItem(stored, exercise.start);
     setModule(exercise.module, exercise.start);
   });
