@@ -155,10 +155,16 @@ fn main(@builtin(global_invocation_id) id: vec3u) {{
     wgsl + "}\n"
 }
 
-/// The stack entries a render `max_depth` deep needs with `features` (1 for stages without a
-/// stack).
+/// The stack entries a render `max_depth` deep needs with `features`: the most rays the
+/// depth-first walk of a ray tree that deep ever leaves waiting while it traces another (one
+/// child of a hit is traced next, and each of the at most `max_depth - 1` levels above leaves
+/// at most `branching - 1` siblings waiting); 1 for stages without a stack.
 pub fn stack_size(features: Features, scene: &Scene, max_depth: u32) -> u32 {
-    if features.stack { scene.stack_size(max_depth) } else { 1 }
+    if features.stack {
+        max_depth.saturating_sub(1) * scene.branching().saturating_sub(1)
+    } else {
+        1
+    }
 }
 
 /// The constants above that the shaders read, as WGSL declarations: the framework prepends them

@@ -373,13 +373,6 @@ impl Scene {
         self.materials.iter().map(Material::branching).max().unwrap_or(0)
     }
 
-    /// The most rays the depth-first walk of a ray tree `max_depth` deep ever leaves waiting
-    /// while it traces another: one child of a hit is traced next, and each of the at most
-    /// `max_depth - 1` levels above leaves at most `branching - 1` siblings waiting.
-    pub fn stack_size(&self, max_depth: u32) -> u32 {
-        max_depth.saturating_sub(1) * self.branching().saturating_sub(1)
-    }
-
     /// Checks the capacities; a stage's scene that breaks them is a bug, caught by the tests.
     pub fn check(&self) -> Result<(), String> {
         let over = |what: &str, n: usize, max: usize| {

@@ -15,7 +15,7 @@ fn every_stage_validates() {
         for choice in stage.scenes {
             let scene = (choice.build)();
             for depth in [1, 4, 14, 64] {
-                let stack = scene.stack_size(depth);
+                let stack = raystages::generated::stack_size(stage.features(), &scene, depth);
                 let composed = raystages::generated::shader_source(stage.modules, &scene, stack);
                 if let Err(e) = composed.validate() {
                     panic!("{} {} (stack {stack}): {e}", stage.name, choice.name);

@@ -1190,7 +1190,7 @@ fn stack_never_drops_a_ray() {
             threshold: 0.0,
             ..RenderOptions::default()
         };
-        let entries = t.stack_size(&options);
+        let entries = raystages::generated::stack_size(t.features(), t.scene(), options.max_depth);
         let counts = t
             .render(gpu(), &options)
             .and_then(|_| t.read_ray_counts(gpu()))
@@ -1316,7 +1316,7 @@ fn the_stack_bound_is_reached() {
             threshold: 0.0,
             ..RenderOptions::default()
         };
-        let entries = t.stack_size(&options) as usize;
+        let entries = raystages::generated::stack_size(t.features(), t.scene(), options.max_depth) as usize;
         assert_eq!(entries, depth as usize - 1, "(D - 1)(B - 1) with B = 2");
         let counts = t
             .render(gpu(), &options)

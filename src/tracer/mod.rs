@@ -189,11 +189,6 @@ impl Tracer {
         self.target.as_ref().map(|t| &t.view)
     }
 
-    /// The stack entries a render with `options` needs (1 for stages without a stack).
-    pub fn stack_size(&self, options: &RenderOptions) -> u32 {
-        generated::stack_size(self.features, &self.scene, options.max_depth)
-    }
-
     /// The whole shader for `stack_size` waiting rays, from the modules' current texts.
     pub(super) fn source(&self, stack_size: u32) -> Composed {
         let prelude = generated::prelude(self.modules, &self.scene, stack_size, self.tuning.rows_per_invocation);
@@ -227,7 +222,10 @@ impl Tracer {
             return Err(Error::runtime("set_texts needs one text per module"));
         }
         let old = self.watched.replace(texts);
-        if let Err(e) = self.source(self.stack_size(options)).check_one_line() {
+        if let Err(e) = self
+            .source(generated::stack_size(self.features, &self.scene, options.max_depth))
+            .check_one_line()
+        {
             self.watched = old;
             return Err(e);
         }

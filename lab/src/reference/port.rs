@@ -245,7 +245,13 @@ impl<'a, T: Real> CpuTracer<'a, T> {
             threshold: T::of_f32(o.threshold),
             stack_size: match stack_entries {
                 Some(entries) => entries,
-                None if features.walk == Walk::Stack => scene.stack_size(o.max_depth).max(1) as usize,
+                None if features.walk == Walk::Stack => {
+                    let stack = raystages::shader::Features {
+                        stack: true,
+                        ..Default::default()
+                    };
+                    raystages::generated::stack_size(stack, scene, o.max_depth).max(1) as usize
+                }
                 None => 1,
             },
             grid: sample_grid(o.samples),
