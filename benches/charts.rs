@@ -71,6 +71,10 @@ pub fn chart_speed_accuracy(points: &[Point], front: &[usize], path: &std::path:
             ("method", RED),
             ("cpu", BLACK),
         ];
+        // Every point's dot, in pixels, so that no label is put over one.
+        let dots: Vec<(i32, i32)> = points.iter().map(|p| chart.backend_coord(&(p.ms, p.flip))).collect();
+        let mut placed: Vec<Boxed> = dots.iter().map(|&(x, y)| (x - 5, y - 5, x + 5, y + 5)).collect();
+        let mut labels = Vec::new();
         for (group, color) in colors {
             let series: Vec<&Point> = points.iter().filter(|p| p.group == group).collect();
             chart
@@ -78,20 +82,17 @@ pub fn chart_speed_accuracy(points: &[Point], front: &[usize], path: &std::path:
                 .expect("draw")
                 .label(group)
                 .legend(move |(x, y)| Circle::new((x, y), 5, color.filled()));
-            // Labels only where they say something: the front, the CPU and the methods; the
-            // depths and cut-offs past the knee sit on top of each other.
-            let labelled = series.iter().filter(|p| {
+            // Labels where they say something (the front, the CPU and the methods), each where
+            // it overlaps no other label and no dot, or left out.
+            for p in series.iter().filter(|p| {
                 p.group == "cpu" || p.group == "method" || front.iter().any(|&i| std::ptr::eq(&points[i], **p))
-            });
-            chart
-                .draw_series(labelled.map(|p| {
-                    Text::new(
-                        format!(" {}", p.label),
-                        (p.ms, p.flip),
-                        ("sans-serif", 13).into_font().color(&color),
-                    )
-                }))
-                .expect("draw");
+            }) {
+                let at = chart.backend_coord(&(p.ms, p.flip));
+                if let Some(spot) = place_label(at, &p.label, &placed) {
+                    placed.push(spot);
+                    labels.push((p.label.clone(), (spot.0, spot.1), color));
+                }
+            }
         }
         let mut front: Vec<(f64, f64)> = front.iter().map(|&i| (points[i].ms, points[i].flip)).collect();
         front.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -109,9 +110,37 @@ pub fn chart_speed_accuracy(points: &[Point], front: &[usize], path: &std::path:
             .border_style(BLACK)
             .draw()
             .expect("draw");
+        for (label, at, color) in labels {
+            root.draw(&Text::new(label, at, ("sans-serif", 13).into_font().color(&color)))
+                .expect("draw");
+        }
         root.present().expect("draw");
     }
     save(&buffer, w, h, path);
+}
+
+/// A box in pixels: left, top, right, bottom.
+type Boxed = (i32, i32, i32, i32);
+
+/// Where a label for the dot at `at` can stand clear of everything `placed`: right of the dot,
+/// then left of it, each level with it, above or below, further out step by step. None when
+/// no spot is free.
+fn place_label(at: (i32, i32), label: &str, placed: &[Boxed]) -> Option<Boxed> {
+    // DejaVu Sans at 13 px: about 7 px a character, 15 px a line.
+    let (w, h) = (7 * label.chars().count() as i32, 15);
+    let overlaps = |a: &Boxed, b: &Boxed| a.0 < b.2 && b.0 < a.2 && a.1 < b.3 && b.1 < a.3;
+    for dy in [-h / 2, -h - 2, 2, -2 * h - 4, h + 4] {
+        for (dx, side) in [(8, 1), (-8 - w, -1)] {
+            for step in 0..3 {
+                let x = at.0 + dx + side * step * 12;
+                let spot = (x, at.1 + dy, x + w, at.1 + dy + h);
+                if !placed.iter().any(|b| overlaps(b, &spot)) {
+                    return Some(spot);
+                }
+            }
+        }
+    }
+    None
 }
 
 /// The far-sphere sweep: the share of rays wrongly hit or missed against the sphere's distance,
