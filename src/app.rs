@@ -96,24 +96,7 @@ where
 /// printed; Ok only when it passes.
 fn headless_check(stage: &Stage, exercise: &Exercise, scene: &str) -> Result<()> {
     let gpu = Gpu::headless()?;
-    let (built, layers) = stage.load(scene, None)?;
-    let mut tracer = Tracer::new(&gpu, stage.modules, built, &layers)?;
-    let options = check::snapshot_options(stage, scene);
-    let texts = stage
-        .modules
-        .iter()
-        .map(|m| {
-            Ok(if m.name == exercise.module {
-                exercise.read()?
-            } else {
-                m.source.to_string()
-            })
-        })
-        .collect::<Result<Vec<String>>>()?;
-    tracer.set_texts(texts, &options)?;
-    let image = tracer.render(&gpu, &options)?.image;
-    let name = check::snapshot_name(stage, scene);
-    let result = check::Check::new(&check::snapshot(&name)?, &image, check::tolerance(&gpu, &name));
+    let result = check::check_module(&gpu, stage, scene, exercise.module, &exercise.read()?)?;
     println!("{}: {result}", stage.name);
     if result.passes() {
         return Ok(());

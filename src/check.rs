@@ -11,6 +11,7 @@ use crate::error::{Error, Result};
 use crate::gpu::Gpu;
 use crate::settings::RenderOptions;
 use crate::stage::Stage;
+use crate::tracer::Tracer;
 
 /// How far a render may be from its snapshot off the reference adapter: the pixels with a
 /// channel more than 10% of full scale off, and the largest channel difference.
@@ -168,6 +169,23 @@ impl std::fmt::Display for Check {
         }
         Ok(())
     }
+}
+
+/// The stage's scene `scene` traced at its snapshot's view, with `text` in place of its module
+/// `module` (the learner's, for the exercises), and checked against the snapshot.
+pub fn check_module(gpu: &Gpu, stage: &Stage, scene: &str, module: &str, text: &str) -> Result<Check> {
+    let (built, layers) = stage.load(scene, None)?;
+    let mut tracer = Tracer::new(gpu, stage.modules, built, &layers)?;
+    let options = snapshot_options(stage, scene);
+    let texts = stage
+        .modules
+        .iter()
+        .map(|m| if m.name == module { text } else { m.source }.to_string())
+        .collect();
+    tracer.set_texts(texts, &options)?;
+    let image = tracer.render(gpu, &options)?.image;
+    let name = snapshot_name(stage, scene);
+    Ok(Check::new(&snapshot(&name)?, &image, tolerance(gpu, &name)))
 }
 
 /// The snapshot of a stage's scene: `stage4`, or `stage10-mirrors` for a scene other than the

@@ -5,9 +5,9 @@
 mod common;
 
 use common::{RAY_STAGES, gpu};
+use raystages::Stage;
 use raystages::check::{self, Check};
 use raystages::exercise::{self, Exercise};
-use raystages::{Stage, Tracer};
 
 /// The stage's first scene traced at the snapshot's view with `text` as the exercise's module,
 /// and checked.
@@ -17,31 +17,8 @@ fn check_text(stage: &Stage, exercise: &Exercise, text: &str) -> Check {
 
 /// The stage's first scene traced at the snapshot's view with `text` as its module `module`.
 fn check_module(stage: &Stage, module: &str, text: &str) -> Check {
-    let scene = stage.scenes[0].name;
-    let (built, layers) = stage.load(scene, None).expect("the scene loads");
-    let mut tracer = Tracer::new(gpu(), stage.modules, built, &layers).expect("a tracer");
-    let options = check::snapshot_options(stage, scene);
-    let texts = stage
-        .modules
-        .iter()
-        .map(|m| {
-            if m.name == module {
-                text.to_string()
-            } else {
-                m.source.to_string()
-            }
-        })
-        .collect();
-    tracer
-        .set_texts(texts, &options)
-        .unwrap_or_else(|e| panic!("{}: {e}", stage.name));
-    let image = tracer.render(gpu(), &options).expect("renders").image;
-    let name = check::snapshot_name(stage, scene);
-    Check::new(
-        &check::snapshot(&name).expect("a snapshot"),
-        &image,
-        check::tolerance(gpu(), &name),
-    )
+    check::check_module(gpu(), stage, stage.scenes[0].name, module, text)
+        .unwrap_or_else(|e| panic!("{}: {e}", stage.name))
 }
 
 fn stage(name: &str) -> &'static Stage {

@@ -157,17 +157,19 @@ pub fn snapshot_name(stage: &Stage, scene: &str) -> String {
 
 /// The committed image of snapshot `name` (`snapshots/<name>.snap.png`).
 pub fn snapshot_image(name: &str) -> image::RgbaImage {
-    let path = crate::root().join(format!("snapshots/{name}.snap.png"));
-    image::open(&path)
-        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
-        .into_rgba8()
+    raystages::check::snapshot(name).unwrap_or_else(|e| panic!("{e}"))
 }
 
-/// Pixels with a channel more than 10% of full scale (25 of 255) away from the snapshot's.
+/// Pixels with a channel more than 10% of full scale ([`raystages::check::FAR_OFF`], 25 of 255)
+/// away from the snapshot's.
 pub fn pixels_off(expected: &image::RgbaImage, actual: &image::RgbaImage) -> usize {
     expected
         .pixels()
         .zip(actual.pixels())
-        .filter(|(a, b)| a.0.iter().zip(b.0).any(|(&x, y)| x.abs_diff(y) > 25))
+        .filter(|(a, b)| {
+            a.0.iter()
+                .zip(b.0)
+                .any(|(&x, y)| x.abs_diff(y) > raystages::check::FAR_OFF)
+        })
         .count()
 }

@@ -280,6 +280,7 @@ impl App<'_> {
             lecture,
             check_line: String::new(),
             show_difference: false,
+            checked: None,
             difference: None,
         })
     }

@@ -63,8 +63,10 @@ pub(super) struct State {
     pub(super) check_line: String,
     /// D: the difference view is shown in place of the image.
     pub(super) show_difference: bool,
-    /// The last difference view, as an image and as the texture the display shows.
-    pub(super) difference: Option<(image::RgbaImage, wgpu::Texture)>,
+    /// The last image traced at the lecture's view, which D's difference view is made from.
+    pub(super) checked: Option<image::RgbaImage>,
+    /// The difference view, as the display shows it: made only while D shows it.
+    pub(super) difference: Option<wgpu::Texture>,
 }
 
 /// `--watch` or `--exercise`: what watches the folder (dropping it stops the watching), what is
@@ -200,7 +202,7 @@ impl State {
             .difference
             .as_ref()
             .filter(|_| self.show_difference)
-            .map(|(_, texture)| texture.create_view(&wgpu::TextureViewDescriptor::default()));
+            .map(|texture| texture.create_view(&wgpu::TextureViewDescriptor::default()));
         let image = match &difference {
             Some(view) => view,
             None => self.tracer.output_view().expect("a frame was traced"),
@@ -334,6 +336,7 @@ impl State {
             return Ok("no lecture's image to check against".to_string());
         };
         self.difference = None;
+        self.checked = None;
         if let Some(watching) = self.watch.as_ref().filter(|w| !w.traced) {
             return Ok(format!(
                 "not checked: {} does not compile yet, and this is the course's image",
@@ -353,10 +356,19 @@ impl State {
         }
         let image = self.tracer.read_back(&self.gpu)?;
         let result = Check::new(&lecture.image, &image, lecture.tolerance);
-        let view = check::difference_view(&lecture.image, &image, lecture.tolerance);
-        let texture = upload(&self.gpu, &view);
-        self.difference = Some((view, texture));
+        self.checked = Some(image);
+        if self.show_difference {
+            self.make_difference();
+        }
         Ok(result.to_string())
+    }
+
+    /// The difference view of the last image checked, as a texture for the display.
+    fn make_difference(&mut self) {
+        if let (Some(lecture), Some(image)) = (&self.lecture, &self.checked) {
+            let view = check::difference_view(&lecture.image, image, lecture.tolerance);
+            self.difference = Some(upload(&self.gpu, &view));
+        }
     }
 
     /// R: back to the lecture's view, where the check compares (the camera only where there is
@@ -376,6 +388,9 @@ impl State {
     /// D: the difference view in place of the image, or back.
     pub(super) fn toggle_difference(&mut self) {
         self.show_difference = !self.show_difference;
+        if self.show_difference {
+            self.make_difference();
+        }
         if self.show_difference && self.difference.is_none() {
             self.status = Some("D shows the difference at the lecture's view only: press R".to_string());
             self.show_difference = false;

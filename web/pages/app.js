@@ -286,21 +286,14 @@ const atLectureView = (now) =>
   !now.cameraMoved && now.method === 0 && now.depth === scene.depth && now.light.every((v, i) => v === homeLight[i]);
 function check(bytes) {
   if (!lecture || lecture.length !== bytes.length) {
-    return { passes: false, line: "no lecture's image to check against", view: null };
+    return { passes: false, line: "no lecture's image to check against", bytes: null };
   }
-  // As src/check.rs counts them: past the tolerance's largest difference or far_off.
-  const limit = tolerance ? Math.min(scene.check.far_off, tolerance.channel) : 0;
   let differing = 0;
   let largest = 0;
-  const view = new Uint8ClampedArray(bytes.length);
   for (let i = 0; i < bytes.length; i += 4) {
-    let most = 0;
-    for (let c = 0; c < 4; c++) most = Math.max(most, Math.abs(bytes[i + c] - lecture[i + c]));
+    const most = farthest(bytes, i);
     largest = Math.max(largest, most);
-    const differs = most > limit;
-    if (differs) differing += 1;
-    // The difference view: differing pixels magenta over the image dimmed to a third.
-    view.set(differs ? [255, 0, 255, 255] : [bytes[i] / 3, bytes[i + 1] / 3, bytes[i + 2] / 3, 255], i);
+    if (most > limit) differing += 1;
   }
   const passes = tolerance ? differing <= tolerance.pixels && largest <= tolerance.channel : differing === 0;
   const s = differing === 1 ? '' : 's';
@@ -310,17 +303,34 @@ function check(bytes) {
   } else if (tolerance) {
     line += ` (checked as the tests hold ${tolerance.measured_on} to: at most ${tolerance.pixels} pixels more than ${scene.check.far_off}/255 off, none more than ${tolerance.channel}/255)`;
   }
-  return { passes, line, view };
+  return { passes, line, bytes };
+}
+// As src/check.rs counts them: past the tolerance's largest difference or far_off.
+const limit = tolerance ? Math.min(scene.check.far_off, tolerance.channel) : 0;
+// The largest channel difference of the pixel at byte `i` from the lecture's.
+function farthest(bytes, i) {
+  let most = 0;
+  for (let c = 0; c < 4; c++) most = Math.max(most, Math.abs(bytes[i + c] - lecture[i + c]));
+  return most;
+}
+// The difference view, made only while D shows it: differing pixels magenta over the image
+// dimmed to a third.
+function differenceView(bytes) {
+  const view = new Uint8ClampedArray(bytes.length);
+  for (let i = 0; i < bytes.length; i += 4) {
+    view.set(farthest(bytes, i) > limit ? [255, 0, 255, 255] : [bytes[i] / 3, bytes[i + 1] / 3, bytes[i + 2] / 3, 255], i);
+  }
+  return view;
 }
 const differenceCanvas = $('difference');
 differenceCanvas.width = width;
 differenceCanvas.height = height;
 let showDifference = false;
 function showView() {
-  const shown = showDifference && page.check?.view;
+  const shown = showDifference && !!page.check?.bytes;
   differenceCanvas.hidden = !shown;
-  canvas.hidden = !!shown;
-  if (shown) differenceCanvas.getContext('2d').putImageData(new ImageData(page.check.view, width, height), 0, 0);
+  canvas.hidden = shown;
+  if (shown) differenceCanvas.getContext('2d').putImageData(new ImageData(differenceView(page.check.bytes), width, height), 0, 0);
 }
 
 const pink = { r: stage.pink[0] / 255, g: stage.pink[1] / 255, b: stage.pink[2] / 255, a: stage.pink[3] / 255 };
@@ -417,7 +427,7 @@ window.addEventListener('keydown', (e) => {
     state.depth = scene.depth;
     request();
   } else if (e.key === 'd' || e.key === 'D') {
-    showDifference = !showDifference && !!page.check?.view;
+    showDifference = !showDifference && !!page.check?.bytes;
     if (!page.check) $('error').textContent = 'D shows the difference at the lecture\'s view only: press R';
     showView();
   } else if (e.key === 'm' || e.key === 'M') {
