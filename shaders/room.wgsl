@@ -4,18 +4,17 @@ fn hit_room(r: Ray, best: ptr<function, Hit>) {
     if !ROOM {
         return;
     }
-    let half = room.half;
-    let s = slab_t(r, vec3f(-half), vec3f(half));
+    let s = slab_t(r, room.mins, room.maxs);
     // From inside, the ray leaves through the far slab; anything else is not a room hit.
     if s.t < 0.0 || !s.inside || s.t >= (*best).t {
         return;
     }
-    let p = slab_point(r, s, vec3f(-half), vec3f(half));
+    let p = slab_point(r, s, room.mins, room.maxs);
     // The inward normal, and the face it names: +x -> 0 (the -x wall), -x -> 1, +y -> 2 (floor),
     // -y -> 3 (ceiling), +z -> 4 (the far wall, in front of the camera), -z -> 5.
     let n = slab_normal(s, r.dir);
     let face = 2u * s.axis + select(0u, 1u, n[s.axis] < 0.0);
-    let q = (p.p + half) / (2.0 * half);
+    let q = (p.p - room.mins) / (room.maxs - room.mins);
     *best = Hit(s.t, p.p, n, room_uv(q, s.axis, face), room.material, face, OBJECT_ROOM, true, p.err);
 }
 

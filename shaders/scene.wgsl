@@ -68,12 +68,12 @@ struct Plane {
     _pad: u32,
 }
 
-// The room (sky box): a cube of half-size `half` around the origin, seen from inside.
+// The room (sky box): a big box around everything, seen from inside.
 struct Room {
-    half: f32,
+    mins: vec3f,
     material: u32,
-    _pad0: u32,
-    _pad1: u32,
+    maxs: vec3f,
+    _pad: u32,
 }
 
 // Per-render parameters that are not part of the scene.

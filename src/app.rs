@@ -10,7 +10,7 @@ use crate::gpu::{self, Gpu};
 use crate::settings::RenderOptions;
 use crate::stage::Stage;
 use crate::tracer::Tracer;
-use crate::{check, cli, generated, png, window};
+use crate::{check, cli, generated, placement, png, window};
 
 /// A stage's `main`: runs it and exits with 0, 1 (runtime error) or 2 (usage error).
 pub fn run(stage: &Stage) -> ! {
@@ -40,6 +40,7 @@ where
     };
     if args.print_shader {
         let (scene, _) = stage.load(&args.scene, args.texture.as_deref())?;
+        let scene = scene.placed(args.placement);
         let stack = generated::stack_size(stage.features(), &scene, args.depth);
         print!("{}", generated::shader_source(stage.modules, &scene, stack).source);
         return Ok(());
@@ -108,12 +109,12 @@ fn headless_check(stage: &Stage, exercise: &Exercise, scene: &str) -> Result<()>
 }
 
 fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
-    let (scene, layers) = stage.load(&args.scene, args.texture.as_deref())?;
+    let (home, layers) = stage.load(&args.scene, args.texture.as_deref())?;
     let gpu = Gpu::headless()?;
     if let Some(note) = gpu.backend_note() {
         println!("{}: {note}", stage.name);
     }
-    let mut tracer = Tracer::new(&gpu, stage.modules, scene, &layers)?;
+    let mut tracer = Tracer::new(&gpu, stage.modules, home.placed(args.placement), &layers)?;
     let options = args.render_options();
     // A size over the device's limits is refused before anything is compiled.
     Tracer::check_size(&gpu, options.width, options.height)?;
@@ -166,6 +167,16 @@ fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
         format_args!("{compile_ms:.0}"),
         rendered.rays
     );
+    if !args.placement.is_home() {
+        // The same render at home, to say what moving the scene changed.
+        let at_home = Tracer::new(&gpu, stage.modules, home, &layers)?.render(&gpu, &options)?;
+        println!(
+            "{}: at {}, {}",
+            stage.name,
+            args.placement.describe(),
+            placement::moved_line(&at_home.image, &rendered.image)
+        );
+    }
     Ok(())
 }
 

@@ -8,6 +8,7 @@ use clap::{Arg, ArgAction, ArgMatches, Command, value_parser};
 
 use crate::controls::KEYS;
 use crate::error::{Error, Result};
+use crate::placement::{self, Placement};
 use crate::settings::{DEFAULT_THRESHOLD, MAX_DEPTH, MAX_SAMPLES, Method, RenderOptions, sample_grid};
 use crate::stage::Stage;
 use crate::window::{Watched, WindowOptions};
@@ -28,6 +29,8 @@ pub struct Args {
     pub threshold: f32,
     pub method: Method,
     pub samples: u32,
+    /// `--far` and `--scale`: where the scene is put.
+    pub placement: Placement,
     pub texture: Option<PathBuf>,
     /// Read the modules from `shaders/` and reload them when one changes.
     pub watch: bool,
@@ -143,6 +146,27 @@ pub fn command(stage: &Stage) -> Command {
                 )
                 .allow_negative_numbers(true)
                 .value_parser(parse_samples)
+                .default_value("1"),
+        )
+        .arg(
+            Arg::new("far")
+                .long("far")
+                .value_name("D")
+                .help(
+                    "Move the whole scene, camera and light too, D scene sizes from where the stage puts it, \
+                     along a direction off the axes: the same picture, in bigger numbers, 0 to 1e7",
+                )
+                .allow_negative_numbers(true)
+                .value_parser(placement::parse_far)
+                .default_value("0"),
+        )
+        .arg(
+            Arg::new("scale")
+                .long("scale")
+                .value_name("S")
+                .help("Scale the whole scene by S about its centre: the same picture, in smaller or bigger numbers, 1e-4 to 1e4")
+                .allow_negative_numbers(true)
+                .value_parser(placement::parse_scale)
                 .default_value("1"),
         )
         .arg(
@@ -266,6 +290,7 @@ impl Args {
             scene: self.scene.clone(),
             texture: self.texture.clone(),
             render: self.render_options(),
+            placement: self.placement,
             watch: self.watch.then(|| Watched {
                 dir: crate::paths::shaders(),
                 only: None,
@@ -304,6 +329,8 @@ where
             "height",
             "method",
             "samples",
+            "far",
+            "scale",
             "scene",
             "depth",
             "threshold",
@@ -414,6 +441,10 @@ fn args_from(stage: &Stage, m: &ArgMatches) -> Args {
             .find(|method| m.get_one::<String>("method").is_some_and(|name| name == method.name()))
             .unwrap_or_default(),
         samples: *m.get_one::<u32>("samples").expect("has a default"),
+        placement: Placement {
+            far: *m.get_one::<f64>("far").expect("has a default"),
+            scale: *m.get_one::<f64>("scale").expect("has a default"),
+        },
         texture: get("texture"),
         frames: m.get_one::<u64>("frames").copied(),
         screenshot: get("screenshot"),

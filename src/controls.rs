@@ -123,7 +123,7 @@ impl Orbit {
     /// out no further than a unit inside the room (the lecture's room where there is none).
     pub fn for_scene(scene: &Scene) -> Orbit {
         let distance = scene.camera.world_from_camera.w_axis.truncate().length();
-        let half = scene.room.map_or(scenes::ROOM_HALF, |r| r.half);
+        let half = scene.room.map_or(scenes::ROOM_HALF, |r| 0.5 * (r.maxs.x - r.mins.x));
         Orbit::new(distance, half - 1.0)
     }
 

@@ -268,7 +268,12 @@ pub fn objects(scene: &Scene) -> String {
     wgsl += &wgsl_array("boxes", "OrientedBox", boxes);
     wgsl += &wgsl_array("planes", "Plane", planes);
     wgsl += &match scene.room {
-        Some(r) => format!("const room = Room({}, {}u, 0u, 0u);\n", wgsl_f32(r.half), r.material),
+        Some(r) => format!(
+            "const room = Room({}, {}u, {}, 0u);\n",
+            wgsl_vec3(r.mins),
+            r.material,
+            wgsl_vec3(r.maxs)
+        ),
         None => "const room = Room();\n".to_string(),
     };
     wgsl

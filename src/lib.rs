@@ -13,7 +13,8 @@
 //! - The ways a stage runs: [`app`] (headless or in the [`window`], with the keys of
 //!   [`controls`]), and stage 1's [`add`].
 //! - The learner's checker: the snapshots as the lecture's images ([`check`]) and each stage's
-//!   exercise ([`exercise`]).
+//!   exercise ([`exercise`]); where methods fail, the scene moved far away or scaled
+//!   ([`placement`]).
 //! - Files: the checkout's folders ([`paths`]), [`png`] output, the textures ([`assets`]).
 
 pub mod add;
@@ -27,6 +28,7 @@ pub mod exercise;
 pub mod generated;
 pub mod gpu;
 pub mod paths;
+pub mod placement;
 pub mod png;
 pub mod rng;
 pub mod scene;
@@ -46,6 +48,7 @@ extern crate self as raystages;
 pub use app::{exit_on_error, run, run_with_args};
 pub use error::{Error, Result};
 pub use gpu::Gpu;
+pub use placement::Placement;
 pub use scene::{Material, Scene};
 pub use settings::{Method, RenderOptions};
 pub use stage::{SceneChoice, Stage};

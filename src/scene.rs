@@ -184,10 +184,11 @@ pub struct Plane {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
 pub struct Room {
-    /// Half the side: the room spans -half..half on every axis.
-    pub half: f32,
+    /// Its corners, as a box's: the lecture's room spans -20..20 on every axis.
+    pub mins: Vec3,
     pub material: u32,
-    pub _pad: [u32; 2],
+    pub maxs: Vec3,
+    pub _pad: u32,
 }
 
 #[repr(C)]
@@ -351,9 +352,10 @@ impl Scene {
     /// The room around everything, from -half to half on each axis.
     pub fn room(&mut self, half: f32, material: u32) {
         self.room = Some(Room {
-            half,
+            mins: Vec3::splat(-half),
             material,
-            _pad: [0; 2],
+            maxs: Vec3::splat(half),
+            _pad: 0,
         });
     }
 

@@ -1398,3 +1398,40 @@ fn the_f32_reference_has_the_shaders_robust_roots() {
         );
     }
 }
+
+/// The whole of stage 4 moved `--far` D scene sizes off the axes: how many of its 512 x 512
+/// pixels differ by more than 2/255 from the same stage at one scene size, by each method.
+/// Measured on lavapipe (llvmpipe GL within 4): the lecture's 17, 24 and 35,419 (13.5%) at 1e3, 1e4 and 1e5, where its
+/// acne covers the sphere and the box falls in its own shadow; the robust 20, 39 and 460 (0.18%):
+/// a few silhouette and shadow-edge pixels, where f32 places the objects themselves a few
+/// hundred-thousandths of their size apart.
+#[test]
+fn far_scene_shares() {
+    use raystages::Placement;
+    use raystages::placement::moved_pixels;
+    let stage = &stages::stage4::STAGE;
+    let at = |far, method| {
+        raystages_lab::far::render(gpu(), stage, Placement { far, scale: 1.0 }, method, 512).unwrap_or_else(|e| panic!("{e}"))
+    };
+    // (far, method, the pixels measured, the range a run may give)
+    let expected = [
+        (1e3, Method::Lecture, 17, 0..=60),
+        (1e4, Method::Lecture, 24, 0..=80),
+        (1e5, Method::Lecture, 35_419, 31_000..=40_000),
+        (1e3, Method::Robust, 20, 0..=70),
+        (1e4, Method::Robust, 39, 0..=120),
+        (1e5, Method::Robust, 460, 250..=700),
+    ];
+    for method in Method::ALL {
+        let home = at(1.0, method);
+        for (far, _, measured, range) in expected.iter().filter(|e| e.1 == method) {
+            let moved = moved_pixels(&home, &at(*far, method));
+            println!("{} at far {far:e}: {moved} pixels differ from far 1", method.name());
+            assert!(
+                range.contains(&moved),
+                "{} at far {far:e}: {moved} pixels differ from far 1, measured {measured} ({range:?} allowed)",
+                method.name()
+            );
+        }
+    }
+}

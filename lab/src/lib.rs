@@ -9,6 +9,7 @@
 
 pub mod asset_gen;
 pub mod compare;
+pub mod far;
 pub mod probe;
 pub mod reference;
 pub mod testing;

@@ -24,6 +24,7 @@ use crate::check;
 use crate::controls::{self, Action, Orbit};
 use crate::error::{Error, Result};
 use crate::gpu::{self, Gpu};
+use crate::placement::Placement;
 use crate::png;
 use crate::scene::Scene;
 use crate::settings::{MAX_DEPTH, RenderOptions};
@@ -50,6 +51,8 @@ pub struct WindowOptions {
     pub texture: Option<PathBuf>,
     /// The first frame's size, method, samples, depth and threshold.
     pub render: RenderOptions,
+    /// Where the scene starts: `--far` and `--scale`.
+    pub placement: Placement,
     /// `--watch` or `--exercise`: the modules to read from a folder and trace again when one changes.
     pub watch: Option<Watched>,
     /// Where S saves, numbered; the stage's default name when None.

@@ -152,7 +152,8 @@ struct Plane<T> {
 }
 
 struct Room<T> {
-    half: T,
+    mins: V3<T>,
+    maxs: V3<T>,
     material: u32,
 }
 
@@ -236,7 +237,8 @@ impl<'a, T: Real> CpuTracer<'a, T> {
                 })
                 .collect(),
             room: scene.room.map(|r| Room {
-                half: T::of_f32(r.half),
+                mins: V3::from_vec3(r.mins),
+                maxs: V3::from_vec3(r.maxs),
                 material: r.material,
             }),
             layers,
@@ -581,16 +583,15 @@ impl<'a, T: Real> CpuTracer<'a, T> {
         let Some(room) = &self.room else {
             return;
         };
-        let half = room.half;
-        let slab = self.slab_t(r, V3::splat(-half), V3::splat(half));
+        let slab = self.slab_t(r, room.mins, room.maxs);
         let (t, axis, inside) = slab;
         if t < c(0.0) || !inside || t >= best.t {
             return;
         }
-        let Bounded { p, err } = slab_point(self.method, r, slab, V3::splat(-half), V3::splat(half));
+        let Bounded { p, err } = slab_point(self.method, r, slab, room.mins, room.maxs);
         let n = slab_normal(axis, r.dir);
         let face = 2 * axis + u32::from(n.get(axis) < c(0.0));
-        let q = (p + V3::splat(half)) / (c::<T>(2.0) * half);
+        let q = (p - room.mins) / (room.maxs - room.mins);
         let one = c::<T>(1.0);
         let uv = match face {
             0 => (q.z, q.y),

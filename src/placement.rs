@@ -1,0 +1,231 @@
+//! Far away and small (`--far D`, `--scale S`): the whole scene, its camera and light too, moved
+//! D scene sizes from where it is along one direction off the axes, and scaled by S about its
+//! centre. The picture is the same scene seen the same way; what changes is the numbers f32 holds,
+//! and where the lecture's formulas stop coping with them.
+
+use glam::{DVec3, Mat3, Mat4, Vec3};
+use image::RgbaImage;
+
+use crate::scene::Scene;
+
+/// Where a scene is put: `far` scene sizes along [`DIRECTION`], scaled by `scale`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Placement {
+    pub far: f64,
+    pub scale: f64,
+}
+
+/// Off every axis and every diagonal, so that no coordinate stays small as the scene moves.
+pub const DIRECTION: [f64; 3] = [370.0, -130.0, 210.0];
+
+/// The ranges `--far` and `--scale` take, and the window's keys and the page's sliders step
+/// through by factors of 10.
+pub const FAR_MAX: f64 = 1e7;
+pub const SCALE_MIN: f64 = 1e-4;
+pub const SCALE_MAX: f64 = 1e4;
+
+/// A pixel "differs" from the scene at home when a channel is off by more than this (of 255).
+pub const MOVED_CHANNEL: u8 = 2;
+
+impl Default for Placement {
+    fn default() -> Self {
+        Placement::HOME
+    }
+}
+
+impl Placement {
+    /// The scene where the stage builds it.
+    pub const HOME: Placement = Placement { far: 0.0, scale: 1.0 };
+
+    pub fn is_home(self) -> bool {
+        self == Placement::HOME
+    }
+
+    /// F: ten times farther (from home, one scene size).
+    pub fn farther(self) -> Placement {
+        let far = if self.far == 0.0 { 1.0 } else { tenfold(self.far, 1) };
+        Placement {
+            far: far.min(FAR_MAX),
+            ..self
+        }
+    }
+
+    /// N: ten times nearer, and home from one scene size.
+    pub fn nearer(self) -> Placement {
+        let far = if self.far <= 1.0 { 0.0 } else { tenfold(self.far, -1) };
+        Placement { far, ..self }
+    }
+
+    /// + and -: ten times bigger or smaller, within the range.
+    pub fn scaled(self, up: bool) -> Placement {
+        let scale = tenfold(self.scale, if up { 1 } else { -1 });
+        Placement {
+            scale: scale.clamp(SCALE_MIN, SCALE_MAX),
+            ..self
+        }
+    }
+
+    /// "far 1e5, scale 0.01", as the title and the headless line say it.
+    pub fn describe(self) -> String {
+        format!("far {}, scale {}", short(self.far), short(self.scale))
+    }
+
+    /// The map from the scene at home to the scene here.
+    fn map(self, scene: &Scene) -> Map {
+        let (centre, size) = extent(scene);
+        let direction = DVec3::from_array(DIRECTION).normalize();
+        Map {
+            centre,
+            scale: self.scale,
+            offset: direction * (self.far * size),
+        }
+    }
+}
+
+/// `x` times 10^`by`, kept exact where `x` is a power of ten (so that stepping up and back lands
+/// on the same value).
+fn tenfold(x: f64, by: i32) -> f64 {
+    let power = x.log10().round();
+    if format!("1e{power}").parse() == Ok(x) {
+        format!("1e{}", power as i32 + by).parse().expect("a number")
+    } else {
+        x * 10f64.powi(by)
+    }
+}
+
+/// A number as the user would write it: "0", "1", "0.01", "1e5".
+fn short(x: f64) -> String {
+    if x != 0.0 && !(1e-2..1e3).contains(&x) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
+/// `--far`'s value: scene sizes from home, 0 to [`FAR_MAX`].
+pub fn parse_far(s: &str) -> Result<f64, String> {
+    let far: f64 = s.parse().map_err(|_| format!("{s:?} is not a number"))?;
+    if (0.0..=FAR_MAX).contains(&far) {
+        Ok(far)
+    } else {
+        Err(format!("{s} is outside 0 to 1e7 (scene sizes from where the stage puts it)"))
+    }
+}
+
+/// `--scale`'s value: [`SCALE_MIN`] to [`SCALE_MAX`].
+pub fn parse_scale(s: &str) -> Result<f64, String> {
+    let scale: f64 = s.parse().map_err(|_| format!("{s:?} is not a number"))?;
+    if (SCALE_MIN..=SCALE_MAX).contains(&scale) {
+        Ok(scale)
+    } else {
+        Err(format!("{s} is outside 1e-4 to 1e4 (times the stage's size)"))
+    }
+}
+
+/// The scene's centre and size: the middle and the longest side of the box around its objects
+/// (not the room, which is the backdrop).
+pub fn extent(scene: &Scene) -> (DVec3, f64) {
+    let corners = |m: Mat4, lo: Vec3, hi: Vec3| {
+        (0..8).map(move |i| {
+            let pick = |k: usize| if i >> k & 1 == 0 { lo[k] } else { hi[k] };
+            m.as_dmat4().transform_point3(DVec3::new(pick(0).into(), pick(1).into(), pick(2).into()))
+        })
+    };
+    let points: Vec<DVec3> = scene
+        .spheres
+        .iter()
+        .flat_map(|s| corners(Mat4::IDENTITY, s.center - s.radius, s.center + s.radius))
+        .chain(scene.boxes.iter().flat_map(|b| corners(b.world_from_box, b.mins, b.maxs)))
+        .chain(scene.planes.iter().flat_map(|p| {
+            let half = Vec3::new(0.5 * p.width, 0.0, 0.5 * p.depth);
+            corners(p.world_from_plane, -half, half)
+        }))
+        .collect();
+    if points.is_empty() {
+        return (DVec3::ZERO, 1.0);
+    }
+    let lo = points.iter().fold(DVec3::INFINITY, |a, &p| a.min(p));
+    let hi = points.iter().fold(DVec3::NEG_INFINITY, |a, &p| a.max(p));
+    (0.5 * (lo + hi), (hi - lo).max_element())
+}
+
+/// p -> centre + scale (p - centre) + offset, in f64, rounded to f32 once.
+struct Map {
+    centre: DVec3,
+    scale: f64,
+    offset: DVec3,
+}
+
+impl Map {
+    fn point(&self, p: Vec3) -> Vec3 {
+        (self.centre + (p.as_dvec3() - self.centre) * self.scale + self.offset).as_vec3()
+    }
+
+    /// A rigid placement [R | t] and its inverse [R^T | -R^T t], moved: the rotation as it is,
+    /// the translation mapped, the inverse's translation from it in f64.
+    fn rigid(&self, world_from_object: Mat4, object_from_world: Mat4) -> (Mat4, Mat4) {
+        let t = self.point(world_from_object.w_axis.truncate());
+        let back = Mat3::from_mat4(object_from_world);
+        let u = -(back.as_dmat3() * t.as_dvec3());
+        let mut world = world_from_object;
+        world.w_axis = t.extend(1.0);
+        let mut object = object_from_world;
+        object.w_axis = u.as_vec3().extend(1.0);
+        (world, object)
+    }
+}
+
+impl Scene {
+    /// The scene, camera and light too, put at `placement` (the same scene at [`Placement::HOME`]).
+    pub fn placed(&self, placement: Placement) -> Scene {
+        if placement.is_home() {
+            return self.clone();
+        }
+        let map = placement.map(self);
+        let s = placement.scale as f32;
+        let mut scene = self.clone();
+        scene.camera.world_from_camera.w_axis = map.point(self.camera.world_from_camera.w_axis.truncate()).extend(1.0);
+        scene.light.position = map.point(self.light.position);
+        for sphere in &mut scene.spheres {
+            sphere.center = map.point(sphere.center);
+            sphere.radius *= s;
+        }
+        for b in &mut scene.boxes {
+            if b.world_from_box == Mat4::IDENTITY {
+                // An axis-aligned box keeps its identity transforms (which the shader folds away).
+                (b.mins, b.maxs) = (map.point(b.mins), map.point(b.maxs));
+            } else {
+                (b.world_from_box, b.box_from_world) = map.rigid(b.world_from_box, b.box_from_world);
+                (b.mins, b.maxs) = (b.mins * s, b.maxs * s);
+            }
+        }
+        for p in &mut scene.planes {
+            (p.world_from_plane, p.plane_from_world) = map.rigid(p.world_from_plane, p.plane_from_world);
+            (p.width, p.depth) = (p.width * s, p.depth * s);
+        }
+        if let Some(room) = &mut scene.room {
+            (room.mins, room.maxs) = (map.point(room.mins), map.point(room.maxs));
+        }
+        scene
+    }
+}
+
+/// How many pixels of `image` differ from `home` by more than [`MOVED_CHANNEL`] in a channel.
+pub fn moved_pixels(home: &RgbaImage, image: &RgbaImage) -> usize {
+    home.pixels()
+        .zip(image.pixels())
+        .filter(|(a, b)| a.0.iter().zip(b.0).any(|(&x, y)| x.abs_diff(y) > MOVED_CHANNEL))
+        .count()
+}
+
+/// "1234 pixels (0.47%) differ from far 0, scale 1 by more than 2/255": what the title, the
+/// headless line and the page's status say.
+pub fn moved_line(home: &RgbaImage, image: &RgbaImage) -> String {
+    let n = moved_pixels(home, image);
+    let share = 100.0 * n as f64 / (image.width() * image.height()).max(1) as f64;
+    let s = if n == 1 { "" } else { "s" };
+    format!(
+        "{n} pixel{s} ({share:.2}%) differ{} from far 0, scale 1 by more than {MOVED_CHANNEL}/255",
+        if n == 1 { "s" } else { "" }
+    )
+}
