@@ -4,6 +4,7 @@
 
 use glam::{Mat4, Vec3};
 
+use crate::placement::Placement;
 use crate::scene::Scene;
 use crate::scenes;
 
@@ -39,6 +40,11 @@ pub const KEYS: &[Binding] = &[
     ),
     binding("arrow keys", "move the light"),
     binding("M", "switch between the lecture's and the robust methods"),
+    binding(
+        "F / N",
+        "the whole scene ten times farther / nearer, off the axes (the title counts the pixels that change)",
+    ),
+    binding("+ / -", "the whole scene ten times bigger / smaller, about its centre"),
     Binding {
         keys: "[ / ]",
         does: "one level shallower / deeper",
@@ -56,9 +62,31 @@ pub enum Action {
     /// Show or hide the difference from the lecture's image.
     ToggleDifference,
     ToggleMethod,
+    /// F, N, + and -: the scene put elsewhere.
+    Place(Step),
     MoveLight(Vec3),
     /// Change the depth by this many levels.
     Depth(i32),
+}
+
+/// A step of F, N, + or -.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Step {
+    Farther,
+    Nearer,
+    Bigger,
+    Smaller,
+}
+
+impl Step {
+    pub fn from(self, placement: Placement) -> Placement {
+        match self {
+            Step::Farther => placement.farther(),
+            Step::Nearer => placement.nearer(),
+            Step::Bigger => placement.scaled(true),
+            Step::Smaller => placement.scaled(false),
+        }
+    }
 }
 
 /// How far one arrow key press moves the light, in world units.
@@ -85,6 +113,10 @@ pub fn action(key: &str, has_stack: bool) -> Option<Action> {
         "r" | "R" => Action::ResetView,
         "d" | "D" => Action::ToggleDifference,
         "m" | "M" => Action::ToggleMethod,
+        "f" | "F" => Action::Place(Step::Farther),
+        "n" | "N" => Action::Place(Step::Nearer),
+        "+" | "=" => Action::Place(Step::Bigger),
+        "-" | "_" => Action::Place(Step::Smaller),
         "ArrowLeft" => Action::MoveLight(Vec3::NEG_X * LIGHT_STEP),
         "ArrowRight" => Action::MoveLight(Vec3::X * LIGHT_STEP),
         "ArrowUp" => Action::MoveLight(Vec3::Y * LIGHT_STEP),

@@ -15,6 +15,30 @@ struct Case {
 
 const CASES: &[Case] = &[
     Case {
+        what: "a negative distance",
+        bin: "stage4",
+        args: &["--far", "-1"],
+        env: &[],
+        code: 2,
+        says: "'--far <D>': -1 is outside 0 to 1e7",
+    },
+    Case {
+        what: "a distance past f32's reach",
+        bin: "stage4",
+        args: &["--far", "1e30"],
+        env: &[],
+        code: 2,
+        says: "'--far <D>': 1e30 is outside 0 to 1e7",
+    },
+    Case {
+        what: "a scale of zero",
+        bin: "stage4",
+        args: &["--scale", "0"],
+        env: &[],
+        code: 2,
+        says: "'--scale <S>': 0 is outside 1e-4 to 1e4",
+    },
+    Case {
         what: "zero width",
         bin: "stage4",
         args: &["--width", "0"],
@@ -459,6 +483,28 @@ fn no_display_falls_back_to_a_png() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// `--far` writes the image far away, by either method, and says how much moving it changed.
+#[test]
+fn far_writes_the_image_and_says_what_changed() {
+    let dir = std::env::temp_dir().join(format!("raystages-far-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("make the test folder");
+    for method in ["lecture", "robust"] {
+        let out = stage("stage4", &dir)
+            .args(["--headless", "--far", "100000", "--method", method, "-o"])
+            .arg(dir.join(format!("{method}.png")))
+            .output()
+            .expect("runs");
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            stdout.contains("at far 1e5, scale 1, ") && stdout.contains("differ from far 0, scale 1 by more than 2/255"),
+            "{stdout}"
+        );
+        assert_eq!(image::open(dir.join(format!("{method}.png"))).expect("written").width(), 512);
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 #[test]
 fn help_explains_the_knobs() {
     let out = Command::new(bin("stage10")).arg("--help").output().expect("runs");
@@ -471,6 +517,10 @@ fn help_explains_the_knobs() {
         "mirrors",
         "--headless",
         "--width",
+        "--far <D>",
+        "--scale <S>",
+        "F / N        the whole scene ten times farther / nearer",
+        "+ / -        the whole scene ten times bigger / smaller",
         "Esc          quit",
         "[ / ]        one level shallower / deeper",
     ] {

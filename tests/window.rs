@@ -139,6 +139,47 @@ fn a_new_depth_compiles_without_freezing_the_window() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// F moves the scene ten times farther: the window traces it there, and its line counts the
+/// pixels that differ from the same view at home, as the headless renders count them.
+#[test]
+fn f_moves_the_scene_farther_and_counts_what_changed() {
+    if !common::has_xvfb() || !common::has_tools(&["xdotool", "timeout"], "apt-get install xdotool") {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("raystages-far-window-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("make the test folder");
+    let script = r#"
+        "$1" --width 160 --height 120 --far 10000 --frames 3 --screenshot "$2" > "$3" &
+        app=$!
+        until grep -q "frame 1 presented" "$3"; do sleep 0.1; done
+        win=$(xdotool search --name stage4 | head -n 1)
+        xdotool windowfocus --sync "$win"
+        xdotool key f
+        wait "$app"
+    "#;
+    let (out, frames) = drive(script, env!("CARGO_BIN_EXE_stage4"), &dir);
+    assert!(out.status.success(), "exit {:?}: {}", out.status.code(), String::from_utf8_lossy(&out.stderr));
+    let stage = &common::stages::stage4::STAGE;
+    let (home, layers) = stage.scenes[0].load(None).expect("loads");
+    let options = raystages::RenderOptions {
+        width: 160,
+        height: 120,
+        ..raystages::RenderOptions::default()
+    };
+    let render = |scene: raystages::Scene| {
+        raystages::Tracer::new(common::gpu(), stage.modules, scene, &layers)
+            .and_then(|mut t| t.render(common::gpu(), &options))
+            .expect("renders")
+            .image
+    };
+    let far = render(home.placed(raystages::Placement { far: 1e5, scale: 1.0 }));
+    let line = raystages::placement::moved_line(&render(home), &far);
+    assert!(frames.contains(&format!("frame 3 presented; far 1e5, scale 1: {line}")), "{line}\n{frames}");
+    let shown = image::open(dir.join("shot.png")).expect("a screenshot").into_rgba8();
+    assert_shows(&shown, &far, "the window at far 1e5");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 /// Runs `script` under Xvfb, at most a minute, as `sh -c script sh STAGE SHOT LOG` with the
 /// screenshot and the stage's frame log in `dir`: how it exited, and the log.
 fn drive(script: &str, stage: &str, dir: &std::path::Path) -> (std::process::Output, String) {

@@ -248,7 +248,7 @@ impl App<'_> {
         if size.width > 0 && size.height > 0 {
             surface.configure(&gpu.device, &config);
         }
-        let tracer = Tracer::new(&gpu, self.stage.modules, self.scene.clone(), &self.layers)?;
+        let tracer = Tracer::new(&gpu, self.stage.modules, self.scene.placed(self.options.placement), &self.layers)?;
         let lecture = self.lecture(&gpu);
         let display = Display::new(&gpu, format)?;
         let orbit = Orbit::for_scene(&self.scene);
@@ -268,6 +268,9 @@ impl App<'_> {
                 ..self.options.render
             },
             home: self.scene.clone(),
+            layers: self.layers.clone(),
+            placement: self.options.placement,
+            home_tracer: None,
             orbit,
             home_orbit: orbit,
             drag_from: None,
@@ -342,6 +345,7 @@ impl App<'_> {
                         return Ok(());
                     }
                     Action::ToggleMethod => state.options.method = state.options.method.toggled(),
+                    Action::Place(step) => state.placement = step.from(state.placement),
                     Action::MoveLight(by) => state.home.light.position += by,
                     Action::Depth(by) => {
                         state.options.max_depth = state.options.max_depth.saturating_add_signed(by).clamp(1, MAX_DEPTH)

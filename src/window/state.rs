@@ -15,6 +15,7 @@ use crate::check::{self, Check};
 use crate::controls::Orbit;
 use crate::error::{Error, Result};
 use crate::gpu::Gpu;
+use crate::placement::{self, Placement};
 use crate::png;
 use crate::scene::{Light, Scene};
 use crate::settings::RenderOptions;
@@ -36,8 +37,14 @@ pub(super) struct State {
     pub(super) tracer: Tracer,
     pub(super) display: Display,
     pub(super) options: RenderOptions,
-    /// The scene as the stage made it, to reset to.
+    /// The scene as the stage made it, with the light as the arrow keys moved it: the scene at
+    /// home, which [`State::placement`] puts elsewhere.
     pub(super) home: Scene,
+    pub(super) layers: Vec<image::RgbaImage>,
+    /// F, N, + and -: where the scene is traced.
+    pub(super) placement: Placement,
+    /// Away from home, the same view traced at home, to count the pixels that moving changed.
+    pub(super) home_tracer: Option<Tracer>,
     pub(super) orbit: Orbit,
     pub(super) home_orbit: Orbit,
     pub(super) drag_from: Option<(f64, f64)>,
@@ -91,15 +98,21 @@ pub(super) struct Lecture {
 
 impl State {
     pub(super) fn changed(&mut self) -> Result<()> {
+        let scene = self.at_home();
+        self.tracer.set_scene(scene.placed(self.placement))?;
+        self.dirty = true;
+        self.window.request_redraw();
+        Ok(())
+    }
+
+    /// The scene as it is seen now, at home.
+    fn at_home(&self) -> Scene {
         let mut scene = self.home.clone();
         // At home the stage's own camera, bit for bit, which the lecture's image was made with.
         if self.orbit != self.home_orbit {
             scene.camera.world_from_camera = self.orbit.world_from_camera();
         }
-        self.tracer.set_scene(scene)?;
-        self.dirty = true;
-        self.window.request_redraw();
-        Ok(())
+        scene
     }
 
     pub(super) fn resize(&mut self, size: PhysicalSize<u32>) {
@@ -311,6 +324,8 @@ impl State {
         }
         match self.tracer.set_texts(texts, &self.options) {
             Ok(()) => {
+                // Made again, from these texts, when it is next needed.
+                self.home_tracer = None;
                 if !first {
                     println!("{}: the shaders changed; tracing them", stage.name);
                 }
@@ -332,6 +347,9 @@ impl State {
     /// The check's line for the image just traced: against the lecture's image at its view, or
     /// how to get back to that view. Keeps the difference view for D.
     fn check(&mut self) -> Result<String> {
+        if !self.placement.is_home() {
+            return self.moved();
+        }
         let Some(lecture) = &self.lecture else {
             return Ok("no lecture's image to check against".to_string());
         };
@@ -349,8 +367,8 @@ impl State {
                 lecture.options.width, lecture.options.height
             ));
         }
-        let scene = self.tracer.scene();
-        let at_view = self.options == lecture.options && scene.light == lecture.light && self.orbit == self.home_orbit;
+        let at_view =
+            self.options == lecture.options && self.home.light == lecture.light && self.orbit == self.home_orbit;
         if !at_view {
             return Ok("off the lecture's view: R goes back to it, and the check".to_string());
         }
@@ -361,6 +379,32 @@ impl State {
             self.make_difference();
         }
         Ok(result.to_string())
+    }
+
+    /// Away from home: how many pixels of the image just traced differ from the same view, by
+    /// the same method, traced at home.
+    fn moved(&mut self) -> Result<String> {
+        self.difference = None;
+        self.checked = None;
+        let scene = self.at_home();
+        let home = match &mut self.home_tracer {
+            Some(tracer) => tracer,
+            None => {
+                let mut tracer = Tracer::new(&self.gpu, self.tracer.modules(), scene.clone(), &self.layers)?;
+                if let Some(watching) = self.watch.as_ref().filter(|w| w.traced) {
+                    tracer.set_texts(watching.last.clone(), &self.options)?;
+                }
+                self.home_tracer.insert(tracer)
+            }
+        };
+        home.set_scene(scene)?;
+        let at_home = home.render(&self.gpu, &self.options)?.image;
+        let image = self.tracer.read_back(&self.gpu)?;
+        Ok(format!(
+            "{}: {} (R goes back, and to the check)",
+            self.placement.describe(),
+            placement::moved_line(&at_home, &image)
+        ))
     }
 
     /// The difference view of the last image checked, as a texture for the display.
@@ -375,6 +419,7 @@ impl State {
     /// no lecture's image).
     pub(super) fn reset_view(&mut self) {
         self.orbit = self.home_orbit;
+        self.placement = Placement::HOME;
         if let Some(lecture) = &self.lecture {
             self.home.light = lecture.light;
             self.options = RenderOptions {
