@@ -211,6 +211,38 @@ pub fn objects(scene: &Scene) -> String {
         "const SPHERES: u32 = {}u;\nconst BOXES: u32 = {}u;\nconst PLANES: u32 = {}u;\nconst ROOM: bool = {};\n",
         c.spheres, c.boxes, c.planes, c.room
     );
+    // Every entry of the capacity, so that `material()` may name each; zero past the scene's.
+    let unused = Material::zeroed();
+    let materials = (0..MAX_MATERIALS).map(|i| {
+        let m = scene.materials.get(i).unwrap_or(&unused);
+        format!(
+            "Material({}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}u, {}u, 0u, 0u)",
+            wgsl_vec3(m.color),
+            m.texture,
+            wgsl_f32(m.ambient),
+            wgsl_f32(m.diffuse),
+            wgsl_f32(m.specular),
+            wgsl_f32(m.shininess),
+            wgsl_f32(m.base),
+            wgsl_f32(m.reflect),
+            wgsl_f32(m.refract),
+            wgsl_f32(m.ior_ratio),
+            m.pattern,
+            m.unlit
+        )
+    });
+    wgsl += &format!(
+        "const MATERIALS: u32 = {}u;\n",
+        scene.materials.len().min(MAX_MATERIALS)
+    );
+    wgsl += &wgsl_array("materials", "Material", materials);
+    wgsl + &geometry(scene)
+}
+
+/// The objects' part of [`objects`]: where the spheres, boxes, planes and room are, the text
+/// that moving the scene changes (`raystages::placement`).
+pub fn geometry(scene: &Scene) -> String {
+    let c = scene.counts();
     let spheres = scene.spheres[..c.spheres as usize].iter().map(|s| {
         format!(
             "Sphere({}, {}, {}u, 0u, 0u, 0u)",
@@ -239,32 +271,7 @@ pub fn objects(scene: &Scene) -> String {
             p.material
         )
     });
-    // Every entry of the capacity, so that `material()` may name each; zero past the scene's.
-    let unused = Material::zeroed();
-    let materials = (0..MAX_MATERIALS).map(|i| {
-        let m = scene.materials.get(i).unwrap_or(&unused);
-        format!(
-            "Material({}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}u, {}u, 0u, 0u)",
-            wgsl_vec3(m.color),
-            m.texture,
-            wgsl_f32(m.ambient),
-            wgsl_f32(m.diffuse),
-            wgsl_f32(m.specular),
-            wgsl_f32(m.shininess),
-            wgsl_f32(m.base),
-            wgsl_f32(m.reflect),
-            wgsl_f32(m.refract),
-            wgsl_f32(m.ior_ratio),
-            m.pattern,
-            m.unlit
-        )
-    });
-    wgsl += &format!(
-        "const MATERIALS: u32 = {}u;\n",
-        scene.materials.len().min(MAX_MATERIALS)
-    );
-    wgsl += &wgsl_array("materials", "Material", materials);
-    wgsl += &wgsl_array("spheres", "Sphere", spheres);
+    let mut wgsl = wgsl_array("spheres", "Sphere", spheres);
     wgsl += &wgsl_array("boxes", "OrientedBox", boxes);
     wgsl += &wgsl_array("planes", "Plane", planes);
     wgsl += &match scene.room {

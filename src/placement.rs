@@ -24,6 +24,16 @@ pub const FAR_MAX: f64 = 1e7;
 pub const SCALE_MIN: f64 = 1e-4;
 pub const SCALE_MAX: f64 = 1e4;
 
+/// The stops of the page's sliders, and of the keys from home: 0 and 1 to 1e7 scene sizes, and
+/// 1e-4 to 1e4 times the size, by factors of 10.
+pub fn far_stops() -> Vec<f64> {
+    std::iter::once(0.0).chain((0..=7).map(|k| 10f64.powi(k))).collect()
+}
+
+pub fn scale_stops() -> Vec<f64> {
+    (-4..=4).map(|k| format!("1e{k}").parse().expect("a number")).collect()
+}
+
 /// A pixel "differs" from the scene at home when a channel is off by more than this (of 255).
 pub const MOVED_CHANNEL: u8 = 2;
 
@@ -70,6 +80,13 @@ impl Placement {
         format!("far {}, scale {}", short(self.far), short(self.scale))
     }
 
+    /// The scene's centre, which the scale keeps, and the move, in f64 (the page places the
+    /// camera and the light with these, as [`Scene::placed`] does).
+    pub fn centre_and_offset(self, scene: &Scene) -> (DVec3, DVec3) {
+        let map = self.map(scene);
+        (map.centre, map.offset)
+    }
+
     /// The map from the scene at home to the scene here.
     fn map(self, scene: &Scene) -> Map {
         let (centre, size) = extent(scene);
@@ -94,7 +111,7 @@ fn tenfold(x: f64, by: i32) -> f64 {
 }
 
 /// A number as the user would write it: "0", "1", "0.01", "1e5".
-fn short(x: f64) -> String {
+pub fn short(x: f64) -> String {
     if x != 0.0 && !(1e-2..1e3).contains(&x) {
         format!("{x:e}")
     } else {

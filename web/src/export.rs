@@ -15,6 +15,7 @@ use raystages::shader::{self, Module};
 use raystages::stage::{SceneChoice, Stage};
 use raystages::tracer::{self, Tuning};
 use raystages::{add, png};
+use raystages::placement::{self, Placement};
 use raystages::{check, exercise, generated};
 
 /// The uniform's fields that the page's controls write: the camera (drag, scroll, R), the
@@ -191,10 +192,12 @@ fn scene_files(stage: &Stage, choice: &SceneChoice, dir: &str) -> Result<Vec<Fil
         "layer_size": layers[0].dimensions(),
         "orbit": orbit_of(&scene),
         "check": check_of(stage, choice.name),
+        "placement": placement_of(&scene),
     });
     let mut files = vec![
         (format!("{dir}/scene.json"), pretty(&manifest)),
         (format!("{dir}/uniform.bin"), bytemuck::bytes_of(&uniform).to_vec()),
+        (format!("{dir}/placed.json"), pretty(&placed_objects(&scene))),
     ];
     for (i, layer) in layers.iter().enumerate() {
         files.push((format!("{dir}/layer{i}.png"), png::encode(layer)));
@@ -215,6 +218,47 @@ fn check_of(stage: &Stage, scene: &str) -> Value {
         "swiftshader": tolerance(check::swiftshader_tolerance(&name)),
         "other": tolerance(Some(check::OTHER_TOLERANCE)),
     })
+}
+
+/// What the page's far and scale sliders need (`raystages::placement`): their stops, each far
+/// stop's move and the centre that scaling keeps, as [`Scene::placed`] computes them in f64, and
+/// the objects' text at home, which `placed.json` replaces.
+fn placement_of(scene: &Scene) -> Value {
+    let (centre, _) = Placement::HOME.centre_and_offset(scene);
+    let far: Vec<Value> = placement::far_stops()
+        .into_iter()
+        .map(|far| {
+            let (_, offset) = Placement { far, scale: 1.0 }.centre_and_offset(scene);
+            json!({"value": far, "label": placement::short(far), "offset": offset.to_array()})
+        })
+        .collect();
+    let scale: Vec<Value> = placement::scale_stops()
+        .into_iter()
+        .map(|scale| json!({"value": scale, "label": placement::short(scale)}))
+        .collect();
+    json!({
+        "centre": centre.to_array(),
+        "far": far,
+        "scale": scale,
+        "home": [0, placement::scale_stops().iter().position(|&s| s == 1.0)],
+        "objects": generated::geometry(scene),
+        "channel": placement::MOVED_CHANNEL,
+    })
+}
+
+/// `placed.json`: the objects' geometry at every pair of stops but home, by "far,scale" (the stops'
+/// indices), fetched when a slider first moves.
+fn placed_objects(scene: &Scene) -> Value {
+    let mut placed = serde_json::Map::new();
+    for (i, &far) in placement::far_stops().iter().enumerate() {
+        for (j, &scale) in placement::scale_stops().iter().enumerate() {
+            let at = Placement { far, scale };
+            if !at.is_home() {
+                placed.insert(format!("{i},{j}"), json!(generated::geometry(&scene.placed(at))));
+            }
+        }
+    }
+    Value::Object(placed)
 }
 
 /// The prelude of a composed shader: its text before the first module.

@@ -256,6 +256,46 @@ fn controls_change_the_image_and_reset_restores_it() {
     page.assert_console_clean("stage10.html");
 }
 
+/// The far slider's keys: six presses of F put stage 4 at 1e5 scene sizes, where the page traces
+/// the very WGSL the binary composes there, with the binary's camera and light to the bit, and
+/// its line counts the pixels that moving changed; R brings it home.
+#[test]
+fn far_puts_the_scene_where_the_binary_does() {
+    let Some((_one, session)) = session() else { return };
+    let page = Page::open(&session, "stage4.html");
+    let first = page.image();
+    for _ in 0..6 {
+        page.key("f");
+    }
+    page.idle();
+    let stage4 = stage("stage4");
+    let (home, _) = stage4.scenes[0].load(None).expect("the scene loads");
+    let at = raystages::Placement { far: 1e5, scale: 1.0 };
+    let placed = home.placed(at);
+    let source = generated::shader_source(stage4.modules, &placed, generated::stack_size(stage4.features(), &placed, 1));
+    assert_same_source(&page, &source.source, "stage4.html at far 1e5");
+    let bytes = page.bytes("raystages.uniform()");
+    let expected = raystages::tracer::uniform(&placed, &raystages::RenderOptions::default(), 0);
+    let expected = bytemuck::bytes_of(&expected);
+    for f in export::uniform_fields().expect("the fields") {
+        if f.path == "camera.world_from_camera" || f.path == "light.position" {
+            let (at, len) = (f.offset as usize, if f.path.starts_with("camera") { 64 } else { 12 });
+            assert_eq!(bytes[at..at + len], expected[at..at + len], "the page's {} at far 1e5", f.path);
+        }
+    }
+    let status = page.eval("document.getElementById('status').textContent");
+    let status = status.as_str().unwrap_or_default();
+    let line = status.split("far 1e5, scale 1: ").nth(1).unwrap_or_else(|| panic!("{status}"));
+    let moved: usize = line.split(' ').next().and_then(|n| n.parse().ok()).unwrap_or_else(|| panic!("{status}"));
+    println!("far 1e5 on the page: {moved} pixels moved");
+    // Measured 35,400 (lavapipe 35,402 from home, tests/stability.rs counts from far 1).
+    assert!((34_000..=37_000).contains(&moved), "{status}");
+    page.key("r");
+    assert!(page.image() == first, "R did not bring the scene home");
+    assert_eq!(page.eval("raystages.state().far"), 0);
+    page.assert_console_clean("stage4.html");
+}
+
 /// Live editing: a module that no longer compiles is named with its line and the last image
 /// stays; an edit that changes a colour changes the image, soon after the typing stops.
 #[test]
