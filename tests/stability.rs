@@ -1399,38 +1399,44 @@ fn the_f32_reference_has_the_shaders_robust_roots() {
     }
 }
 
-/// The whole of stage 4 moved `--far` D scene sizes off the axes: how many of its 512 x 512
-/// pixels differ by more than 2/255 from the same stage at one scene size, by each method.
-/// Measured on lavapipe (llvmpipe GL within 4): the lecture's 17, 24 and 35,419 (13.5%) at 1e3, 1e4 and 1e5, where its
-/// acne covers the sphere and the box falls in its own shadow; the robust 20, 39 and 460 (0.18%):
-/// a few silhouette and shadow-edge pixels, where f32 places the objects themselves a few
-/// hundred-thousandths of their size apart.
+/// The whole of stage 4 moved `--far` D scene sizes off the axes, or scaled: how many of its
+/// 512 x 512 pixels differ by more than 2/255 from the same stage at one scene size (at home, for
+/// the scale), by each method. Measured on lavapipe (llvmpipe GL within 4):
+/// - far: the lecture's 17, 24 and 35,419 (13.5%) at 1e3, 1e4 and 1e5, where its acne covers the
+///   sphere and the box falls in its own shadow; the robust 20, 39 and 460 (0.18%): silhouette
+///   and shadow-edge pixels, where f32 places the objects themselves a few hundred-thousandths of
+///   their size apart;
+/// - scaled by 1e-3: the lecture's 0.01 offset is past the whole scene, and its shadow is lost
+///   (11,197 pixels); the robust method's 0.
 #[test]
 fn far_scene_shares() {
     use raystages::Placement;
     use raystages::placement::moved_pixels;
     let stage = &stages::stage4::STAGE;
-    let at = |far, method| {
-        raystages_lab::far::render(gpu(), stage, Placement { far, scale: 1.0 }, method, 512).unwrap_or_else(|e| panic!("{e}"))
+    let at = |far, scale, method| {
+        raystages_lab::far::render(gpu(), stage, Placement { far, scale }, method, 512).unwrap_or_else(|e| panic!("{e}"))
     };
-    // (far, method, the pixels measured, the range a run may give)
+    // (far, scale, method, the pixels measured, the range a run may give), against far 1 or home
     let expected = [
-        (1e3, Method::Lecture, 17, 0..=60),
-        (1e4, Method::Lecture, 24, 0..=80),
-        (1e5, Method::Lecture, 35_419, 31_000..=40_000),
-        (1e3, Method::Robust, 20, 0..=70),
-        (1e4, Method::Robust, 39, 0..=120),
-        (1e5, Method::Robust, 460, 250..=700),
+        (1e3, 1.0, Method::Lecture, 17, 0..=60),
+        (1e4, 1.0, Method::Lecture, 24, 0..=80),
+        (1e5, 1.0, Method::Lecture, 35_419, 31_000..=40_000),
+        (0.0, 1e-3, Method::Lecture, 11_197, 10_000..=12_500),
+        (1e3, 1.0, Method::Robust, 20, 0..=70),
+        (1e4, 1.0, Method::Robust, 39, 0..=120),
+        (1e5, 1.0, Method::Robust, 460, 250..=700),
+        (0.0, 1e-3, Method::Robust, 0, 0..=30),
     ];
     for method in Method::ALL {
-        let home = at(1.0, method);
-        for (far, _, measured, range) in expected.iter().filter(|e| e.1 == method) {
-            let moved = moved_pixels(&home, &at(*far, method));
-            println!("{} at far {far:e}: {moved} pixels differ from far 1", method.name());
+        let (one, home) = (at(1.0, 1.0, method), at(0.0, 1.0, method));
+        for (far, scale, _, measured, range) in expected.iter().filter(|e| e.2 == method) {
+            let from = if *far == 0.0 { &home } else { &one };
+            let moved = moved_pixels(from, &at(*far, *scale, method));
+            let what = format!("{} at far {far:e}, scale {scale:e}", method.name());
+            println!("{what}: {moved} pixels differ");
             assert!(
                 range.contains(&moved),
-                "{} at far {far:e}: {moved} pixels differ from far 1, measured {measured} ({range:?} allowed)",
-                method.name()
+                "{what}: {moved} pixels differ, measured {measured} ({range:?} allowed)"
             );
         }
     }
