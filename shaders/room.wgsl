@@ -15,7 +15,11 @@ fn hit_room(r: Ray, best: ptr<function, Hit>) {
     let n = slab_normal(s, r.dir);
     let face = 2u * s.axis + select(0u, 1u, n[s.axis] < 0.0);
     let q = (p.p - room.mins) / (room.maxs - room.mins);
-    *best = Hit(s.t, p.p, n, room_uv(q, s.axis, face), room.material, face, OBJECT_ROOM, true, p.err);
+    // The face's image ends half a texel inside its edge, where the next face's begins: no
+    // wrapping round to its other side there (GL's CLAMP_TO_EDGE).
+    let half = 0.5 / vec2f(textureDimensions(textures));
+    let uv = clamp(room_uv(q, s.axis, face), half, 1.0 - half);
+    *best = Hit(s.t, p.p, n, uv, room.material, face, OBJECT_ROOM, true, p.err);
 }
 
 // Where on its face the room's point q (0 to 1 along each axis) falls, as the face's image

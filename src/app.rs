@@ -39,7 +39,7 @@ where
         return Ok(());
     };
     if args.print_shader {
-        let (scene, _) = stage.load(&args.scene, args.texture.as_deref())?;
+        let (scene, _) = stage.load(&args.scene, args.texture.as_deref(), args.sky)?;
         let scene = scene.placed(args.placement);
         let stack = generated::stack_size(stage.features(), &scene, args.depth);
         print!("{}", generated::shader_source(stage.modules, &scene, stack).source);
@@ -109,7 +109,7 @@ fn headless_check(stage: &Stage, exercise: &Exercise, scene: &str) -> Result<()>
 }
 
 fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
-    let (home, layers) = stage.load(&args.scene, args.texture.as_deref())?;
+    let (home, layers) = stage.load(&args.scene, args.texture.as_deref(), args.sky)?;
     let gpu = Gpu::headless()?;
     if let Some(note) = gpu.backend_note() {
         println!("{}: {note}", stage.name);

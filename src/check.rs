@@ -174,7 +174,7 @@ impl std::fmt::Display for Check {
 /// The stage's scene `scene` traced at its snapshot's view, with `text` in place of its module
 /// `module` (the learner's, for the exercises), and checked against the snapshot.
 pub fn check_module(gpu: &Gpu, stage: &Stage, scene: &str, module: &str, text: &str) -> Result<Check> {
-    let (built, layers) = stage.load(scene, None)?;
+    let (built, layers) = stage.load(scene, None, crate::scenes::Sky::Sea)?;
     let mut tracer = Tracer::new(gpu, stage.modules, built, &layers)?;
     let options = snapshot_options(stage, scene);
     let texts = stage

@@ -6,9 +6,10 @@ use std::path::PathBuf;
 
 use clap::{Arg, ArgAction, ArgMatches, Command, value_parser};
 
-use crate::controls::KEYS;
+use crate::controls;
 use crate::error::{Error, Result};
 use crate::placement::{self, Placement};
+use crate::scenes::Sky;
 use crate::settings::{DEFAULT_THRESHOLD, MAX_DEPTH, MAX_SAMPLES, Method, RenderOptions, sample_grid};
 use crate::stage::Stage;
 use crate::window::{Watched, WindowOptions};
@@ -31,6 +32,8 @@ pub struct Args {
     pub samples: u32,
     /// `--far` and `--scale`: where the scene is put.
     pub placement: Placement,
+    /// `--sky`: the sky box's faces.
+    pub sky: Sky,
     pub texture: Option<PathBuf>,
     /// Read the modules from `shaders/` and reload them when one changes.
     pub watch: bool,
@@ -57,8 +60,7 @@ pub fn command(stage: &Stage) -> Command {
             stage.name,
             stage.title,
             stage.program,
-            KEYS.iter()
-                .filter(|k| stage.features().stack || !k.stack_only)
+            controls::keys_of(stage)
                 .map(|k| format!("  {:<12} {}", k.keys, k.does))
                 .collect::<Vec<_>>()
                 .join("\n")
@@ -234,6 +236,16 @@ pub fn command(stage: &Stage) -> Command {
                     .value_parser(parse_threshold),
             );
     }
+    if stage.has_sky() {
+        cmd = cmd.arg(
+            Arg::new("sky")
+                .long("sky")
+                .value_name("FACES")
+                .help("The sky box's faces: sea, a sky over the sea; labelled, six faces of six colours, marked to show which way each runs")
+                .value_parser(Sky::ALL.map(Sky::name))
+                .default_value("sea"),
+        );
+    }
     if stage.features().textures {
         cmd = cmd.arg(
             Arg::new("texture")
@@ -291,6 +303,7 @@ impl Args {
             texture: self.texture.clone(),
             render: self.render_options(),
             placement: self.placement,
+            sky: self.sky,
             watch: self.watch.then(|| Watched {
                 dir: crate::paths::shaders(),
                 only: None,
@@ -331,6 +344,7 @@ where
             "samples",
             "far",
             "scale",
+            "sky",
             "scene",
             "depth",
             "threshold",
@@ -344,6 +358,14 @@ where
                 "--exercise checks the image at the lecture's view, which --{id} changes; drop --{id}"
             )));
         }
+    }
+    if args.sky != Sky::Sea && stage.scene(&args.scene).is_some_and(|c| !(c.build)().has_sky()) {
+        let with: Vec<&str> = stage.scenes.iter().filter(|c| (c.build)().has_sky()).map(|c| c.name).collect();
+        return Err(Error::usage(format!(
+            "the {} scene's room is one colour, with no sky faces; --sky is for --scene {}",
+            args.scene,
+            with.join(" or ")
+        )));
     }
     if args.headless && (args.frames.is_some() || args.screenshot.is_some() || !args.resize.is_empty()) {
         return Err(Error::usage(
@@ -373,6 +395,7 @@ fn elsewhere(stage: &Stage, e: &clap::Error) -> Option<String> {
             "only stage 10, which walks the ray tree with a stack, takes --depth and --threshold"
         }
         "--scene" => "only stage 10 has more than one scene",
+        "--sky" => "stages 7 to 10, whose scenes have a sky box, take --sky",
         _ => return None,
     };
     Some(format!("{} has no {option}: {which} (see --help)", stage.name))
@@ -445,6 +468,10 @@ fn args_from(stage: &Stage, m: &ArgMatches) -> Args {
             far: *m.get_one::<f64>("far").expect("has a default"),
             scale: *m.get_one::<f64>("scale").expect("has a default"),
         },
+        sky: Sky::ALL
+            .into_iter()
+            .find(|sky| m.try_get_one::<String>("sky").ok().flatten().is_some_and(|name| name == sky.name()))
+            .unwrap_or_default(),
         texture: get("texture"),
         frames: m.get_one::<u64>("frames").copied(),
         screenshot: get("screenshot"),

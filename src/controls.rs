@@ -7,6 +7,7 @@ use glam::{Mat4, Vec3};
 use crate::placement::Placement;
 use crate::scene::Scene;
 use crate::scenes;
+use crate::stage::Stage;
 
 /// One line of the key table.
 pub struct Binding {
@@ -14,6 +15,8 @@ pub struct Binding {
     pub does: &'static str,
     /// Only for stages with a ray stack.
     pub stack_only: bool,
+    /// Only for stages with a sky box's faces.
+    pub sky_only: bool,
 }
 
 const fn binding(keys: &'static str, does: &'static str) -> Binding {
@@ -21,7 +24,14 @@ const fn binding(keys: &'static str, does: &'static str) -> Binding {
         keys,
         does,
         stack_only: false,
+        sky_only: false,
     }
+}
+
+/// The key table's lines that `stage` has.
+pub fn keys_of(stage: &Stage) -> impl Iterator<Item = &'static Binding> {
+    let (stack, sky) = (stage.features().stack, stage.has_sky());
+    KEYS.iter().filter(move |k| (stack || !k.stack_only) && (sky || !k.sky_only))
 }
 
 /// The window's keys and mouse, as `--help` lists them.
@@ -46,9 +56,16 @@ pub const KEYS: &[Binding] = &[
     ),
     binding("+ / -", "the whole scene ten times bigger / smaller, about its centre"),
     Binding {
+        keys: "L",
+        does: "the sky box's labelled faces, which show which way each runs, or the sky over the sea",
+        stack_only: false,
+        sky_only: true,
+    },
+    Binding {
         keys: "[ / ]",
         does: "one level shallower / deeper",
         stack_only: true,
+        sky_only: false,
     },
 ];
 
@@ -64,6 +81,8 @@ pub enum Action {
     ToggleMethod,
     /// F, N, + and -: the scene put elsewhere.
     Place(Step),
+    /// L: the other sky box faces.
+    ToggleSky,
     MoveLight(Vec3),
     /// Change the depth by this many levels.
     Depth(i32),
@@ -105,8 +124,9 @@ pub const ZOOM_PER_LINE: f32 = 0.9;
 pub const PIXELS_PER_LINE: f64 = 40.0;
 
 /// The action of the key named `key` in [`KEYS`], if it has one (the depth keys only with a
-/// stack): a character ("s", "[") or a named key as the browser calls it ("Escape", "ArrowLeft").
-pub fn action(key: &str, has_stack: bool) -> Option<Action> {
+/// stack, L only with a sky): a character ("s", "[") or a named key as the browser calls it
+/// ("Escape", "ArrowLeft").
+pub fn action(key: &str, has_stack: bool, has_sky: bool) -> Option<Action> {
     Some(match key {
         "Escape" => Action::Quit,
         "s" | "S" => Action::Save,
@@ -121,6 +141,7 @@ pub fn action(key: &str, has_stack: bool) -> Option<Action> {
         "ArrowRight" => Action::MoveLight(Vec3::X * LIGHT_STEP),
         "ArrowUp" => Action::MoveLight(Vec3::Y * LIGHT_STEP),
         "ArrowDown" => Action::MoveLight(Vec3::NEG_Y * LIGHT_STEP),
+        "l" | "L" if has_sky => Action::ToggleSky,
         "[" if has_stack => Action::Depth(-1),
         "]" if has_stack => Action::Depth(1),
         _ => return None,

@@ -7,6 +7,7 @@ use image::RgbaImage;
 
 use crate::error::{Error, Result};
 use crate::scene::Scene;
+use crate::scenes::Sky;
 use crate::shader::{Features, Module};
 
 /// One scene a stage can trace.
@@ -24,7 +25,12 @@ impl SceneChoice {
     /// The scene and its texture layers from `assets/`; `texture` replaces the first layer
     /// (`--texture`).
     pub fn load(&self, texture: Option<&Path>) -> Result<(Scene, Vec<RgbaImage>)> {
-        let scene = (self.build)();
+        self.load_with(texture, Sky::Sea)
+    }
+
+    /// [`SceneChoice::load`], with its sky box showing `sky`'s faces.
+    pub fn load_with(&self, texture: Option<&Path>, sky: Sky) -> Result<(Scene, Vec<RgbaImage>)> {
+        let scene = (self.build)().with_sky(sky);
         let layers = crate::assets::load_layers(&scene.textures, texture)?;
         Ok((scene, layers))
     }
@@ -55,10 +61,15 @@ impl Stage {
     }
 
     /// The scene called `scene` and its texture layers; `texture` replaces the first layer.
-    pub fn load(&self, scene: &str, texture: Option<&Path>) -> Result<(Scene, Vec<RgbaImage>)> {
+    pub fn load(&self, scene: &str, texture: Option<&Path>, sky: Sky) -> Result<(Scene, Vec<RgbaImage>)> {
         self.scene(scene)
             .ok_or_else(|| Error::usage(format!("unknown scene {scene:?}")))?
-            .load(texture)
+            .load_with(texture, sky)
+    }
+
+    /// Whether any of its scenes shows the sky box's faces (`--sky`).
+    pub fn has_sky(&self) -> bool {
+        self.scenes.iter().any(|s| (s.build)().has_sky())
     }
 
     /// The file a render is written to by default: `stage4.png`, or `stage10-mirrors.png` for

@@ -180,6 +180,44 @@ fn f_moves_the_scene_farther_and_counts_what_changed() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// L shows the sky box's labelled faces in place of the sea's, as `--sky labelled` renders them.
+#[test]
+fn l_switches_to_the_labelled_sky() {
+    if !common::has_xvfb() || !common::has_tools(&["xdotool", "timeout"], "apt-get install xdotool") {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("raystages-sky-window-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("make the test folder");
+    let script = r#"
+        "$1" --width 160 --height 120 --frames 2 --screenshot "$2" > "$3" &
+        app=$!
+        until grep -q "frame 1 presented" "$3"; do sleep 0.1; done
+        win=$(xdotool search --name stage7 | head -n 1)
+        xdotool windowfocus --sync "$win"
+        xdotool key l
+        wait "$app"
+    "#;
+    let (out, frames) = drive(script, env!("CARGO_BIN_EXE_stage7"), &dir);
+    assert!(out.status.success(), "exit {:?}: {}", out.status.code(), String::from_utf8_lossy(&out.stderr));
+    assert!(frames.contains("frame 2 presented"), "{frames}");
+    let stage = &common::stages::stage7::STAGE;
+    let (scene, layers) = stage.scenes[0]
+        .load_with(None, raystages::scenes::Sky::Labelled)
+        .expect("loads");
+    let options = raystages::RenderOptions {
+        width: 160,
+        height: 120,
+        ..raystages::RenderOptions::default()
+    };
+    let labelled = raystages::Tracer::new(common::gpu(), stage.modules, scene, &layers)
+        .and_then(|mut t| t.render(common::gpu(), &options))
+        .expect("renders")
+        .image;
+    let shown = image::open(dir.join("shot.png")).expect("a screenshot").into_rgba8();
+    assert_shows(&shown, &labelled, "the window after L");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 /// Runs `script` under Xvfb, at most a minute, as `sh -c script sh STAGE SHOT LOG` with the
 /// screenshot and the stage's frame log in `dir`: how it exited, and the log.
 fn drive(script: &str, stage: &str, dir: &std::path::Path) -> (std::process::Output, String) {

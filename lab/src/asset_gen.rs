@@ -1,5 +1,6 @@
 //! Procedural texture assets for the course: an equirectangular earth map,
-//! brick and ice surfaces, a star field and six labelled sky-box faces.
+//! brick and ice surfaces, a star field, the six faces of a sky over the sea,
+//! and six labelled sky-box faces.
 //!
 //! Nothing can be downloaded where the course runs, so every image is made
 //! here from fixed seeds with integer hashing and plain IEEE float arithmetic
@@ -22,8 +23,11 @@ pub fn generate() -> Vec<(&'static str, RgbaImage)> {
         ("ice.png", ice()),
         ("stars.png", stars()),
     ];
-    for (face, seed) in SKY_FACES.iter().zip(50..) {
-        assets.push((face.file, sky_face(face, seed)));
+    for (face, file) in raystages::scenes::SKY_FACES.iter().enumerate() {
+        assets.push((*file, sea_face(face)));
+    }
+    for (face, seed) in LABELLED_FACES.iter().zip(50..) {
+        assets.push((face.file, labelled_face(face, seed)));
     }
     assets
 }
@@ -279,7 +283,88 @@ fn splat(sky: &mut [Rgb], cx: f32, cy: f32, radius: f32, colour: Rgb) {
     }
 }
 
-// ------------------------------------------------------------------ sky box
+// --------------------------------------------------------- sky over the sea
+
+/// Where the sun stands: ahead of the lecture's camera, to the left and low.
+const SUN: [f32; 3] = [-0.45, 0.3, -0.84];
+const ZENITH: Rgb = [0.16, 0.38, 0.74];
+const HORIZON: Rgb = [0.74, 0.84, 0.92];
+const CLOUD: Rgb = [0.98, 0.97, 0.95];
+const CLOUD_SHADE: Rgb = [0.62, 0.66, 0.74];
+const DEEP_WATER: Rgb = [0.02, 0.10, 0.18];
+const SUNLIGHT: Rgb = [1.0, 0.92, 0.72];
+
+/// Room face `face`'s texel (x, y) as the direction from the room's centre that shows it: the
+/// inverse of `room_uv` in `shaders/room.wgsl` (face 0 is the -x wall, ..., 5 the +z wall),
+/// with the texel's centre at u = (x + 1/2) / SIZE and v running up the image.
+pub fn face_direction(face: usize, x: u32, y: u32) -> [f32; 3] {
+    let u = 2.0 * (x as f32 + 0.5) / SIZE as f32 - 1.0;
+    let v = 1.0 - 2.0 * (y as f32 + 0.5) / SIZE as f32;
+    match face {
+        0 => [-1.0, v, u],
+        1 => [1.0, v, -u],
+        2 => [u, -1.0, v],
+        3 => [u, 1.0, -v],
+        4 => [-u, v, -1.0],
+        _ => [u, v, 1.0],
+    }
+}
+
+/// One face of the sky over the sea: each texel the colour of its direction, so that the six
+/// meet without a seam where the room's face coordinates are right.
+fn sea_face(face: usize) -> RgbaImage {
+    shade(|x, y| sea_and_sky(face_direction(face, x, y)))
+}
+
+fn normalize(d: [f32; 3]) -> [f32; 3] {
+    let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+    d.map(|c| c / l)
+}
+
+fn dot(a: [f32; 3], b: [f32; 3]) -> f32 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// The colour seen along direction `d` (any length): above the horizon a gradient from haze to
+/// blue with clouds on a plane overhead and the sun's glow; below, the sea, darker straight
+/// down and bright with the sky's reflection towards the horizon, with waves and the sun's path.
+/// Functions of the direction only, so continuous across the faces.
+pub fn sea_and_sky(d: [f32; 3]) -> Rgb {
+    let d = normalize(d);
+    let sun = normalize(SUN);
+    let up = d[1];
+    let sky = |up: f32, x: f32, z: f32| {
+        let base = mix(HORIZON, ZENITH, smoothstep(0.0, 1.0, up.max(0.0).sqrt()));
+        // Clouds on a plane above: farther clouds bunch up towards the horizon.
+        let h = up.max(0.0) + 0.08;
+        let n = fbm(1.6 * x / h, 1.6 * z / h, (NO_WRAP, NO_WRAP), 5, 71);
+        let cover = smoothstep(0.0, 0.5, n) * smoothstep(0.0, 0.2, up);
+        let cloud = mix(CLOUD_SHADE, CLOUD, smoothstep(-0.2, 0.7, n));
+        mix(base, cloud, 0.9 * cover)
+    };
+    let glow = |c: f32| {
+        let g = smoothstep(0.8, 1.0, c);
+        0.35 * g * g * g + 0.9 * smoothstep(0.9975, 0.999, c)
+    };
+    if up >= 0.0 {
+        let c = sky(up, d[0], d[2]);
+        return std::array::from_fn(|i| c[i] + SUNLIGHT[i] * glow(dot(d, sun)));
+    }
+    // The sea: waves tilt the mirrored ray a little; Schlick's Fresnel term in its plain powers.
+    let down = -up;
+    let h = down + 0.02;
+    let calm = smoothstep(0.0, 0.15, down);
+    let w = fbm(6.0 * d[0] / h, 14.0 * d[2] / h, (NO_WRAP, NO_WRAP), 3, 83) * calm;
+    let mirrored = [d[0], (down + 0.04 * w).max(0.0), d[2]];
+    let k = 1.0 - mirrored[1].min(1.0);
+    let fresnel = 0.02 + 0.98 * k * k * k * k * k;
+    let reflected = sky(mirrored[1], d[0], d[2]);
+    let water = mix(DEEP_WATER, reflected, fresnel);
+    let glitter = glow(dot(normalize(mirrored), sun)) * (0.6 + 0.4 * w);
+    std::array::from_fn(|i| water[i] + 0.8 * fresnel.max(0.3) * SUNLIGHT[i] * glitter)
+}
+
+// ------------------------------------------------------- labelled sky faces
 
 struct Face {
     file: &'static str,
@@ -290,39 +375,41 @@ struct Face {
     amount: f32,
 }
 
-const SKY_FACES: [Face; 6] = [
+/// The labelled faces (`--sky labelled`), in the layer order of the room's faces
+/// ([`raystages::scenes::LABELLED_FACES`]).
+const LABELLED_FACES: [Face; 6] = [
     Face {
-        file: "sky_neg_x.png",
+        file: "labelled_neg_x.png",
         label: "-X LEFT",
         colours: [[0.12, 0.42, 0.62], [0.62, 0.88, 0.88], [0.95, 0.98, 1.0]],
         amount: 0.45,
     },
     Face {
-        file: "sky_pos_x.png",
+        file: "labelled_pos_x.png",
         label: "+X RIGHT",
         colours: [[0.30, 0.34, 0.70], [0.98, 0.66, 0.42], [1.0, 0.86, 0.75]],
         amount: 0.45,
     },
     Face {
-        file: "sky_neg_y.png",
+        file: "labelled_neg_y.png",
         label: "-Y FLOOR",
         colours: [[0.20, 0.42, 0.12], [0.34, 0.56, 0.18], [0.42, 0.32, 0.16]],
         amount: 0.7,
     },
     Face {
-        file: "sky_pos_y.png",
+        file: "labelled_pos_y.png",
         label: "+Y CEILING",
         colours: [[0.93, 0.91, 0.83], [0.84, 0.86, 0.90], [1.0, 1.0, 0.97]],
         amount: 0.4,
     },
     Face {
-        file: "sky_neg_z.png",
+        file: "labelled_neg_z.png",
         label: "-Z FRONT",
         colours: [[0.10, 0.30, 0.80], [0.58, 0.76, 0.98], [1.0, 1.0, 1.0]],
         amount: 0.55,
     },
     Face {
-        file: "sky_pos_z.png",
+        file: "labelled_pos_z.png",
         label: "+Z BACK",
         colours: [[0.26, 0.16, 0.46], [0.78, 0.55, 0.74], [0.95, 0.85, 0.95]],
         amount: 0.4,
@@ -333,7 +420,7 @@ const INK: Rgb = [0.04, 0.04, 0.07];
 const PAPER: Rgb = [0.99, 0.99, 0.97];
 
 /// One labelled face: gradient and noise, a border, a corner marker and the label.
-fn sky_face(face: &Face, seed: u64) -> RgbaImage {
+fn labelled_face(face: &Face, seed: u64) -> RgbaImage {
     let mut img = shade(|x, y| {
         let (u, v) = uv(x, y);
         let n = tiled(u, v, 4, 5, seed);
@@ -431,12 +518,12 @@ mod tests {
     #[test]
     fn images_are_opaque_and_sky_faces_differ() {
         let assets = generate();
-        assert_eq!(assets.len(), 10);
+        assert_eq!(assets.len(), 16);
         for (name, img) in &assets {
             assert_eq!(img.dimensions(), (SIZE, SIZE), "{name}");
             assert!(img.pixels().all(|p| p[3] == 255), "{name} is not opaque");
         }
-        let means: Vec<[f64; 3]> = assets[4..]
+        let means: Vec<[f64; 3]> = assets[10..]
             .iter()
             .map(|(_, img)| {
                 let sum = img

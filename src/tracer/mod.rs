@@ -214,6 +214,14 @@ impl Tracer {
         !self.source(1).loops_end()
     }
 
+    /// New texture layers, as many and of the size the scene's were (the window's L): the
+    /// pipelines stay, and the next render binds the layers.
+    pub fn set_layers(&mut self, gpu: &Gpu, layers: &[RgbaImage]) -> Result<()> {
+        self.textures = layers::upload_layers(gpu, layers)?;
+        self.target = None;
+        Ok(())
+    }
+
     /// Replaces the modules' texts (one per module, in order), as `--watch` reads them: checked
     /// with naga first, so that a mistake leaves the tracer, its pipelines and its last image
     /// as they were, and is told in one line with its module and line.

@@ -5,7 +5,7 @@ use winit::keyboard::{Key, NamedKey};
 use crate::controls::{self, Action};
 
 /// The action of a key in [`controls::KEYS`], if it has one (the depth keys only with a stack).
-pub fn action(key: Key<&str>, has_stack: bool) -> Option<Action> {
+pub fn action(key: Key<&str>, has_stack: bool, has_sky: bool) -> Option<Action> {
     let name = match key {
         Key::Named(NamedKey::Escape) => "Escape",
         Key::Named(NamedKey::ArrowLeft) => "ArrowLeft",
@@ -15,5 +15,5 @@ pub fn action(key: Key<&str>, has_stack: bool) -> Option<Action> {
         Key::Character(c) => c,
         _ => return None,
     };
-    controls::action(name, has_stack)
+    controls::action(name, has_stack, has_sky)
 }

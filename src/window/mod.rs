@@ -27,6 +27,7 @@ use crate::gpu::{self, Gpu};
 use crate::placement::Placement;
 use crate::png;
 use crate::scene::Scene;
+use crate::scenes::Sky;
 use crate::settings::{MAX_DEPTH, RenderOptions};
 use crate::stage::Stage;
 use crate::tracer::{self, Tracer};
@@ -53,6 +54,8 @@ pub struct WindowOptions {
     pub render: RenderOptions,
     /// Where the scene starts: `--far` and `--scale`.
     pub placement: Placement,
+    /// The sky box's faces: `--sky`.
+    pub sky: Sky,
     /// `--watch` or `--exercise`: the modules to read from a folder and trace again when one changes.
     pub watch: Option<Watched>,
     /// Where S saves, numbered; the stage's default name when None.
@@ -88,7 +91,7 @@ pub fn run(stage: &Stage, options: &WindowOptions) -> Result<(), WindowError> {
         )
     })?;
     // Only once there is a display: the headless fallback loads the scene itself.
-    let (scene, layers) = stage.load(&options.scene, options.texture.as_deref())?;
+    let (scene, layers) = stage.load(&options.scene, options.texture.as_deref(), options.sky)?;
     event_loop.set_control_flow(ControlFlow::Wait);
     let mut app = App {
         stage,
@@ -270,6 +273,7 @@ impl App<'_> {
             home: self.scene.clone(),
             layers: self.layers.clone(),
             placement: self.options.placement,
+            sky: self.options.sky,
             home_tracer: None,
             orbit,
             home_orbit: orbit,
@@ -322,7 +326,8 @@ impl App<'_> {
                 self.after_frame(event_loop)?;
             }
             WindowEvent::KeyboardInput { event, .. } if event.state == ElementState::Pressed => {
-                let Some(action) = input::action(event.logical_key.as_ref(), has_stack) else {
+                let has_sky = state.home.has_sky();
+                let Some(action) = input::action(event.logical_key.as_ref(), has_stack, has_sky) else {
                     return Ok(());
                 };
                 match action {
@@ -339,7 +344,16 @@ impl App<'_> {
                         state.save(self.stage.name, &base);
                         return Ok(());
                     }
-                    Action::ResetView => state.reset_view(),
+                    Action::ResetView => {
+                        state.reset_view();
+                        if state.sky != Sky::Sea {
+                            show_sky(self.stage, self.options, state, Sky::Sea)?;
+                        }
+                    }
+                    Action::ToggleSky => {
+                        let sky = state.sky.toggled();
+                        show_sky(self.stage, self.options, state, sky)?;
+                    }
                     Action::ToggleDifference => {
                         state.toggle_difference();
                         return Ok(());
@@ -427,4 +441,10 @@ impl App<'_> {
         }
         Ok(())
     }
+}
+
+/// L: the scene's sky box with `sky`'s faces, loaded as `--sky` loads them.
+fn show_sky(stage: &Stage, options: &WindowOptions, state: &mut State, sky: Sky) -> Result<()> {
+    let (scene, layers) = stage.load(&options.scene, options.texture.as_deref(), sky)?;
+    state.set_sky(sky, scene.textures, layers)
 }

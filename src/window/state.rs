@@ -18,6 +18,7 @@ use crate::gpu::Gpu;
 use crate::placement::{self, Placement};
 use crate::png;
 use crate::scene::{Light, Scene};
+use crate::scenes::Sky;
 use crate::settings::RenderOptions;
 use crate::stage::Stage;
 use crate::tracer::Tracer;
@@ -43,6 +44,8 @@ pub(super) struct State {
     pub(super) layers: Vec<image::RgbaImage>,
     /// F, N, + and -: where the scene is traced.
     pub(super) placement: Placement,
+    /// L: the sky box's faces.
+    pub(super) sky: Sky,
     /// Away from home, the same view traced at home, to count the pixels that moving changed.
     pub(super) home_tracer: Option<Tracer>,
     pub(super) orbit: Orbit,
@@ -367,8 +370,10 @@ impl State {
                 lecture.options.width, lecture.options.height
             ));
         }
-        let at_view =
-            self.options == lecture.options && self.home.light == lecture.light && self.orbit == self.home_orbit;
+        let at_view = self.options == lecture.options
+            && self.home.light == lecture.light
+            && self.orbit == self.home_orbit
+            && self.sky == Sky::Sea;
         if !at_view {
             return Ok("off the lecture's view: R goes back to it, and the check".to_string());
         }
@@ -428,6 +433,17 @@ impl State {
                 ..lecture.options
             };
         }
+    }
+
+    /// L: the sky box's other faces, `textures` the scene's images and `layers` them loaded.
+    pub(super) fn set_sky(&mut self, sky: Sky, textures: Vec<&'static str>, layers: Vec<image::RgbaImage>) -> Result<()> {
+        self.tracer.set_layers(&self.gpu, &layers)?;
+        self.sky = sky;
+        self.home.textures = textures;
+        self.layers = layers;
+        // Made again, with these layers, when it is next needed.
+        self.home_tracer = None;
+        Ok(())
     }
 
     /// D: the difference view in place of the image, or back.

@@ -74,6 +74,7 @@ const state = {
   light: [...homeLight],
   far: P.home[0],
   scale: P.home[1],
+  sky: 'sea',
 };
 const atHome = (now) => now.far === P.home[0] && now.scale === P.home[1];
 const describePlacement = (now) => `far ${P.far[now.far].label}, scale ${P.scale[now.scale].label}`;
@@ -187,6 +188,24 @@ await Promise.all(
     device.queue.writeTexture({ texture: layers, origin: [0, 0, z] }, rgba, { bytesPerRow: layerWidth * 4 }, [layerWidth, layerHeight]);
   }),
 );
+// L and the checkbox: the sky box's labelled faces (data/sky/), or the sea's (the scene's own
+// layers), written over the layers the faces fill.
+async function showSky(which) {
+  const files = which === 'labelled' ? scene.sky.labelled : scene.sky.sea.map((f) => `${sceneDir}/${f}`);
+  await Promise.all(
+    scene.sky.layers.map(async (z, i) => {
+      const rgba = await common.decodePng(files[i], layerWidth, layerHeight);
+      device.queue.writeTexture({ texture: layers, origin: [0, 0, z] }, rgba, { bytesPerRow: layerWidth * 4 }, [layerWidth, layerHeight]);
+    }),
+  );
+  state.sky = which;
+  $('labelled').checked = which === 'labelled';
+  return request();
+}
+if (scene.sky) {
+  $('sky-control').hidden = false;
+  $('labelled').addEventListener('change', (e) => showSky(e.target.checked ? 'labelled' : 'sea'));
+}
 const sampler = device.createSampler({
   label: 'linear repeat',
   addressModeU: 'repeat',
@@ -303,6 +322,7 @@ const swiftshader = info.vendor === 'google' && info.architecture === 'swiftshad
 const tolerance = swiftshader ? (scene.check.swiftshader ?? scene.check.other) : scene.check.other;
 const atLectureView = (now) =>
   atHome(now) &&
+  now.sky === 'sea' &&
   !now.cameraMoved && now.method === 0 && now.depth === scene.depth && now.light.every((v, i) => v === homeLight[i]);
 function check(bytes) {
   if (!lecture || lecture.length !== bytes.length) {
@@ -475,7 +495,10 @@ window.addEventListener('keydown', (e) => {
     state.depth = scene.depth;
     [state.far, state.scale] = P.home;
     showPlacement();
+    if (state.sky !== 'sea') showSky('sea');
     request();
+  } else if (scene.sky && (e.key === 'l' || e.key === 'L')) {
+    showSky(state.sky === 'sea' ? 'labelled' : 'sea');
   } else if (e.key === 'd' || e.key === 'D') {
     showDifference = !showDifference && !!page.check?.bytes;
     if (!page.check) $('error').textContent = 'D shows the difference at the lecture\'s view only: press R';

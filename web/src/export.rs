@@ -16,6 +16,7 @@ use raystages::stage::{SceneChoice, Stage};
 use raystages::tracer::{self, Tuning};
 use raystages::{add, png};
 use raystages::placement::{self, Placement};
+use raystages::scenes::{LABELLED_FACES, Sky};
 use raystages::{check, exercise, generated};
 
 /// The uniform's fields that the page's controls write: the camera (drag, scroll, R), the
@@ -106,9 +107,7 @@ pub fn stage_files(stage: &Stage, previous: &[Module]) -> Result<Vec<File>> {
         .map(|f| (f.path.to_string(), json!({"offset": f.offset, "type": f.ty})))
         .collect();
     let features = stage.features();
-    let keys: Vec<Value> = controls::KEYS
-        .iter()
-        .filter(|b| features.stack || !b.stack_only)
+    let keys: Vec<Value> = controls::keys_of(stage)
         .map(|b| json!([b.keys, b.does]))
         .collect();
     let manifest = json!({
@@ -193,6 +192,7 @@ fn scene_files(stage: &Stage, choice: &SceneChoice, dir: &str) -> Result<Vec<Fil
         "orbit": orbit_of(&scene),
         "check": check_of(stage, choice.name),
         "placement": placement_of(&scene),
+        "sky": sky_of(choice, &scene)?,
     });
     let mut files = vec![
         (format!("{dir}/scene.json"), pretty(&manifest)),
@@ -218,6 +218,36 @@ fn check_of(stage: &Stage, scene: &str) -> Value {
         "swiftshader": tolerance(check::swiftshader_tolerance(&name)),
         "other": tolerance(Some(check::OTHER_TOLERANCE)),
     })
+}
+
+/// Where the labelled sky faces lie in the site: one copy, which every page with a sky loads.
+const LABELLED_DIR: &str = "data/sky";
+
+/// The labelled sky faces, `data/sky/<face>.png`, for the page's L.
+pub fn sky_files() -> Result<Vec<File>> {
+    let layers = raystages::assets::load_layers(&LABELLED_FACES, None)?;
+    Ok(LABELLED_FACES
+        .iter()
+        .zip(&layers)
+        .map(|(name, layer)| (format!("{LABELLED_DIR}/{name}"), png::encode(layer)))
+        .collect())
+}
+
+/// What the page's L needs where the scene has a sky box's faces: the layers they fill, and
+/// the files of each set of faces (the scene's own layers for the sea).
+fn sky_of(choice: &SceneChoice, scene: &Scene) -> Result<Value> {
+    if !scene.has_sky() {
+        return Ok(Value::Null);
+    }
+    let (labelled, _) = choice.load_with(None, Sky::Labelled)?;
+    let layers: Vec<usize> = (0..scene.textures.len())
+        .filter(|&i| scene.textures[i] != labelled.textures[i])
+        .collect();
+    Ok(json!({
+        "layers": layers,
+        "sea": layers.iter().map(|i| format!("layer{i}.png")).collect::<Vec<_>>(),
+        "labelled": layers.iter().map(|&i| format!("{LABELLED_DIR}/{}", labelled.textures[i])).collect::<Vec<_>>(),
+    }))
 }
 
 /// What the page's far and scale sliders need (`raystages::placement`): their stops, each far

@@ -106,6 +106,9 @@ fn site() -> Result<BTreeMap<String, Vec<u8>>> {
         add(format!("{}.html", stage.name), page(stage.name, "app.js"));
         previous = stage.modules;
     }
+    for (path, bytes) in export::sky_files()? {
+        add(path, bytes);
+    }
     add("index.html".into(), index().into_bytes());
     for (path, bytes) in guide()? {
         add(path, bytes);

@@ -296,6 +296,35 @@ fn far_puts_the_scene_where_the_binary_does() {
     page.assert_console_clean("stage4.html");
 }
 
+/// L on stage 7's page shows the labelled sky faces, as `--sky labelled` renders them, and R
+/// the sea's again.
+#[test]
+fn l_shows_the_labelled_sky_on_the_page() {
+    let Some((_one, session)) = session() else { return };
+    let page = Page::open(&session, "stage7.html");
+    let first = page.image();
+    page.key("l");
+    page.wait_until("raystages.state().sky === 'labelled' && raystages.page.traced?.sky === 'labelled'", "the labelled sky");
+    page.idle();
+    let labelled = page.image();
+    let stage7 = stage("stage7");
+    let (scene, layers) = stage7.scenes[0].load_with(None, raystages::scenes::Sky::Labelled).expect("loads");
+    let expected = raystages::Tracer::new(common::gpu(), stage7.modules, scene, &layers)
+        .and_then(|mut t| t.render(common::gpu(), &raystages::RenderOptions::default()))
+        .expect("renders")
+        .image;
+    let d = raystages_lab::compare::compare(&expected, &labelled);
+    let off = pixels_off(&expected, &labelled);
+    println!("stage7 --sky labelled on the page: FLIP {:.5}, {off} pixels off", d.flip_mean);
+    let (flip, pixels) = swiftshader_tolerance("stage7");
+    assert!(d.flip_mean <= flip && off <= pixels, "L: FLIP {} and {off} pixels from --sky labelled", d.flip_mean);
+    page.key("r");
+    page.wait_until("raystages.page.traced?.sky === 'sea'", "the sea again");
+    page.idle();
+    assert!(page.image() == first, "R did not bring back the sea");
+    page.assert_console_clean("stage7.html");
+}
+
 /// Live editing: a module that no longer compiles is named with its line and the last image
 /// stays; an edit that changes a colour changes the image, soon after the typing stops.
 #[test]
