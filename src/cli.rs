@@ -360,7 +360,12 @@ where
         }
     }
     if args.sky != Sky::Sea && stage.scene(&args.scene).is_some_and(|c| !(c.build)().has_sky()) {
-        let with: Vec<&str> = stage.scenes.iter().filter(|c| (c.build)().has_sky()).map(|c| c.name).collect();
+        let with: Vec<&str> = stage
+            .scenes
+            .iter()
+            .filter(|c| (c.build)().has_sky())
+            .map(|c| c.name)
+            .collect();
         return Err(Error::usage(format!(
             "the {} scene's room is one colour, with no sky faces; --sky is for --scene {}",
             args.scene,
@@ -470,7 +475,12 @@ fn args_from(stage: &Stage, m: &ArgMatches) -> Args {
         },
         sky: Sky::ALL
             .into_iter()
-            .find(|sky| m.try_get_one::<String>("sky").ok().flatten().is_some_and(|name| name == sky.name()))
+            .find(|sky| {
+                m.try_get_one::<String>("sky")
+                    .ok()
+                    .flatten()
+                    .is_some_and(|name| name == sky.name())
+            })
             .unwrap_or_default(),
         texture: get("texture"),
         frames: m.get_one::<u64>("frames").copied(),

@@ -31,7 +31,8 @@ const fn binding(keys: &'static str, does: &'static str) -> Binding {
 /// The key table's lines that `stage` has.
 pub fn keys_of(stage: &Stage) -> impl Iterator<Item = &'static Binding> {
     let (stack, sky) = (stage.features().stack, stage.has_sky());
-    KEYS.iter().filter(move |k| (stack || !k.stack_only) && (sky || !k.sky_only))
+    KEYS.iter()
+        .filter(move |k| (stack || !k.stack_only) && (sky || !k.sky_only))
 }
 
 /// The window's keys and mouse, as `--help` lists them.

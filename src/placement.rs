@@ -125,7 +125,9 @@ pub fn parse_far(s: &str) -> Result<f64, String> {
     if (0.0..=FAR_MAX).contains(&far) {
         Ok(far)
     } else {
-        Err(format!("{s} is outside 0 to 1e7 (scene sizes from where the stage puts it)"))
+        Err(format!(
+            "{s} is outside 0 to 1e7 (scene sizes from where the stage puts it)"
+        ))
     }
 }
 
@@ -145,14 +147,20 @@ pub fn extent(scene: &Scene) -> (DVec3, f64) {
     let corners = |m: Mat4, lo: Vec3, hi: Vec3| {
         (0..8).map(move |i| {
             let pick = |k: usize| if i >> k & 1 == 0 { lo[k] } else { hi[k] };
-            m.as_dmat4().transform_point3(DVec3::new(pick(0).into(), pick(1).into(), pick(2).into()))
+            m.as_dmat4()
+                .transform_point3(DVec3::new(pick(0).into(), pick(1).into(), pick(2).into()))
         })
     };
     let points: Vec<DVec3> = scene
         .spheres
         .iter()
         .flat_map(|s| corners(Mat4::IDENTITY, s.center - s.radius, s.center + s.radius))
-        .chain(scene.boxes.iter().flat_map(|b| corners(b.world_from_box, b.mins, b.maxs)))
+        .chain(
+            scene
+                .boxes
+                .iter()
+                .flat_map(|b| corners(b.world_from_box, b.mins, b.maxs)),
+        )
         .chain(scene.planes.iter().flat_map(|p| {
             let half = Vec3::new(0.5 * p.width, 0.0, 0.5 * p.depth);
             corners(p.world_from_plane, -half, half)

@@ -86,7 +86,9 @@ impl Sky {
 impl Scene {
     /// Whether the scene shows the sky box's faces (a room of one colour does not).
     pub fn has_sky(&self) -> bool {
-        self.textures.iter().any(|t| SKY_FACES.contains(t) || LABELLED_FACES.contains(t))
+        self.textures
+            .iter()
+            .any(|t| SKY_FACES.contains(t) || LABELLED_FACES.contains(t))
     }
 
     /// The scene with its sky box showing `sky`'s faces.

@@ -497,10 +497,14 @@ fn far_writes_the_image_and_says_what_changed() {
         let stdout = String::from_utf8_lossy(&out.stdout);
         assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
         assert!(
-            stdout.contains("at far 1e5, scale 1, ") && stdout.contains("differ from far 0, scale 1 by more than 2/255"),
+            stdout.contains("at far 1e5, scale 1, ")
+                && stdout.contains("differ from far 0, scale 1 by more than 2/255"),
             "{stdout}"
         );
-        assert_eq!(image::open(dir.join(format!("{method}.png"))).expect("written").width(), 512);
+        assert_eq!(
+            image::open(dir.join(format!("{method}.png"))).expect("written").width(),
+            512
+        );
     }
     let _ = std::fs::remove_dir_all(&dir);
 }

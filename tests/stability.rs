@@ -1414,7 +1414,8 @@ fn far_scene_shares() {
     use raystages::placement::moved_pixels;
     let stage = &stages::stage4::STAGE;
     let at = |far, scale, method| {
-        raystages_lab::far::render(gpu(), stage, Placement { far, scale }, method, 512).unwrap_or_else(|e| panic!("{e}"))
+        raystages_lab::far::render(gpu(), stage, Placement { far, scale }, method, 512)
+            .unwrap_or_else(|e| panic!("{e}"))
     };
     // (far, scale, method, the pixels measured, the range a run may give), against far 1 or home
     let expected = [

@@ -158,7 +158,12 @@ fn f_moves_the_scene_farther_and_counts_what_changed() {
         wait "$app"
     "#;
     let (out, frames) = drive(script, env!("CARGO_BIN_EXE_stage4"), &dir);
-    assert!(out.status.success(), "exit {:?}: {}", out.status.code(), String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "exit {:?}: {}",
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr)
+    );
     let stage = &common::stages::stage4::STAGE;
     let (home, layers) = stage.scenes[0].load(None).expect("loads");
     let options = raystages::RenderOptions {
@@ -174,7 +179,10 @@ fn f_moves_the_scene_farther_and_counts_what_changed() {
     };
     let far = render(home.placed(raystages::Placement { far: 1e5, scale: 1.0 }));
     let line = raystages::placement::moved_line(&render(home), &far);
-    assert!(frames.contains(&format!("frame 3 presented; far 1e5, scale 1: {line}")), "{line}\n{frames}");
+    assert!(
+        frames.contains(&format!("frame 3 presented; far 1e5, scale 1: {line}")),
+        "{line}\n{frames}"
+    );
     let shown = image::open(dir.join("shot.png")).expect("a screenshot").into_rgba8();
     assert_shows(&shown, &far, "the window at far 1e5");
     let _ = std::fs::remove_dir_all(&dir);
@@ -198,7 +206,12 @@ fn l_switches_to_the_labelled_sky() {
         wait "$app"
     "#;
     let (out, frames) = drive(script, env!("CARGO_BIN_EXE_stage7"), &dir);
-    assert!(out.status.success(), "exit {:?}: {}", out.status.code(), String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "exit {:?}: {}",
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr)
+    );
     assert!(frames.contains("frame 2 presented"), "{frames}");
     let stage = &common::stages::stage7::STAGE;
     let (scene, layers) = stage.scenes[0]

@@ -27,7 +27,12 @@ pub fn strip(gpu: &Gpu, stage: &Stage, size: u32) -> Result<RgbaImage> {
     for (row, method) in Method::ALL.into_iter().enumerate() {
         for (column, far) in STRIP_FARS.into_iter().enumerate() {
             let tile = render(gpu, stage, Placement { far, scale: 1.0 }, method, size)?;
-            image::imageops::replace(&mut out, &tile, i64::from(size) * column as i64, i64::from(size) * row as i64);
+            image::imageops::replace(
+                &mut out,
+                &tile,
+                i64::from(size) * column as i64,
+                i64::from(size) * row as i64,
+            );
         }
     }
     Ok(out)

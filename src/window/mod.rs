@@ -251,7 +251,12 @@ impl App<'_> {
         if size.width > 0 && size.height > 0 {
             surface.configure(&gpu.device, &config);
         }
-        let tracer = Tracer::new(&gpu, self.stage.modules, self.scene.placed(self.options.placement), &self.layers)?;
+        let tracer = Tracer::new(
+            &gpu,
+            self.stage.modules,
+            self.scene.placed(self.options.placement),
+            &self.layers,
+        )?;
         let lecture = self.lecture(&gpu);
         let display = Display::new(&gpu, format)?;
         let orbit = Orbit::for_scene(&self.scene);

@@ -436,7 +436,12 @@ impl State {
     }
 
     /// L: the sky box's other faces, `textures` the scene's images and `layers` them loaded.
-    pub(super) fn set_sky(&mut self, sky: Sky, textures: Vec<&'static str>, layers: Vec<image::RgbaImage>) -> Result<()> {
+    pub(super) fn set_sky(
+        &mut self,
+        sky: Sky,
+        textures: Vec<&'static str>,
+        layers: Vec<image::RgbaImage>,
+    ) -> Result<()> {
         self.tracer.set_layers(&self.gpu, &layers)?;
         self.sky = sky;
         self.home.textures = textures;

@@ -9,14 +9,14 @@ use serde_json::{Value, json};
 
 use raystages::controls::{self, Orbit};
 use raystages::error::{Error, Result};
+use raystages::placement::{self, Placement};
 use raystages::scene::Scene;
+use raystages::scenes::{LABELLED_FACES, Sky};
 use raystages::settings::{MAX_DEPTH, Method, RenderOptions};
 use raystages::shader::{self, Module};
 use raystages::stage::{SceneChoice, Stage};
 use raystages::tracer::{self, Tuning};
 use raystages::{add, png};
-use raystages::placement::{self, Placement};
-use raystages::scenes::{LABELLED_FACES, Sky};
 use raystages::{check, exercise, generated};
 
 /// The uniform's fields that the page's controls write: the camera (drag, scroll, R), the
@@ -107,9 +107,7 @@ pub fn stage_files(stage: &Stage, previous: &[Module]) -> Result<Vec<File>> {
         .map(|f| (f.path.to_string(), json!({"offset": f.offset, "type": f.ty})))
         .collect();
     let features = stage.features();
-    let keys: Vec<Value> = controls::keys_of(stage)
-        .map(|b| json!([b.keys, b.does]))
-        .collect();
+    let keys: Vec<Value> = controls::keys_of(stage).map(|b| json!([b.keys, b.does])).collect();
     let manifest = json!({
         "name": stage.name,
         "title": stage.title,

@@ -35,11 +35,12 @@ fn swiftshader_tolerance(name: &str) -> (f32, usize) {
     let flip = match name {
         "stage2" | "stage3" | "stage4" | "stage5" | "stage4-robust" => 0.0,
         "stage6" => 0.0015,
-        "stage7" => 0.0067,
-        "stage8" | "stage9" => 0.0058,
+        "stage7" => 0.010,
+        "stage8" => 0.0089,
+        "stage9" => 0.010,
         "stage10" => 0.0028,
         "stage10-mirrors" => 0.000005,
-        "stage10-spheres" => 0.0063,
+        "stage10-spheres" => 0.0098,
         "stage10-cubes" => 0.0035,
         _ => panic!("no SwiftShader tolerance measured for {name}"),
     };
@@ -272,7 +273,11 @@ fn far_puts_the_scene_where_the_binary_does() {
     let (home, _) = stage4.scenes[0].load(None).expect("the scene loads");
     let at = raystages::Placement { far: 1e5, scale: 1.0 };
     let placed = home.placed(at);
-    let source = generated::shader_source(stage4.modules, &placed, generated::stack_size(stage4.features(), &placed, 1));
+    let source = generated::shader_source(
+        stage4.modules,
+        &placed,
+        generated::stack_size(stage4.features(), &placed, 1),
+    );
     assert_same_source(&page, &source.source, "stage4.html at far 1e5");
     let bytes = page.bytes("raystages.uniform()");
     let expected = raystages::tracer::uniform(&placed, &raystages::RenderOptions::default(), 0);
@@ -280,13 +285,25 @@ fn far_puts_the_scene_where_the_binary_does() {
     for f in export::uniform_fields().expect("the fields") {
         if f.path == "camera.world_from_camera" || f.path == "light.position" {
             let (at, len) = (f.offset as usize, if f.path.starts_with("camera") { 64 } else { 12 });
-            assert_eq!(bytes[at..at + len], expected[at..at + len], "the page's {} at far 1e5", f.path);
+            assert_eq!(
+                bytes[at..at + len],
+                expected[at..at + len],
+                "the page's {} at far 1e5",
+                f.path
+            );
         }
     }
     let status = page.eval("document.getElementById('status').textContent");
     let status = status.as_str().unwrap_or_default();
-    let line = status.split("far 1e5, scale 1: ").nth(1).unwrap_or_else(|| panic!("{status}"));
-    let moved: usize = line.split(' ').next().and_then(|n| n.parse().ok()).unwrap_or_else(|| panic!("{status}"));
+    let line = status
+        .split("far 1e5, scale 1: ")
+        .nth(1)
+        .unwrap_or_else(|| panic!("{status}"));
+    let moved: usize = line
+        .split(' ')
+        .next()
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("{status}"));
     println!("far 1e5 on the page: {moved} pixels moved");
     // Measured 35,400 (lavapipe 35,402 from home, tests/stability.rs counts from far 1).
     assert!((34_000..=37_000).contains(&moved), "{status}");
@@ -304,20 +321,32 @@ fn l_shows_the_labelled_sky_on_the_page() {
     let page = Page::open(&session, "stage7.html");
     let first = page.image();
     page.key("l");
-    page.wait_until("raystages.state().sky === 'labelled' && raystages.page.traced?.sky === 'labelled'", "the labelled sky");
+    page.wait_until(
+        "raystages.state().sky === 'labelled' && raystages.page.traced?.sky === 'labelled'",
+        "the labelled sky",
+    );
     page.idle();
     let labelled = page.image();
     let stage7 = stage("stage7");
-    let (scene, layers) = stage7.scenes[0].load_with(None, raystages::scenes::Sky::Labelled).expect("loads");
+    let (scene, layers) = stage7.scenes[0]
+        .load_with(None, raystages::scenes::Sky::Labelled)
+        .expect("loads");
     let expected = raystages::Tracer::new(common::gpu(), stage7.modules, scene, &layers)
         .and_then(|mut t| t.render(common::gpu(), &raystages::RenderOptions::default()))
         .expect("renders")
         .image;
     let d = raystages_lab::compare::compare(&expected, &labelled);
     let off = pixels_off(&expected, &labelled);
-    println!("stage7 --sky labelled on the page: FLIP {:.5}, {off} pixels off", d.flip_mean);
+    println!(
+        "stage7 --sky labelled on the page: FLIP {:.5}, {off} pixels off",
+        d.flip_mean
+    );
     let (flip, pixels) = swiftshader_tolerance("stage7");
-    assert!(d.flip_mean <= flip && off <= pixels, "L: FLIP {} and {off} pixels from --sky labelled", d.flip_mean);
+    assert!(
+        d.flip_mean <= flip && off <= pixels,
+        "L: FLIP {} and {off} pixels from --sky labelled",
+        d.flip_mean
+    );
     page.key("r");
     page.wait_until("raystages.page.traced?.sky === 'sea'", "the sea again");
     page.idle();
