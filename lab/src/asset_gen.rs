@@ -316,6 +316,12 @@ fn sea_face(face: usize) -> RgbaImage {
     shade(|x, y| sea_and_sky(face_direction(face, x, y)))
 }
 
+/// The sky over the sea along `d` as its texels store it, 8 bits a channel.
+pub fn sky_texel(d: [f32; 3]) -> [u8; 3] {
+    let p = pixel(sea_and_sky(d)).0;
+    [p[0], p[1], p[2]]
+}
+
 fn normalize(d: [f32; 3]) -> [f32; 3] {
     let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
     d.map(|c| c / l)
@@ -353,8 +359,15 @@ pub fn sea_and_sky(d: [f32; 3]) -> Rgb {
     // The sea: waves tilt the mirrored ray a little; Schlick's Fresnel term in its plain powers.
     let down = -up;
     let h = down + 0.02;
-    let calm = smoothstep(0.0, 0.15, down);
-    let w = fbm(6.0 * d[0] / h, 14.0 * d[2] / h, (NO_WRAP, NO_WRAP), 3, 83) * calm;
+    // Waves shrink towards the horizon, but no finer than a few texels.
+    let calm = smoothstep(0.0, 0.25, down);
+    let w = fbm(
+        2.0 * d[0] / h.max(0.1),
+        5.0 * d[2] / h.max(0.1),
+        (NO_WRAP, NO_WRAP),
+        2,
+        83,
+    ) * calm;
     let mirrored = [d[0], (down + 0.04 * w).max(0.0), d[2]];
     let k = 1.0 - mirrored[1].min(1.0);
     let fresnel = 0.02 + 0.98 * k * k * k * k * k;

@@ -35,12 +35,12 @@ fn swiftshader_tolerance(name: &str) -> (f32, usize) {
     let flip = match name {
         "stage2" | "stage3" | "stage4" | "stage5" | "stage4-robust" => 0.0,
         "stage6" => 0.0015,
-        "stage7" => 0.010,
-        "stage8" => 0.0089,
-        "stage9" => 0.010,
+        "stage7" => 0.0098,
+        "stage8" => 0.0086,
+        "stage9" => 0.0099,
         "stage10" => 0.0028,
         "stage10-mirrors" => 0.000005,
-        "stage10-spheres" => 0.0098,
+        "stage10-spheres" => 0.0092,
         "stage10-cubes" => 0.0035,
         _ => panic!("no SwiftShader tolerance measured for {name}"),
     };
