@@ -34,6 +34,8 @@ pub struct Args {
     pub placement: Placement,
     /// `--sky`: the sky box's faces.
     pub sky: Sky,
+    /// `--converge`: the most samples the window averages while nothing changes.
+    pub converge: u32,
     pub texture: Option<PathBuf>,
     /// Read the modules from `shaders/` and reload them when one changes.
     pub watch: bool,
@@ -149,6 +151,19 @@ pub fn command(stage: &Stage) -> Command {
                 .allow_negative_numbers(true)
                 .value_parser(parse_samples)
                 .default_value("1"),
+        )
+        .arg(
+            Arg::new("converge")
+                .long("converge")
+                .value_name("N")
+                .help(format!(
+                    "In the window, with --samples 1: while nothing changes, trace the view again and show the mean, \
+                     one more seeded, stratified sample per pixel each frame, up to N (1, the lecture's single ray, to {MAX_SAMPLES})"
+                ))
+                .allow_negative_numbers(true)
+                .value_parser(value_parser!(u32).range(1..=i64::from(MAX_SAMPLES)))
+                .default_value("64")
+                .conflicts_with("headless"),
         )
         .arg(
             Arg::new("far")
@@ -304,6 +319,7 @@ impl Args {
             render: self.render_options(),
             placement: self.placement,
             sky: self.sky,
+            converge: self.converge,
             watch: self.watch.then(|| Watched {
                 dir: crate::paths::shaders(),
                 only: None,
@@ -473,6 +489,7 @@ fn args_from(stage: &Stage, m: &ArgMatches) -> Args {
             far: *m.get_one::<f64>("far").expect("has a default"),
             scale: *m.get_one::<f64>("scale").expect("has a default"),
         },
+        converge: *m.get_one::<u32>("converge").expect("has a default"),
         sky: Sky::ALL
             .into_iter()
             .find(|sky| {

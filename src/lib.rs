@@ -14,7 +14,7 @@
 //!   [`controls`]), and stage 1's [`add`].
 //! - The learner's checker: the snapshots as the lecture's images ([`check`]) and each stage's
 //!   exercise ([`exercise`]); where methods fail, the scene moved far away or scaled
-//!   ([`placement`]).
+//!   ([`placement`]); images that converge, a sample a frame ([`progressive`]).
 //! - Files: the checkout's folders ([`paths`]), [`png`] output, the textures ([`assets`]).
 
 pub mod add;
@@ -30,6 +30,7 @@ pub mod gpu;
 pub mod paths;
 pub mod placement;
 pub mod png;
+pub mod progressive;
 pub mod rng;
 pub mod scene;
 pub mod scenes;

@@ -338,3 +338,43 @@ fn bands_trace_the_same_image() {
         );
     }
 }
+
+/// The converging window's samples (`raystages::progressive`): sample 0 is the lecture's ray
+/// through the pixel's corner; the first 4 fall in the pixel's 4 quarters, the first 16 in its
+/// 16 sixteenths and the 64 in the 64 cells of its 8 x 8 grid, one each; and the sheared camera
+/// sends every pixel's ray where `camera.wgsl` sends it at that offset (the f64 port of the
+/// shader's camera, through the unsheared camera, is the oracle), in a camera turned about no
+/// axis and away from the origin, at a size that is not square.
+#[test]
+fn the_converging_samples_cover_the_pixel_and_shear_the_camera_right() {
+    use raystages::progressive::{jittered, offset};
+    assert_eq!(offset(0), (0.0, 0.0));
+    for cells in [2u32, 4, 8] {
+        let n = cells * cells;
+        let mut seen: Vec<(u32, u32)> = (0..n)
+            .map(|i| {
+                let (x, y) = offset(i);
+                assert!((0.0..1.0).contains(&x) && (0.0..1.0).contains(&y), "sample {i}: ({x}, {y})");
+                ((x * cells as f32) as u32, (y * cells as f32) as u32)
+            })
+            .collect();
+        seen.sort();
+        seen.dedup();
+        assert_eq!(seen.len() as u32, n, "the first {n} samples share a cell of the {cells} x {cells} grid");
+    }
+    let mut scene = raystages::scenes::program_16_5();
+    scene.camera.world_from_camera = glam::Mat4::from_translation(glam::vec3(3.7, -1.3, 25.0))
+        * glam::Mat4::from_axis_angle(glam::vec3(0.3, 0.8, -0.52).normalize(), 0.7);
+    let (w, h) = (200, 120);
+    for n in [1, 5, 37, 63] {
+        let mut sheared = scene.clone();
+        sheared.camera.world_from_camera = jittered(scene.camera.world_from_camera, offset(n), h);
+        let o = offset(n);
+        for (px, py) in [(0, 0), (199, 0), (57, 93), (199, 119), (100, 60)] {
+            let (_, want) = raystages_lab::reference::primary_ray_at(&scene, px, py, w, h, (f64::from(o.0), f64::from(o.1)));
+            let (_, got) = raystages_lab::reference::primary_ray(&sheared, px, py, w, h);
+            let off = (0..3).map(|k| (want[k] - got[k]).abs()).fold(0.0, f64::max);
+            assert!(off < 1e-6, "sample {n}, pixel ({px}, {py}): direction {got:?} against {want:?}");
+        }
+    }
+}

@@ -67,7 +67,7 @@ fn the_window_repaints_after_restore_and_uncover() {
     let shot = dir.join("shot.png");
     // Each step waits for the frame before it, so that no two exposes merge into one redraw.
     let script = r#"
-        "$1" --width 320 --height 240 --frames 3 --screenshot "$2" > "$3" &
+        "$1" --width 320 --height 240 --converge 1 --frames 3 --screenshot "$2" > "$3" &
         app=$!
         until grep -q "frame 1 presented" "$3"; do sleep 0.1; done
         win=$(xdotool search --name stage4 | head -n 1)
@@ -108,7 +108,7 @@ fn a_new_depth_compiles_without_freezing_the_window() {
     std::fs::create_dir_all(&dir).expect("make the test folder");
     let shot = dir.join("shot.png");
     let script = r#"
-        "$1" --width 160 --height 120 --depth 6 --threshold 0 --frames 3 --screenshot "$2" > "$3" &
+        "$1" --width 160 --height 120 --depth 6 --threshold 0 --converge 1 --frames 3 --screenshot "$2" > "$3" &
         app=$!
         until grep -q "frame 1 presented" "$3"; do sleep 0.1; done
         win=$(xdotool search --name stage10 | head -n 1)
@@ -149,7 +149,7 @@ fn f_moves_the_scene_farther_and_counts_what_changed() {
     let dir = std::env::temp_dir().join(format!("raystages-far-window-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("make the test folder");
     let script = r#"
-        "$1" --width 160 --height 120 --far 10000 --frames 3 --screenshot "$2" > "$3" &
+        "$1" --width 160 --height 120 --far 10000 --converge 1 --frames 3 --screenshot "$2" > "$3" &
         app=$!
         until grep -q "frame 1 presented" "$3"; do sleep 0.1; done
         win=$(xdotool search --name stage4 | head -n 1)
@@ -197,7 +197,7 @@ fn l_switches_to_the_labelled_sky() {
     let dir = std::env::temp_dir().join(format!("raystages-sky-window-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("make the test folder");
     let script = r#"
-        "$1" --width 160 --height 120 --frames 2 --screenshot "$2" > "$3" &
+        "$1" --width 160 --height 120 --converge 1 --frames 2 --screenshot "$2" > "$3" &
         app=$!
         until grep -q "frame 1 presented" "$3"; do sleep 0.1; done
         win=$(xdotool search --name stage7 | head -n 1)
@@ -228,6 +228,51 @@ fn l_switches_to_the_labelled_sky() {
         .image;
     let shown = image::open(dir.join("shot.png")).expect("a screenshot").into_rgba8();
     assert_shows(&shown, &labelled, "the window after L");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Left alone, the window converges: after N frames it shows the mean of N samples per pixel,
+/// the image `--samples N` renders headless within a stated tolerance (the two put the samples
+/// in strata of the same size, at other points in them), and nearer it than the first frame is,
+/// and nearer after 16 frames than after 4.
+#[test]
+fn the_window_converges_to_the_samples_render() {
+    if !common::has_xvfb() || !common::has_tools(&["timeout"], "apt-get install coreutils") {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("raystages-converge-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("make the test folder");
+    let stage = &common::stages::stage5::STAGE;
+    let render = |samples| {
+        let options = raystages::RenderOptions {
+            width: 256,
+            height: 256,
+            samples,
+            ..raystages::RenderOptions::default()
+        };
+        common::tracer(stage, "lecture")
+            .render(common::gpu(), &options)
+            .expect("renders")
+            .image
+    };
+    let first = render(1);
+    // Measured: FLIP 0.0085 after 4 frames and 0.0041 after 16 (the first frame is 0.0145 from
+    // both); the bounds are about 1.5 times those.
+    let mut last = f32::MAX;
+    for (n, flip_bound) in [(4, 0.013), (16, 0.0065)] {
+        let script = format!(r#""$1" --width 256 --height 256 --frames {n} --screenshot "$2" > "$3""#);
+        let (out, frames) = drive(&script, env!("CARGO_BIN_EXE_stage5"), &dir);
+        assert!(out.status.success(), "exit {:?}: {}", out.status.code(), String::from_utf8_lossy(&out.stderr));
+        assert!(frames.contains(&format!("frame {n} presented; ")) && frames.contains(&format!("; {n} samples")), "{frames}");
+        let shown = image::open(dir.join("shot.png")).expect("a screenshot").into_rgba8();
+        let samples = render(n);
+        let d = raystages_lab::compare::compare(&samples, &shown).flip_mean;
+        let from_first = raystages_lab::compare::compare(&samples, &first).flip_mean;
+        println!("the window after {n} frames: FLIP {d:.5} from --samples {n} (the first frame {from_first:.5})");
+        assert!(d <= flip_bound, "after {n} frames: FLIP {d} from --samples {n}, above {flip_bound}");
+        assert!(d < from_first && d < last, "after {n} frames: FLIP {d}, not converging (the first frame {from_first})");
+        last = d;
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -281,7 +326,7 @@ fn watch_traces_an_edited_module_and_keeps_the_image_on_a_mistake() {
         r#"
         s="{shaders}"
         export RAYSTAGES_SHADERS="$s"
-        "$1" --width 160 --height 120 --watch --frames 5 --screenshot "$2" > "$3" 2> "$3.err" &
+        "$1" --width 160 --height 120 --watch --converge 1 --frames 5 --screenshot "$2" > "$3" 2> "$3.err" &
         app=$!
         until grep -q "frame 1 presented" "$3"; do sleep 0.1; done
         sed -i 's/{albedo}/return vec3f(1.0, 0.0, 0.0);/' "$s/color.wgsl"

@@ -56,6 +56,8 @@ pub struct WindowOptions {
     pub placement: Placement,
     /// The sky box's faces: `--sky`.
     pub sky: Sky,
+    /// `--converge`: the most samples per pixel to average while nothing changes.
+    pub converge: u32,
     /// `--watch` or `--exercise`: the modules to read from a folder and trace again when one changes.
     pub watch: Option<Watched>,
     /// Where S saves, numbered; the stage's default name when None.
@@ -280,6 +282,9 @@ impl App<'_> {
             placement: self.options.placement,
             sky: self.options.sky,
             home_tracer: None,
+            converge: self.options.converge,
+            mean: None,
+            averaged: None,
             orbit,
             home_orbit: orbit,
             drag_from: None,
@@ -410,11 +415,12 @@ impl App<'_> {
         };
         // For a test driving the window from outside, which waits for each frame.
         println!(
-            "{}: frame {} presented{}; {}",
+            "{}: frame {} presented{}; {}; {}",
             self.stage.name,
             state.frames,
             if state.compiling { " while compiling" } else { "" },
-            state.check_line
+            state.check_line,
+            state.samples_line()
         );
         if let Some((w, h)) = self.resizes.pop_front() {
             if let Some(size) = state.window.request_inner_size(PhysicalSize::new(w, h)) {

@@ -17,6 +17,7 @@ use crate::error::{Error, Result};
 use crate::gpu::Gpu;
 use crate::placement::{self, Placement};
 use crate::png;
+use crate::progressive::{self, Accumulator};
 use crate::scene::{Light, Scene};
 use crate::scenes::Sky;
 use crate::settings::RenderOptions;
@@ -48,6 +49,12 @@ pub(super) struct State {
     pub(super) sky: Sky,
     /// Away from home, the same view traced at home, to count the pixels that moving changed.
     pub(super) home_tracer: Option<Tracer>,
+    /// `--converge`: the most samples per pixel the window averages while nothing changes.
+    pub(super) converge: u32,
+    /// The samples of this view so far, from its first frame on (with `--samples 1`).
+    pub(super) mean: Option<Accumulator>,
+    /// Their mean, as the display shows it, from the second sample on.
+    pub(super) averaged: Option<wgpu::Texture>,
     pub(super) orbit: Orbit,
     pub(super) home_orbit: Orbit,
     pub(super) drag_from: Option<(f64, f64)>,
@@ -139,6 +146,10 @@ impl State {
             return Ok(false);
         }
         let mut retrace = self.dirty || self.tracer.output_view().is_none();
+        // Nothing changed since the last frame: one more sample of the same view.
+        let sample = !retrace
+            && !self.compiling
+            && self.mean.as_ref().is_some_and(|m| m.wants_more(self.converge));
         // A new pipeline (another depth, method or sample count) compiles on another thread,
         // which can take seconds at the deepest stacks: meanwhile the last image stays.
         if retrace && self.tracer.output_view().is_some() && !self.tracer.is_compiled(&self.options) {
@@ -208,7 +219,14 @@ impl State {
             if self.watch.as_ref().is_none_or(|w| w.traced) {
                 self.status = None;
             }
+            self.averaged = None;
+            self.mean = None;
+            if self.options.samples == 1 && self.converge > 1 {
+                self.mean = Some(Accumulator::new(&self.tracer.read_back(&self.gpu)?));
+            }
             self.show_title();
+        } else if sample {
+            self.trace_sample()?;
         }
         let mut encoder = self
             .gpu
@@ -219,9 +237,13 @@ impl State {
             .as_ref()
             .filter(|_| self.show_difference)
             .map(|texture| texture.create_view(&wgpu::TextureViewDescriptor::default()));
-        let image = match &difference {
-            Some(view) => view,
-            None => self.tracer.output_view().expect("a frame was traced"),
+        let averaged = self
+            .averaged
+            .as_ref()
+            .map(|texture| texture.create_view(&wgpu::TextureViewDescriptor::default()));
+        let image = match (&difference, &averaged) {
+            (Some(view), _) | (None, Some(view)) => view,
+            (None, None) => self.tracer.output_view().expect("a frame was traced"),
         };
         let view = frame.texture.create_view(&wgpu::TextureViewDescriptor::default());
         self.display.draw(&self.gpu, &mut encoder, image, &view);
@@ -237,7 +259,45 @@ impl State {
         self.gpu.queue.present(frame);
         // A change waiting for its pipeline is still to be traced.
         self.dirty &= !retrace;
+        if self.mean.as_ref().is_some_and(|m| m.wants_more(self.converge)) {
+            self.window.request_redraw();
+        }
         Ok(true)
+    }
+
+    /// The view's next sample: its camera sheared to the sample's offset in every pixel
+    /// (`progressive`), traced, and added to the mean, which the display then shows.
+    fn trace_sample(&mut self) -> Result<()> {
+        let Some(n) = self.mean.as_ref().map(Accumulator::samples) else {
+            return Ok(());
+        };
+        let view = self.tracer.scene().clone();
+        let mut scene = view.clone();
+        scene.camera.world_from_camera =
+            progressive::jittered(view.camera.world_from_camera, progressive::offset(n), self.options.height);
+        self.tracer.set_scene(scene)?;
+        let traced = self.tracer.render(&self.gpu, &self.options);
+        self.tracer.set_scene(view)?;
+        let image = traced?.image;
+        let mean = self.mean.as_mut().expect("checked above");
+        mean.add(&image);
+        self.averaged = Some(upload(&self.gpu, &mean.image(), "the samples' mean"));
+        self.show_title();
+        Ok(())
+    }
+
+    /// "12 samples": how many the image shown holds.
+    pub(super) fn samples_line(&self) -> String {
+        let n = self.mean.as_ref().map_or(self.options.samples, Accumulator::samples);
+        format!("{n} sample{}", if n == 1 { "" } else { "s" })
+    }
+
+    /// The image shown: the samples' mean, or the last one traced.
+    fn shown(&self) -> Result<image::RgbaImage> {
+        match &self.mean {
+            Some(mean) if mean.samples() > 1 => Ok(mean.image()),
+            _ => self.tracer.read_back(&self.gpu),
+        }
     }
 
     /// Starts compiling the pipeline the current options need on another thread, unless one is
@@ -416,7 +476,7 @@ impl State {
     fn make_difference(&mut self) {
         if let (Some(lecture), Some(image)) = (&self.lecture, &self.checked) {
             let view = check::difference_view(&lecture.image, image, lecture.tolerance);
-            self.difference = Some(upload(&self.gpu, &view));
+            self.difference = Some(upload(&self.gpu, &view, "difference view"));
         }
     }
 
@@ -466,9 +526,10 @@ impl State {
     }
 
     pub(super) fn show_title(&self) {
+        let title = format!("{}  |  {}", self.title, self.samples_line());
         match &self.status {
-            Some(status) => self.window.set_title(&format!("{}  |  {status}", self.title)),
-            None => self.window.set_title(&self.title),
+            Some(status) => self.window.set_title(&format!("{title}  |  {status}")),
+            None => self.window.set_title(&title),
         }
     }
 
@@ -477,10 +538,7 @@ impl State {
     /// way, and the window stays.
     pub(super) fn save(&mut self, name: &str, base: &std::path::Path) {
         let path = fresh_name(base);
-        let saved = self
-            .tracer
-            .read_back(&self.gpu)
-            .and_then(|image| png::save(&image, &path));
+        let saved = self.shown().and_then(|image| png::save(&image, &path));
         self.status = Some(match saved {
             Ok(()) => {
                 println!("{name}: saved {}", path.display());
@@ -498,7 +556,7 @@ impl State {
     /// else the traced texture it shows.
     pub(super) fn screenshot(&self, frame: &wgpu::Texture) -> Result<image::RgbaImage> {
         if !self.config.usage.contains(wgpu::TextureUsages::COPY_SRC) {
-            return self.tracer.read_back(&self.gpu);
+            return self.shown();
         }
         let mut image = self.gpu.read_texture(frame)?;
         if matches!(
@@ -526,12 +584,12 @@ pub(super) fn fresh_name(base: &std::path::Path) -> PathBuf {
 }
 
 /// An image as a texture the display can show.
-fn upload(gpu: &Gpu, image: &image::RgbaImage) -> wgpu::Texture {
+fn upload(gpu: &Gpu, image: &image::RgbaImage, label: &str) -> wgpu::Texture {
     use wgpu::util::DeviceExt as _;
     gpu.device.create_texture_with_data(
         &gpu.queue,
         &wgpu::TextureDescriptor {
-            label: Some("difference view"),
+            label: Some(label),
             size: wgpu::Extent3d {
                 width: image.width(),
                 height: image.height(),

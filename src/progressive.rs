@@ -1,0 +1,112 @@
+//! Images that converge: while nothing changes, the window and the page trace the view again,
+//! one more sample per pixel each frame, and show the mean (up to [`MAX_SAMPLES`]). The first
+//! sample is the lecture's ray through the pixel's corner, the image the checks compare; each
+//! later one moves every pixel's ray to a seeded point of its own stratum of an 8 x 8 grid, by
+//! shearing the camera, so the lecture's shader traces it unchanged.
+
+use glam::{Mat4, Vec4};
+use image::RgbaImage;
+
+use crate::error::Result;
+use crate::gpu::Gpu;
+use crate::settings::{MAX_SAMPLES, RenderOptions, SEED};
+use crate::tracer::Tracer;
+
+/// The side of the strata grid: [`MAX_SAMPLES`] = 8 x 8.
+const GRID: u32 = 8;
+
+/// Where in its pixel sample `n` (0 to 63) puts every ray, in pixels from the pixel's corner.
+/// Sample 0 is the corner, the lecture's ray. The strata go in bit-reversed order, so that the
+/// first 4 samples fall in the pixel's 4 quarters, the first 16 in its 16 sixteenths.
+pub fn offset(n: u32) -> (f32, f32) {
+    if n == 0 {
+        return (0.0, 0.0);
+    }
+    let r = (n % MAX_SAMPLES).reverse_bits() >> 26;
+    // The bits of the reversed index, alternately: x takes 0, 2, 4 and y 1, 3, 5.
+    let pick = |from: u32| (0..3).map(|k| (r >> (2 * k + from) & 1) << k).sum::<u32>();
+    let (cell_x, cell_y) = (pick(0), pick(1));
+    let h = crate::rng::mix64(u64::from(SEED) << 8 | u64::from(n));
+    let jitter = |bits: u64| (bits & 0xffff) as f32 / 65536.0;
+    (
+        (cell_x as f32 + jitter(h)) / GRID as f32,
+        (cell_y as f32 + jitter(h >> 16)) / GRID as f32,
+    )
+}
+
+/// The camera whose every pixel's ray is the given camera's at `offset` in that pixel, as
+/// `primary_ray` in `camera.wgsl` takes it (in pixels from the corner, x right and y up): the
+/// image plane (z = -1 in the camera's space) slid by 2 offset / h, a shear that leaves the
+/// pinhole where it is.
+pub fn jittered(world_from_camera: Mat4, (dx, dy): (f32, f32), height: u32) -> Mat4 {
+    if (dx, dy) == (0.0, 0.0) {
+        return world_from_camera;
+    }
+    let h = height as f32;
+    // The sheared camera's direction (x, y, -1) is the given one's (x + 2 dx / h, y + 2 dy / h, -1).
+    let shear = Mat4::from_cols(Vec4::X, Vec4::Y, Vec4::new(-2.0 * dx / h, -2.0 * dy / h, 1.0, 0.0), Vec4::W);
+    world_from_camera * shear
+}
+
+/// The mean of the samples traced so far, in f32, shown rounded to 8 bits.
+#[derive(Clone, Debug)]
+pub struct Accumulator {
+    sum: Vec<f32>,
+    samples: u32,
+    width: u32,
+    height: u32,
+}
+
+impl Accumulator {
+    /// Starts from the first sample's image.
+    pub fn new(first: &RgbaImage) -> Accumulator {
+        Accumulator {
+            sum: first.as_raw().iter().map(|&b| f32::from(b)).collect(),
+            samples: 1,
+            width: first.width(),
+            height: first.height(),
+        }
+    }
+
+    pub fn add(&mut self, image: &RgbaImage) {
+        for (s, &b) in self.sum.iter_mut().zip(image.as_raw()) {
+            *s += f32::from(b);
+        }
+        self.samples += 1;
+    }
+
+    pub fn samples(&self) -> u32 {
+        self.samples
+    }
+
+    /// Whether another sample would still be added.
+    pub fn wants_more(&self, most: u32) -> bool {
+        self.samples < most.min(MAX_SAMPLES)
+    }
+
+    pub fn image(&self) -> RgbaImage {
+        let n = self.samples as f32;
+        let bytes = self.sum.iter().map(|&s| (s / n).round() as u8).collect();
+        RgbaImage::from_raw(self.width, self.height, bytes).expect("the size it was made with")
+    }
+}
+
+/// The image the window shows after `samples` frames of one view: the tracer's scene traced at
+/// each sample's offset, averaged. The tracer's camera is left as it was.
+pub fn converge(gpu: &Gpu, tracer: &mut Tracer, options: &RenderOptions, samples: u32) -> Result<RgbaImage> {
+    let mut scene = tracer.scene().clone();
+    let camera = scene.camera.world_from_camera;
+    let mut mean: Option<Accumulator> = None;
+    for n in 0..samples.clamp(1, MAX_SAMPLES) {
+        scene.camera.world_from_camera = jittered(camera, offset(n), options.height);
+        tracer.set_scene(scene.clone())?;
+        let image = tracer.render(gpu, options)?.image;
+        match &mut mean {
+            Some(mean) => mean.add(&image),
+            None => mean = Some(Accumulator::new(&image)),
+        }
+    }
+    scene.camera.world_from_camera = camera;
+    tracer.set_scene(scene)?;
+    Ok(mean.expect("at least one sample").image())
+}
