@@ -44,7 +44,12 @@ pub fn jittered(world_from_camera: Mat4, (dx, dy): (f32, f32), height: u32) -> M
     }
     let h = height as f32;
     // The sheared camera's direction (x, y, -1) is the given one's (x + 2 dx / h, y + 2 dy / h, -1).
-    let shear = Mat4::from_cols(Vec4::X, Vec4::Y, Vec4::new(-2.0 * dx / h, -2.0 * dy / h, 1.0, 0.0), Vec4::W);
+    let shear = Mat4::from_cols(
+        Vec4::X,
+        Vec4::Y,
+        Vec4::new(-2.0 * dx / h, -2.0 * dy / h, 1.0, 0.0),
+        Vec4::W,
+    );
     world_from_camera * shear
 }
 

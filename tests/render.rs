@@ -354,13 +354,20 @@ fn the_converging_samples_cover_the_pixel_and_shear_the_camera_right() {
         let mut seen: Vec<(u32, u32)> = (0..n)
             .map(|i| {
                 let (x, y) = offset(i);
-                assert!((0.0..1.0).contains(&x) && (0.0..1.0).contains(&y), "sample {i}: ({x}, {y})");
+                assert!(
+                    (0.0..1.0).contains(&x) && (0.0..1.0).contains(&y),
+                    "sample {i}: ({x}, {y})"
+                );
                 ((x * cells as f32) as u32, (y * cells as f32) as u32)
             })
             .collect();
         seen.sort();
         seen.dedup();
-        assert_eq!(seen.len() as u32, n, "the first {n} samples share a cell of the {cells} x {cells} grid");
+        assert_eq!(
+            seen.len() as u32,
+            n,
+            "the first {n} samples share a cell of the {cells} x {cells} grid"
+        );
     }
     let mut scene = raystages::scenes::program_16_5();
     scene.camera.world_from_camera = glam::Mat4::from_translation(glam::vec3(3.7, -1.3, 25.0))
@@ -371,10 +378,14 @@ fn the_converging_samples_cover_the_pixel_and_shear_the_camera_right() {
         sheared.camera.world_from_camera = jittered(scene.camera.world_from_camera, offset(n), h);
         let o = offset(n);
         for (px, py) in [(0, 0), (199, 0), (57, 93), (199, 119), (100, 60)] {
-            let (_, want) = raystages_lab::reference::primary_ray_at(&scene, px, py, w, h, (f64::from(o.0), f64::from(o.1)));
+            let (_, want) =
+                raystages_lab::reference::primary_ray_at(&scene, px, py, w, h, (f64::from(o.0), f64::from(o.1)));
             let (_, got) = raystages_lab::reference::primary_ray(&sheared, px, py, w, h);
             let off = (0..3).map(|k| (want[k] - got[k]).abs()).fold(0.0, f64::max);
-            assert!(off < 1e-6, "sample {n}, pixel ({px}, {py}): direction {got:?} against {want:?}");
+            assert!(
+                off < 1e-6,
+                "sample {n}, pixel ({px}, {py}): direction {got:?} against {want:?}"
+            );
         }
     }
 }

@@ -262,15 +262,29 @@ fn the_window_converges_to_the_samples_render() {
     for (n, flip_bound) in [(4, 0.013), (16, 0.0065)] {
         let script = format!(r#""$1" --width 256 --height 256 --frames {n} --screenshot "$2" > "$3""#);
         let (out, frames) = drive(&script, env!("CARGO_BIN_EXE_stage5"), &dir);
-        assert!(out.status.success(), "exit {:?}: {}", out.status.code(), String::from_utf8_lossy(&out.stderr));
-        assert!(frames.contains(&format!("frame {n} presented; ")) && frames.contains(&format!("; {n} samples")), "{frames}");
+        assert!(
+            out.status.success(),
+            "exit {:?}: {}",
+            out.status.code(),
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert!(
+            frames.contains(&format!("frame {n} presented; ")) && frames.contains(&format!("; {n} samples")),
+            "{frames}"
+        );
         let shown = image::open(dir.join("shot.png")).expect("a screenshot").into_rgba8();
         let samples = render(n);
         let d = raystages_lab::compare::compare(&samples, &shown).flip_mean;
         let from_first = raystages_lab::compare::compare(&samples, &first).flip_mean;
         println!("the window after {n} frames: FLIP {d:.5} from --samples {n} (the first frame {from_first:.5})");
-        assert!(d <= flip_bound, "after {n} frames: FLIP {d} from --samples {n}, above {flip_bound}");
-        assert!(d < from_first && d < last, "after {n} frames: FLIP {d}, not converging (the first frame {from_first})");
+        assert!(
+            d <= flip_bound,
+            "after {n} frames: FLIP {d} from --samples {n}, above {flip_bound}"
+        );
+        assert!(
+            d < from_first && d < last,
+            "after {n} frames: FLIP {d}, not converging (the first frame {from_first})"
+        );
         last = d;
     }
     let _ = std::fs::remove_dir_all(&dir);

@@ -147,9 +147,7 @@ impl State {
         }
         let mut retrace = self.dirty || self.tracer.output_view().is_none();
         // Nothing changed since the last frame: one more sample of the same view.
-        let sample = !retrace
-            && !self.compiling
-            && self.mean.as_ref().is_some_and(|m| m.wants_more(self.converge));
+        let sample = !retrace && !self.compiling && self.mean.as_ref().is_some_and(|m| m.wants_more(self.converge));
         // A new pipeline (another depth, method or sample count) compiles on another thread,
         // which can take seconds at the deepest stacks: meanwhile the last image stays.
         if retrace && self.tracer.output_view().is_some() && !self.tracer.is_compiled(&self.options) {
@@ -273,8 +271,11 @@ impl State {
         };
         let view = self.tracer.scene().clone();
         let mut scene = view.clone();
-        scene.camera.world_from_camera =
-            progressive::jittered(view.camera.world_from_camera, progressive::offset(n), self.options.height);
+        scene.camera.world_from_camera = progressive::jittered(
+            view.camera.world_from_camera,
+            progressive::offset(n),
+            self.options.height,
+        );
         self.tracer.set_scene(scene)?;
         let traced = self.tracer.render(&self.gpu, &self.options);
         self.tracer.set_scene(view)?;

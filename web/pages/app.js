@@ -13,7 +13,10 @@ const step = (what) => {
 };
 step('fetching the data');
 const stage = await common.json(`data/${stageName}/stage.json`);
-const sceneName = new URLSearchParams(location.search).get('scene') ?? stage.scenes[0].name;
+const query = new URLSearchParams(location.search);
+const sceneName = query.get('scene') ?? stage.scenes[0].name;
+// As the window's --converge: the most samples per pixel averaged while nothing changes.
+const converge = Math.min(stage.samples.length, Math.max(1, Number(query.get('converge') ?? stage.samples.length) || 1));
 if (!stage.scenes.some((s) => s.name === sceneName)) {
   throw new Error(`${stageName} has no scene ${sceneName}`);
 }
@@ -107,8 +110,9 @@ function orbitCamera({ yaw, pitch, distance }) {
   return mul(mul(rotationY(yaw), rotationX(pitch)), translationZ(distance));
 }
 
-// The uniform for the settings `now` (a copy of `state` taken when the frame began).
-function writeUniform(now) {
+// The uniform for the settings `now` (a copy of `state` taken when the frame began), for its
+// sample `sample` (0: the lecture's ray through each pixel's corner).
+function writeUniform(now, sample = 0) {
   const camera = field('camera.world_from_camera');
   if (now.cameraMoved) {
     orbitCamera(now.orbit).forEach((v, i) => view.setFloat32(camera + 4 * i, v, true));
@@ -118,6 +122,15 @@ function writeUniform(now) {
   const at = camera + 48;
   const eye = place([0, 1, 2].map((i) => view.getFloat32(at + 4 * i, true)), now);
   eye.forEach((v, i) => view.setFloat32(at + 4 * i, v, true));
+  // A later sample: the image plane slid by the sample's offset, as src/progressive.rs shears
+  // the camera (its third column plus the first two, scaled).
+  const [dx, dy] = stage.samples[sample];
+  if (sample > 0) {
+    const col = (c) => [0, 1, 2].map((i) => view.getFloat32(camera + 16 * c + 4 * i, true));
+    const [x, y, z] = [col(0), col(1), col(2)];
+    const [a, b] = [f32((-2 * dx) / height), f32((-2 * dy) / height)];
+    [0, 1, 2].forEach((i) => view.setFloat32(camera + 32 + 4 * i, f32(f32(f32(a * x[i]) + f32(b * y[i])) + z[i]), true));
+  }
   place(now.light, now).forEach((v, i) => view.setFloat32(field('light.position') + 4 * i, v, true));
   view.setUint32(field('params.max_depth'), now.depth, true);
 }
@@ -166,7 +179,7 @@ const output = device.createTexture({
   label: 'ray traced image',
   size: [width, height],
   format: 'rgba8unorm',
-  usage: GPUTextureUsage.STORAGE_BINDING | GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_SRC,
+  usage: GPUTextureUsage.STORAGE_BINDING | GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_SRC | GPUTextureUsage.COPY_DST,
 });
 const counts = device.createTexture({
   label: 'rays per pixel',
@@ -374,12 +387,12 @@ function showView() {
 }
 
 const pink = { r: stage.pink[0] / 255, g: stage.pink[1] / 255, b: stage.pink[2] / 255, a: stage.pink[3] / 255 };
-const page = { frames: 0, ms: [], error: null, rays: '', traced: null, refetched: common.refetched };
+const page = { frames: 0, ms: [], error: null, rays: '', line: '', traced: null, refetched: common.refetched };
 
-// The pink clear and the trace of the settings `now`, into `output`.
-async function encodeTrace(now) {
+// The pink clear and the trace of the settings `now` and sample `sample`, into `output`.
+async function encodeTrace(now, sample = 0) {
   const traced = await pipeline(now);
-  writeUniform(now);
+  writeUniform(now, sample);
   device.queue.writeBuffer(uniformBuffer, 0, uniform);
   const encoder = device.createCommandEncoder({ label: 'frame' });
   encoder
@@ -409,17 +422,31 @@ function movedLine(homeBytes, bytes) {
   return `${n} pixel${s} (${share}%) differ${s ? '' : 's'} from far 0, scale 1 by more than ${P.channel}/255`;
 }
 
-// One frame: the pink clear, the trace, the display pass; timed from submit to done. Away from
-// home, the same view is traced at home first, to count what moving the scene changed.
-async function frame() {
-  const now = snapshot();
-  let homeBytes = null;
-  if (!atHome(now)) {
-    placed ??= await common.json(`${sceneDir}/placed.json`);
-    device.queue.submit([(await encodeTrace({ ...now, far: P.home[0], scale: P.home[1] })).finish()]);
-    homeBytes = await pixels();
+// The samples of this view so far, as src/progressive.rs's Accumulator: their sum in f32 and
+// their mean, rounded to 8 bits, which is written over the traced image and shown.
+let mean = null;
+class Mean {
+  constructor(first) {
+    this.sum = Float32Array.from(first);
+    this.samples = 1;
   }
-  const encoder = await encodeTrace(now);
+  add(bytes) {
+    for (let i = 0; i < bytes.length; i++) this.sum[i] += bytes[i];
+    this.samples += 1;
+  }
+  image() {
+    const n = Math.fround(this.samples);
+    return Uint8Array.from(this.sum, (s) => Math.round(Math.fround(s / n)));
+  }
+}
+const wantsMore = () => mean !== null && mean.samples < converge;
+const samplesLine = () => {
+  const n = mean?.samples ?? 1;
+  return `${n} sample${n === 1 ? '' : 's'}`;
+};
+
+// The display pass, showing `output` on the canvas.
+function encodeDisplay(encoder) {
   const shown = encoder.beginRenderPass({
     label: 'display',
     colorAttachments: [{ view: (presents ? context.getCurrentTexture() : screen).createView(), loadOp: 'clear', clearValue: { r: 0, g: 0, b: 0, a: 1 }, storeOp: 'store' }],
@@ -428,6 +455,22 @@ async function frame() {
   shown.setBindGroup(0, displayGroup);
   shown.draw(3);
   shown.end();
+}
+
+// One frame: the pink clear, the trace, the display pass; timed from submit to done. Away from
+// home, the same view is traced at home first, to count what moving the scene changed. A
+// `fresh` frame is a changed view's first sample; the others add a sample to its mean.
+async function frame(fresh) {
+  if (!fresh && wantsMore()) return sampleFrame();
+  const now = snapshot();
+  let homeBytes = null;
+  if (!atHome(now)) {
+    placed ??= await common.json(`${sceneDir}/placed.json`);
+    device.queue.submit([(await encodeTrace({ ...now, far: P.home[0], scale: P.home[1] })).finish()]);
+    homeBytes = await pixels();
+  }
+  const encoder = await encodeTrace(now);
+  encodeDisplay(encoder);
   const start = performance.now();
   device.queue.submit([encoder.finish()]);
   await device.queue.onSubmittedWorkDone();
@@ -439,6 +482,7 @@ async function frame() {
   page.error = null;
   $('error').textContent = '';
   page.traced = now;
+  mean = converge > 1 ? new Mean(await pixels()) : null;
   const method = stage.methods[now.method].name;
   const depth = stage.has_stack ? ` · depth ${now.depth}` : '';
   const note = presents ? '' : ' · shown through a 2D canvas';
@@ -446,11 +490,29 @@ async function frame() {
   let checked = page.check ? page.check.line : "off the lecture's view: R goes back to it, and the check";
   if (homeBytes) checked = `${describePlacement(now)}: ${movedLine(homeBytes, await pixels())} (R goes back, and to the check)`;
   showView();
-  $('status').textContent = `${width}x${height} · ${ms.toFixed(1)} ms · ${page.rays} · ${method} method${depth}${note} · ${checked}`;
+  page.line = `${width}x${height} · ${ms.toFixed(1)} ms · ${page.rays} · ${method} method${depth}${note} · ${checked}`;
+  $('status').textContent = `${page.line} · ${samplesLine()}`;
 }
 
-// Frames are traced one at a time, when something changed; a failed compile leaves the last
-// image on the canvas and says why.
+// The view's next sample: traced with the sheared camera, added to the mean, and the mean
+// shown in place of the traced image.
+async function sampleFrame() {
+  const now = page.traced;
+  device.queue.submit([(await encodeTrace(now, mean.samples)).finish()]);
+  mean.add(await pixels());
+  device.queue.writeTexture({ texture: output }, mean.image(), { bytesPerRow: width * 4 }, [width, height]);
+  const encoder = device.createCommandEncoder({ label: 'display the mean' });
+  encodeDisplay(encoder);
+  device.queue.submit([encoder.finish()]);
+  await device.queue.onSubmittedWorkDone();
+  page.frames += 1;
+  if (!presents) context.putImageData(new ImageData(new Uint8ClampedArray((await pixels(screen, screenBuffer)).buffer), width, height), 0, 0);
+  $('status').textContent = `${page.line} · ${samplesLine()}`;
+}
+
+// Frames are traced one at a time: when something changed, and while nothing changes, until
+// the view holds `converge` samples. A failed compile leaves the last image on the canvas and
+// says why.
 let dirty = false;
 let running = null;
 function request() {
@@ -459,11 +521,13 @@ function request() {
   return running;
 }
 async function loop() {
-  while (dirty) {
+  while (dirty || wantsMore()) {
+    const fresh = dirty;
     dirty = false;
     try {
-      await frame();
+      await frame(fresh);
     } catch (e) {
+      mean = null;
       page.error = e.message;
       $('error').textContent = e instanceof common.CompileError ? e.message : `error: ${e.message}`;
       if (!(e instanceof common.CompileError)) console.error(e);
@@ -651,6 +715,8 @@ window.raystages = {
   // The WGSL of the last frame traced.
   source: () => composed(page.traced?.depth, page.traced ?? state).source,
   state: () => ({ ...state, orbit: { ...state.orbit } }),
+  // How many samples the image shown holds.
+  samples: () => mean?.samples ?? 1,
   // The check's line after the last frame, and whether the difference view is shown.
   check: () => ({ line: page.check?.line ?? null, passes: page.check?.passes ?? null, difference: !differenceCanvas.hidden }),
   // Renders `n` more frames of the same image and gives their times, for the speed table.

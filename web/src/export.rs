@@ -128,6 +128,7 @@ pub fn stage_files(stage: &Stage, previous: &[Module]) -> Result<Vec<File>> {
         "constants": {"method": Method::Robust.constant().0, "samples": "SAMPLE_GRID", "count_rays": "COUNT_RAYS"},
         "methods": Method::ALL.map(|m| json!({"name": m.name(), "value": m.constant().1})),
         "max_depth": MAX_DEPTH,
+        "samples": (0..raystages::settings::MAX_SAMPLES).map(raystages::progressive::offset).map(|(x, y)| [x, y]).collect::<Vec<_>>(),
         "light_step": controls::LIGHT_STEP,
         "orbit": {
             "near": Orbit::NEAR,

@@ -354,6 +354,44 @@ fn l_shows_the_labelled_sky_on_the_page() {
     page.assert_console_clean("stage7.html");
 }
 
+/// Left alone, the page converges as the window does: after N frames (`converge=N`) it shows
+/// the mean of N samples per pixel, the image `--samples N` renders headless within a stated
+/// tolerance, nearer after 16 than after 4, and its status says how many samples it holds.
+#[test]
+fn the_page_converges_to_the_samples_render() {
+    let Some((_one, session)) = session() else { return };
+    let stage5 = stage("stage5");
+    let mut last = f32::MAX;
+    // Measured on SwiftShader at 512 x 512: FLIP 0.0047 after 4 frames and 0.0024 after 16; the
+    // bounds are about 1.5 times those.
+    for (n, flip_bound) in [(4, 0.0071), (16, 0.0035)] {
+        let page = Page::open(&session, &format!("stage5.html?converge={n}"));
+        page.wait_until(&format!("raystages.samples() === {n}"), "the samples");
+        page.idle();
+        let status = page.eval("document.getElementById('status').textContent");
+        assert!(
+            status.as_str().is_some_and(|s| s.ends_with(&format!("· {n} samples"))),
+            "{status}"
+        );
+        let options = raystages::RenderOptions {
+            samples: n,
+            ..raystages::RenderOptions::default()
+        };
+        let samples = common::tracer(stage5, "lecture")
+            .render(common::gpu(), &options)
+            .expect("renders")
+            .image;
+        let d = raystages_lab::compare::compare(&samples, &page.image()).flip_mean;
+        println!("the page after {n} frames: FLIP {d:.5} from --samples {n}");
+        assert!(
+            d <= flip_bound && d < last,
+            "after {n} frames: FLIP {d} from --samples {n} (bound {flip_bound}, after fewer {last})"
+        );
+        last = d;
+        page.assert_console_clean("stage5.html");
+    }
+}
+
 /// Live editing: a module that no longer compiles is named with its line and the last image
 /// stays; an edit that changes a colour changes the image, soon after the typing stops.
 #[test]

@@ -110,7 +110,14 @@ pub struct Page {
 }
 
 impl Page {
+    /// `path` as the tests drive it, a frame at a time: the page traces each view once
+    /// (`converge=1`) unless the path asks for more.
     pub fn open(session: &Session, path: &str) -> Page {
+        let path = &if path.contains("converge=") {
+            path.to_string()
+        } else {
+            format!("{path}{}converge=1", if path.contains('?') { '&' } else { '?' })
+        };
         let tab = session.browser.new_tab().expect("a new tab");
         tab.set_default_timeout(Duration::from_secs(120));
         let console = Arc::new(Mutex::new(Vec::new()));
