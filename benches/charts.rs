@@ -57,7 +57,7 @@ pub fn chart_speed_accuracy(points: &[Point], front: &[usize], path: &std::path:
             .expect("a chart");
         chart
             .configure_mesh()
-            .x_desc("ms per frame (log)")
+            .x_desc("ms per frame; the converging window's ms since the view's first frame (log)")
             .y_desc("FLIP mean against the converged f64 reference (log)")
             .x_label_formatter(&|v| format!("{v:.0}"))
             .y_label_formatter(&|v| format!("{v:.3}"))
@@ -70,6 +70,7 @@ pub fn chart_speed_accuracy(points: &[Point], front: &[usize], path: &std::path:
             ("samples", MAGENTA),
             ("method", RED),
             ("cpu", BLACK),
+            ("converging", RGBColor(230, 120, 0)),
         ];
         // Every point's dot, in pixels, so that no label is put over one.
         let dots: Vec<(i32, i32)> = points.iter().map(|p| chart.backend_coord(&(p.ms, p.flip))).collect();
@@ -77,15 +78,33 @@ pub fn chart_speed_accuracy(points: &[Point], front: &[usize], path: &std::path:
         let mut labels = Vec::new();
         for (group, color) in colors {
             let series: Vec<&Point> = points.iter().filter(|p| p.group == group).collect();
+            if group == "converging" {
+                // A curve, frame after frame.
+                chart
+                    .draw_series(LineSeries::new(
+                        series.iter().map(|p| (p.ms, p.flip)),
+                        ShapeStyle::from(&color).stroke_width(2),
+                    ))
+                    .expect("draw");
+            }
+            let radius = if group == "converging" { 2 } else { 5 };
             chart
-                .draw_series(series.iter().map(|p| Circle::new((p.ms, p.flip), 5, color.filled())))
+                .draw_series(
+                    series
+                        .iter()
+                        .map(|p| Circle::new((p.ms, p.flip), radius, color.filled())),
+                )
                 .expect("draw")
                 .label(group)
                 .legend(move |(x, y)| Circle::new((x, y), 5, color.filled()));
-            // Labels where they say something (the front, the CPU and the methods), each where
-            // it overlaps no other label and no dot, or left out.
+            // Labels where they say something (the front, the CPU, the methods and the curve's
+            // 1, 4, 16 and 64 frames), each where it overlaps no other label and no dot, or left out.
+            let counted = ["1 frame", "4 frames", "16 frames", "64 frames"];
             for p in series.iter().filter(|p| {
-                p.group == "cpu" || p.group == "method" || front.iter().any(|&i| std::ptr::eq(&points[i], **p))
+                p.group == "cpu"
+                    || p.group == "method"
+                    || (p.group == "converging" && counted.contains(&p.label.as_str()))
+                    || front.iter().any(|&i| std::ptr::eq(&points[i], **p))
             }) {
                 let at = chart.backend_coord(&(p.ms, p.flip));
                 if let Some(spot) = place_label(at, &p.label, &placed) {

@@ -4,7 +4,10 @@
 //!    the maximum depth (1-16), the stack's cut-off threshold, antialiasing samples (1, 4, 16,
 //!    stratified and seeded), the method (lecture or robust), and the f32 GPU against the f64
 //!    and f32 CPU reference tracers. Each is timed (median of 5) and its error measured as FLIP
-//!    mean against a converged f64 reference (depth 32, 64 samples per pixel, no cut-off).
+//!    mean against a converged f64 reference (depth 32, 64 samples per pixel, no cut-off). And
+//!    the converging window's curve: one more sample a frame while nothing changes
+//!    (`raystages::progressive`), the time from the view's first frame to the end of each of its
+//!    64 frames (median of 3 runs) against the error of the mean shown then.
 //! 2. How cost grows: time per pixel from 128^2 to 2048^2, and stage 10's time and rays per
 //!    pixel against depth, with and without the cut-off.
 //! 3. The far-sphere sweep of the stability tests: the share of rays wrongly hit or missed
@@ -124,8 +127,9 @@ fn main() {
     }
     bar.finish_and_clear();
     let gpu_4 = points.iter().find(|p| p.label == "depth 4").map_or(f64::NAN, |p| p.ms);
-
+    // The front is of the settings, each a frame's time; the converging curve's times add up.
     let front = pareto(&points);
+    points.extend(converging(&gpu, &mut tracer, &base, &truth));
     let mut csv = String::from("group,setting,ms_per_frame,flip_mean,pareto\n");
     println!("{:10} {:14} {:>10} {:>10}  pareto", "group", "setting", "ms", "FLIP");
     for (i, p) in points.iter().enumerate() {
@@ -166,6 +170,52 @@ fn main() {
         .collect();
     chart_far_sphere(&sweeps, RAYS, &out.join("far_sphere.png"), &adapter);
     println!("wrote {} (adapter: {adapter})", out.display());
+}
+
+/// The converging window's frames: the view's first sample, then one more each frame, as
+/// `raystages::progressive` shears the camera and averages; each frame's time from the first's
+/// start (median of 3 runs), against the FLIP of the mean it shows.
+fn converging(
+    gpu: &Gpu,
+    tracer: &mut raystages::Tracer,
+    options: &RenderOptions,
+    truth: &image::RgbaImage,
+) -> Vec<Point> {
+    use raystages::progressive::{Accumulator, jittered, offset};
+    let frames = raystages::settings::MAX_SAMPLES;
+    let view = tracer.scene().clone();
+    let mut times: Vec<Vec<std::time::Duration>> = vec![Vec::new(); frames as usize];
+    let mut means = Vec::new();
+    for _ in 0..3 {
+        means.clear();
+        let mut mean: Option<Accumulator> = None;
+        let start = Instant::now();
+        for n in 0..frames {
+            let mut scene = view.clone();
+            scene.camera.world_from_camera = jittered(view.camera.world_from_camera, offset(n), options.height);
+            tracer.set_scene(scene).expect("the view");
+            let image = tracer.render(gpu, options).expect("renders").image;
+            match &mut mean {
+                Some(mean) => mean.add(&image),
+                None => mean = Some(Accumulator::new(&image)),
+            }
+            let shown = mean.as_ref().expect("a sample").image();
+            times[n as usize].push(start.elapsed());
+            means.push(shown);
+        }
+    }
+    tracer.set_scene(view).expect("the view");
+    times
+        .iter()
+        .zip(&means)
+        .enumerate()
+        .map(|(n, (ms, image))| Point {
+            group: "converging",
+            label: format!("{} frame{}", n + 1, if n == 0 { "" } else { "s" }),
+            ms: summarize(ms).median,
+            flip: f64::from(raystages_lab::compare::compare(truth, image).flip_mean),
+        })
+        .collect()
 }
 
 /// Time per pixel across sizes (stage 4 and stage 10 combined), and stage 10's time and rays

@@ -154,7 +154,12 @@ fn the_uniform_matches_wgsl_layout() {
             material,
             _pad
         }),
-        rust_layout!(Room { half, material, _pad }),
+        rust_layout!(Room {
+            mins,
+            material,
+            maxs,
+            _pad
+        }),
         rust_layout!(RenderParams {
             max_depth,
             threshold,

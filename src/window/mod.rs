@@ -4,9 +4,11 @@
 //! the ms per frame, the rays per pixel and the check ([`crate::check`]). A frame is traced
 //! only when something changed.
 
+mod compare;
 pub mod display;
 pub mod input;
 mod state;
+mod watch;
 
 use std::collections::VecDeque;
 use std::path::PathBuf;
@@ -307,7 +309,7 @@ impl App<'_> {
 
     /// What the check compares with, where the window shows the stage's own scene: its
     /// snapshot, read from the checkout (a missing one is said in one line, and the check is off).
-    fn lecture(&self, gpu: &Gpu) -> Option<state::Lecture> {
+    fn lecture(&self, gpu: &Gpu) -> Option<compare::Lecture> {
         if self.options.texture.is_some() {
             return None;
         }
@@ -315,7 +317,7 @@ impl App<'_> {
         let image = check::snapshot(&name)
             .inspect_err(|e| eprintln!("{}: {e}; the check is off", self.stage.name))
             .ok()?;
-        Some(state::Lecture {
+        Some(compare::Lecture {
             image,
             tolerance: check::tolerance(gpu, &name),
             options: check::snapshot_options(self.stage, &self.options.scene),

@@ -1,5 +1,6 @@
-//! What one open window holds and does: its tracer and display, the frame it traces and shows,
-//! the title, saving, the pipelines compiled off the loop, and `--watch`.
+//! What one open window holds and does: its tracer and display, the frame it traces and shows
+//! (and the samples it adds while nothing changes), the title, saving, and the pipelines
+//! compiled off the loop. What it says of its image is `compare.rs`'s, `--watch` is `watch.rs`'s.
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -9,19 +10,19 @@ use winit::dpi::PhysicalSize;
 use winit::event_loop::EventLoopProxy;
 use winit::window::Window;
 
+use super::Wake;
+use super::compare::Lecture;
 use super::display::Display;
-use super::{Wake, Watched};
-use crate::check::{self, Check};
+use super::watch::Watching;
 use crate::controls::Orbit;
 use crate::error::{Error, Result};
 use crate::gpu::Gpu;
-use crate::placement::{self, Placement};
+use crate::placement::Placement;
 use crate::png;
 use crate::progressive::{self, Accumulator};
-use crate::scene::{Light, Scene};
+use crate::scene::Scene;
 use crate::scenes::Sky;
 use crate::settings::RenderOptions;
-use crate::stage::Stage;
 use crate::tracer::Tracer;
 
 /// One open window.
@@ -86,26 +87,6 @@ pub(super) struct State {
     pub(super) difference: Option<wgpu::Texture>,
 }
 
-/// `--watch` or `--exercise`: what watches the folder (dropping it stops the watching), what is
-/// read from there, and the texts last read.
-pub(super) struct Watching {
-    _watcher: notify::RecommendedWatcher,
-    watched: Watched,
-    last: Vec<String>,
-    /// Whether the tracer traces the texts last read: false until they first compile, when it
-    /// traces the built-in modules, which the check must not take for the learner's.
-    traced: bool,
-}
-
-/// The lecture's image of the stage's scene, and the view it was made at.
-pub(super) struct Lecture {
-    pub(super) image: image::RgbaImage,
-    pub(super) tolerance: Option<check::Tolerance>,
-    /// The render options and the light of the snapshot's view.
-    pub(super) options: RenderOptions,
-    pub(super) light: Light,
-}
-
 impl State {
     pub(super) fn changed(&mut self) -> Result<()> {
         let scene = self.at_home();
@@ -116,7 +97,7 @@ impl State {
     }
 
     /// The scene as it is seen now, at home.
-    fn at_home(&self) -> Scene {
+    pub(super) fn at_home(&self) -> Scene {
         let mut scene = self.home.clone();
         // At home the stage's own camera, bit for bit, which the lecture's image was made with.
         if self.orbit != self.home_orbit {
@@ -257,7 +238,8 @@ impl State {
         self.gpu.queue.present(frame);
         // A change waiting for its pipeline is still to be traced.
         self.dirty &= !retrace;
-        if self.mean.as_ref().is_some_and(|m| m.wants_more(self.converge)) {
+        // Not while a change waits for its pipeline: the next sample is of the view after it.
+        if !self.dirty && self.mean.as_ref().is_some_and(|m| m.wants_more(self.converge)) {
             self.window.request_redraw();
         }
         Ok(true)
@@ -323,164 +305,6 @@ impl State {
         });
     }
 
-    /// `--watch` or `--exercise`: starts watching the folder, and traces the modules as they are
-    /// there now.
-    pub(super) fn watch(&mut self, stage: &Stage, watched: &Watched) -> Result<()> {
-        let dir = watched.dir.clone();
-        use notify::Watcher as _;
-        let proxy = self.proxy.clone();
-        let mut watcher = notify::recommended_watcher(move |event: notify::Result<notify::Event>| {
-            if event.is_ok_and(|e| e.kind.is_modify() || e.kind.is_create()) {
-                // An editor's save is a truncate and a write, or a write and a rename: read the
-                // files a moment after, not between the steps.
-                std::thread::sleep(std::time::Duration::from_millis(50));
-                let _ = proxy.send_event(Wake::ShadersChanged);
-            }
-        })
-        .map_err(|e| Error::runtime(format!("--watch cannot watch {}: {e}", dir.display())))?;
-        watcher
-            .watch(&dir, notify::RecursiveMode::NonRecursive)
-            .map_err(|e| Error::runtime(format!("--watch cannot watch {}: {e}", dir.display())))?;
-        self.watch = Some(Watching {
-            _watcher: watcher,
-            watched: watched.clone(),
-            last: Vec::new(),
-            traced: false,
-        });
-        println!("{}: watching {} for changes", stage.name, dir.display());
-        self.reload(stage);
-        Ok(())
-    }
-
-    /// Reads the watched modules from their folder and, where they changed and compile, traces
-    /// them. A mistake is said in one line, on the terminal and in the title, and the last
-    /// image stays.
-    pub(super) fn reload(&mut self, stage: &Stage) {
-        let Some(Watching { watched, last, .. }) = &self.watch else {
-            return;
-        };
-        let texts: std::io::Result<Vec<String>> = self
-            .tracer
-            .modules()
-            .iter()
-            .map(|m| {
-                if watched.only.is_some_and(|only| only != m.name) {
-                    return Ok(m.source.to_string());
-                }
-                let path = watched.dir.join(format!("{}.wgsl", m.name));
-                std::fs::read_to_string(&path)
-                    .map_err(|e| std::io::Error::new(e.kind(), format!("{}: {e}", path.display())))
-            })
-            .collect();
-        let texts = match texts {
-            Ok(texts) if &texts == last => return,
-            Ok(texts) => texts,
-            Err(e) => {
-                self.status = Some(format!("cannot read the shaders: {e}"));
-                eprintln!("{}: --watch: cannot read the shaders: {e}", stage.name);
-                self.show_title();
-                return;
-            }
-        };
-        let first = last.is_empty();
-        if let Some(watching) = &mut self.watch {
-            watching.last = texts.clone();
-        }
-        match self.tracer.set_texts(texts, &self.options) {
-            Ok(()) => {
-                // Made again, from these texts, when it is next needed.
-                self.home_tracer = None;
-                if !first {
-                    println!("{}: the shaders changed; tracing them", stage.name);
-                }
-                if let Some(watching) = &mut self.watch {
-                    watching.traced = true;
-                }
-                self.status = None;
-                self.dirty = true;
-                self.window.request_redraw();
-            }
-            Err(e) => {
-                eprintln!("{}: {e}", stage.name);
-                self.status = Some(e.to_string());
-                self.show_title();
-            }
-        }
-    }
-
-    /// The check's line for the image just traced: against the lecture's image at its view, or
-    /// how to get back to that view. Keeps the difference view for D.
-    fn check(&mut self) -> Result<String> {
-        if !self.placement.is_home() {
-            return self.moved();
-        }
-        let Some(lecture) = &self.lecture else {
-            return Ok("no lecture's image to check against".to_string());
-        };
-        self.difference = None;
-        self.checked = None;
-        if let Some(watching) = self.watch.as_ref().filter(|w| !w.traced) {
-            return Ok(format!(
-                "not checked: {} does not compile yet, and this is the course's image",
-                watching.watched.dir.display()
-            ));
-        }
-        if (self.options.width, self.options.height) != (lecture.options.width, lecture.options.height) {
-            return Ok(format!(
-                "the lecture's image is {} x {}: size the window so to check",
-                lecture.options.width, lecture.options.height
-            ));
-        }
-        let at_view = self.options == lecture.options
-            && self.home.light == lecture.light
-            && self.orbit == self.home_orbit
-            && self.sky == Sky::Sea;
-        if !at_view {
-            return Ok("off the lecture's view: R goes back to it, and the check".to_string());
-        }
-        let image = self.tracer.read_back(&self.gpu)?;
-        let result = Check::new(&lecture.image, &image, lecture.tolerance);
-        self.checked = Some(image);
-        if self.show_difference {
-            self.make_difference();
-        }
-        Ok(result.to_string())
-    }
-
-    /// Away from home: how many pixels of the image just traced differ from the same view, by
-    /// the same method, traced at home.
-    fn moved(&mut self) -> Result<String> {
-        self.difference = None;
-        self.checked = None;
-        let scene = self.at_home();
-        let home = match &mut self.home_tracer {
-            Some(tracer) => tracer,
-            None => {
-                let mut tracer = Tracer::new(&self.gpu, self.tracer.modules(), scene.clone(), &self.layers)?;
-                if let Some(watching) = self.watch.as_ref().filter(|w| w.traced) {
-                    tracer.set_texts(watching.last.clone(), &self.options)?;
-                }
-                self.home_tracer.insert(tracer)
-            }
-        };
-        home.set_scene(scene)?;
-        let at_home = home.render(&self.gpu, &self.options)?.image;
-        let image = self.tracer.read_back(&self.gpu)?;
-        Ok(format!(
-            "{}: {} (R goes back, and to the check)",
-            self.placement.describe(),
-            placement::moved_line(&at_home, &image)
-        ))
-    }
-
-    /// The difference view of the last image checked, as a texture for the display.
-    fn make_difference(&mut self) {
-        if let (Some(lecture), Some(image)) = (&self.lecture, &self.checked) {
-            let view = check::difference_view(&lecture.image, image, lecture.tolerance);
-            self.difference = Some(upload(&self.gpu, &view, "difference view"));
-        }
-    }
-
     /// R: back to the lecture's view, where the check compares (the camera only where there is
     /// no lecture's image).
     pub(super) fn reset_view(&mut self) {
@@ -510,20 +334,6 @@ impl State {
         // Made again, with these layers, when it is next needed.
         self.home_tracer = None;
         Ok(())
-    }
-
-    /// D: the difference view in place of the image, or back.
-    pub(super) fn toggle_difference(&mut self) {
-        self.show_difference = !self.show_difference;
-        if self.show_difference {
-            self.make_difference();
-        }
-        if self.show_difference && self.difference.is_none() {
-            self.status = Some("D shows the difference at the lecture's view only: press R".to_string());
-            self.show_difference = false;
-            self.show_title();
-        }
-        self.window.request_redraw();
     }
 
     pub(super) fn show_title(&self) {
@@ -585,7 +395,7 @@ pub(super) fn fresh_name(base: &std::path::Path) -> PathBuf {
 }
 
 /// An image as a texture the display can show.
-fn upload(gpu: &Gpu, image: &image::RgbaImage, label: &str) -> wgpu::Texture {
+pub(super) fn upload(gpu: &Gpu, image: &image::RgbaImage, label: &str) -> wgpu::Texture {
     use wgpu::util::DeviceExt as _;
     gpu.device.create_texture_with_data(
         &gpu.queue,

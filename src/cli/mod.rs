@@ -1,0 +1,280 @@
+//! The command line every ray stage shares. The stage decides which of its knobs appear:
+//! `--scene` where it has several scenes, `--depth` and `--threshold` where it has a ray stack,
+//! `--texture` where its scene is textured. The options and their help are `command.rs`'s;
+//! here, what they are read into, the checks across them, and the one-line mistakes.
+
+mod command;
+
+use std::path::PathBuf;
+
+use clap::{ArgMatches, Command};
+
+pub use self::command::command;
+use crate::error::{Error, Result};
+use crate::placement::Placement;
+use crate::scenes::Sky;
+use crate::settings::{DEFAULT_THRESHOLD, Method, RenderOptions};
+use crate::stage::Stage;
+use crate::window::{Watched, WindowOptions};
+
+/// The largest `--frames` for the window's test hook.
+pub const MAX_FRAMES: u64 = 100_000;
+
+/// What the command line asked for.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Args {
+    pub width: u32,
+    pub height: u32,
+    pub output: Option<PathBuf>,
+    pub headless: bool,
+    /// Print the composed shader and exit.
+    pub print_shader: bool,
+    pub scene: String,
+    pub depth: u32,
+    pub threshold: f32,
+    pub method: Method,
+    pub samples: u32,
+    /// `--far` and `--scale`: where the scene is put.
+    pub placement: Placement,
+    /// `--sky`: the sky box's faces.
+    pub sky: Sky,
+    /// `--converge`: the most samples the window averages while nothing changes.
+    pub converge: u32,
+    pub texture: Option<PathBuf>,
+    /// Read the modules from `shaders/` and reload them when one changes.
+    pub watch: bool,
+    /// Trace the stage's exercise, as the learner wrote it, and check it.
+    pub exercise: bool,
+    /// Test hook: close the window after this many frames.
+    pub frames: Option<u64>,
+    /// Test hook: save the last frame the window showed.
+    pub screenshot: Option<PathBuf>,
+    /// Test hook: resize the window to these sizes, one per frame, before the last frames.
+    pub resize: Vec<(u32, u32)>,
+}
+
+impl Args {
+    /// What a render is asked for, as the tracer and the reference take it.
+    pub fn render_options(&self) -> RenderOptions {
+        RenderOptions {
+            width: self.width,
+            height: self.height,
+            max_depth: self.depth,
+            threshold: self.threshold,
+            method: self.method,
+            samples: self.samples,
+        }
+    }
+
+    /// What the window is asked for.
+    pub fn window(&self) -> WindowOptions {
+        WindowOptions {
+            scene: self.scene.clone(),
+            texture: self.texture.clone(),
+            render: self.render_options(),
+            placement: self.placement,
+            sky: self.sky,
+            converge: self.converge,
+            watch: self.watch.then(|| Watched {
+                dir: crate::paths::shaders(),
+                only: None,
+            }),
+            output: self.output.clone(),
+            frames: self.frames,
+            screenshot: self.screenshot.clone(),
+            resize: self.resize.clone(),
+        }
+    }
+}
+
+/// Parses `args` (the program name first). `--help` and `--version` come back as `Ok(None)`
+/// after printing; a mistake is one line, exit code 2.
+pub fn parse<I, T>(stage: &Stage, args: I) -> Result<Option<Args>>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    let Some(matched) = explained(command(stage), args, |e| elsewhere(stage, e))? else {
+        return Ok(None);
+    };
+    let args = args_from(stage, &matched);
+    if args.exercise && args.print_shader {
+        return Err(Error::usage(
+            "--print-shader prints the course's shader, and --exercise traces yours; drop one",
+        ));
+    }
+    if args.exercise {
+        let given = |id: &str| {
+            matched.try_contains_id(id).unwrap_or(false)
+                && matched.value_source(id) == Some(clap::parser::ValueSource::CommandLine)
+        };
+        if let Some(id) = [
+            "width",
+            "height",
+            "method",
+            "samples",
+            "far",
+            "scale",
+            "sky",
+            "scene",
+            "depth",
+            "threshold",
+            "texture",
+            "output",
+        ]
+        .into_iter()
+        .find(|id| given(id))
+        {
+            return Err(Error::usage(format!(
+                "--exercise checks the image at the lecture's view, which --{id} changes; drop --{id}"
+            )));
+        }
+    }
+    if args.sky != Sky::Sea && stage.scene(&args.scene).is_some_and(|c| !(c.build)().has_sky()) {
+        let with: Vec<&str> = stage
+            .scenes
+            .iter()
+            .filter(|c| (c.build)().has_sky())
+            .map(|c| c.name)
+            .collect();
+        return Err(Error::usage(format!(
+            "the {} scene's room is one colour, with no sky faces; --sky is for --scene {}",
+            args.scene,
+            with.join(" or ")
+        )));
+    }
+    if args.headless && (args.frames.is_some() || args.screenshot.is_some() || !args.resize.is_empty()) {
+        return Err(Error::usage(
+            "--frames, --resize and --screenshot drive the window, and --headless opens none; drop one or the other",
+        ));
+    }
+    if args.screenshot.is_some() && args.frames.is_none() {
+        return Err(Error::usage(
+            "--screenshot saves the window's frame after --frames N frames; give --frames too",
+        ));
+    }
+    Ok(Some(args))
+}
+
+/// For an option that this stage lacks but others have, which stages take it.
+fn elsewhere(stage: &Stage, e: &clap::Error) -> Option<String> {
+    if e.kind() != clap::error::ErrorKind::UnknownArgument {
+        return None;
+    }
+    let given = e.get(clap::error::ContextKind::InvalidArg)?.to_string();
+    let option = given.split('=').next().unwrap_or(&given);
+    let which = match option {
+        "--texture" => {
+            "the textured stages, 6 to 10 (texture.wgsl), take --texture; this stage's scene has no textures"
+        }
+        "--depth" | "--threshold" => {
+            "only stage 10, which walks the ray tree with a stack, takes --depth and --threshold"
+        }
+        "--scene" => "only stage 10 has more than one scene",
+        "--sky" => "stages 7 to 10, whose scenes have a sky box, take --sky",
+        _ => return None,
+    };
+    Some(format!("{} has no {option}: {which} (see --help)", stage.name))
+}
+
+/// Runs clap: `Ok(None)` after printing `--help`; a mistake becomes one line, exit code 2.
+pub fn matches<I, T>(command: Command, args: I) -> Result<Option<ArgMatches>>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    explained(command, args, |_| None)
+}
+
+/// [`matches`], with `explain` given the first say on a mistake.
+fn explained<I, T>(
+    command: Command,
+    args: I,
+    explain: impl Fn(&clap::Error) -> Option<String>,
+) -> Result<Option<ArgMatches>>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    match command.try_get_matches_from(args) {
+        Ok(m) => Ok(Some(m)),
+        Err(e) if !e.use_stderr() => {
+            let _ = e.print();
+            Ok(None)
+        }
+        Err(e) => Err(Error::usage(explain(&e).unwrap_or_else(|| first_line(&e.to_string())))),
+    }
+}
+
+fn args_from(stage: &Stage, m: &ArgMatches) -> Args {
+    let get = |id: &str| m.try_get_one::<PathBuf>(id).ok().flatten().cloned();
+    let scene = m
+        .try_get_one::<String>("scene")
+        .ok()
+        .flatten()
+        .map_or(stage.scenes[0].name, String::as_str);
+    let choice = stage.scene(scene).unwrap_or(&stage.scenes[0]);
+    Args {
+        width: *m.get_one::<u32>("width").expect("has a default"),
+        height: *m.get_one::<u32>("height").expect("has a default"),
+        output: get("output"),
+        headless: m.get_flag("headless"),
+        print_shader: m.get_flag("print-shader"),
+        watch: m.get_flag("watch"),
+        exercise: m.get_flag("exercise"),
+        scene: choice.name.to_string(),
+        depth: m
+            .try_get_one::<u32>("depth")
+            .ok()
+            .flatten()
+            .copied()
+            .unwrap_or(choice.depth),
+        threshold: m
+            .try_get_one::<f32>("threshold")
+            .ok()
+            .flatten()
+            .copied()
+            .unwrap_or(DEFAULT_THRESHOLD),
+        method: Method::ALL
+            .into_iter()
+            .find(|method| m.get_one::<String>("method").is_some_and(|name| name == method.name()))
+            .unwrap_or_default(),
+        samples: *m.get_one::<u32>("samples").expect("has a default"),
+        placement: Placement {
+            far: *m.get_one::<f64>("far").expect("has a default"),
+            scale: *m.get_one::<f64>("scale").expect("has a default"),
+        },
+        converge: *m.get_one::<u32>("converge").expect("has a default"),
+        sky: Sky::ALL
+            .into_iter()
+            .find(|sky| {
+                m.try_get_one::<String>("sky")
+                    .ok()
+                    .flatten()
+                    .is_some_and(|name| name == sky.name())
+            })
+            .unwrap_or_default(),
+        texture: get("texture"),
+        frames: m.get_one::<u64>("frames").copied(),
+        screenshot: get("screenshot"),
+        resize: m
+            .get_many::<(u32, u32)>("resize")
+            .map(|v| v.copied().collect())
+            .unwrap_or_default(),
+    }
+}
+
+/// clap's messages end with usage lines and a pointer to --help; we keep the first line, and
+/// the valid values where clap lists them, and say where help is.
+fn first_line(message: &str) -> String {
+    let line = message.lines().next().unwrap_or("invalid arguments").trim();
+    let line = line.strip_prefix("error: ").unwrap_or(line);
+    match message
+        .lines()
+        .map(str::trim)
+        .find(|l| l.starts_with("[possible values:"))
+    {
+        Some(values) => format!("{line} {values} (see --help)"),
+        None => format!("{line} (see --help)"),
+    }
+}

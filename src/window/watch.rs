@@ -1,0 +1,105 @@
+//! `--watch` and `--exercise`: the window reads the modules from a folder, traces them, and
+//! again whenever one changes there; a mistake is said in one line and the last image stays.
+
+use super::state::State;
+use super::{Wake, Watched};
+use crate::error::{Error, Result};
+use crate::stage::Stage;
+
+/// `--watch` or `--exercise`: what watches the folder (dropping it stops the watching), what is
+/// read from there, and the texts last read.
+pub(super) struct Watching {
+    _watcher: notify::RecommendedWatcher,
+    pub(super) watched: Watched,
+    pub(super) last: Vec<String>,
+    /// Whether the tracer traces the texts last read: false until they first compile, when it
+    /// traces the built-in modules, which the check must not take for the learner's.
+    pub(super) traced: bool,
+}
+
+impl State {
+    /// `--watch` or `--exercise`: starts watching the folder, and traces the modules as they are
+    /// there now.
+    pub(super) fn watch(&mut self, stage: &Stage, watched: &Watched) -> Result<()> {
+        let dir = watched.dir.clone();
+        use notify::Watcher as _;
+        let proxy = self.proxy.clone();
+        let mut watcher = notify::recommended_watcher(move |event: notify::Result<notify::Event>| {
+            if event.is_ok_and(|e| e.kind.is_modify() || e.kind.is_create()) {
+                // An editor's save is a truncate and a write, or a write and a rename: read the
+                // files a moment after, not between the steps.
+                std::thread::sleep(std::time::Duration::from_millis(50));
+                let _ = proxy.send_event(Wake::ShadersChanged);
+            }
+        })
+        .map_err(|e| Error::runtime(format!("--watch cannot watch {}: {e}", dir.display())))?;
+        watcher
+            .watch(&dir, notify::RecursiveMode::NonRecursive)
+            .map_err(|e| Error::runtime(format!("--watch cannot watch {}: {e}", dir.display())))?;
+        self.watch = Some(Watching {
+            _watcher: watcher,
+            watched: watched.clone(),
+            last: Vec::new(),
+            traced: false,
+        });
+        println!("{}: watching {} for changes", stage.name, dir.display());
+        self.reload(stage);
+        Ok(())
+    }
+
+    /// Reads the watched modules from their folder and, where they changed and compile, traces
+    /// them. A mistake is said in one line, on the terminal and in the title, and the last
+    /// image stays.
+    pub(super) fn reload(&mut self, stage: &Stage) {
+        let Some(Watching { watched, last, .. }) = &self.watch else {
+            return;
+        };
+        let texts: std::io::Result<Vec<String>> = self
+            .tracer
+            .modules()
+            .iter()
+            .map(|m| {
+                if watched.only.is_some_and(|only| only != m.name) {
+                    return Ok(m.source.to_string());
+                }
+                let path = watched.dir.join(format!("{}.wgsl", m.name));
+                std::fs::read_to_string(&path)
+                    .map_err(|e| std::io::Error::new(e.kind(), format!("{}: {e}", path.display())))
+            })
+            .collect();
+        let texts = match texts {
+            Ok(texts) if &texts == last => return,
+            Ok(texts) => texts,
+            Err(e) => {
+                self.status = Some(format!("cannot read the shaders: {e}"));
+                eprintln!("{}: --watch: cannot read the shaders: {e}", stage.name);
+                self.show_title();
+                return;
+            }
+        };
+        let first = last.is_empty();
+        if let Some(watching) = &mut self.watch {
+            watching.last = texts.clone();
+        }
+        match self.tracer.set_texts(texts, &self.options) {
+            Ok(()) => {
+                // Made again, from these texts, when it is next needed.
+                self.home_tracer = None;
+                if !first {
+                    println!("{}: the shaders changed; tracing them", stage.name);
+                }
+                if let Some(watching) = &mut self.watch {
+                    watching.traced = true;
+                }
+                self.status = None;
+                self.dirty = true;
+                self.window.request_redraw();
+            }
+            Err(e) => {
+                eprintln!("{}: {e}", stage.name);
+                self.status = Some(e.to_string());
+                self.show_title();
+            }
+        }
+    }
+}
