@@ -16,8 +16,9 @@ fn hit_room(r: Ray, best: ptr<function, Hit>) {
     let face = 2u * s.axis + select(0u, 1u, n[s.axis] < 0.0);
     let q = (p.p - room.mins) / (room.maxs - room.mins);
     // The face's image ends half a texel inside its edge, where the next face's begins: no
-    // wrapping round to its other side there (GL's CLAMP_TO_EDGE).
-    let half = 0.5 / vec2f(textureDimensions(textures));
+    // wrapping round to its other side there (GL's CLAMP_TO_EDGE). Every texture layer is
+    // LAYER_SIZE square (src/assets.rs resizes each image to it).
+    let half = vec2f(0.5 / f32(LAYER_SIZE));
     let uv = clamp(room_uv(q, s.axis, face), half, 1.0 - half);
     *best = Hit(s.t, p.p, n, uv, room.material, face, OBJECT_ROOM, true, p.err);
 }

@@ -180,6 +180,7 @@ pub fn wgsl_constants() -> String {
         ("PATTERN_TEXTURE", PATTERN_TEXTURE),
         ("PATTERN_CHECKER", PATTERN_CHECKER),
         ("PATTERN_ROOM_FACES", PATTERN_ROOM_FACES),
+        ("LAYER_SIZE", crate::assets::LAYER_SIZE),
     ] {
         wgsl += &format!("const {name}: u32 = {value}u;\n");
     }

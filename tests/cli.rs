@@ -370,6 +370,7 @@ fn bin(name: &str) -> &'static str {
         "stage2" => env!("CARGO_BIN_EXE_stage2"),
         "stage4" => env!("CARGO_BIN_EXE_stage4"),
         "stage6" => env!("CARGO_BIN_EXE_stage6"),
+        "stage7" => env!("CARGO_BIN_EXE_stage7"),
         "stage10" => env!("CARGO_BIN_EXE_stage10"),
         other => panic!("no binary {other}"),
     }
@@ -530,6 +531,49 @@ fn far_writes_the_image_and_says_what_changed() {
             512
         );
     }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `--sky labelled` writes the image with the labelled faces, as the library traces them.
+#[test]
+fn sky_labelled_writes_the_labelled_faces() {
+    let dir = std::env::temp_dir().join(format!("raystages-sky-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("make the test folder");
+    let out = stage("stage7", &dir)
+        .args([
+            "--headless",
+            "--sky",
+            "labelled",
+            "--width",
+            "128",
+            "--height",
+            "128",
+            "-o",
+        ])
+        .arg(dir.join("labelled.png"))
+        .output()
+        .expect("runs");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let written = image::open(dir.join("labelled.png")).expect("written").into_rgba8();
+    let stage7 = &raystages::stages::stage7::STAGE;
+    let (scene, layers) = stage7.scenes[0]
+        .load_with(None, raystages::scenes::Sky::Labelled)
+        .expect("loads");
+    let gpu = raystages_lab::testing::gpu();
+    let options = raystages::RenderOptions {
+        width: 128,
+        height: 128,
+        ..raystages::RenderOptions::default()
+    };
+    let traced = raystages::Tracer::new(gpu, stage7.modules, scene, &layers)
+        .and_then(|mut t| t.render(gpu, &options))
+        .expect("renders")
+        .image;
+    let d = raystages_lab::compare::compare(&traced, &written).flip_mean;
+    assert!(
+        d == 0.0 || !gpu.is_reference() && d < 0.01,
+        "--sky labelled: FLIP {d} from the labelled render"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -107,16 +107,12 @@ fn a_new_depth_compiles_without_freezing_the_window() {
     let dir = std::env::temp_dir().join(format!("raystages-depth-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("make the test folder");
     let shot = dir.join("shot.png");
-    let script = r#"
-        "$1" --width 160 --height 120 --depth 6 --threshold 0 --converge 1 --frames 3 --screenshot "$2" > "$3" &
-        app=$!
-        until grep -q "frame 1 presented" "$3"; do sleep 0.1; done
-        win=$(xdotool search --name stage10 | head -n 1)
-        xdotool windowfocus --sync "$win"
-        xdotool key bracketright
-        wait "$app"
-    "#;
-    let (out, frames) = drive(script, env!("CARGO_BIN_EXE_stage10"), &dir);
+    let (out, frames) = press_after_first_frame(
+        env!("CARGO_BIN_EXE_stage10"),
+        "--width 160 --height 120 --depth 6 --threshold 0 --converge 1 --frames 3",
+        "bracketright",
+        &dir,
+    );
     assert!(
         out.status.success(),
         "the window did not trace the new depth after showing the old image (exit {:?}); frames: {frames:?}; {}",
@@ -148,16 +144,12 @@ fn f_moves_the_scene_farther_and_counts_what_changed() {
     }
     let dir = std::env::temp_dir().join(format!("raystages-far-window-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("make the test folder");
-    let script = r#"
-        "$1" --width 160 --height 120 --far 10000 --converge 1 --frames 3 --screenshot "$2" > "$3" &
-        app=$!
-        until grep -q "frame 1 presented" "$3"; do sleep 0.1; done
-        win=$(xdotool search --name stage4 | head -n 1)
-        xdotool windowfocus --sync "$win"
-        xdotool key f
-        wait "$app"
-    "#;
-    let (out, frames) = drive(script, env!("CARGO_BIN_EXE_stage4"), &dir);
+    let (out, frames) = press_after_first_frame(
+        env!("CARGO_BIN_EXE_stage4"),
+        "--width 160 --height 120 --far 10000 --converge 1 --frames 3",
+        "f",
+        &dir,
+    );
     assert!(
         out.status.success(),
         "exit {:?}: {}",
@@ -196,16 +188,12 @@ fn l_switches_to_the_labelled_sky() {
     }
     let dir = std::env::temp_dir().join(format!("raystages-sky-window-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("make the test folder");
-    let script = r#"
-        "$1" --width 160 --height 120 --converge 1 --frames 2 --screenshot "$2" > "$3" &
-        app=$!
-        until grep -q "frame 1 presented" "$3"; do sleep 0.1; done
-        win=$(xdotool search --name stage7 | head -n 1)
-        xdotool windowfocus --sync "$win"
-        xdotool key l
-        wait "$app"
-    "#;
-    let (out, frames) = drive(script, env!("CARGO_BIN_EXE_stage7"), &dir);
+    let (out, frames) = press_after_first_frame(
+        env!("CARGO_BIN_EXE_stage7"),
+        "--width 160 --height 120 --converge 1 --frames 2",
+        "l",
+        &dir,
+    );
     assert!(
         out.status.success(),
         "exit {:?}: {}",
@@ -288,6 +276,32 @@ fn the_window_converges_to_the_samples_render() {
         last = d;
     }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Runs the stage's window with `options`, saving its last frame, presses `key` once it has
+/// presented its first frame, and waits for it to close: [`drive`]'s answer.
+fn press_after_first_frame(
+    stage: &str,
+    options: &str,
+    key: &str,
+    dir: &std::path::Path,
+) -> (std::process::Output, String) {
+    let name = std::path::Path::new(stage)
+        .file_name()
+        .expect("a binary")
+        .to_string_lossy();
+    let script = format!(
+        r#"
+        "$1" {options} --screenshot "$2" > "$3" &
+        app=$!
+        until grep -q "frame 1 presented" "$3"; do sleep 0.1; done
+        win=$(xdotool search --name {name} | head -n 1)
+        xdotool windowfocus --sync "$win"
+        xdotool key {key}
+        wait "$app"
+    "#
+    );
+    drive(&script, stage, dir)
 }
 
 /// Runs `script` under Xvfb, at most a minute, as `sh -c script sh STAGE SHOT LOG` with the

@@ -16,7 +16,7 @@ const stage = await common.json(`data/${stageName}/stage.json`);
 const query = new URLSearchParams(location.search);
 const sceneName = query.get('scene') ?? stage.scenes[0].name;
 // As the window's --converge: the most samples per pixel averaged while nothing changes.
-const converge = Math.min(stage.samples.length, Math.max(1, Number(query.get('converge') ?? stage.samples.length) || 1));
+let converge = Math.min(stage.samples.length, Math.max(1, Number(query.get('converge') ?? stage.samples.length) || 1));
 if (!stage.scenes.some((s) => s.name === sceneName)) {
   throw new Error(`${stageName} has no scene ${sceneName}`);
 }
@@ -543,7 +543,8 @@ function changed() {
   request();
 }
 window.addEventListener('keydown', (e) => {
-  if (e.target instanceof HTMLTextAreaElement || e.target instanceof HTMLInputElement || e.ctrlKey || e.metaKey || e.altKey) return;
+  const typing = e.target instanceof HTMLTextAreaElement || e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement;
+  if (typing || e.ctrlKey || e.metaKey || e.altKey) return;
   const step = stage.light_step;
   const moves = { ArrowLeft: [0, -step], ArrowRight: [0, step], ArrowUp: [1, step], ArrowDown: [1, -step] };
   if (moves[e.key]) {
@@ -604,6 +605,15 @@ function showPlacement() {
   $('scale-value').textContent = P.scale[state.scale].label;
 }
 showPlacement();
+// The most samples the image converges to, as the window's --converge.
+for (const n of [...new Set([1, 4, 16, stage.samples.length, converge])].sort((a, b) => a - b)) {
+  $('converge').append(new Option(String(n), String(n), false, n === converge));
+}
+$('converge').addEventListener('change', (e) => {
+  // More samples go on from those the image holds; fewer keep it as it is.
+  converge = Number(e.target.value);
+  if (!running) running = loop();
+});
 let dragFrom = null;
 canvas.addEventListener('pointerdown', (e) => {
   dragFrom = [e.clientX, e.clientY];

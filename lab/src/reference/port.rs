@@ -601,12 +601,8 @@ impl<'a, T: Real> CpuTracer<'a, T> {
             4 => (one - q.x, q.y),
             _ => (q.x, q.y),
         };
-        let (w, h) = self.layers.first().map_or((1, 1), RgbaImage::dimensions);
-        let inside = |s: T, size: u32| {
-            let half = c::<T>(0.5) / c(f64::from(size));
-            s.max(half).min(one - half)
-        };
-        let uv = (inside(uv.0, w), inside(uv.1, h));
+        let half = c::<T>(0.5) / c(f64::from(raystages::assets::LAYER_SIZE));
+        let uv = (uv.0.max(half).min(one - half), uv.1.max(half).min(one - half));
         *best = Hit {
             t,
             p,
