@@ -43,7 +43,7 @@ pub const KEYS: &[Binding] = &[
     binding("scroll", "zoom"),
     binding(
         "R",
-        "back to the lecture's view: its camera, light, method, samples and depth",
+        "back to the lecture's view: its camera, light, method, samples, depth, place and sky",
     ),
     binding(
         "D",
