@@ -254,3 +254,50 @@ pub fn moved_line(home: &RgbaImage, image: &RgbaImage) -> String {
         if n == 1 { "s" } else { "" }
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_keys_step_by_tens_and_back() {
+        let mut p = Placement::HOME;
+        for want in [1.0, 10.0, 100.0, 1e3, 1e4, 1e5, 1e6, 1e7, 1e7] {
+            p = p.farther();
+            assert_eq!(p.far, want);
+        }
+        for want in [1e6, 1e5, 1e4, 1e3, 100.0, 10.0, 1.0, 0.0, 0.0] {
+            p = p.nearer();
+            assert_eq!(p.far, want);
+        }
+        for want in [0.1, 0.01, 1e-3, 1e-4, 1e-4] {
+            p = p.scaled(false);
+            assert_eq!(p.scale, want);
+        }
+        for _ in 0..4 {
+            p = p.scaled(true);
+        }
+        assert!(p.is_home(), "{p:?}");
+        assert_eq!(Placement { far: 1e5, scale: 0.01 }.describe(), "far 1e5, scale 0.01");
+    }
+
+    /// A rotated box, far away and small: its corners are where the map puts the home box's,
+    /// and its two transforms stay each other's inverse, to f32's precision there.
+    #[test]
+    fn a_placed_box_is_the_box_moved() {
+        let home = crate::scenes::program_16_5();
+        assert_eq!(home.placed(Placement::HOME), home);
+        let at = Placement { far: 1e3, scale: 0.01 };
+        let placed = home.placed(at);
+        let map = at.map(&home);
+        for (b, p) in home.boxes.iter().zip(&placed.boxes) {
+            for corner in [b.mins, b.maxs, Vec3::new(b.mins.x, b.maxs.y, b.mins.z)] {
+                let want = map.point(b.world_from_box.transform_point3(corner));
+                let got = p.world_from_box.transform_point3(corner * at.scale as f32);
+                assert!((want - got).length() < 1e-3, "{want} against {got}");
+                let back = p.box_from_world.transform_point3(got);
+                assert!((back - corner * at.scale as f32).length() < 1e-3, "{back}");
+            }
+        }
+    }
+}
