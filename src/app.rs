@@ -9,7 +9,7 @@ use crate::exercise::{self, Exercise};
 use crate::gpu::{self, Gpu};
 use crate::settings::RenderOptions;
 use crate::stage::Stage;
-use crate::tracer::Tracer;
+use crate::tracer::{Rendered, Tracer};
 use crate::{check, cli, generated, placement, png, window};
 
 /// A stage's `main`: runs it and exits with 0, 1 (runtime error) or 2 (usage error).
@@ -114,7 +114,7 @@ fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
     if let Some(note) = gpu.backend_note() {
         println!("{}: {note}", stage.name);
     }
-    let mut tracer = Tracer::new(&gpu, stage.modules, home.placed(args.placement), &layers)?;
+    let tracer = Tracer::new(&gpu, stage.modules, home.placed(args.placement), &layers)?;
     let options = args.render_options();
     // A size over the device's limits is refused before anything is compiled.
     Tracer::check_size(&gpu, options.width, options.height)?;
@@ -128,28 +128,7 @@ fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
             bytes as f64 / f64::from(1u32 << 30)
         );
     }
-    // The pipeline is made, and lavapipe compiles its shader, at the first dispatch: a tiny
-    // render first keeps that out of the render time printed (dispatch, wait and readback), and
-    // it is printed on its own.
-    let start = Instant::now();
-    tracer.compile(&gpu, &options)?;
-    let compile_ms = start.elapsed().as_secs_f64() * 1e3;
-    let (plan, first_seconds) = plan(stage.name, &gpu, &mut tracer, &options)?;
-    let start = Instant::now();
-    // The seconds of the first band of rows, where it is part of the image.
-    let kept = match plan {
-        Plan::Traced => first_seconds,
-        Plan::Whole => {
-            tracer.dispatch(&gpu, &options)?;
-            0.0
-        }
-        Plan::Bands { first, rows } => {
-            trace_in_bands(stage.name, &gpu, &mut tracer, &options, first, rows)?;
-            first_seconds
-        }
-    };
-    let rendered = tracer.finish(&gpu)?;
-    let ms = (start.elapsed().as_secs_f64() + kept) * 1e3;
+    let (rendered, ms, compile_ms) = render(stage.name, &gpu, tracer, &options)?;
     let path = args
         .output
         .clone()
@@ -168,8 +147,10 @@ fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
         rendered.rays
     );
     if !args.placement.is_home() {
-        // The same render at home, to say what moving the scene changed.
-        let at_home = Tracer::new(&gpu, stage.modules, home, &layers)?.render(&gpu, &options)?;
+        // The same render at home, as the render was made (the first tracer's memory given
+        // back), to say what moving the scene changed.
+        let tracer = Tracer::new(&gpu, stage.modules, home, &layers)?;
+        let (at_home, _, _) = render(stage.name, &gpu, tracer, &options)?;
         println!(
             "{}: at {}, {}",
             stage.name,
@@ -178,6 +159,34 @@ fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
         );
     }
     Ok(())
+}
+
+/// A headless render: compiled first (its milliseconds apart), then traced whole or, when it
+/// will take long, in bands of rows with a progress bar. The image, the ms it took to trace,
+/// and the ms compiling. The tracer is dropped with its target.
+fn render(name: &str, gpu: &Gpu, mut tracer: Tracer, options: &RenderOptions) -> Result<(Rendered, f64, f64)> {
+    // The pipeline is made, and lavapipe compiles its shader, at the first dispatch: a tiny
+    // render first keeps that out of the render time printed (dispatch, wait and readback), and
+    // it is printed on its own.
+    let start = Instant::now();
+    tracer.compile(gpu, options)?;
+    let compile_ms = start.elapsed().as_secs_f64() * 1e3;
+    let (plan, first_seconds) = plan(name, gpu, &mut tracer, options)?;
+    let start = Instant::now();
+    // The seconds of the first band of rows, where it is part of the image.
+    let kept = match plan {
+        Plan::Traced => first_seconds,
+        Plan::Whole => {
+            tracer.dispatch(gpu, options)?;
+            0.0
+        }
+        Plan::Bands { first, rows } => {
+            trace_in_bands(name, gpu, &mut tracer, options, first, rows)?;
+            first_seconds
+        }
+    };
+    let rendered = tracer.finish(gpu)?;
+    Ok((rendered, (start.elapsed().as_secs_f64() + kept) * 1e3, compile_ms))
 }
 
 /// Past this much memory a render says how much it needs before it starts.

@@ -92,11 +92,24 @@ impl Exercise {
     pub fn prepare(&self) -> Result<String> {
         let path = self.path();
         if path.exists() {
+            // Around the learner's functions, the file is the course's module as it was when
+            // the file was made: say so where the course's has changed since (or the learner's).
+            let around = std::fs::read_to_string(&path).is_ok_and(|text| !self.is_current(&text));
             return Ok(format!(
-                "{}: your {} is {}, kept as it is (delete it to start again)",
+                "{}: your {} is {}, kept as it is (delete it to start again){}",
                 self.stage,
                 self.module,
-                path.display()
+                path.display(),
+                if around {
+                    format!(
+                        "; the code around your {} is not the course's {} now: if it no longer compiles, \
+                         copy your function into a fresh starting point",
+                        self.functions().join(" and "),
+                        self.module
+                    )
+                } else {
+                    String::new()
+                }
             ));
         }
         let parent = path.parent().expect("a file in a folder");
@@ -110,6 +123,24 @@ impl Exercise {
             path.display(),
             self.functions().join(" and ")
         ))
+    }
+
+    /// Whether `text` is the starting point with only the exercise's functions written: the
+    /// course's module, as it is now, around them.
+    pub fn is_current(&self, text: &str) -> bool {
+        let found = functions(text);
+        let written: Option<Vec<&str>> = self
+            .functions()
+            .into_iter()
+            .map(|name| found.iter().find(|(n, _)| *n == name).map(|(_, r)| &text[r.clone()]))
+            .collect();
+        written.is_some_and(|written| {
+            text == format!(
+                "{}\n\n{}",
+                self.header(),
+                splice(self.answer().source, &written.join("\n\n"))
+            )
+        })
     }
 
     /// The learner's text, as it is now.

@@ -12,26 +12,46 @@ use crate::gpu::Gpu;
 use crate::settings::{MAX_SAMPLES, RenderOptions, SEED};
 use crate::tracer::Tracer;
 
-/// The side of the strata grid: [`MAX_SAMPLES`] = 8 x 8.
-const GRID: u32 = 8;
-
 /// Where in its pixel sample `n` (0 to 63) puts every ray, in pixels from the pixel's corner.
-/// Sample 0 is the corner, the lecture's ray. The strata go in bit-reversed order, so that the
-/// first 4 samples fall in the pixel's 4 quarters, the first 16 in its 16 sixteenths.
+/// Sample 0 is the corner, the lecture's ray. The others are Christensen, Kensler and Kilpatrick's
+/// progressive jittered sequence ("Progressive multi-jittered sample sequences", 2018): the
+/// first 4 fall one in each quarter of the pixel, the first 16 one in each sixteenth, all 64 one
+/// in each cell of an 8 x 8 grid, each at a seeded point of its cell.
 pub fn offset(n: u32) -> (f32, f32) {
-    if n == 0 {
-        return (0.0, 0.0);
+    static OFFSETS: std::sync::OnceLock<Vec<(f32, f32)>> = std::sync::OnceLock::new();
+    OFFSETS.get_or_init(progressive_jittered)[(n % MAX_SAMPLES) as usize]
+}
+
+/// The sequence: each level halves the cells, and each sample of the level before gets three
+/// more, in the other three quarters of its cell (the diagonal one first), at seeded points.
+fn progressive_jittered() -> Vec<(f32, f32)> {
+    let mut rng = crate::rng::SplitMix64(u64::from(SEED));
+    let mut samples = vec![(0.0f64, 0.0f64)];
+    let mut cells = 1.0;
+    while samples.len() < MAX_SAMPLES as usize {
+        let quarter = 0.5 / cells;
+        let mut added: [Vec<(f64, f64)>; 3] = Default::default();
+        for &(x, y) in &samples {
+            // The sample's cell, and which of its quarters it is in.
+            let (cx, cy) = ((x * cells).floor(), (y * cells).floor());
+            let (qx, qy) = (
+                (x * 2.0 * cells).floor() - 2.0 * cx,
+                (y * 2.0 * cells).floor() - 2.0 * cy,
+            );
+            for (k, (ox, oy)) in [(1.0 - qx, 1.0 - qy), (1.0 - qx, qy), (qx, 1.0 - qy)]
+                .into_iter()
+                .enumerate()
+            {
+                // 16 bits, as the shader's own jitter: every offset is exact in f32, and under 1.
+                let mut jitter = || (rng.next_u64() >> 48) as f64 / 65536.0;
+                let (jx, jy) = (jitter(), jitter());
+                added[k].push(((2.0 * cx + ox + jx) * quarter, (2.0 * cy + oy + jy) * quarter));
+            }
+        }
+        samples.extend(added.into_iter().flatten());
+        cells *= 2.0;
     }
-    let r = (n % MAX_SAMPLES).reverse_bits() >> 26;
-    // The bits of the reversed index, alternately: x takes 0, 2, 4 and y 1, 3, 5.
-    let pick = |from: u32| (0..3).map(|k| (r >> (2 * k + from) & 1) << k).sum::<u32>();
-    let (cell_x, cell_y) = (pick(0), pick(1));
-    let h = crate::rng::mix64(u64::from(SEED) << 8 | u64::from(n));
-    let jitter = |bits: u64| (bits & 0xffff) as f32 / 65536.0;
-    (
-        (cell_x as f32 + jitter(h)) / GRID as f32,
-        (cell_y as f32 + jitter(h >> 16)) / GRID as f32,
-    )
+    samples.iter().map(|&(x, y)| (x as f32, y as f32)).collect()
 }
 
 /// The camera whose every pixel's ray is the given camera's at `offset` in that pixel, as

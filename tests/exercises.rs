@@ -114,3 +114,26 @@ fn the_check_counts_what_its_tolerance_allows() {
     let wide = Check::new(&lecture, &off, check::opengl_tolerance("stage7"));
     assert!(wide.passes(), "within stage 7's 90 pixels: {wide}");
 }
+
+/// A learner's file is current while the code around their functions is the course's module
+/// as it is now: the starting point is, and so is it with the answer written in; a file made
+/// before the course changed the code around them (stage 7's room once had a `half`) is not,
+/// and `--exercise` says so beside keeping it.
+#[test]
+fn a_file_made_before_the_course_changed_is_told_apart() {
+    for e in raystages::exercise::EXERCISES {
+        assert!(e.is_current(&e.starting_point()), "{}: the starting point", e.stage);
+        let answered = format!("{}\n\n{}", e.header(), e.answer().source);
+        assert!(e.is_current(&answered), "{}: the answer written in", e.stage);
+        assert!(
+            !e.is_current(&format!("{answered}\n// a line the course no longer has\n")),
+            "{}",
+            e.stage
+        );
+    }
+    let room = raystages::exercise::for_stage("stage7").expect("stage 7's exercise");
+    let old = room
+        .starting_point()
+        .replace("room.mins, room.maxs", "vec3f(-room.half), vec3f(room.half)");
+    assert!(!room.is_current(&old));
+}

@@ -244,10 +244,10 @@ fn the_window_converges_to_the_samples_render() {
             .image
     };
     let first = render(1);
-    // Measured: FLIP 0.0085 after 4 frames and 0.0041 after 16 (the first frame is 0.0145 from
+    // Measured: FLIP 0.0059 after 4 frames and 0.0022 after 16 (the first frame is 0.0145 from
     // both); the bounds are about 1.5 times those.
     let mut last = f32::MAX;
-    for (n, flip_bound) in [(4, 0.013), (16, 0.0065)] {
+    for (n, flip_bound) in [(4, 0.0088), (16, 0.0033)] {
         let script = format!(r#""$1" --width 256 --height 256 --frames {n} --screenshot "$2" > "$3""#);
         let (out, frames) = drive(&script, env!("CARGO_BIN_EXE_stage5"), &dir);
         assert!(

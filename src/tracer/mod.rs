@@ -222,6 +222,12 @@ impl Tracer {
         Ok(())
     }
 
+    /// The modules' texts it traces in place of the built-in ones (the last [`Tracer::set_texts`]
+    /// took), if any.
+    pub fn texts(&self) -> Option<&[String]> {
+        self.watched.as_deref()
+    }
+
     /// Replaces the modules' texts (one per module, in order), as `--watch` reads them: checked
     /// with naga first, so that a mistake leaves the tracer, its pipelines and its last image
     /// as they were, and is told in one line with its module and line.

@@ -25,7 +25,11 @@ impl State {
     /// how to get back to that view. Keeps the difference view for D.
     pub(super) fn check(&mut self) -> Result<String> {
         if !self.placement.is_home() {
-            return self.moved();
+            // A failure to compare is said in the line; the window and its image stay.
+            return Ok(self.moved().unwrap_or_else(|e| {
+                self.home_tracer = None;
+                format!("{}: not compared with home ({e})", self.placement.describe())
+            }));
         }
         let Some(lecture) = &self.lecture else {
             return Ok("no lecture's image to check against".to_string());
@@ -69,9 +73,10 @@ impl State {
         let home = match &mut self.home_tracer {
             Some(tracer) => tracer,
             None => {
+                // The texts the window traces, which compiled (the last read may not have).
                 let mut tracer = Tracer::new(&self.gpu, self.tracer.modules(), scene.clone(), &self.layers)?;
-                if let Some(watching) = self.watch.as_ref().filter(|w| w.traced) {
-                    tracer.set_texts(watching.last.clone(), &self.options)?;
+                if let Some(texts) = self.tracer.texts() {
+                    tracer.set_texts(texts.to_vec(), &self.options)?;
                 }
                 self.home_tracer.insert(tracer)
             }

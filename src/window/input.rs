@@ -4,7 +4,8 @@ use winit::keyboard::{Key, NamedKey};
 
 use crate::controls::{self, Action};
 
-/// The action of a key in [`controls::KEYS`], if it has one (the depth keys only with a stack).
+/// The action of a key in [`controls::KEYS`], if it has one (the depth keys only with a stack,
+/// L only with a sky).
 pub fn action(key: Key<&str>, has_stack: bool, has_sky: bool) -> Option<Action> {
     let name = match key {
         Key::Named(NamedKey::Escape) => "Escape",

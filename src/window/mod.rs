@@ -2,7 +2,8 @@
 //! (the table of [`crate::controls`], which `--help` prints; [`input`] names winit's keys) move
 //! the camera and the light and change the methods and the depth. The title shows the size,
 //! the ms per frame, the rays per pixel and the check ([`crate::check`]). A frame is traced
-//! only when something changed.
+//! when something changed, and then, while nothing does, one more sample of the same view a
+//! frame, up to `--converge` ([`crate::progressive`]).
 
 mod compare;
 pub mod display;

@@ -238,8 +238,9 @@ impl State {
         self.gpu.queue.present(frame);
         // A change waiting for its pipeline is still to be traced.
         self.dirty &= !retrace;
-        // Not while a change waits for its pipeline: the next sample is of the view after it.
-        if !self.dirty && self.mean.as_ref().is_some_and(|m| m.wants_more(self.converge)) {
+        // Not while a change waits for its pipeline, or a pipeline compiles: the next sample is
+        // of the view after it.
+        if !self.dirty && !self.compiling && self.mean.as_ref().is_some_and(|m| m.wants_more(self.converge)) {
             self.window.request_redraw();
         }
         Ok(true)
@@ -305,8 +306,9 @@ impl State {
         });
     }
 
-    /// R: back to the lecture's view, where the check compares (the camera only where there is
-    /// no lecture's image).
+    /// R: back to the lecture's view, where the check compares: its camera and place (and, where
+    /// there is a lecture's image, its light, method, samples and depth); the window brings back
+    /// the sea's sky.
     pub(super) fn reset_view(&mut self) {
         self.orbit = self.home_orbit;
         self.placement = Placement::HOME;

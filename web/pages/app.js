@@ -202,22 +202,22 @@ await Promise.all(
   }),
 );
 // L and the checkbox: the sky box's labelled faces (data/sky/), or the sea's (the scene's own
-// layers), written over the layers the faces fill.
+// layers), written over the layers the faces fill once all six are decoded; a later press
+// wins over one still decoding.
+let skyAsked = 0;
 async function showSky(which) {
+  const asked = ++skyAsked;
   const files = which === 'labelled' ? scene.sky.labelled : scene.sky.sea.map((f) => `${sceneDir}/${f}`);
-  await Promise.all(
-    scene.sky.layers.map(async (z, i) => {
-      const rgba = await common.decodePng(files[i], layerWidth, layerHeight);
-      device.queue.writeTexture({ texture: layers, origin: [0, 0, z] }, rgba, { bytesPerRow: layerWidth * 4 }, [layerWidth, layerHeight]);
-    }),
-  );
+  const faces = await Promise.all(files.map((file) => common.decodePng(file, layerWidth, layerHeight)));
+  if (asked !== skyAsked) return running;
+  // The frame in progress finishes first, so that no sample of the old sky mixes with the new.
+  while (running) await running;
+  scene.sky.layers.forEach((z, i) => {
+    device.queue.writeTexture({ texture: layers, origin: [0, 0, z] }, faces[i], { bytesPerRow: layerWidth * 4 }, [layerWidth, layerHeight]);
+  });
   state.sky = which;
   $('labelled').checked = which === 'labelled';
   return request();
-}
-if (scene.sky) {
-  $('sky-control').hidden = false;
-  $('labelled').addEventListener('change', (e) => showSky(e.target.checked ? 'labelled' : 'sea'));
 }
 const sampler = device.createSampler({
   label: 'linear repeat',
@@ -543,6 +543,7 @@ function changed() {
   request();
 }
 window.addEventListener('keydown', (e) => {
+  // Not while typing in an editor, or while a control has the focus (it takes the arrows).
   const typing = e.target instanceof HTMLTextAreaElement || e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement;
   if (typing || e.ctrlKey || e.metaKey || e.altKey) return;
   const step = stage.light_step;
@@ -587,6 +588,13 @@ window.addEventListener('keydown', (e) => {
   }
   e.preventDefault();
 });
+if (scene.sky) {
+  $('sky-control').hidden = false;
+  $('labelled').addEventListener('change', (e) => {
+    e.target.blur();
+    showSky(e.target.checked ? 'labelled' : 'sea');
+  });
+}
 // F, N, + and -, as the window's; and the sliders, which step through the same stops.
 const placeKeys = { f: ['far', 1], F: ['far', 1], n: ['far', -1], N: ['far', -1], '+': ['scale', 1], '=': ['scale', 1], '-': ['scale', -1], _: ['scale', -1] };
 $('placement').hidden = false;
@@ -597,6 +605,8 @@ for (const which of ['far', 'scale']) {
     showPlacement();
     request();
   });
+  // Once let go, the keys are the page's again.
+  $(which).addEventListener('change', (e) => e.target.blur());
 }
 function showPlacement() {
   $('far').value = state.far;
@@ -609,9 +619,12 @@ showPlacement();
 for (const n of [...new Set([1, 4, 16, stage.samples.length, converge])].sort((a, b) => a - b)) {
   $('converge').append(new Option(String(n), String(n), false, n === converge));
 }
-$('converge').addEventListener('change', (e) => {
+$('converge').addEventListener('change', async (e) => {
+  e.target.blur();
   // More samples go on from those the image holds; fewer keep it as it is.
   converge = Number(e.target.value);
+  while (running) await running;
+  if (!mean && page.traced && !page.error && converge > 1) mean = new Mean(await pixels());
   if (!running) running = loop();
 });
 let dragFrom = null;

@@ -362,9 +362,9 @@ fn the_page_converges_to_the_samples_render() {
     let Some((_one, session)) = session() else { return };
     let stage5 = stage("stage5");
     let mut last = f32::MAX;
-    // Measured on SwiftShader at 512 x 512: FLIP 0.0047 after 4 frames and 0.0024 after 16; the
+    // Measured on SwiftShader at 512 x 512: FLIP 0.0033 after 4 frames and 0.0013 after 16; the
     // bounds are about 1.5 times those.
-    for (n, flip_bound) in [(4, 0.0071), (16, 0.0035)] {
+    for (n, flip_bound) in [(4, 0.0050), (16, 0.0020)] {
         let page = Page::open(&session, &format!("stage5.html?converge={n}"));
         page.wait_until(&format!("raystages.samples() === {n}"), "the samples");
         page.idle();
