@@ -354,9 +354,10 @@ fn l_shows_the_labelled_sky_on_the_page() {
     page.assert_console_clean("stage7.html");
 }
 
-/// Left alone, the page converges as the window does: after N frames (`converge=N`) it shows
-/// the mean of N samples per pixel, the image `--samples N` renders headless within a stated
-/// tolerance, nearer after 16 than after 4, and its status says how many samples it holds.
+/// Left alone, the page converges as the window does: after N frames it shows the mean of N
+/// samples per pixel, the image `--samples N` renders headless within a stated tolerance,
+/// nearer after 16 than after 4, and its status says how many samples it holds. The page opens
+/// at one sample; its "converge to" menu asks for 4, then 16, which go on from the 4.
 #[test]
 fn the_page_converges_to_the_samples_render() {
     let Some((_one, session)) = session() else { return };
@@ -364,8 +365,12 @@ fn the_page_converges_to_the_samples_render() {
     let mut last = f32::MAX;
     // Measured on SwiftShader at 512 x 512: FLIP 0.0033 after 4 frames and 0.0013 after 16; the
     // bounds are about 1.5 times those.
+    let page = Page::open(&session, "stage5.html");
+    assert_eq!(page.eval("raystages.samples()"), 1);
     for (n, flip_bound) in [(4, 0.0050), (16, 0.0020)] {
-        let page = Page::open(&session, &format!("stage5.html?converge={n}"));
+        page.eval(&format!(
+            "(() => {{ const menu = document.getElementById('converge'); menu.value = '{n}'; menu.dispatchEvent(new Event('change')); }})()"
+        ));
         page.wait_until(&format!("raystages.samples() === {n}"), "the samples");
         page.idle();
         let status = page.eval("document.getElementById('status').textContent");
@@ -388,8 +393,8 @@ fn the_page_converges_to_the_samples_render() {
             "after {n} frames: FLIP {d} from --samples {n} (bound {flip_bound}, after fewer {last})"
         );
         last = d;
-        page.assert_console_clean("stage5.html");
     }
+    page.assert_console_clean("stage5.html");
 }
 
 /// Live editing: a module that no longer compiles is named with its line and the last image
