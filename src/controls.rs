@@ -99,7 +99,7 @@ pub enum Step {
 }
 
 impl Step {
-    pub fn from(self, placement: Placement) -> Placement {
+    pub fn apply(self, placement: Placement) -> Placement {
         match self {
             Step::Farther => placement.farther(),
             Step::Nearer => placement.nearer(),

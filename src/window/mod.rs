@@ -372,7 +372,7 @@ impl App<'_> {
                         return Ok(());
                     }
                     Action::ToggleMethod => state.options.method = state.options.method.toggled(),
-                    Action::Place(step) => state.placement = step.from(state.placement),
+                    Action::Place(step) => state.placement = step.apply(state.placement),
                     Action::MoveLight(by) => state.home.light.position += by,
                     Action::Depth(by) => {
                         state.options.max_depth = state.options.max_depth.saturating_add_signed(by).clamp(1, MAX_DEPTH)
