@@ -107,9 +107,10 @@ fn a_new_depth_compiles_without_freezing_the_window() {
     let dir = std::env::temp_dir().join(format!("raystages-depth-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("make the test folder");
     let shot = dir.join("shot.png");
-    let (out, frames) = press_after_first_frame(
+    let (out, frames) = press_after(
         env!("CARGO_BIN_EXE_stage10"),
         "--width 160 --height 120 --depth 6 --threshold 0 --converge 1 --frames 3",
+        "frame 1 presented",
         "bracketright",
         &dir,
     );
@@ -144,9 +145,13 @@ fn f_moves_the_scene_farther_and_counts_what_changed() {
     }
     let dir = std::env::temp_dir().join(format!("raystages-far-window-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("make the test folder");
-    let (out, frames) = press_after_first_frame(
+    // The first frame says it counts once the view at home compiles (off the loop); the
+    // second counts; F then compiles the new objects (a frame while compiling) and the fourth
+    // counts there.
+    let (out, frames) = press_after(
         env!("CARGO_BIN_EXE_stage4"),
-        "--width 160 --height 120 --far 10000 --converge 1 --frames 3",
+        "--width 160 --height 120 --far 10000 --converge 1 --frames 4",
+        "frame 2 presented; far 1e4",
         "f",
         &dir,
     );
@@ -172,7 +177,13 @@ fn f_moves_the_scene_farther_and_counts_what_changed() {
     let far = render(home.placed(raystages::Placement { far: 1e5, scale: 1.0 }));
     let line = raystages::placement::moved_line(&render(home), &far);
     assert!(
-        frames.contains(&format!("frame 3 presented; far 1e5, scale 1: {line}")),
+        frames.contains(
+            "frame 1 presented; far 1e4, scale 1: counting what moving changed once the view at home compiles"
+        ),
+        "{frames}"
+    );
+    assert!(
+        frames.contains(&format!("frame 4 presented; far 1e5, scale 1: {line}")),
         "{line}\n{frames}"
     );
     let shown = image::open(dir.join("shot.png")).expect("a screenshot").into_rgba8();
@@ -188,9 +199,10 @@ fn l_switches_to_the_labelled_sky() {
     }
     let dir = std::env::temp_dir().join(format!("raystages-sky-window-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("make the test folder");
-    let (out, frames) = press_after_first_frame(
+    let (out, frames) = press_after(
         env!("CARGO_BIN_EXE_stage7"),
         "--width 160 --height 120 --converge 1 --frames 2",
+        "frame 1 presented",
         "l",
         &dir,
     );
@@ -278,11 +290,12 @@ fn the_window_converges_to_the_samples_render() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// Runs the stage's window with `options`, saving its last frame, presses `key` once it has
-/// presented its first frame, and waits for it to close: [`drive`]'s answer.
-fn press_after_first_frame(
+/// Runs the stage's window with `options`, saving its last frame, presses `key` once its frame
+/// log says `wait_for`, and waits for it to close: [`drive`]'s answer.
+fn press_after(
     stage: &str,
     options: &str,
+    wait_for: &str,
     key: &str,
     dir: &std::path::Path,
 ) -> (std::process::Output, String) {
@@ -294,7 +307,7 @@ fn press_after_first_frame(
         r#"
         "$1" {options} --screenshot "$2" > "$3" &
         app=$!
-        until grep -q "frame 1 presented" "$3"; do sleep 0.1; done
+        until grep -q "{wait_for}" "$3"; do sleep 0.1; done
         win=$(xdotool search --name {name} | head -n 1)
         xdotool windowfocus --sync "$win"
         xdotool key {key}

@@ -27,7 +27,7 @@ impl State {
         if !self.placement.is_home() {
             // A failure to compare is said in the line; the window and its image stay.
             return Ok(self.moved().unwrap_or_else(|e| {
-                self.home_tracer = None;
+                self.forget_home();
                 format!("{}: not compared with home ({e})", self.placement.describe())
             }));
         }
@@ -82,6 +82,14 @@ impl State {
             }
         };
         home.set_scene(scene)?;
+        if !home.is_compiled(&self.options) {
+            // Compiled off the loop, as the window's own pipelines are; then traced again.
+            self.compile_home_in_background();
+            return Ok(format!(
+                "{}: counting what moving changed once the view at home compiles",
+                self.placement.describe()
+            ));
+        }
         let at_home = home.render(&self.gpu, &self.options)?.image;
         let image = self.tracer.read_back(&self.gpu)?;
         Ok(format!(

@@ -123,6 +123,9 @@ pub(super) enum Wake {
     Compiled(Result<tracer::Compiled>, f64),
     /// A file in `shaders/` changed (`--watch`).
     ShadersChanged,
+    /// The view at home's pipeline, for the far count, compiled for the home tracer of this
+    /// epoch (a later one has other texts or layers, and takes no part of it).
+    HomeCompiled(Result<tracer::Compiled>, u64),
 }
 
 struct App<'a> {
@@ -149,6 +152,10 @@ impl ApplicationHandler<Wake> for App<'_> {
             Wake::Compiled(compiled, ms) => (compiled, ms),
             Wake::ShadersChanged => {
                 state.reload(self.stage);
+                return;
+            }
+            Wake::HomeCompiled(compiled, epoch) => {
+                state.home_compiled(compiled, epoch);
                 return;
             }
         };
@@ -285,6 +292,8 @@ impl App<'_> {
             placement: self.options.placement,
             sky: self.options.sky,
             home_tracer: None,
+            home_compiling: false,
+            home_epoch: 0,
             converge: self.options.converge,
             mean: None,
             averaged: None,

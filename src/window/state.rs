@@ -48,8 +48,11 @@ pub(super) struct State {
     pub(super) placement: Placement,
     /// L: the sky box's faces.
     pub(super) sky: Sky,
-    /// Away from home, the same view traced at home, to count the pixels that moving changed.
+    /// Away from home, the same view traced at home, to count the pixels that moving changed;
+    /// its pipelines compile off the loop too, and a new tracer is a new epoch.
     pub(super) home_tracer: Option<Tracer>,
+    pub(super) home_compiling: bool,
+    pub(super) home_epoch: u64,
     /// `--converge`: the most samples per pixel the window averages while nothing changes.
     pub(super) converge: u32,
     /// The samples of this view so far, from its first frame on (with `--samples 1`).
@@ -306,6 +309,52 @@ impl State {
         });
     }
 
+    /// Starts compiling the home tracer's pipeline for the current options on another thread,
+    /// unless one is being compiled already.
+    pub(super) fn compile_home_in_background(&mut self) {
+        if self.home_compiling {
+            return;
+        }
+        let Some(job) = self.home_tracer.as_ref().and_then(|t| t.compile_job(&self.options)) else {
+            return;
+        };
+        self.home_compiling = true;
+        let (gpu, proxy, epoch) = (Arc::clone(&self.gpu), self.proxy.clone(), self.home_epoch);
+        std::thread::spawn(move || {
+            let compiled = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| job.run(&gpu)))
+                .unwrap_or_else(|_| Err(Error::runtime("compiling the shader panicked")));
+            let _ = proxy.send_event(Wake::HomeCompiled(compiled, epoch));
+        });
+    }
+
+    /// The home tracer's pipeline arrived: the next frame counts what moving changed.
+    pub(super) fn home_compiled(&mut self, compiled: Result<crate::tracer::Compiled>, epoch: u64) {
+        if epoch != self.home_epoch {
+            return;
+        }
+        self.home_compiling = false;
+        match (compiled, &mut self.home_tracer) {
+            (Ok(compiled), Some(tracer)) => {
+                tracer.add_compiled(compiled);
+                self.dirty = true;
+                self.window.request_redraw();
+            }
+            // Said, and tried again only when the view next changes.
+            (Err(e), _) => {
+                self.status = Some(format!("not compared with home: {e}"));
+                self.show_title();
+            }
+            (Ok(_), None) => {}
+        }
+    }
+
+    /// Drops the home tracer, and any pipeline still compiling for it.
+    pub(super) fn forget_home(&mut self) {
+        self.home_tracer = None;
+        self.home_compiling = false;
+        self.home_epoch += 1;
+    }
+
     /// R: back to the lecture's view, where the check compares: its camera and place (and, where
     /// there is a lecture's image, its light, method, samples and depth); the window brings back
     /// the sea's sky.
@@ -334,7 +383,7 @@ impl State {
         self.home.textures = textures;
         self.layers = layers;
         // Made again, with these layers, when it is next needed.
-        self.home_tracer = None;
+        self.forget_home();
         Ok(())
     }
 

@@ -84,7 +84,7 @@ impl State {
         match self.tracer.set_texts(texts, &self.options) {
             Ok(()) => {
                 // Made again, from these texts, when it is next needed.
-                self.home_tracer = None;
+                self.forget_home();
                 if !first {
                     println!("{}: the shaders changed; tracing them", stage.name);
                 }
