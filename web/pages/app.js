@@ -708,17 +708,41 @@ function setModule(name, text) {
   pipelines = new Map();
   return request();
 }
+// `text` without the function `name` and the comment lines right above it (src/exercise.rs
+// reads a module's functions so), or null where it has no such function.
+function without(text, name) {
+  const at = text === null ? -1 : text.search(new RegExp(`^fn ${name}\\(`, 'm'));
+  if (at < 0) return null;
+  let start = at;
+  while (start > 0) {
+    const previous = text.lastIndexOf('\n', start - 2) + 1;
+    if (!text.slice(previous, start).startsWith('//')) break;
+    start = previous;
+  }
+  const close = text.indexOf('\n}', at);
+  return text.slice(0, start) + (close < 0 ? '' : text.slice(close + 2));
+}
+// Everything of `text` but the exercise's functions: the course's module around them.
+const around = (text) => exercise.functions.reduce(without, text);
 if (exercise) {
   $('exercise').hidden = false;
   $('exercise-start').textContent = `Start the exercise: write ${exercise.functions.join(' and ')} in ${exercise.module}.wgsl`;
+  // A text kept from before the course changed the code around the function may no longer
+  // compile: said, as --exercise says it.
+  const mine = localStorage.getItem(stored);
+  if (mine !== null && around(mine) !== around(exercise.start)) {
+    $('exercise-note').textContent = `Your ${exercise.module}.wgsl, kept in this browser, has code around ${exercise.functions.join(' and ')} that is not the course's now: if it no longer compiles, start the exercise again and copy your function in.`;
+  }
   $('exercise-start').addEventListener('click', () => {
     const mine = localStorage.getItem(stored);
     if (mine !== null && mine !== exercise.start && !confirm('Replace your text with the starting point?')) return;
     localStorage.setItem(stored, exercise.start);
+    $('exercise-note').textContent = '';
     setModule(exercise.module, exercise.start);
   });
   $('exercise-restore').addEventListener('click', () => {
     localStorage.removeItem(stored);
+    $('exercise-note').textContent = '';
     setModule(exercise.module, course.get(exercise.module));
   });
 }

@@ -504,5 +504,34 @@ fn the_exercise_checks_on_the_page() {
         raystages::shader::SHADOW.source,
         "brought back"
     );
+    let note = "document.getElementById('exercise-note').textContent";
+    assert_eq!(page.eval(note), "");
+    // A text kept from before the course changed the code around the function is told apart:
+    // the answer written in is current, a line the course no longer has is not.
+    let key = "'raystages stage4 shadow'";
+    let answered = serde_json::to_string(&format!(
+        "{}\n\n{}",
+        exercise_header("stage4"),
+        raystages::shader::SHADOW.source
+    ))
+    .expect("JSON");
+    page.eval(&format!("localStorage.setItem({key}, {answered})"));
+    let page = Page::open(&session, "stage4.html");
+    assert_eq!(page.eval(note), "", "the answer written in is not the course's");
+    page.eval(&format!(
+        "localStorage.setItem({key}, {answered} + '\\n// a line the course no longer has\\n')"
+    ));
+    let page = Page::open(&session, "stage4.html");
+    let said = page.eval(note);
+    assert!(
+        said.as_str().is_some_and(|s| s.contains("not the course's now")),
+        "{said}"
+    );
+    page.eval(&format!("localStorage.removeItem({key})"));
     page.assert_console_clean("stage4.html exercise");
+}
+
+/// The header of a stage's exercise: what the starting point says above the module.
+fn exercise_header(stage: &str) -> &'static str {
+    raystages::exercise::for_stage(stage).expect("an exercise").header()
 }
