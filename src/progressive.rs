@@ -7,10 +7,7 @@
 use glam::{Mat4, Vec4};
 use image::RgbaImage;
 
-use crate::error::Result;
-use crate::gpu::Gpu;
-use crate::settings::{MAX_SAMPLES, RenderOptions, SEED};
-use crate::tracer::Tracer;
+use crate::settings::{MAX_SAMPLES, SEED};
 
 /// Where in its pixel sample `n` (0 to 63) puts every ray, in pixels from the pixel's corner.
 /// Sample 0 is the corner, the lecture's ray. The others are Christensen, Kensler and Kilpatrick's
@@ -114,24 +111,4 @@ impl Accumulator {
         let bytes = self.sum.iter().map(|&s| (s / n).round() as u8).collect();
         RgbaImage::from_raw(self.width, self.height, bytes).expect("the size it was made with")
     }
-}
-
-/// The image the window shows after `samples` frames of one view: the tracer's scene traced at
-/// each sample's offset, averaged. The tracer's camera is left as it was.
-pub fn converge(gpu: &Gpu, tracer: &mut Tracer, options: &RenderOptions, samples: u32) -> Result<RgbaImage> {
-    let mut scene = tracer.scene().clone();
-    let camera = scene.camera.world_from_camera;
-    let mut mean: Option<Accumulator> = None;
-    for n in 0..samples.clamp(1, MAX_SAMPLES) {
-        scene.camera.world_from_camera = jittered(camera, offset(n), options.height);
-        tracer.set_scene(scene.clone())?;
-        let image = tracer.render(gpu, options)?.image;
-        match &mut mean {
-            Some(mean) => mean.add(&image),
-            None => mean = Some(Accumulator::new(&image)),
-        }
-    }
-    scene.camera.world_from_camera = camera;
-    tracer.set_scene(scene)?;
-    Ok(mean.expect("at least one sample").image())
 }
