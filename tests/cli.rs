@@ -565,10 +565,7 @@ fn sky_labelled_writes_the_labelled_faces() {
         height: 128,
         ..raystages::RenderOptions::default()
     };
-    let traced = raystages::Tracer::new(gpu, stage7.modules, scene, &layers)
-        .and_then(|mut t| t.render(gpu, &options))
-        .expect("renders")
-        .image;
+    let traced = raystages_lab::testing::render_scene(stage7, scene, &layers, &options);
     let d = raystages_lab::compare::compare(&traced, &written).flip_mean;
     assert!(
         d == 0.0 || !gpu.is_reference() && d < 0.01,

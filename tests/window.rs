@@ -168,12 +168,7 @@ fn f_moves_the_scene_farther_and_counts_what_changed() {
         height: 120,
         ..raystages::RenderOptions::default()
     };
-    let render = |scene: raystages::Scene| {
-        raystages::Tracer::new(common::gpu(), stage.modules, scene, &layers)
-            .and_then(|mut t| t.render(common::gpu(), &options))
-            .expect("renders")
-            .image
-    };
+    let render = |scene| common::render_scene(stage, scene, &layers, &options);
     let far = render(home.placed(raystages::Placement { far: 1e5, scale: 1.0 }));
     let line = raystages::placement::moved_line(&render(home), &far);
     assert!(
@@ -222,10 +217,7 @@ fn l_switches_to_the_labelled_sky() {
         height: 120,
         ..raystages::RenderOptions::default()
     };
-    let labelled = raystages::Tracer::new(common::gpu(), stage.modules, scene, &layers)
-        .and_then(|mut t| t.render(common::gpu(), &options))
-        .expect("renders")
-        .image;
+    let labelled = common::render_scene(stage, scene, &layers, &options);
     let shown = image::open(dir.join("shot.png")).expect("a screenshot").into_rgba8();
     assert_shows(&shown, &labelled, "the window after L");
     let _ = std::fs::remove_dir_all(&dir);

@@ -125,6 +125,20 @@ pub fn clearing() -> Tuning {
     }
 }
 
+/// Renders `scene`, with its texture `layers`, by a stage's modules: a scene the stage's list
+/// does not name as it is (moved, or with other sky faces).
+pub fn render_scene(
+    stage: &Stage,
+    scene: raystages::Scene,
+    layers: &[image::RgbaImage],
+    options: &RenderOptions,
+) -> image::RgbaImage {
+    Tracer::new(gpu(), stage.modules, scene, layers)
+        .and_then(|mut t| t.render(gpu(), options))
+        .unwrap_or_else(|e| panic!("{e}"))
+        .image
+}
+
 /// Renders one scene of a stage at its book depth.
 pub fn render(stage: &Stage, scene: &str, width: u32, height: u32) -> Rendered {
     let depth = stage.scene(scene).map_or(1, |s| s.depth);

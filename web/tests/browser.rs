@@ -331,10 +331,7 @@ fn l_shows_the_labelled_sky_on_the_page() {
     let (scene, layers) = stage7.scenes[0]
         .load_with(None, raystages::scenes::Sky::Labelled)
         .expect("loads");
-    let expected = raystages::Tracer::new(common::gpu(), stage7.modules, scene, &layers)
-        .and_then(|mut t| t.render(common::gpu(), &raystages::RenderOptions::default()))
-        .expect("renders")
-        .image;
+    let expected = common::render_scene(stage7, scene, &layers, &raystages::RenderOptions::default());
     let d = raystages_lab::compare::compare(&expected, &labelled);
     let off = pixels_off(&expected, &labelled);
     println!(
