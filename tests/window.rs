@@ -39,9 +39,16 @@ fn window_frames_match_the_headless_render() {
 /// elsewhere.
 fn assert_shows(shown: &image::RgbaImage, headless: &image::RgbaImage, what: &str) {
     if common::gpu().is_reference() {
+        let differing = if shown.dimensions() == headless.dimensions() {
+            shown.pixels().zip(headless.pixels()).filter(|(a, b)| a != b).count()
+        } else {
+            usize::MAX
+        };
         assert!(
             shown == headless,
-            "{what} shows something other than the headless render"
+            "{what} shows something other than the headless render: {:?} against {:?}, {differing} pixels differ",
+            shown.dimensions(),
+            headless.dimensions()
         );
     } else {
         let d = raystages_lab::compare::compare(headless, shown);
@@ -97,8 +104,8 @@ fn the_window_repaints_after_restore_and_uncover() {
 /// A deeper stack needs a new shader, which can take seconds to compile at the deepest depths:
 /// `]` in the window compiles it on another thread and keeps presenting the last image
 /// meanwhile ("while compiling"), then traces the new depth, which must be the headless render
-/// at that depth. A window that compiled on its own thread would present the new depth as its
-/// second frame and never a third, and the run would time out.
+/// at that depth. A window that compiled on its own thread would never present a frame while
+/// compiling, and the run would time out.
 #[test]
 fn a_new_depth_compiles_without_freezing_the_window() {
     if !common::has_xvfb() || !common::has_tools(&["xdotool", "timeout"], "apt-get install xdotool") {
@@ -107,11 +114,12 @@ fn a_new_depth_compiles_without_freezing_the_window() {
     let dir = std::env::temp_dir().join(format!("raystages-depth-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("make the test folder");
     let shot = dir.join("shot.png");
-    let (out, frames) = press_after(
+    let (out, frames) = press_then_close(
         env!("CARGO_BIN_EXE_stage10"),
-        "--width 160 --height 120 --depth 6 --threshold 0 --converge 1 --frames 3",
+        "--width 160 --height 120 --depth 6 --threshold 0 --converge 1",
         "frame 1 presented",
         "bracketright",
+        r#"sed -n '/while compiling/,$p' "$3" | grep -v "while compiling" | grep -q presented"#,
         &dir,
     );
     assert!(
@@ -120,7 +128,7 @@ fn a_new_depth_compiles_without_freezing_the_window() {
         out.status.code(),
         String::from_utf8_lossy(&out.stderr)
     );
-    assert!(frames.contains("frame 2 presented while compiling"), "{frames}");
+    assert!(frames.contains("presented while compiling"), "{frames}");
     let stage = &common::stages::stage10::STAGE;
     let mut tracer = common::tracer(stage, "combined");
     let options = raystages::RenderOptions {
@@ -132,7 +140,11 @@ fn a_new_depth_compiles_without_freezing_the_window() {
     };
     let headless = tracer.render(common::gpu(), &options).expect("renders").image;
     let shown = image::open(&shot).expect("a screenshot").into_rgba8();
-    assert_shows(&shown, &headless, "the window at depth 7");
+    assert_shows(
+        &shown,
+        &headless,
+        &format!("the window at depth 7 (frames: {frames:?})"),
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -145,14 +157,14 @@ fn f_moves_the_scene_farther_and_counts_what_changed() {
     }
     let dir = std::env::temp_dir().join(format!("raystages-far-window-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("make the test folder");
-    // The first frame says it counts once the view at home compiles (off the loop); the
-    // second counts; F then compiles the new objects (a frame while compiling) and the fourth
-    // counts there.
-    let (out, frames) = press_after(
+    // The first frame says it counts once the view at home compiles (off the loop); a later
+    // one counts; F then compiles the new objects, and a frame after counts there.
+    let (out, frames) = press_then_close(
         env!("CARGO_BIN_EXE_stage4"),
-        "--width 160 --height 120 --far 10000 --converge 1 --frames 4",
-        "frame 2 presented; far 1e4",
+        "--width 160 --height 120 --far 10000 --converge 1",
+        "presented; far 1e4, scale 1: [0-9]",
         "f",
+        r#"grep -q "presented; far 1e5, scale 1: [0-9]" "$3""#,
         &dir,
     );
     assert!(
@@ -178,7 +190,7 @@ fn f_moves_the_scene_farther_and_counts_what_changed() {
         "{frames}"
     );
     assert!(
-        frames.contains(&format!("frame 4 presented; far 1e5, scale 1: {line}")),
+        frames.contains(&format!(" presented; far 1e5, scale 1: {line}")),
         "{line}\n{frames}"
     );
     let shown = image::open(dir.join("shot.png")).expect("a screenshot").into_rgba8();
@@ -194,11 +206,13 @@ fn l_switches_to_the_labelled_sky() {
     }
     let dir = std::env::temp_dir().join(format!("raystages-sky-window-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("make the test folder");
-    let (out, frames) = press_after(
+    // At the lecture's size, so that the check's line tells the labelled sky from the sea.
+    let (out, frames) = press_then_close(
         env!("CARGO_BIN_EXE_stage7"),
-        "--width 160 --height 120 --converge 1 --frames 2",
+        "--converge 1",
         "frame 1 presented",
         "l",
+        r#"grep -q "presented; off the lecture's view" "$3""#,
         &dir,
     );
     assert!(
@@ -207,16 +221,12 @@ fn l_switches_to_the_labelled_sky() {
         out.status.code(),
         String::from_utf8_lossy(&out.stderr)
     );
-    assert!(frames.contains("frame 2 presented"), "{frames}");
+    assert!(frames.contains("presented; off the lecture's view"), "{frames}");
     let stage = &common::stages::stage7::STAGE;
     let (scene, layers) = stage.scenes[0]
         .load_with(None, raystages::scenes::Sky::Labelled)
         .expect("loads");
-    let options = raystages::RenderOptions {
-        width: 160,
-        height: 120,
-        ..raystages::RenderOptions::default()
-    };
+    let options = raystages::RenderOptions::default();
     let labelled = common::render_scene(stage, scene, &layers, &options);
     let shown = image::open(dir.join("shot.png")).expect("a screenshot").into_rgba8();
     assert_shows(&shown, &labelled, "the window after L");
@@ -282,13 +292,16 @@ fn the_window_converges_to_the_samples_render() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// Runs the stage's window with `options`, saving its last frame, presses `key` once its frame
-/// log says `wait_for`, and waits for it to close: [`drive`]'s answer.
-fn press_after(
+/// Runs the stage's window with `options`, presses `key` once its frame log has a line
+/// matching `before`, then Esc once the shell condition `after` holds over the log (`"$3"`),
+/// and waits for it to close, saving its last frame: [`drive`]'s answer. The log's lines, not
+/// their count, say when, since a loaded machine may present an extra frame for an expose.
+fn press_then_close(
     stage: &str,
     options: &str,
-    wait_for: &str,
+    before: &str,
     key: &str,
+    after: &str,
     dir: &std::path::Path,
 ) -> (std::process::Output, String) {
     let name = std::path::Path::new(stage)
@@ -297,12 +310,14 @@ fn press_after(
         .to_string_lossy();
     let script = format!(
         r#"
-        "$1" {options} --screenshot "$2" > "$3" &
+        "$1" {options} --frames 10000 --screenshot "$2" > "$3" &
         app=$!
-        until grep -q "{wait_for}" "$3"; do sleep 0.1; done
+        until grep -q "{before}" "$3"; do sleep 0.1; done
         win=$(xdotool search --name {name} | head -n 1)
         xdotool windowfocus --sync "$win"
         xdotool key {key}
+        until {after}; do sleep 0.1; done
+        xdotool key Escape
         wait "$app"
     "#
     );
@@ -310,8 +325,12 @@ fn press_after(
 }
 
 /// Runs `script` under Xvfb, at most a minute, as `sh -c script sh STAGE SHOT LOG` with the
-/// screenshot and the stage's frame log in `dir`: how it exited, and the log.
+/// screenshot and the stage's frame log in `dir`: how it exited, and the log. One at a time: a
+/// window's X server, its tracer and the keys it is sent do not share the machine's 2 cores with
+/// another's (together they lost a key press or an expose's order about one run in 15).
 fn drive(script: &str, stage: &str, dir: &std::path::Path) -> (std::process::Output, String) {
+    static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
     let log = dir.join("frames.log");
     let out = Command::new("timeout")
         .args([

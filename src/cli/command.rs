@@ -161,7 +161,7 @@ pub fn command(stage: &Stage) -> Command {
             Arg::new("screenshot")
                 .long("screenshot")
                 .value_name("FILE.png")
-                .help("Save the window's last frame here, with --frames (for tests)")
+                .help("Save the window's last frame here when it closes, after --frames N or on Esc (for tests)")
                 .value_parser(value_parser!(PathBuf))
                 .hide_short_help(true),
         )

@@ -354,6 +354,7 @@ impl App<'_> {
                 };
                 match action {
                     Action::Quit => {
+                        self.save_screenshot()?;
                         event_loop.exit();
                         return Ok(());
                     }
@@ -418,6 +419,26 @@ impl App<'_> {
     }
 
     /// The test hook: resize, screenshot and close after `--frames`.
+    /// `--screenshot`: the last frame presented, saved when the window closes (after
+    /// `--frames`, or on Esc).
+    fn save_screenshot(&mut self) -> Result<()> {
+        let (Some(path), Some(state)) = (&self.options.screenshot, self.state.as_mut()) else {
+            return Ok(());
+        };
+        let image = state
+            .captured
+            .take()
+            .ok_or_else(|| Error::runtime("no frame was presented"))?;
+        png::save(&image, path)?;
+        println!(
+            "{}: saved the window's frame {} to {}",
+            self.stage.name,
+            state.frames,
+            path.display()
+        );
+        Ok(())
+    }
+
     fn after_frame(&mut self, event_loop: &ActiveEventLoop) -> Result<()> {
         let Some(state) = self.state.as_mut() else {
             return Ok(());
@@ -439,19 +460,7 @@ impl App<'_> {
                 state.resize(size);
             }
         } else if state.frames >= frames {
-            if let Some(path) = &self.options.screenshot {
-                let image = state
-                    .captured
-                    .take()
-                    .ok_or_else(|| Error::runtime("no frame was presented"))?;
-                png::save(&image, path)?;
-                println!(
-                    "{}: saved the window's frame {} to {}",
-                    self.stage.name,
-                    state.frames,
-                    path.display()
-                );
-            }
+            self.save_screenshot()?;
             event_loop.exit();
             return Ok(());
         }
