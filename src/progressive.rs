@@ -101,14 +101,38 @@ impl Accumulator {
         self.samples
     }
 
-    /// Whether another sample would still be added.
-    pub fn wants_more(&self, most: u32) -> bool {
-        self.samples < most.min(MAX_SAMPLES)
-    }
-
     pub fn image(&self) -> RgbaImage {
         let n = self.samples as f32;
         let bytes = self.sum.iter().map(|&s| (s / n).round() as u8).collect();
         RgbaImage::from_raw(self.width, self.height, bytes).expect("the size it was made with")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The mean of 8-bit samples, rounded to the nearest step: (10 + 11) / 2 = 10.5 shows as 11,
+    /// (10 + 10 + 11) / 3 = 10.33 as 10.
+    #[test]
+    fn the_mean_rounds_to_the_nearest_step() {
+        let pixel = |v: u8| RgbaImage::from_pixel(1, 1, image::Rgba([v, 0, 255, 255]));
+        let mut mean = Accumulator::new(&pixel(10));
+        mean.add(&pixel(11));
+        assert_eq!((mean.samples(), mean.image().get_pixel(0, 0).0), (2, [11, 0, 255, 255]));
+        mean.add(&pixel(10));
+        assert_eq!(mean.image().get_pixel(0, 0).0[0], 10);
+    }
+
+    /// Past the corner, the samples are jittered inside their cells, not on the grid's lines.
+    #[test]
+    fn the_later_samples_are_off_the_grid() {
+        let on_grid = (1..MAX_SAMPLES)
+            .filter(|&n| {
+                let (x, y) = offset(n);
+                (x * 8.0).fract() == 0.0 || (y * 8.0).fract() == 0.0
+            })
+            .count();
+        assert_eq!(on_grid, 0);
     }
 }

@@ -359,6 +359,21 @@ impl Scene {
         });
     }
 
+    /// Whether `other` has these objects and materials to the bit, and so the same prelude
+    /// ([`crate::generated::objects`]); the camera and the light may differ.
+    pub fn same_objects(&self, other: &Scene) -> bool {
+        use bytemuck::{bytes_of, cast_slice};
+        let same = |a: &[u8], b: &[u8]| a == b;
+        same(cast_slice(&self.materials), cast_slice(&other.materials))
+            && same(cast_slice(&self.spheres), cast_slice(&other.spheres))
+            && same(cast_slice(&self.boxes), cast_slice(&other.boxes))
+            && same(cast_slice(&self.planes), cast_slice(&other.planes))
+            && match (&self.room, &other.room) {
+                (Some(a), Some(b)) => bytes_of(a) == bytes_of(b),
+                (a, b) => a.is_none() && b.is_none(),
+            }
+    }
+
     /// How many of each object the shader holds (what fits).
     pub fn counts(&self) -> ObjectCounts {
         let n = |len: usize, max: usize| len.min(max) as u32;

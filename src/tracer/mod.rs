@@ -175,7 +175,7 @@ impl Tracer {
     /// differs (other objects or materials) is another shader, compiled at the next render.
     pub fn set_scene(&mut self, scene: Scene) -> Result<()> {
         scene.check().map_err(Error::runtime)?;
-        if generated::objects(&self.scene) != generated::objects(&scene) {
+        if !self.scene.same_objects(&scene) {
             self.shaders.clear();
             self.pipelines.clear();
             self.generation += 1;

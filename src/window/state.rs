@@ -131,7 +131,7 @@ impl State {
         }
         let mut retrace = self.dirty || self.tracer.output_view().is_none();
         // Nothing changed since the last frame: one more sample of the same view.
-        let sample = !retrace && !self.compiling && self.mean.as_ref().is_some_and(|m| m.wants_more(self.converge));
+        let sample = !retrace && !self.compiling && self.wants_samples();
         // A new pipeline (another depth, method or sample count) compiles on another thread,
         // which can take seconds at the deepest stacks: meanwhile the last image stays.
         if retrace && self.tracer.output_view().is_some() && !self.tracer.is_compiled(&self.options) {
@@ -201,11 +201,10 @@ impl State {
             if self.watch.as_ref().is_none_or(|w| w.traced) {
                 self.status = None;
             }
+            // The samples start again: the first is the image just traced, read back when the
+            // second is added.
             self.averaged = None;
             self.mean = None;
-            if self.options.samples == 1 && self.converge > 1 {
-                self.mean = Some(Accumulator::new(&self.tracer.read_back(&self.gpu)?));
-            }
             self.show_title();
         } else if sample {
             self.trace_sample()?;
@@ -243,7 +242,7 @@ impl State {
         self.dirty &= !retrace;
         // Not while a change waits for its pipeline, or a pipeline compiles: the next sample is
         // of the view after it.
-        if !self.dirty && !self.compiling && self.mean.as_ref().is_some_and(|m| m.wants_more(self.converge)) {
+        if !self.dirty && !self.compiling && self.wants_samples() {
             self.window.request_redraw();
         }
         Ok(true)
@@ -252,9 +251,10 @@ impl State {
     /// The view's next sample: its camera sheared to the sample's offset in every pixel
     /// (`progressive`), traced, and added to the mean, which the display then shows.
     fn trace_sample(&mut self) -> Result<()> {
-        let Some(n) = self.mean.as_ref().map(Accumulator::samples) else {
-            return Ok(());
-        };
+        if self.mean.is_none() {
+            self.mean = Some(Accumulator::new(&self.tracer.read_back(&self.gpu)?));
+        }
+        let n = self.mean.as_ref().map_or(1, Accumulator::samples);
         let view = self.tracer.scene().clone();
         let mut scene = view.clone();
         scene.camera.world_from_camera = progressive::jittered(
@@ -263,14 +263,30 @@ impl State {
             self.options.height,
         );
         self.tracer.set_scene(scene)?;
-        let traced = self.tracer.render(&self.gpu, &self.options);
+        // No ray counts: the title's are the first sample's.
+        let traced = self
+            .tracer
+            .dispatch(&self.gpu, &self.options)
+            .and_then(|()| self.tracer.read_back(&self.gpu));
         self.tracer.set_scene(view)?;
-        let image = traced?.image;
-        let mean = self.mean.as_mut().expect("checked above");
-        mean.add(&image);
-        self.averaged = Some(upload(&self.gpu, &mean.image(), "the samples' mean"));
+        let mean = self.mean.as_mut().expect("made above");
+        mean.add(&traced?);
+        let shown = mean.image();
+        match &self.averaged {
+            Some(texture) if (texture.width(), texture.height()) == shown.dimensions() => {
+                write_image(&self.gpu, texture, &shown)
+            }
+            _ => self.averaged = Some(upload(&self.gpu, &shown, "the samples' mean")),
+        }
         self.show_title();
         Ok(())
+    }
+
+    /// Whether the view is one the window converges, and holds fewer samples than `--converge`.
+    fn wants_samples(&self) -> bool {
+        self.options.samples == 1
+            && self.tracer.output_view().is_some()
+            && self.mean.as_ref().map_or(1, Accumulator::samples) < self.converge.min(crate::settings::MAX_SAMPLES)
     }
 
     /// "12 samples": how many the image shown holds.
@@ -445,6 +461,20 @@ pub(super) fn fresh_name(base: &std::path::Path) -> PathBuf {
         .expect("a free name")
 }
 
+/// `image` over the texture's texels, of its size.
+fn write_image(gpu: &Gpu, texture: &wgpu::Texture, image: &image::RgbaImage) {
+    gpu.queue.write_texture(
+        texture.as_image_copy(),
+        image.as_raw(),
+        wgpu::TexelCopyBufferLayout {
+            offset: 0,
+            bytes_per_row: Some(4 * image.width()),
+            rows_per_image: None,
+        },
+        texture.size(),
+    );
+}
+
 /// An image as a texture the display can show.
 pub(super) fn upload(gpu: &Gpu, image: &image::RgbaImage, label: &str) -> wgpu::Texture {
     use wgpu::util::DeviceExt as _;
@@ -461,7 +491,7 @@ pub(super) fn upload(gpu: &Gpu, image: &image::RgbaImage, label: &str) -> wgpu::
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
             format: crate::tracer::FORMAT,
-            usage: wgpu::TextureUsages::TEXTURE_BINDING,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
             view_formats: &[],
         },
         wgpu::util::TextureDataOrder::LayerMajor,
