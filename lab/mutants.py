@@ -101,15 +101,15 @@ MUTANTS = [
     (
         "stage 10 TIR: the refracted share is dropped, not given to the mirror ray",
         "shaders/stack.wgsl",
-        "reflect_weight += w * m.refract;",
-        "reflect_weight += vec3f(0.0);",
+        "w * m.reflect + w * m.refract, refracts && total",
+        "w * m.reflect, refracts && total",
         ["stability"],
     ),
     (
         "stack: one entry fewer than (D - 1)(B - 1)",
-        "src/scene.rs",
-        "max_depth.saturating_sub(1) * self.branching().saturating_sub(1)",
-        "(max_depth.saturating_sub(1) * self.branching().saturating_sub(1)).saturating_sub(1)",
+        "src/generated.rs",
+        "max_depth.saturating_sub(1) * scene.branching().saturating_sub(1)",
+        "(max_depth.saturating_sub(1) * scene.branching().saturating_sub(1)).saturating_sub(1)",
         ["stability"],
     ),
     (

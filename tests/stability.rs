@@ -1413,18 +1413,20 @@ fn far_scene_shares() {
     use raystages::Placement;
     use raystages::placement::moved_pixels;
     let stage = &stages::stage4::STAGE;
-    let at = |far, scale, method| {
-        raystages_lab::far::render(gpu(), stage, Placement { far, scale }, method, 512)
+    let mut traced = raystages_lab::far::Far::new(gpu(), stage).unwrap_or_else(|e| panic!("{e}"));
+    let mut at = |far, scale, method| {
+        traced
+            .render(gpu(), Placement { far, scale }, method, 512)
             .unwrap_or_else(|e| panic!("{e}"))
     };
     // (far, scale, method, the pixels measured, the range a run may give), against far 1 or home
     let expected = [
-        (1e3, 1.0, Method::Lecture, 17, 0..=60),
-        (1e4, 1.0, Method::Lecture, 24, 0..=80),
+        (1e3, 1.0, Method::Lecture, 17, 0..=35),
+        (1e4, 1.0, Method::Lecture, 24, 0..=50),
         (1e5, 1.0, Method::Lecture, 35_419, 31_000..=40_000),
         (0.0, 1e-3, Method::Lecture, 11_197, 10_000..=12_500),
-        (1e3, 1.0, Method::Robust, 20, 0..=70),
-        (1e4, 1.0, Method::Robust, 39, 0..=120),
+        (1e3, 1.0, Method::Robust, 20, 0..=40),
+        (1e4, 1.0, Method::Robust, 39, 0..=80),
         (1e5, 1.0, Method::Robust, 460, 250..=700),
         (0.0, 1e-3, Method::Robust, 0, 0..=30),
     ];

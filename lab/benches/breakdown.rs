@@ -194,10 +194,7 @@ fn main() {
     for (stage, choice) in &cases {
         let (scene, layers) = choice.load(None).unwrap_or_else(|e| panic!("{e}"));
         let bodies = [Body::Shipped, Body::Empty, Body::StoreOnly, Body::TraceOnly];
-        let clearing = Tuning {
-            always_clear: true,
-            ..Tuning::default()
-        };
+        let clearing = raystages_lab::testing::clearing();
         let mut tracers: Vec<Tracer> = bodies
             .iter()
             .map(|&b| {

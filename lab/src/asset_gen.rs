@@ -26,8 +26,8 @@ pub fn generate() -> Vec<(&'static str, RgbaImage)> {
     for (face, file) in raystages::scenes::SKY_FACES.iter().enumerate() {
         assets.push((*file, sea_face(face)));
     }
-    for (face, seed) in LABELLED_FACES.iter().zip(50..) {
-        assets.push((face.file, labelled_face(face, seed)));
+    for ((face, file), seed) in LABELLED_FACES.iter().zip(raystages::scenes::LABELLED_FACES).zip(50..) {
+        assets.push((file, labelled_face(face, seed)));
     }
     assets
 }
@@ -380,7 +380,6 @@ pub fn sea_and_sky(d: [f32; 3]) -> Rgb {
 // ------------------------------------------------------- labelled sky faces
 
 struct Face {
-    file: &'static str,
     label: &'static str,
     /// Gradient top and bottom colours, then the accent blended in where the
     /// face's noise is high (clouds, soil, plaster).
@@ -392,37 +391,31 @@ struct Face {
 /// ([`raystages::scenes::LABELLED_FACES`]).
 const LABELLED_FACES: [Face; 6] = [
     Face {
-        file: "labelled_neg_x.png",
         label: "-X LEFT",
         colours: [[0.12, 0.42, 0.62], [0.62, 0.88, 0.88], [0.95, 0.98, 1.0]],
         amount: 0.45,
     },
     Face {
-        file: "labelled_pos_x.png",
         label: "+X RIGHT",
         colours: [[0.30, 0.34, 0.70], [0.98, 0.66, 0.42], [1.0, 0.86, 0.75]],
         amount: 0.45,
     },
     Face {
-        file: "labelled_neg_y.png",
         label: "-Y FLOOR",
         colours: [[0.20, 0.42, 0.12], [0.34, 0.56, 0.18], [0.42, 0.32, 0.16]],
         amount: 0.7,
     },
     Face {
-        file: "labelled_pos_y.png",
         label: "+Y CEILING",
         colours: [[0.93, 0.91, 0.83], [0.84, 0.86, 0.90], [1.0, 1.0, 0.97]],
         amount: 0.4,
     },
     Face {
-        file: "labelled_neg_z.png",
         label: "-Z FRONT",
         colours: [[0.10, 0.30, 0.80], [0.58, 0.76, 0.98], [1.0, 1.0, 1.0]],
         amount: 0.55,
     },
     Face {
-        file: "labelled_pos_z.png",
         label: "+Z BACK",
         colours: [[0.26, 0.16, 0.46], [0.78, 0.55, 0.74], [0.95, 0.85, 0.95]],
         amount: 0.4,

@@ -202,22 +202,27 @@ await Promise.all(
   }),
 );
 // L and the checkbox: the sky box's labelled faces (data/sky/), or the sea's (the scene's own
-// layers), written over the layers the faces fill once all six are decoded; a later press
-// wins over one still decoding.
+// layers). All six are decoded first, and written over the layers they fill before the next
+// fresh frame (`applySky`), after the frame in progress: no sample of one sky mixes with the
+// other's. A later press wins over one still decoding.
 let skyAsked = 0;
+let pendingSky = null;
 async function showSky(which) {
   const asked = ++skyAsked;
   const files = which === 'labelled' ? scene.sky.labelled : scene.sky.sea.map((f) => `${sceneDir}/${f}`);
   const faces = await Promise.all(files.map((file) => common.decodePng(file, layerWidth, layerHeight)));
   if (asked !== skyAsked) return running;
-  // The frame in progress finishes first, so that no sample of the old sky mixes with the new.
-  while (running) await running;
-  scene.sky.layers.forEach((z, i) => {
-    device.queue.writeTexture({ texture: layers, origin: [0, 0, z] }, faces[i], { bytesPerRow: layerWidth * 4 }, [layerWidth, layerHeight]);
-  });
-  state.sky = which;
-  $('labelled').checked = which === 'labelled';
+  pendingSky = { which, faces };
   return request();
+}
+function applySky() {
+  if (!pendingSky) return;
+  scene.sky.layers.forEach((z, i) => {
+    device.queue.writeTexture({ texture: layers, origin: [0, 0, z] }, pendingSky.faces[i], { bytesPerRow: layerWidth * 4 }, [layerWidth, layerHeight]);
+  });
+  state.sky = pendingSky.which;
+  $('labelled').checked = state.sky === 'labelled';
+  pendingSky = null;
 }
 const sampler = device.createSampler({
   label: 'linear repeat',
@@ -360,10 +365,10 @@ function check(bytes) {
 }
 // As src/check.rs counts them: past the tolerance's largest difference or far_off.
 const limit = tolerance ? Math.min(scene.check.far_off, tolerance.channel) : 0;
-// The largest channel difference of the pixel at byte `i` from the lecture's.
-function farthest(bytes, i) {
+// The largest channel difference of the pixel at byte `i` from the lecture's (or `from`'s).
+function farthest(bytes, i, from = lecture) {
   let most = 0;
-  for (let c = 0; c < 4; c++) most = Math.max(most, Math.abs(bytes[i + c] - lecture[i + c]));
+  for (let c = 0; c < 4; c++) most = Math.max(most, Math.abs(bytes[i + c] - from[i + c]));
   return most;
 }
 // The difference view, made only while D shows it: differing pixels magenta over the image
@@ -412,11 +417,7 @@ async function encodeTrace(now, sample = 0) {
 // home by more than the channel step, said as the window says it.
 function movedLine(homeBytes, bytes) {
   let n = 0;
-  for (let i = 0; i < bytes.length; i += 4) {
-    let most = 0;
-    for (let c = 0; c < 4; c++) most = Math.max(most, Math.abs(bytes[i + c] - homeBytes[i + c]));
-    if (most > P.channel) n += 1;
-  }
+  for (let i = 0; i < bytes.length; i += 4) if (farthest(bytes, i, homeBytes) > P.channel) n += 1;
   const share = ((100 * n) / (width * height)).toFixed(2);
   const s = n === 1 ? '' : 's';
   return `${n} pixel${s} (${share}%) differ${s ? '' : 's'} from far 0, scale 1 by more than ${P.channel}/255`;
@@ -462,12 +463,13 @@ function encodeDisplay(encoder) {
 // `fresh` frame is a changed view's first sample; the others add a sample to its mean.
 async function frame(fresh) {
   if (!fresh && wantsMore()) return sampleFrame();
+  applySky();
   const now = snapshot();
   let homeBytes = null;
   if (!atHome(now)) {
     placed ??= await common.json(`${sceneDir}/placed.json`);
     device.queue.submit([(await encodeTrace({ ...now, far: P.home[0], scale: P.home[1] })).finish()]);
-    homeBytes = await pixels();
+    homeBytes = await pixels(output, frameBuffer);
   }
   const encoder = await encodeTrace(now);
   encodeDisplay(encoder);
@@ -482,13 +484,15 @@ async function frame(fresh) {
   page.error = null;
   $('error').textContent = '';
   page.traced = now;
-  mean = converge > 1 ? new Mean(await pixels()) : null;
+  // The image, read back once for what needs it: the samples' mean, the check, the count.
+  const bytes = converge > 1 || atLectureView(now) || homeBytes ? await pixels(output, frameBuffer) : null;
+  mean = converge > 1 ? new Mean(bytes) : null;
   const method = stage.methods[now.method].name;
   const depth = stage.has_stack ? ` · depth ${now.depth}` : '';
   const note = presents ? '' : ' · shown through a 2D canvas';
-  page.check = atLectureView(now) ? check(await pixels()) : null;
+  page.check = atLectureView(now) ? check(bytes) : null;
   let checked = page.check ? page.check.line : "off the lecture's view: R goes back to it, and the check";
-  if (homeBytes) checked = `${describePlacement(now)}: ${movedLine(homeBytes, await pixels())} (R goes back, and to the check)`;
+  if (homeBytes) checked = `${describePlacement(now)}: ${movedLine(homeBytes, bytes)} (R goes back, and to the check)`;
   showView();
   page.line = `${width}x${height} · ${ms.toFixed(1)} ms · ${page.rays} · ${method} method${depth}${note} · ${checked}`;
   $('status').textContent = `${page.line} · ${samplesLine()}`;
@@ -499,7 +503,7 @@ async function frame(fresh) {
 async function sampleFrame() {
   const now = page.traced;
   device.queue.submit([(await encodeTrace(now, mean.samples)).finish()]);
-  mean.add(await pixels());
+  mean.add(await pixels(output, frameBuffer));
   device.queue.writeTexture({ texture: output }, mean.image(), { bytesPerRow: width * 4 }, [width, height]);
   const encoder = device.createCommandEncoder({ label: 'display the mean' });
   encodeDisplay(encoder);
@@ -562,7 +566,7 @@ window.addEventListener('keydown', (e) => {
     [state.far, state.scale] = P.home;
     showPlacement();
     if (state.sky !== 'sea') showSky('sea');
-    request();
+    else request();
   } else if (scene.sky && (e.key === 'l' || e.key === 'L')) {
     showSky(state.sky === 'sea' ? 'labelled' : 'sea');
   } else if (e.key === 'd' || e.key === 'D') {
@@ -660,6 +664,7 @@ canvas.addEventListener(
 // `buffer`, or one of its own.
 const readbackBuffer = () => device.createBuffer({ size: paddedRow * height, usage: GPUBufferUsage.COPY_DST | GPUBufferUsage.MAP_READ });
 const screenBuffer = presents ? null : readbackBuffer();
+const frameBuffer = readbackBuffer();
 async function pixels(texture = output, buffer = null) {
   const own = buffer === null;
   const target = own ? readbackBuffer() : buffer;

@@ -97,7 +97,8 @@ pub fn module_change(stage: &[Module], previous: &[Module]) -> (Vec<&'static str
 }
 
 /// A stage's data, `data/<stage>/…`: `stage.json` and, for each scene, `<scene>/scene.json`,
-/// `<scene>/uniform.bin` and the layers `<scene>/layer<N>.png`. `previous` is the stage before
+/// `<scene>/uniform.bin`, `<scene>/placed.json` ([`placed_objects`]) and the layers
+/// `<scene>/layer<N>.png` (the labelled sky faces are [`sky_files`]'). `previous` is the stage before
 /// (for the module-list change).
 pub fn stage_files(stage: &Stage, previous: &[Module]) -> Result<Vec<File>> {
     let dir = format!("data/{}", stage.name);
@@ -191,7 +192,7 @@ fn scene_files(stage: &Stage, choice: &SceneChoice, dir: &str) -> Result<Vec<Fil
         "orbit": orbit_of(&scene),
         "check": check_of(stage, choice.name),
         "placement": placement_of(&scene),
-        "sky": sky_of(choice, &scene)?,
+        "sky": sky_of(&scene),
     });
     let mut files = vec![
         (format!("{dir}/scene.json"), pretty(&manifest)),
@@ -222,7 +223,7 @@ fn check_of(stage: &Stage, scene: &str) -> Value {
 /// Where the labelled sky faces lie in the site: one copy, which every page with a sky loads.
 const LABELLED_DIR: &str = "data/sky";
 
-/// The labelled sky faces, `data/sky/<face>.png`, for the page's L.
+/// The labelled sky faces, `data/sky/<face>.png`, for the page's L: one copy for every page.
 pub fn sky_files() -> Result<Vec<File>> {
     let layers = raystages::assets::load_layers(&LABELLED_FACES, None)?;
     Ok(LABELLED_FACES
@@ -234,19 +235,19 @@ pub fn sky_files() -> Result<Vec<File>> {
 
 /// What the page's L needs where the scene has a sky box's faces: the layers they fill, and
 /// the files of each set of faces (the scene's own layers for the sea).
-fn sky_of(choice: &SceneChoice, scene: &Scene) -> Result<Value> {
+fn sky_of(scene: &Scene) -> Value {
     if !scene.has_sky() {
-        return Ok(Value::Null);
+        return Value::Null;
     }
-    let (labelled, _) = choice.load_with(None, Sky::Labelled)?;
+    let labelled = scene.clone().with_sky(Sky::Labelled);
     let layers: Vec<usize> = (0..scene.textures.len())
         .filter(|&i| scene.textures[i] != labelled.textures[i])
         .collect();
-    Ok(json!({
+    json!({
         "layers": layers,
         "sea": layers.iter().map(|i| format!("layer{i}.png")).collect::<Vec<_>>(),
         "labelled": layers.iter().map(|&i| format!("{LABELLED_DIR}/{}", labelled.textures[i])).collect::<Vec<_>>(),
-    }))
+    })
 }
 
 /// What the page's far and scale sliders need (`raystages::placement`): their stops, each far
