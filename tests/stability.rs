@@ -456,6 +456,7 @@ fn robust_shadows_hold_at_384_rays_jittered() {
         cases.push((ShadowLayout::RotatedMoved, Some((axis.normalize(), angle))));
     }
     let (mut points, mut shadowed) = (0, 0);
+    let (mut fewest_lit, mut most_other, mut most_unsettled) = (usize::MAX, 0, 0);
     for (i, &(layout, rotation)) in cases.iter().enumerate() {
         for (k, &scale) in SHADOW_SCALES.iter().enumerate() {
             let sampling = Sampling {
@@ -466,14 +467,29 @@ fn robust_shadows_hold_at_384_rays_jittered() {
             let study = ShadowStudy::sampled(layout, scale, sampling);
             let robust = study.errors(Method::Robust);
             let at = format!("{} rotated {rotation:?} at scale {scale:e}", layout.name());
-            assert!(study.shadowed > 2000, "{at}: {} shadowed points", study.shadowed);
+            // Enough lit and shadowed points to count (at least 13,470 lit in a case, measured),
+            // almost none the GPU and the oracle see on other objects (a ray the GPU missed
+            // would otherwise count as no error; measured 1 at most), and few left unsettled at
+            // edges (83 at most).
+            assert!(
+                study.lit > 9_600 && study.shadowed > 2_000,
+                "{at}: {} lit and {} shadowed points",
+                study.lit,
+                study.shadowed
+            );
+            assert!(robust.other <= 10, "{at}: {} points on other objects", robust.other);
+            assert!(study.unsettled < 200, "{at}: {} points left unsettled", study.unsettled);
             assert_eq!((robust.acne, robust.lost), (0.0, 0.0), "{at}: acne or lost shadows");
             points += study.lit + study.shadowed;
             shadowed += study.shadowed;
+            fewest_lit = fewest_lit.min(study.lit);
+            most_other = most_other.max(robust.other);
+            most_unsettled = most_unsettled.max(study.unsettled);
         }
     }
     println!(
-        "{} cases, {points} settled points ({shadowed} shadowed): no acne, no lost shadow",
+        "{} cases, {points} settled points ({shadowed} shadowed): no acne, no lost shadow; at least \
+         {fewest_lit} lit points a case, at most {most_other} on other objects and {most_unsettled} unsettled",
         cases.len() * SHADOW_SCALES.len()
     );
 }
