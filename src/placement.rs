@@ -281,14 +281,30 @@ mod tests {
         assert_eq!(Placement { far: 1e5, scale: 0.01 }.describe(), "far 1e5, scale 0.01");
     }
 
-    /// A rotated box, far away and small: its corners are where the map puts the home box's,
-    /// and its two transforms stay each other's inverse, to f32's precision there.
+    /// A rotated box, far away and small: the placed scene's box around its objects is the home
+    /// one's, scaled about its centre and moved `far` sizes along the direction (worked out
+    /// here, not by the map); its corners are where the map puts the home box's, and its two
+    /// transforms stay each other's inverse, to f32's precision there.
     #[test]
     fn a_placed_box_is_the_box_moved() {
         let home = crate::scenes::program_16_5();
-        assert_eq!(home.placed(Placement::HOME), home);
         let at = Placement { far: 1e3, scale: 0.01 };
         let placed = home.placed(at);
+        let ((centre, size), (moved_centre, moved_size)) = (extent(&home), extent(&placed));
+        let d = DVec3::from_array(DIRECTION);
+        let want = centre + d / d.length() * (1e3 * size);
+        // Within the few roundings to f32 of coordinates this far out.
+        let f32_steps = 4.0 * f64::from(f32::EPSILON) * want.abs().max_element();
+        assert!(
+            (moved_centre - want).abs().max_element() < f32_steps,
+            "{moved_centre} against {want}"
+        );
+        assert!(
+            (moved_size - 0.01 * size).abs() < f32_steps,
+            "{moved_size} against {}",
+            0.01 * size
+        );
+        assert_eq!(placed.boxes.len(), home.boxes.len());
         let map = at.map(&home);
         for (b, p) in home.boxes.iter().zip(&placed.boxes) {
             for corner in [b.mins, b.maxs, Vec3::new(b.mins.x, b.maxs.y, b.mins.z)] {

@@ -513,7 +513,10 @@ fn no_display_falls_back_to_a_png() {
 fn far_writes_the_image_and_says_what_changed() {
     let dir = std::env::temp_dir().join(format!("raystages-far-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("make the test folder");
-    for method in ["lecture", "robust"] {
+    // The pixels that differ from home, measured on lavapipe: 35,402 by the lecture's method
+    // (its acne), 443 by the robust one; the library's renders give the same
+    // (tests/stability.rs counts from far 1).
+    for (method, measured) in [("lecture", 31_000..=40_000), ("robust", 250..=700)] {
         let out = stage("stage4", &dir)
             .args(["--headless", "--far", "100000", "--method", method, "-o"])
             .arg(dir.join(format!("{method}.png")))
@@ -521,10 +524,19 @@ fn far_writes_the_image_and_says_what_changed() {
             .expect("runs");
         let stdout = String::from_utf8_lossy(&out.stdout);
         assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let moved: usize = stdout
+            .split("at far 1e5, scale 1, ")
+            .nth(1)
+            .and_then(|rest| rest.split(' ').next())
+            .and_then(|n| n.parse().ok())
+            .unwrap_or_else(|| panic!("no count of what moving changed: {stdout}"));
         assert!(
-            stdout.contains("at far 1e5, scale 1, ")
-                && stdout.contains("differ from far 0, scale 1 by more than 2/255"),
+            stdout.contains("differ from far 0, scale 1 by more than 2/255"),
             "{stdout}"
+        );
+        assert!(
+            measured.contains(&moved),
+            "{method}: {moved} pixels moved, not in {measured:?}"
         );
         assert_eq!(
             image::open(dir.join(format!("{method}.png"))).expect("written").width(),
@@ -566,6 +578,14 @@ fn sky_labelled_writes_the_labelled_faces() {
         ..raystages::RenderOptions::default()
     };
     let traced = raystages_lab::testing::render_scene(stage7, scene, &layers, &options);
+    // And not the sea's: the switch changed the faces.
+    let (sea, layers) = stage7.scenes[0].load(None).expect("loads");
+    let sea = raystages_lab::testing::render_scene(stage7, sea, &layers, &options);
+    let changed = sea.pixels().zip(written.pixels()).filter(|(a, b)| a != b).count();
+    assert!(
+        changed > 8_000,
+        "--sky labelled: only {changed} of 16,384 pixels differ from the sea"
+    );
     let d = raystages_lab::compare::compare(&traced, &written).flip_mean;
     assert!(
         d == 0.0 || !gpu.is_reference() && d < 0.01,
