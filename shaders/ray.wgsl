@@ -1,4 +1,4 @@
-// Rays and hits, and a hit's material.
+// Rays and hits.
 
 struct Ray {
     origin: vec3f,

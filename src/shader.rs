@@ -25,7 +25,7 @@ pub struct Module {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Role {
     /// Declarations that every ray stage composes as they are (the scene, rays, the camera, the
-    /// sphere and slab tests, the entry point); no alternative exists.
+    /// sphere and slab tests, the pixel's trace); no alternative exists.
     Common,
     /// `hit_box`: a box, aligned with the world's axes or placed anywhere.
     HitBoxes(Boxes),
@@ -186,7 +186,7 @@ modules! {
     REFRACT = "refract", Role::Raytrace(Walk::Refract);
     /// The explicit ray stack.
     STACK = "stack", Role::Raytrace(Walk::Stack);
-    /// The compute entry point of the ray stages.
+    /// One pixel's trace, `trace_pixel`, which the generated entry point calls.
     MAIN = "main", Role::Common;
     /// The window's full-screen quad.
     DISPLAY = "display", Role::Entry;

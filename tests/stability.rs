@@ -978,8 +978,8 @@ fn grazing_in(layout: &str, shift: Vec3, edge_holes: usize) {
 }
 
 /// The FLIP mean allowed between stage 9's render of the TIR cube and the f64 reference's:
-/// twice the largest that lavapipe gave, 0.0051 with the robust methods (`cargo test --test
-/// stability refraction -- --nocapture`).
+/// twice what lavapipe gave when it was set, 0.0051 with the robust methods, and 1.7 times what
+/// it gives now, 0.0059 (`cargo test --test stability refraction -- --nocapture`).
 const TIR_CUBE_FLIP: f32 = 0.0102;
 
 /// Refraction's hard cases, in the stage's own `bend` and intersection code: a ray that starts

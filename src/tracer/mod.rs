@@ -362,7 +362,7 @@ impl Tracer {
         self.features
     }
 
-    /// The ray counts of the last render that counted rays (`Tuning::count_rays`; a render
+    /// The ray counts of the last render that counted rays ([`Tracer::count_rays`]; a render
     /// with it off leaves the counts as they were).
     pub fn read_rays(&self, gpu: &Gpu) -> Result<RayStats> {
         let counts = self.read_ray_counts(gpu)?;

@@ -45,7 +45,7 @@ pub struct Tuning {
     pub always_clear: bool,
     /// Make even the framework's own shader with wgpu's loop counters, as an edited text gets
     /// ([`Composed::loops_end`]): for benchmarks that time modules of their own against the
-    /// program's, and tests. Set it before the first render, for the shader is made once.
+    /// program's, and tests.
     pub loop_counters: bool,
 }
 

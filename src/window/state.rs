@@ -233,8 +233,6 @@ impl State {
         // compiling on the other thread.
         if self.capture {
             self.gpu.wait()?;
-        }
-        if self.capture {
             self.captured = Some(self.screenshot(&frame.texture)?);
         }
         self.gpu.queue.present(frame);

@@ -87,8 +87,9 @@ fn main() {
     }
 }
 
-/// Stage 4's page as it is, after `shadow.wgsl` loses its offset (shadow acne), and after a
-/// typing mistake in it, into `docs/`.
+/// Stage 4's page as it is, after `shadow.wgsl` loses its offset (shadow acne), after a typing
+/// mistake in it, and with its exercise failing the check (the difference view) and passing it,
+/// into `docs/`.
 fn write_screenshots(session: &browser::Session) {
     let docs = raystages_lab::root().join("docs");
     let page = browser::Page::open(session, "stage4.html");

@@ -325,7 +325,8 @@ async function rayStats() {
 // The check (src/check.rs): the image against the lecture's, at the view it was made at: the
 // stage's camera and light, the lecture's method and the scene's depth. Exact where the tests
 // found the page identical, else within the tolerance they hold this adapter to.
-// Without the snapshot the check is off, as in the window.
+// Without the snapshot the line says there is no lecture's image to check against, as in the
+// window.
 const lecture = await (async () => {
   const response = await fetch(scene.check.snapshot);
   if (!response.ok) return null;

@@ -338,6 +338,7 @@ fn l_shows_the_labelled_sky_on_the_page() {
         "stage7 --sky labelled on the page: FLIP {:.5}, {off} pixels off",
         d.flip_mean
     );
+    // Measured: FLIP 0.0033 and 45 pixels; held to stage 7's bounds over the sea (0.0098 and 90).
     let (flip, pixels) = swiftshader_tolerance("stage7");
     assert!(
         d.flip_mean <= flip && off <= pixels,
