@@ -39,8 +39,11 @@ where
         return Ok(());
     };
     if args.print_shader {
-        let (scene, _) = stage.load(&args.scene, args.texture.as_deref(), args.sky)?;
-        let scene = scene.placed(args.placement);
+        // The scene alone: its textures are not part of the text.
+        let choice = stage
+            .scene(&args.scene)
+            .ok_or_else(|| Error::usage(format!("unknown scene {:?}", args.scene)))?;
+        let scene = (choice.build)().with_sky(args.sky).placed(args.placement);
         let stack = generated::stack_size(stage.features(), &scene, args.depth);
         print!("{}", generated::shader_source(stage.modules, &scene, stack).source);
         return Ok(());

@@ -28,6 +28,11 @@ impl SceneChoice {
         self.load_with(texture, Sky::Sea)
     }
 
+    /// Whether the scene shows the sky box's faces (`--sky`).
+    pub fn has_sky(&self) -> bool {
+        (self.build)().has_sky()
+    }
+
     /// [`SceneChoice::load`], with its sky box showing `sky`'s faces.
     pub fn load_with(&self, texture: Option<&Path>, sky: Sky) -> Result<(Scene, Vec<RgbaImage>)> {
         let scene = (self.build)().with_sky(sky);
@@ -69,7 +74,7 @@ impl Stage {
 
     /// Whether any of its scenes shows the sky box's faces (`--sky`).
     pub fn has_sky(&self) -> bool {
-        self.scenes.iter().any(|s| (s.build)().has_sky())
+        self.scenes.iter().any(SceneChoice::has_sky)
     }
 
     /// The file a render is written to by default: `stage4.png`, or `stage10-mirrors.png` for

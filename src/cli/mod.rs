@@ -130,13 +130,8 @@ where
             )));
         }
     }
-    if args.sky != Sky::Sea && stage.scene(&args.scene).is_some_and(|c| !(c.build)().has_sky()) {
-        let with: Vec<&str> = stage
-            .scenes
-            .iter()
-            .filter(|c| (c.build)().has_sky())
-            .map(|c| c.name)
-            .collect();
+    if args.sky != Sky::Sea && stage.scene(&args.scene).is_some_and(|c| !c.has_sky()) {
+        let with: Vec<&str> = stage.scenes.iter().filter(|c| c.has_sky()).map(|c| c.name).collect();
         return Err(Error::usage(format!(
             "the {} scene's room is one colour, with no sky faces; --sky is for --scene {}",
             args.scene,

@@ -395,9 +395,10 @@ impl State {
         self.tracer.set_layers(&self.gpu, &layers)?;
         self.sky = sky;
         self.home.textures = textures;
+        if let Some(home) = &mut self.home_tracer {
+            home.set_layers(&self.gpu, &layers)?;
+        }
         self.layers = layers;
-        // Made again, with these layers, when it is next needed.
-        self.forget_home();
         Ok(())
     }
 

@@ -29,9 +29,10 @@ use raystages_web as export;
 ///   neighbour's colour: a last-bit difference in the hit point crosses the edge there, as on
 ///   llvmpipe's OpenGL (`tests/snapshots.rs`).
 ///
-/// The pixels are the check's (`raystages::check::swiftshader_tolerance`, which the page holds
-/// its image to); the FLIP bound is the tests' own.
-fn swiftshader_tolerance(name: &str) -> (f32, usize) {
+/// The pixels and the largest channel difference are the check's
+/// (`raystages::check::swiftshader_tolerance`, which the page holds its image to); the FLIP
+/// bound is the tests' own.
+fn swiftshader_tolerance(name: &str) -> (f32, usize, u8) {
     let flip = match name {
         "stage2" | "stage3" | "stage4" | "stage5" | "stage4-robust" => 0.0,
         "stage6" => 0.0015,
@@ -46,7 +47,7 @@ fn swiftshader_tolerance(name: &str) -> (f32, usize) {
     };
     let check =
         raystages::check::swiftshader_tolerance(name).unwrap_or_else(|| panic!("no SwiftShader tolerance for {name}"));
-    (flip, check.pixels)
+    (flip, check.pixels, check.channel)
 }
 
 /// A server and browser for one test, or None (after one line saying why) where, outside CI,
@@ -167,11 +168,12 @@ fn every_stage_page_matches_its_snapshot() {
                 "{name} on SwiftShader: FLIP mean {:.6}, {off} pixels more than 10% off, max channel difference {}",
                 d.flip_mean, d.max_channel
             );
-            let (flip, pixels) = swiftshader_tolerance(&name);
+            let (flip, pixels, channel) = swiftshader_tolerance(&name);
             assert!(
-                d.flip_mean <= flip && off <= pixels,
-                "{name} on SwiftShader: FLIP mean {}, {off} pixels off, against ({flip}, {pixels}); see {}",
+                d.flip_mean <= flip && off <= pixels && d.max_channel <= channel,
+                "{name} on SwiftShader: FLIP mean {}, {off} pixels off, channel {}, against ({flip}, {pixels}, {channel}); see {}",
                 d.flip_mean,
+                d.max_channel,
                 out.display()
             );
             page.assert_console_clean(&path);
@@ -226,7 +228,7 @@ fn controls_change_the_image_and_reset_restores_it() {
     let robust = page.image();
     assert_eq!(page.eval("raystages.state().method"), 1, "M did not switch the method");
     let d = raystages_lab::compare::compare(&snapshot_image("stage4-robust"), &robust);
-    let (flip, pixels) = swiftshader_tolerance("stage4-robust");
+    let (flip, pixels, _) = swiftshader_tolerance("stage4-robust");
     assert!(
         d.flip_mean <= flip && pixels_off(&snapshot_image("stage4-robust"), &robust) <= pixels,
         "M: the robust image is FLIP {} from stage4-robust",
@@ -339,7 +341,7 @@ fn l_shows_the_labelled_sky_on_the_page() {
         d.flip_mean
     );
     // Measured: FLIP 0.0033 and 45 pixels; held to stage 7's bounds over the sea (0.0098 and 90).
-    let (flip, pixels) = swiftshader_tolerance("stage7");
+    let (flip, pixels, _) = swiftshader_tolerance("stage7");
     assert!(
         d.flip_mean <= flip && off <= pixels,
         "L: FLIP {} and {off} pixels from --sky labelled",
