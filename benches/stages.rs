@@ -43,7 +43,9 @@ fn main() {
     // Kept for the CPU comparison below, so the textures are read once.
     let mut loaded = Vec::new();
     for (stage, choice) in &cases {
-        let (scene, layers, _) = common::tracer(&gpu, stage, choice);
+        let (scene, layers) = choice.load(None).unwrap_or_else(|e| panic!("{e}"));
+        // One tracer per tuning, which keeps its pipelines across the sizes.
+        let mut tracers: Vec<(Tuning, raystages::Tracer)> = Vec::new();
         let mut runs = Vec::new();
         for (width, height) in SIZES {
             runs.push((width, height, default));
@@ -71,8 +73,13 @@ fn main() {
                 },
                 ..Tuning::default()
             };
-            let mut tracer = raystages::Tracer::with_tuning(&gpu, stage.modules, scene.clone(), &layers, tuning)
-                .unwrap_or_else(|e| panic!("{e}"));
+            if !tracers.iter().any(|(t, _)| *t == tuning) {
+                let tracer = raystages::Tracer::with_tuning(&gpu, stage.modules, scene.clone(), &layers, tuning)
+                    .unwrap_or_else(|e| panic!("{e}"));
+                tracers.push((tuning, tracer));
+            }
+            let tracer = &mut tracers.iter_mut().find(|(t, _)| *t == tuning).expect("made above").1;
+            tracer.count_rays(true);
             let rays = tracer.render(&gpu, &options).expect("renders").rays;
             tracer.count_rays(false);
             let render = summarize(&time(2, RUNS, || tracer.dispatch(&gpu, &options).expect("renders")));
