@@ -23,9 +23,14 @@ pub const LECTURE_RHS: [i32; 6] = [30, 14, 80, 20, 51, 12];
 /// workgroup of one wastes most of a SIMD lane set.
 pub const WORKGROUP: u32 = 64;
 
+/// What Rust prepends to `add.wgsl`.
+fn prelude() -> String {
+    format!("const WORKGROUP: u32 = {WORKGROUP}u;\n")
+}
+
 /// Stage 1's whole shader: `WORKGROUP` from Rust, then `modules`.
 pub fn shader_source(modules: &[Module]) -> shader::Composed {
-    shader::compose(&format!("const WORKGROUP: u32 = {WORKGROUP}u;\n"), modules)
+    shader::compose(&prelude(), modules)
 }
 
 /// The shader, validated and compiled once.
@@ -35,7 +40,19 @@ pub struct Adder {
 
 impl Adder {
     pub fn new(gpu: &Gpu, modules: &[Module]) -> Result<Adder> {
-        let module = gpu.shader("add", &shader_source(modules))?;
+        Adder::compiled(gpu, &shader_source(modules))
+    }
+
+    /// The shader with `text` as `add.wgsl` (a learner's, for the exercises): checked with naga
+    /// first, a mistake said in one line with its line.
+    pub fn from_text(gpu: &Gpu, text: &str) -> Result<Adder> {
+        let composed = shader::compose_texts(&prelude(), [("add", text)]);
+        composed.check_one_line()?;
+        Adder::compiled(gpu, &composed)
+    }
+
+    fn compiled(gpu: &Gpu, composed: &shader::Composed) -> Result<Adder> {
+        let module = gpu.shader("add", composed)?;
         let pipeline = gpu.compute_pipeline("add", &module, None, "main", &[])?;
         Ok(Adder { pipeline })
     }

@@ -5,12 +5,12 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use crate::error::{Error, Result};
-use crate::exercise::{self, Exercise};
+use crate::exercise::{self, Lesson};
 use crate::gpu::{self, Gpu};
 use crate::settings::RenderOptions;
 use crate::stage::Stage;
 use crate::tracer::{Rendered, Tracer};
-use crate::{check, cli, generated, placement, png, window};
+use crate::{cli, generated, placement, png, window};
 
 /// A stage's `main`: runs it and exits with 0, 1 (runtime error) or 2 (usage error).
 pub fn run(stage: &Stage) -> ! {
@@ -21,6 +21,8 @@ pub fn run(stage: &Stage) -> ! {
 pub fn exit_on_error(name: &str, result: Result<()>) -> ! {
     match result {
         Ok(()) => std::process::exit(0),
+        // The check's "not yet" is a result, already said.
+        Err(Error::NotYet) => std::process::exit(1),
         Err(e) => {
             eprintln!("{name}: error: {e}");
             std::process::exit(e.exit_code())
@@ -48,29 +50,32 @@ where
         print!("{}", generated::shader_source(stage.modules, &scene, stack).source);
         return Ok(());
     }
-    let exercise = if args.exercise {
-        let exercise = exercise::for_stage(stage.name)
-            .ok_or_else(|| Error::usage(format!("{} has no exercise; stages 2 to 10 do", stage.name)))?;
-        // The snapshot first: without it there is nothing to check against.
-        check::snapshot(&check::snapshot_name(stage, &args.scene))?;
-        println!("{}", exercise.prepare()?);
-        Some(exercise)
-    } else {
-        None
+    let lesson = match &args.exercise {
+        Some(name) => Some(lesson_of(stage, name)?),
+        None if args.hint => Some(lesson_of(stage, "")?),
+        None => None,
     };
+    if let (Some(lesson), true) = (lesson, args.hint) {
+        println!("{}", lesson.exercise.next_hint()?);
+        return Ok(());
+    }
+    if let Some(lesson) = lesson {
+        println!("{}", lesson.exercise.prepare()?);
+    }
+    let exercise = lesson.map(|l| l.exercise);
     // Refuse a bad output path before any work is done.
     for path in args.output.iter().chain(&args.screenshot) {
         png::check_writable(path)?;
     }
-    if let (Some(exercise), true) = (exercise, args.headless) {
-        return headless_check(stage, exercise, &args.scene);
+    if let (Some(lesson), true) = (lesson, args.headless) {
+        return headless_check(&lesson, args.output.as_deref());
     }
     if !args.headless {
         let mut options = args.window();
         if let Some(exercise) = exercise {
             options.watch = Some(window::Watched {
                 dir: exercise::dir(),
-                only: Some(exercise.module),
+                only: Some(exercise),
             });
         }
         match window::run(stage, &options) {
@@ -80,12 +85,12 @@ where
                 )));
             }
             Err(window::WindowError::NoDisplay(why)) => {
-                if let Some(exercise) = exercise {
+                if let Some(lesson) = lesson {
                     eprintln!(
                         "{}: no display ({why}); checking the exercise headless instead",
                         stage.name
                     );
-                    return headless_check(stage, exercise, &args.scene);
+                    return headless_check(&lesson, args.output.as_deref());
                 }
                 eprintln!("{}: no display ({why}); writing a PNG instead", stage.name);
             }
@@ -96,19 +101,39 @@ where
     headless(stage, &args)
 }
 
-/// `--exercise --headless`: the learner's module traced at the snapshot's view, and the check
-/// printed; Ok only when it passes.
-fn headless_check(stage: &Stage, exercise: &Exercise, scene: &str) -> Result<()> {
-    let gpu = Gpu::headless()?;
-    let result = check::check_module(&gpu, stage, scene, exercise.module, &exercise.read()?)?;
-    println!("{}: {result}", stage.name);
-    if result.passes() {
-        return Ok(());
+/// The stage's exercise called `name`, or for "" the first whose file does not exist or does
+/// not pass.
+fn lesson_of(stage: &Stage, name: &str) -> Result<Lesson> {
+    let lessons: Vec<Lesson> = exercise::all().into_iter().filter(|l| l.stage == stage.name).collect();
+    if name.is_empty() {
+        return exercise::runner::first_not_passed(&lessons)
+            .map(|l| l.unwrap_or(lessons[lessons.len() - 1]));
     }
-    Err(Error::runtime(format!(
-        "not yet: edit {} and run again",
-        exercise.path().display()
-    )))
+    lessons.iter().find(|l| l.exercise.name == name).copied().ok_or_else(|| {
+        let names: Vec<&str> = lessons.iter().map(|l| l.exercise.name).collect();
+        Error::usage(format!(
+            "'--exercise <NAME>': {} has no exercise {name:?}; its exercises are {}",
+            stage.name,
+            names.join(", ")
+        ))
+    })
+}
+
+/// `--exercise --headless`: the learner's file checked in every setup, the verdict printed and,
+/// where it fails in a setup, the learner's image, the course's and their difference written
+/// beside the file; `output` gets the learner's image too. Ok only when it passes.
+pub fn headless_check(lesson: &Lesson, output: Option<&std::path::Path>) -> Result<()> {
+    let gpu = Gpu::headless()?;
+    let start = Instant::now();
+    let verdict = exercise::judge::Judge::new(&gpu).check_file(lesson)?;
+    println!(
+        "{}: {verdict} ({:.1} s on {})",
+        lesson.exercise.name,
+        start.elapsed().as_secs_f64(),
+        gpu.describe()
+    );
+    exercise::runner::write_images(lesson.exercise, &verdict, output)?;
+    if verdict.passes() { Ok(()) } else { Err(Error::NotYet) }
 }
 
 fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {

@@ -10,6 +10,9 @@ pub enum Error {
     Usage(String),
     /// Something failed while running: the device, a file, the shader (exit 1).
     Runtime(String),
+    /// Nothing failed, but the answer is no: an exercise's check said "not yet", already printed
+    /// as a result (exit 1, and no "error:").
+    NotYet,
 }
 
 impl Error {
@@ -25,13 +28,14 @@ impl Error {
     pub fn exit_code(&self) -> i32 {
         match self {
             Error::Usage(_) => 2,
-            Error::Runtime(_) => 1,
+            Error::Runtime(_) | Error::NotYet => 1,
         }
     }
 
     pub fn message(&self) -> &str {
         match self {
             Error::Usage(m) | Error::Runtime(m) => m,
+            Error::NotYet => "not yet",
         }
     }
 }

@@ -188,6 +188,8 @@ modules! {
     STACK = "stack", Role::Raytrace(Walk::Stack);
     /// One pixel's trace, `trace_pixel`, which the generated entry point calls.
     MAIN = "main", Role::Common;
+    /// The exercises' check: which object each pixel shows, in place of `main`.
+    OBJECT_ID = "object_id", Role::Common;
     /// The window's full-screen quad.
     DISPLAY = "display", Role::Entry;
     /// The stability tests' ray probe.
@@ -280,7 +282,15 @@ impl Composed {
             .map_err(|e| error("parse", e.location(&self.source), e.emit_to_string(&self.source)))?;
         let info = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
             .validate(&module)
-            .map_err(|e| error("validation", e.location(&self.source), e.emit_to_string(&self.source)))?;
+            .map_err(|e| {
+                // The innermost span (the expression, not the whole function) is where it is.
+                let innermost = e
+                    .spans()
+                    .filter_map(|(span, _)| span.to_range().map(|r| (r.len(), span.location(&self.source))))
+                    .min_by_key(|(len, _)| *len)
+                    .map(|(_, at)| at);
+                error("validation", innermost, e.emit_to_string(&self.source))
+            })?;
         Ok((module, info))
     }
 
@@ -290,15 +300,69 @@ impl Composed {
         Error::runtime(format!("WGSL {kind} error at {at}: {report}"))
     }
 
-    /// [`Composed::validate`]'s verdict in one line: where, and naga's first line of it.
+    /// [`Composed::validate`]'s verdict in one line: where, naga's first line of it and, for
+    /// a validation error, its reason (the report's last note), its types written as WGSL's.
     pub fn check_one_line(&self) -> Result<()> {
         self.validate_telling(|_, at, report| {
             let at = at
                 .map(|l| self.locate(l.line_number))
                 .unwrap_or_else(|| "the shader".into());
             let first = report.lines().next().unwrap_or_default().trim_start_matches("error: ");
-            Error::runtime(format!("{at}: {first}"))
+            let reason = report
+                .lines()
+                .filter_map(|l| l.trim_start().strip_prefix("= "))
+                .last()
+                .map(|r| format!(": {}", wgsl_types(r)))
+                .unwrap_or_default();
+            Error::runtime(format!("{at}: {first}{reason}"))
         })
         .map(|_| ())
     }
+}
+
+/// naga's `[24] (of type Vector { size: Tri, scalar: Scalar { kind: Float, width: 4 } })` as
+/// `a vec3<f32>`, for the common scalar and vector types.
+fn wgsl_types(reason: &str) -> String {
+    let scalar = |kind: &str| match kind {
+        "Float" => "f32",
+        "Uint" => "u32",
+        "Sint" => "i32",
+        "Bool" => "bool",
+        _ => "?",
+    };
+    let mut out = reason.to_string();
+    for kind in ["Float", "Uint", "Sint", "Bool"] {
+        for (size, n) in [("Bi", 2), ("Tri", 3), ("Quad", 4)] {
+            for width in [1, 4] {
+                let naga = format!("Vector {{ size: {size}, scalar: Scalar {{ kind: {kind}, width: {width} }} }}");
+                out = out.replace(&naga, &format!("vec{n}<{}>", scalar(kind)));
+            }
+        }
+        for width in [1, 4] {
+            let naga = format!("Scalar(Scalar {{ kind: {kind}, width: {width} }})");
+            out = out.replace(&naga, scalar(kind));
+        }
+    }
+    // "[24] (of type vec3<f32>)" reads as "a vec3<f32>".
+    let mut readable = String::new();
+    let mut rest = out.as_str();
+    while let Some(open) = rest.find('[') {
+        let tail = &rest[open..];
+        match tail.find("] (of type ").filter(|&close| tail[1..close].chars().all(|c| c.is_ascii_digit())) {
+            Some(close) => {
+                let after = &tail[close + "] (of type ".len()..];
+                let end = after.find(')').unwrap_or(after.len());
+                readable.push_str(&rest[..open]);
+                readable.push_str("a ");
+                readable.push_str(&after[..end]);
+                rest = &after[(end + 1).min(after.len())..];
+            }
+            None => {
+                readable.push_str(&rest[..=open]);
+                rest = &rest[open + 1..];
+            }
+        }
+    }
+    readable.push_str(rest);
+    readable
 }

@@ -53,6 +53,8 @@ pub struct Stage {
     pub modules: &'static [Module],
     /// The first is the default.
     pub scenes: &'static [SceneChoice],
+    /// What the learner writes, in the lecture's order.
+    pub exercises: &'static [crate::exercise::Exercise],
 }
 
 impl Stage {

@@ -52,3 +52,8 @@ pub fn names() -> Vec<&'static str> {
         .chain(RAY_STAGES.iter().map(|s| s.name))
         .collect()
 }
+
+/// The ray stage called `name`.
+pub fn by_name(name: &str) -> Option<&'static Stage> {
+    RAY_STAGES.iter().copied().find(|s| s.name == name)
+}

@@ -5,10 +5,49 @@
 //! checks every sum against the CPU; millions of elements need many workgroups, a 2D grid and a
 //! bounds check in the shader.
 
+use raystages::exercise::{Checked, Exercise, Sums};
 use raystages::shader::{ADD, Module};
 
 /// The shader, in order: one module.
 pub const MODULES: &[Module] = &[ADD];
+
+/// What the learner writes: the sum, then the index on a grid of workgroups.
+pub const EXERCISES: &[Exercise] = &[
+    Exercise {
+        name: "add",
+        title: "the sum, one element per invocation",
+        module: "add",
+        stub: include_str!("../shaders/exercises/add.wgsl"),
+        hints: include_str!("../shaders/exercises/add.hints"),
+        checked: Checked::Sums(&[
+            Sums {
+                name: "the lecture's arrays",
+                len: None,
+            },
+            Sums {
+                name: "1000 seeded pairs",
+                len: Some(1000),
+            },
+        ]),
+    },
+    Exercise {
+        name: "grid",
+        title: "long arrays: the index on a 2D grid of workgroups",
+        module: "add",
+        stub: include_str!("../shaders/exercises/grid.wgsl"),
+        hints: include_str!("../shaders/exercises/grid.hints"),
+        checked: Checked::Sums(&[
+            Sums {
+                name: "the lecture's arrays",
+                len: None,
+            },
+            Sums {
+                name: "4 200 000 seeded pairs, which need a second row of workgroups",
+                len: Some(4_200_000),
+            },
+        ]),
+    },
+];
 
 fn main() {
     raystages::add::run("stage1", MODULES);

@@ -6,6 +6,7 @@
 //! weight is at most `--threshold` are not traced. The stage prints the rays traced per pixel,
 //! which answers the lecture's last question: how many rays are needed?
 
+use raystages::exercise::{Checked, Exercise, setup};
 use raystages::shader::*;
 use raystages::{SceneChoice, Stage, scenes};
 
@@ -42,6 +43,16 @@ pub const STAGE: Stage = Stage {
             depth: 5,
         },
     ],
+    exercises: &[WALK],
+};
+
+const WALK: Exercise = Exercise {
+    name: "stack",
+    title: "the ray stack",
+    module: "stack",
+    stub: include_str!("../shaders/exercises/stack.wgsl"),
+    hints: include_str!("../shaders/exercises/stack.hints"),
+    checked: Checked::Images(&[setup::LECTURE, setup::CAMERA_MOVED, setup::LIGHT_MOVED, setup::INSIDE_SPHERE, setup::LECTURE.named("depth 2").depth(2), setup::LECTURE.named("the hall of mirrors").scene("mirrors"), setup::LECTURE.named("the three spheres").scene("spheres"), setup::LECTURE.named("the two cubes").scene("cubes")]),
 };
 
 fn main() {

@@ -5,6 +5,7 @@
 //! axis-aligned box (the slab test), into a storage texture. The texture is cleared to pink
 //! first, so a pixel the shader never wrote shows; a miss is black.
 
+use raystages::exercise::{Checked, Exercise, setup};
 use raystages::shader::*;
 use raystages::{Stage, scenes};
 
@@ -16,6 +17,16 @@ pub const STAGE: Stage = Stage {
         SCENE, RAY, CAMERA, SPHERE, BOX, ALIGNED, WORLD, COLOR, FLAT, TRACE, MAIN,
     ],
     scenes: &[scenes::SPHERE_AND_BOX],
+    exercises: &[SPHERE_EX],
+};
+
+const SPHERE_EX: Exercise = Exercise {
+    name: "sphere",
+    title: "the ray and the sphere",
+    module: "sphere",
+    stub: include_str!("../shaders/exercises/sphere.wgsl"),
+    hints: include_str!("../shaders/exercises/sphere.hints"),
+    checked: Checked::Images(&[setup::LECTURE, setup::CAMERA_MOVED, setup::LIGHT_MOVED, setup::INSIDE_SPHERE]),
 };
 
 fn main() {

@@ -4,6 +4,7 @@
 //! from one point light (`PHONG`). Program 16.3 has no shadow test yet, so every point sees the
 //! light (`UNSHADOWED`, which stage 4 replaces).
 
+use raystages::exercise::{Checked, Exercise, setup};
 use raystages::shader::*;
 use raystages::{Stage, scenes};
 
@@ -15,6 +16,16 @@ pub const STAGE: Stage = Stage {
         SCENE, RAY, CAMERA, SPHERE, BOX, ALIGNED, WORLD, COLOR, PHONG, UNSHADOWED, TRACE, MAIN,
     ],
     scenes: &[scenes::SPHERE_AND_BOX],
+    exercises: &[LIGHTING],
+};
+
+const LIGHTING: Exercise = Exercise {
+    name: "phong",
+    title: "ADS lighting",
+    module: "phong",
+    stub: include_str!("../shaders/exercises/phong.wgsl"),
+    hints: include_str!("../shaders/exercises/phong.hints"),
+    checked: Checked::Images(&[setup::LECTURE, setup::CAMERA_MOVED, setup::LIGHT_MOVED, setup::INSIDE_SPHERE]),
 };
 
 fn main() {

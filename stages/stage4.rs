@@ -4,6 +4,7 @@
 //! the light finds whether anything is closer than the light; if so, the point gets only the
 //! ambient term.
 
+use raystages::exercise::{Checked, Exercise, setup};
 use raystages::shader::*;
 use raystages::{Stage, scenes};
 
@@ -15,6 +16,16 @@ pub const STAGE: Stage = Stage {
         SCENE, RAY, CAMERA, SPHERE, BOX, ALIGNED, WORLD, COLOR, PHONG, SHADOW, TRACE, MAIN,
     ],
     scenes: &[scenes::SPHERE_AND_BOX],
+    exercises: &[SHADOW_RAY],
+};
+
+const SHADOW_RAY: Exercise = Exercise {
+    name: "shadow",
+    title: "the shadow ray",
+    module: "shadow",
+    stub: include_str!("../shaders/exercises/shadow.wgsl"),
+    hints: include_str!("../shaders/exercises/shadow.hints"),
+    checked: Checked::Images(&[setup::LECTURE, setup::CAMERA_MOVED, setup::LIGHT_MOVED, setup::INSIDE_SPHERE]),
 };
 
 fn main() {

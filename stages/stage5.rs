@@ -4,6 +4,7 @@
 //! with `box_from_world`, the same slab test runs there, and the normal comes back with the
 //! inverse transpose. Both matrices are made once on the CPU with glam.
 
+use raystages::exercise::{Checked, Exercise, setup};
 use raystages::shader::*;
 use raystages::{SceneChoice, Stage, scenes};
 
@@ -20,6 +21,16 @@ pub const STAGE: Stage = Stage {
         build: scenes::program_16_5,
         depth: 1,
     }],
+    exercises: &[ORIENTED_BOX],
+};
+
+const ORIENTED_BOX: Exercise = Exercise {
+    name: "oriented",
+    title: "an oriented box",
+    module: "oriented",
+    stub: include_str!("../shaders/exercises/oriented.wgsl"),
+    hints: include_str!("../shaders/exercises/oriented.hints"),
+    checked: Checked::Images(&[setup::LECTURE, setup::CAMERA_MOVED, setup::LIGHT_MOVED, setup::INSIDE_SPHERE]),
 };
 
 fn main() {

@@ -5,6 +5,7 @@
 //! with `textureSampleLevel` (compute shaders have no implicit mip level) and lit as before.
 //! `--texture IMAGE` puts your own picture on the sphere.
 
+use raystages::exercise::{Checked, Exercise, setup};
 use raystages::shader::*;
 use raystages::{SceneChoice, Stage, scenes};
 
@@ -21,6 +22,16 @@ pub const STAGE: Stage = Stage {
         build: scenes::program_16_6,
         depth: 1,
     }],
+    exercises: &[TEXTURES],
+};
+
+const TEXTURES: Exercise = Exercise {
+    name: "texture",
+    title: "textures",
+    module: "texture",
+    stub: include_str!("../shaders/exercises/texture.wgsl"),
+    hints: include_str!("../shaders/exercises/texture.hints"),
+    checked: Checked::Images(&[setup::LECTURE, setup::CAMERA_MOVED, setup::LIGHT_MOVED, setup::INSIDE_SPHERE]),
 };
 
 fn main() {

@@ -5,6 +5,7 @@
 //! the lecture's "left or right?" question (see `room.wgsl`). `PLANE` is a bounded floor with the
 //! procedural checkerboard.
 
+use raystages::exercise::{Checked, Exercise, setup};
 use raystages::shader::*;
 use raystages::{SceneChoice, Stage, scenes};
 
@@ -21,6 +22,16 @@ pub const STAGE: Stage = Stage {
         build: scenes::program_16_8,
         depth: 1,
     }],
+    exercises: &[ROOM_FACES],
+};
+
+const ROOM_FACES: Exercise = Exercise {
+    name: "room",
+    title: "the sky box's faces",
+    module: "room",
+    stub: include_str!("../shaders/exercises/room.wgsl"),
+    hints: include_str!("../shaders/exercises/room.hints"),
+    checked: Checked::Images(&[setup::LECTURE, setup::CAMERA_MOVED, setup::LIGHT_MOVED, setup::INSIDE_SPHERE, setup::LABELLED_SKY, setup::LABELLED_BEHIND]),
 };
 
 fn main() {

@@ -5,6 +5,7 @@
 //! internal reflection it returns the zero vector, and the ray is mirrored instead, so no
 //! zero-direction ray is ever traced.
 
+use raystages::exercise::{Checked, Exercise, setup};
 use raystages::shader::*;
 use raystages::{SceneChoice, Stage, scenes};
 
@@ -21,6 +22,16 @@ pub const STAGE: Stage = Stage {
         build: scenes::program_16_10,
         depth: 3,
     }],
+    exercises: &[GLASS],
+};
+
+const GLASS: Exercise = Exercise {
+    name: "refract",
+    title: "the refracted rays",
+    module: "refract",
+    stub: include_str!("../shaders/exercises/refract.wgsl"),
+    hints: include_str!("../shaders/exercises/refract.hints"),
+    checked: Checked::Images(&[setup::LECTURE, setup::CAMERA_MOVED, setup::LIGHT_MOVED, setup::INSIDE_SPHERE, setup::LABELLED_BEHIND]),
 };
 
 fn main() {

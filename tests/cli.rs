@@ -672,7 +672,7 @@ fn an_exercise_keeps_the_learners_file_and_checks_it() {
     let (code, said) = run();
     assert_eq!(code, Some(1), "the starting point fails: {said}");
     assert!(said.contains("pixels differ"), "{said}");
-    let exercise = raystages::exercise::for_stage("stage4").expect("an exercise");
+    let exercise = raystages::exercise::find("shadow").expect("an exercise").exercise;
     assert_eq!(
         std::fs::read_to_string(&file).expect("written"),
         exercise.starting_point()

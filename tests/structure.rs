@@ -222,28 +222,3 @@ fn measurements_live_in_speed_md_and_the_readme() {
         found.join("\n")
     );
 }
-
-/// Every ray stage's guide page starts its exercises with the one that checks itself: it names
-/// the starting point and the command that checks it.
-#[test]
-fn every_guide_page_names_its_exercise() {
-    for exercise in raystages::exercise::EXERCISES {
-        let page = read(&format!("docs/{}.md", exercise.stage));
-        let section = page
-            .split("## Exercises\n")
-            .nth(1)
-            .unwrap_or_else(|| panic!("docs/{}.md has no exercises", exercise.stage));
-        let first = section.split("**2.").next().unwrap_or(section);
-        for words in [
-            format!("shaders/exercises/{}.wgsl", exercise.stage),
-            format!("--bin {} -- --exercise", exercise.stage),
-            format!("exercise/{}.wgsl", exercise.module),
-        ] {
-            assert!(
-                first.contains(&words),
-                "docs/{}.md's first exercise lacks {words}",
-                exercise.stage
-            );
-        }
-    }
-}

@@ -442,7 +442,7 @@ fn the_exercise_window_checks_each_save() {
     let answer = dir.join("answer.wgsl");
     std::fs::write(&answer, raystages::shader::SHADOW.source).expect("write the answer");
     let start = dir.join("start.wgsl");
-    let exercise = raystages::exercise::for_stage("stage4").expect("an exercise");
+    let exercise = raystages::exercise::find("shadow").expect("an exercise").exercise;
     std::fs::write(&start, exercise.starting_point()).expect("write the starting point");
     std::fs::create_dir_all(dir.join("exercise")).expect("the exercise folder");
     let broken = raystages::shader::SHADOW.source.replacen("return", "retrun", 1);

@@ -97,6 +97,29 @@ pub fn has_tools(tools: &[&str], install: &str) -> bool {
     false
 }
 
+/// Whether `gpu` is llvmpipe through OpenGL, the second backend the tests run on.
+pub fn is_llvmpipe_gl(gpu: &Gpu) -> bool {
+    gpu.info().backend == wgpu::Backend::Gl && gpu.info().name.contains("llvmpipe")
+}
+
+/// llvmpipe's OpenGL, for a test that runs on it as well as on the default adapter; None (with
+/// one line naming `what` is skipped) where the default adapter is that already, or where the
+/// machine has none, which CI must.
+pub fn llvmpipe_gl(what: &str) -> Option<Gpu> {
+    if is_llvmpipe_gl(gpu()) {
+        return None;
+    }
+    match Gpu::headless_on(wgpu::Backends::GL) {
+        Ok(gl) if is_llvmpipe_gl(&gl) => Some(gl),
+        found => {
+            let found = found.map_or_else(|e| e.to_string(), |g| g.describe());
+            assert!(std::env::var_os("CI").is_none(), "CI must have llvmpipe's OpenGL, found {found}");
+            note_once(&format!("{what} is skipped: no llvmpipe GL ({found})"));
+            None
+        }
+    }
+}
+
 /// Whether `xvfb-run` is on PATH (see [`has_tools`]).
 pub fn has_xvfb() -> bool {
     has_tools(&["xvfb-run"], "apt-get install xvfb xauth")

@@ -83,14 +83,24 @@ pub fn command(stage: &Stage) -> Command {
         .arg(
             Arg::new("exercise")
                 .long("exercise")
+                .value_name("NAME")
+                .num_args(0..=1)
+                .default_missing_value("")
                 .help(format!(
-                    "Write this stage's new function yourself: copies its starting point into {} (never over your own file), \
-                     traces it as it is saved, and checks the image against the lecture's; with --headless, prints the check \
-                     and exits 0 when it matches, 1 otherwise",
+                    "Write one of this stage's functions yourself ({}; the first not passed when no NAME is given): \
+                     copies its starting point into {} (never over your own file), traces it as it is saved, and checks \
+                     it against the course's in every setup; with --headless, checks it once, writes your image, the \
+                     course's and their difference there, and exits 0 when it passes, 1 otherwise",
+                    stage.exercises.iter().map(|e| e.name).collect::<Vec<_>>().join(", "),
                     crate::exercise::dir().display()
                 ))
-                .action(ArgAction::SetTrue)
                 .conflicts_with("watch"),
+        )
+        .arg(
+            Arg::new("hint")
+                .long("hint")
+                .help("Print the next hint for the exercise (--exercise NAME, or the first not passed), and exit")
+                .action(ArgAction::SetTrue),
         )
         .arg(
             Arg::new("method")

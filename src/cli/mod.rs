@@ -43,8 +43,11 @@ pub struct Args {
     pub texture: Option<PathBuf>,
     /// Read the modules from `shaders/` and reload them when one changes.
     pub watch: bool,
-    /// Trace the stage's exercise, as the learner wrote it, and check it.
-    pub exercise: bool,
+    /// `--exercise [NAME]`: trace the exercise, as the learner wrote it, and check it; `Some("")`
+    /// for the stage's first not passed.
+    pub exercise: Option<String>,
+    /// `--hint`: print the exercise's next hint.
+    pub hint: bool,
     /// Test hook: close the window after this many frames.
     pub frames: Option<u64>,
     /// Test hook: save the last frame the window showed.
@@ -98,12 +101,12 @@ where
         return Ok(None);
     };
     let args = args_from(stage, &matched);
-    if args.exercise && args.print_shader {
+    if args.exercise.is_some() && args.print_shader {
         return Err(Error::usage(
             "--print-shader prints the course's shader, and --exercise traces yours; drop one",
         ));
     }
-    if args.exercise {
+    if args.exercise.is_some() || args.hint {
         let given = |id: &str| {
             matched.try_contains_id(id).unwrap_or(false)
                 && matched.value_source(id) == Some(clap::parser::ValueSource::CommandLine)
@@ -120,13 +123,12 @@ where
             "depth",
             "threshold",
             "texture",
-            "output",
         ]
         .into_iter()
         .find(|id| given(id))
         {
             return Err(Error::usage(format!(
-                "--exercise checks the image at the lecture's view, which --{id} changes; drop --{id}"
+                "--exercise checks your function in the course's own setups, which --{id} changes; drop --{id}"
             )));
         }
     }
@@ -216,7 +218,8 @@ fn args_from(stage: &Stage, m: &ArgMatches) -> Args {
         headless: m.get_flag("headless"),
         print_shader: m.get_flag("print-shader"),
         watch: m.get_flag("watch"),
-        exercise: m.get_flag("exercise"),
+        exercise: m.get_one::<String>("exercise").cloned(),
+        hint: m.get_flag("hint"),
         scene: choice.name.to_string(),
         depth: m
             .try_get_one::<u32>("depth")

@@ -77,8 +77,9 @@ pub struct WindowOptions {
 #[derive(Clone, Debug)]
 pub struct Watched {
     pub dir: PathBuf,
-    /// Only this module is read from there (`--exercise`); all of them when None (`--watch`).
-    pub only: Option<&'static str>,
+    /// Only this exercise's module is read from there, from the exercise's file (`--exercise`);
+    /// every module, from `<module>.wgsl`, when None (`--watch`).
+    pub only: Option<&'static crate::exercise::Exercise>,
 }
 
 /// Opens the stage's window and runs until it is closed.

@@ -59,10 +59,11 @@ impl State {
             .modules()
             .iter()
             .map(|m| {
-                if watched.only.is_some_and(|only| only != m.name) {
-                    return Ok(m.source.to_string());
-                }
-                let path = watched.dir.join(format!("{}.wgsl", m.name));
+                let path = match watched.only {
+                    Some(exercise) if exercise.module == m.name => watched.dir.join(format!("{}.wgsl", exercise.name)),
+                    Some(_) => return Ok(m.source.to_string()),
+                    None => watched.dir.join(format!("{}.wgsl", m.name)),
+                };
                 std::fs::read_to_string(&path)
                     .map_err(|e| std::io::Error::new(e.kind(), format!("{}: {e}", path.display())))
             })

@@ -17,7 +17,7 @@ use raystages::shader::{self, Module};
 use raystages::stage::{SceneChoice, Stage};
 use raystages::tracer::{self, Tuning};
 use raystages::{add, png};
-use raystages::{check, exercise, generated};
+use raystages::{check, generated};
 
 /// The uniform's fields that the page's controls write: the camera (drag, scroll, R), the
 /// light (the arrow keys), the depth (`[`, `]`) and the threshold.
@@ -116,7 +116,8 @@ pub fn stage_files(stage: &Stage, previous: &[Module]) -> Result<Vec<File>> {
         "guide": format!("guide/{}.html", stage.name),
         "modules": stage.modules.iter().map(|m| m.name).collect::<Vec<_>>(),
         "added": added,
-        "exercise": exercise::for_stage(stage.name).map(|e| json!({
+        "exercise": stage.exercises.first().map(|e| json!({
+            "name": e.name,
             "module": e.module,
             "functions": e.functions(),
             "start": e.starting_point(),

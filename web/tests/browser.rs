@@ -480,8 +480,9 @@ fn the_exercise_checks_on_the_page() {
     page.key("d");
     // Reloading keeps the learner's text.
     let page = Page::open(&session, "stage4.html");
-    let start = raystages::exercise::for_stage("stage4")
+    let start = raystages::exercise::find("shadow")
         .expect("an exercise")
+        .exercise
         .starting_point();
     assert_eq!(page.module_text("shadow"), start, "the reload lost the learner's text");
     assert_eq!(passes(&page), false);
@@ -533,5 +534,6 @@ fn the_exercise_checks_on_the_page() {
 
 /// The header of a stage's exercise: what the starting point says above the module.
 fn exercise_header(stage: &str) -> &'static str {
-    raystages::exercise::for_stage(stage).expect("an exercise").header()
+    let stage = raystages::stages::by_name(stage).expect("a stage");
+    stage.exercises[0].header()
 }

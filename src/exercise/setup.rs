@@ -1,0 +1,236 @@
+//! The setups an exercise is checked in: the lecture's view, and others chosen so that every
+//! branch of the exercise's function shows (a moved camera, a moved light, inside a sphere, the
+//! labelled sky, another scene or depth). A setup is data, declared with its exercise in the
+//! stage's file.
+
+use glam::{Mat4, Vec3, vec3};
+use image::RgbaImage;
+
+use crate::controls::Orbit;
+use crate::error::{Error, Result};
+use crate::placement::Placement;
+use crate::scene::Scene;
+use crate::scenes::Sky;
+use crate::settings::{Method, RenderOptions};
+use crate::stage::Stage;
+
+/// Where the camera is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Camera {
+    /// The scene's own camera.
+    Lecture,
+    /// The window's orbit about the origin (drag and scroll): `yaw` and `pitch` in radians, at
+    /// `zoom` times the lecture's distance.
+    Orbit { yaw: f32, pitch: f32, zoom: f32 },
+    /// At the centre of sphere `sphere` (in the scene's order), turned by `yaw` and `pitch`.
+    InsideSphere { sphere: usize, yaw: f32, pitch: f32 },
+}
+
+/// One view an exercise is checked in.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Setup {
+    /// What the where-line calls it: "the light moved".
+    pub name: &'static str,
+    /// Another stage whose shader (and scenes) the exercise's module is checked in, where its
+    /// own stage cannot show a branch (the sky box's unlit material, a textured box); None for
+    /// the exercise's own.
+    pub stage: Option<&'static str>,
+    /// The stage's scene; None for its first.
+    pub scene: Option<&'static str>,
+    pub sky: Sky,
+    pub camera: Camera,
+    /// The light's position; None for the scene's own.
+    pub light: Option<Vec3>,
+    /// The ray depth; None for the scene's own.
+    pub depth: Option<u32>,
+    pub method: Method,
+    /// `--far`: how many scene sizes the whole scene is moved off the axes.
+    pub far: f64,
+    /// Each box stretched along its own axes by these factors (its transforms given the
+    /// scale): a general affine box, where a direction's length in box space matters.
+    pub stretch: Option<Vec3>,
+    /// The image is `size` x `size`.
+    pub size: u32,
+}
+
+/// The lecture's view, at the lecture's 512 x 512: the image the guide shows.
+pub const LECTURE: Setup = Setup {
+    name: "the lecture's view",
+    stage: None,
+    scene: None,
+    sky: Sky::Sea,
+    camera: Camera::Lecture,
+    light: None,
+    depth: None,
+    method: Method::Lecture,
+    far: 0.0,
+    stretch: None,
+    size: 512,
+};
+
+/// The other setups are smaller: a mistake covers whole surfaces, and each setup is traced
+/// twice per check.
+const SMALL: u32 = 256;
+
+/// The camera orbited up and round, about no axis of the scene's: the objects' other sides.
+pub const CAMERA_MOVED: Setup = LECTURE
+    .named("the camera moved")
+    .camera(Camera::Orbit {
+        yaw: 0.7,
+        pitch: -0.45,
+        zoom: 1.15,
+    });
+
+/// The light moved to the other side, low and behind the objects: other shadows and highlights,
+/// and surfaces that face away from it.
+pub const LIGHT_MOVED: Setup = LECTURE.named("the light moved").light(vec3(-5.5, 1.5, -7.0));
+
+/// The camera inside the scene's first sphere: every hit starts inside.
+pub const INSIDE_SPHERE: Setup = LECTURE.named("inside the sphere").camera(Camera::InsideSphere {
+    sphere: 0,
+    yaw: 0.4,
+    pitch: 0.25,
+});
+
+/// The sky box's labelled faces, in the lecture's view.
+pub const LABELLED_SKY: Setup = LECTURE.named("the labelled sky").sky(Sky::Labelled);
+
+/// The labelled faces, the camera turned round to face 5, behind the lecture's camera, with
+/// a wall and the ceiling beside it.
+pub const LABELLED_BEHIND: Setup = LABELLED_SKY.named("the labelled sky, looking back").camera(Camera::Orbit {
+    yaw: 2.6,
+    pitch: 0.5,
+    zoom: 1.0,
+});
+
+impl Setup {
+    pub const fn named(self, name: &'static str) -> Setup {
+        Setup {
+            name,
+            size: SMALL,
+            ..self
+        }
+    }
+
+    pub const fn camera(self, camera: Camera) -> Setup {
+        Setup { camera, ..self }
+    }
+
+    pub const fn light(self, at: Vec3) -> Setup {
+        Setup { light: Some(at), ..self }
+    }
+
+    pub const fn scene(self, scene: &'static str) -> Setup {
+        Setup {
+            scene: Some(scene),
+            ..self
+        }
+    }
+
+    pub const fn sky(self, sky: Sky) -> Setup {
+        Setup { sky, ..self }
+    }
+
+    pub const fn depth(self, depth: u32) -> Setup {
+        Setup {
+            depth: Some(depth),
+            ..self
+        }
+    }
+
+    pub const fn method(self, method: Method) -> Setup {
+        Setup { method, ..self }
+    }
+
+    pub const fn far(self, far: f64) -> Setup {
+        Setup { far, ..self }
+    }
+
+    pub const fn in_stage(self, stage: &'static str) -> Setup {
+        Setup {
+            stage: Some(stage),
+            ..self
+        }
+    }
+
+    pub const fn stretch(self, by: Vec3) -> Setup {
+        Setup {
+            stretch: Some(by),
+            ..self
+        }
+    }
+
+    /// The stage whose shader the setup traces: its own, or `exercise_stage`.
+    pub fn stage(&self, exercise_stage: &'static Stage) -> Result<&'static Stage> {
+        match self.stage {
+            None => Ok(exercise_stage),
+            Some(name) => crate::stages::by_name(name)
+                .ok_or_else(|| Error::runtime(format!("the setup {:?} names no stage {name:?}", self.name))),
+        }
+    }
+
+    /// The stage's scene as this setup has it, its texture layers, and the render's options.
+    pub fn load(&self, stage: &Stage) -> Result<(Scene, Vec<RgbaImage>, RenderOptions)> {
+        let name = self.scene_name(stage);
+        let choice = stage
+            .scene(name)
+            .ok_or_else(|| Error::runtime(format!("{}: the setup {:?} names no scene of it", stage.name, self.name)))?;
+        let (scene, layers) = choice.load_with(None, self.sky)?;
+        let scene = self.place(scene)?;
+        let options = RenderOptions {
+            width: self.size,
+            height: self.size,
+            max_depth: self.depth.unwrap_or(choice.depth),
+            method: self.method,
+            ..RenderOptions::default()
+        };
+        Ok((scene, layers, options))
+    }
+
+    /// The scene's name in `stage`.
+    pub fn scene_name(&self, stage: &Stage) -> &'static str {
+        self.scene.unwrap_or(stage.scenes[0].name)
+    }
+
+    /// `scene` with this setup's camera and light, moved as far as it says.
+    pub fn place(&self, mut scene: Scene) -> Result<Scene> {
+        let camera = match self.camera {
+            Camera::Lecture => None,
+            Camera::Orbit { yaw, pitch, zoom } => {
+                let mut orbit = Orbit::for_scene(&scene);
+                orbit.yaw = yaw;
+                orbit.pitch = pitch;
+                orbit.distance *= zoom;
+                Some(orbit.world_from_camera())
+            }
+            Camera::InsideSphere { sphere, yaw, pitch } => {
+                let centre = scene
+                    .spheres
+                    .get(sphere)
+                    .ok_or_else(|| Error::runtime(format!("the setup {:?} needs sphere {sphere}", self.name)))?
+                    .center;
+                Some(Mat4::from_translation(centre) * Mat4::from_rotation_y(yaw) * Mat4::from_rotation_x(pitch))
+            }
+        };
+        if let Some(m) = camera {
+            scene.camera.world_from_camera = m;
+        }
+        if let Some(at) = self.light {
+            scene.light.position = at;
+        }
+        if let Some(by) = self.stretch {
+            for b in &mut scene.boxes {
+                b.world_from_box *= Mat4::from_scale(by);
+                b.box_from_world = Mat4::from_scale(by.recip()) * b.box_from_world;
+            }
+        }
+        Ok(if self.far == 0.0 {
+            scene
+        } else {
+            scene.placed(Placement {
+                far: self.far,
+                scale: 1.0,
+            })
+        })
+    }
+}

@@ -1,0 +1,177 @@
+//! The exercises are sound, on lavapipe and on llvmpipe's OpenGL: every starting point fails its
+//! check, every course answer passes it, every answer written another way that must be the same
+//! passes, and every wrong answer a learner makes fails, named for the mistake. The cases are one
+//! file per stage; the judge compares each with the course's module rendered in the same run.
+
+#[path = "../common/mod.rs"]
+mod common;
+mod stage1;
+mod stage10;
+mod stage2;
+mod stage3;
+mod stage4;
+mod stage5;
+mod stage6;
+mod stage7;
+mod stage8;
+mod stage9;
+
+use raystages::Gpu;
+use raystages::exercise::judge::{Judge, Verdict};
+use raystages::exercise::{self, Lesson};
+
+/// One answer written into an exercise: the course's module with `edits` made, each
+/// `(from, to)` once, where `from` must be in it.
+#[derive(Clone, Copy, Debug)]
+pub struct Case {
+    pub exercise: &'static str,
+    /// The mistake, or the way of writing it: "the far root for the near one".
+    pub name: &'static str,
+    pub edits: &'static [(&'static str, &'static str)],
+    /// Whether the check must pass it: an answer written another way, not a mistake.
+    pub passes: bool,
+    /// What the check's line must say of a wrong answer ("" for nothing in particular).
+    pub says: &'static str,
+}
+
+/// A mistake: the check must fail it.
+pub const fn wrong(exercise: &'static str, name: &'static str, edits: &'static [(&'static str, &'static str)]) -> Case {
+    Case {
+        exercise,
+        name,
+        edits,
+        passes: false,
+        says: "",
+    }
+}
+
+/// The same answer written another way: the check must pass it.
+pub const fn same(exercise: &'static str, name: &'static str, edits: &'static [(&'static str, &'static str)]) -> Case {
+    Case {
+        exercise,
+        name,
+        edits,
+        passes: true,
+        says: "",
+    }
+}
+
+impl Case {
+    /// A mistake whose line must say `says`.
+    pub const fn saying(self, says: &'static str) -> Case {
+        Case { says, ..self }
+    }
+
+    /// The learner's file this case stands for.
+    fn text(&self, lesson: &Lesson) -> String {
+        let mut text = lesson.exercise.answered();
+        for (from, to) in self.edits {
+            assert!(
+                text.contains(from),
+                "{} / {}: {from:?} is not in {}.wgsl",
+                self.exercise,
+                self.name,
+                lesson.exercise.module
+            );
+            text = text.replacen(from, to, 1);
+        }
+        text
+    }
+}
+
+/// Every stage's cases, in the course's order.
+fn cases() -> Vec<Case> {
+    [
+        stage1::CASES,
+        stage2::CASES,
+        stage3::CASES,
+        stage4::CASES,
+        stage5::CASES,
+        stage6::CASES,
+        stage7::CASES,
+        stage8::CASES,
+        stage9::CASES,
+        stage10::CASES,
+    ]
+    .concat()
+}
+
+/// Checks every exercise's starting point, answer and cases on `gpu`; the failures, each a line.
+fn check_course(gpu: &Gpu) -> Vec<String> {
+    let mut judge = Judge::new(gpu);
+    let mut failures = Vec::new();
+    let cases = cases();
+    // `EXERCISES_ONLY=shadow,offset` checks only those, while writing cases; CI checks all.
+    let only = std::env::var("EXERCISES_ONLY").unwrap_or_default();
+    let chosen = |name: &str| only.is_empty() || only.split(',').any(|n| n == name);
+    for lesson in exercise::all().into_iter().filter(|l| chosen(l.exercise.name)) {
+        let e = lesson.exercise;
+        let mut check = |what: &str, text: &str| -> Verdict {
+            judge
+                .check(&lesson, text)
+                .unwrap_or_else(|err| panic!("{} ({what}): {err}", e.name))
+        };
+        let start = check("the starting point", &e.starting_point());
+        if start.passes() {
+            failures.push(format!("{}: the starting point passes", e.name));
+        }
+        let answer = check("the course's answer", &e.answered());
+        if !answer.passes() {
+            failures.push(format!("{}: the course's answer does not pass: {answer}", e.name));
+        }
+        for case in cases.iter().filter(|c| c.exercise == e.name) {
+            let verdict = check(case.name, &case.text(&lesson));
+            let line = verdict.to_string();
+            if verdict.passes() != case.passes {
+                failures.push(format!(
+                    "{} / {}: {} ({line})",
+                    e.name,
+                    case.name,
+                    if case.passes { "fails, though it is the same answer" } else { "passes" }
+                ));
+            } else if !case.says.is_empty() && !line.contains(case.says) {
+                failures.push(format!("{} / {}: the line does not say {:?}: {line}", e.name, case.name, case.says));
+            }
+        }
+    }
+    failures
+}
+
+#[test]
+fn every_case_on_lavapipe() {
+    let failures = check_course(common::gpu());
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn every_case_on_opengl() {
+    let Some(gl) = common::llvmpipe_gl("the exercises' OpenGL test") else {
+        return;
+    };
+    let failures = check_course(&gl);
+    assert!(failures.is_empty(), "on {}:\n{}", gl.describe(), failures.join("\n"));
+}
+
+/// Every case names an exercise of the course, and each stage has a case of each kind.
+#[test]
+fn the_cases_name_exercises() {
+    let all = exercise::all();
+    for case in cases() {
+        assert!(
+            all.iter().any(|l| l.exercise.name == case.exercise),
+            "{}: no exercise {:?}",
+            case.name,
+            case.exercise
+        );
+    }
+    for lesson in &all {
+        let of = |passes: bool| {
+            cases()
+                .iter()
+                .filter(|c| c.exercise == lesson.exercise.name && c.passes == passes)
+                .count()
+        };
+        assert!(of(false) >= 2, "{}: fewer than two wrong answers", lesson.exercise.name);
+        assert!(of(true) >= 1, "{}: no answer written another way", lesson.exercise.name);
+    }
+}

@@ -1,0 +1,6 @@
+//! Stage 3's exercises: answers written another way, which must pass, and mistakes, which
+//! must fail.
+
+use super::{Case, same, wrong};
+
+pub const CASES: &[Case] = &[];
