@@ -231,10 +231,41 @@ where
                 .allow_negative_numbers(true)
                 .value_parser(|s: &str| whole(s, 0, u64::MAX))
                 .default_value("1"),
+        )
+        .arg(
+            Arg::new("exercise")
+                .long("exercise")
+                .value_name("NAME")
+                .num_args(0..=1)
+                .default_missing_value("")
+                .conflicts_with_all(["len"])
+                .help(format!(
+                    "Write stage 1's shader yourself (add, then grid; the first not passed when no NAME is given): copies \
+                     its starting point into {} (never over your own file), checks it against the course's, and exits 0 \
+                     when it passes, 1 otherwise",
+                    crate::exercise::dir().display()
+                )),
+        )
+        .arg(
+            Arg::new("hint")
+                .long("hint")
+                .action(clap::ArgAction::SetTrue)
+                .conflicts_with_all(["len"])
+                .help("Print the next hint for the exercise (--exercise NAME, or the first not passed), and exit"),
         );
     let Some(matches) = crate::cli::matches(cmd, args)? else {
         return Ok(());
     };
+    let exercise = matches.get_one::<String>("exercise");
+    if exercise.is_some() || matches.get_flag("hint") {
+        let lesson = crate::app::lesson_of(name, exercise.map_or("", String::as_str))?;
+        if matches.get_flag("hint") {
+            println!("{}", lesson.exercise.next_hint()?);
+            return Ok(());
+        }
+        println!("{}", lesson.exercise.prepare()?);
+        return crate::app::headless_check(&lesson, None);
+    }
     let len = matches.get_one::<u64>("len").map(|n| *n as usize);
     let seed = *matches.get_one::<u64>("seed").expect("has a default");
     let gpu = Gpu::headless()?;

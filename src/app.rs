@@ -51,8 +51,8 @@ where
         return Ok(());
     }
     let lesson = match &args.exercise {
-        Some(name) => Some(lesson_of(stage, name)?),
-        None if args.hint => Some(lesson_of(stage, "")?),
+        Some(name) => Some(lesson_of(stage.name, name)?),
+        None if args.hint => Some(lesson_of(stage.name, "")?),
         None => None,
     };
     if let (Some(lesson), true) = (lesson, args.hint) {
@@ -62,7 +62,6 @@ where
     if let Some(lesson) = lesson {
         println!("{}", lesson.exercise.prepare()?);
     }
-    let exercise = lesson.map(|l| l.exercise);
     // Refuse a bad output path before any work is done.
     for path in args.output.iter().chain(&args.screenshot) {
         png::check_writable(path)?;
@@ -72,10 +71,10 @@ where
     }
     if !args.headless {
         let mut options = args.window();
-        if let Some(exercise) = exercise {
+        if let Some(lesson) = lesson {
             options.watch = Some(window::Watched {
                 dir: exercise::dir(),
-                only: Some(exercise),
+                only: Some(lesson),
             });
         }
         match window::run(stage, &options) {
@@ -103,8 +102,8 @@ where
 
 /// The stage's exercise called `name`, or for "" the first whose file does not exist or does
 /// not pass.
-fn lesson_of(stage: &Stage, name: &str) -> Result<Lesson> {
-    let lessons: Vec<Lesson> = exercise::all().into_iter().filter(|l| l.stage == stage.name).collect();
+pub fn lesson_of(stage: &str, name: &str) -> Result<Lesson> {
+    let lessons: Vec<Lesson> = exercise::all().into_iter().filter(|l| l.stage == stage).collect();
     if name.is_empty() {
         return exercise::runner::first_not_passed(&lessons)
             .map(|l| l.unwrap_or(lessons[lessons.len() - 1]));
@@ -112,8 +111,7 @@ fn lesson_of(stage: &Stage, name: &str) -> Result<Lesson> {
     lessons.iter().find(|l| l.exercise.name == name).copied().ok_or_else(|| {
         let names: Vec<&str> = lessons.iter().map(|l| l.exercise.name).collect();
         Error::usage(format!(
-            "'--exercise <NAME>': {} has no exercise {name:?}; its exercises are {}",
-            stage.name,
+            "'--exercise <NAME>': {stage} has no exercise {name:?}; its exercises are {}",
             names.join(", ")
         ))
     })
@@ -142,8 +140,12 @@ fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
     if let Some(note) = gpu.backend_note() {
         println!("{}: {note}", stage.name);
     }
-    let tracer = Tracer::new(&gpu, stage.modules, home.placed(args.placement), &layers)?;
+    let mut tracer = Tracer::new(&gpu, stage.modules, home.placed(args.placement), &layers)?;
     let options = args.render_options();
+    let edited = edited_modules(stage)?;
+    if let Some(texts) = &edited {
+        tracer.set_texts(texts.clone(), &options)?;
+    }
     // A size over the device's limits is refused before anything is compiled.
     Tracer::check_size(&gpu, options.width, options.height)?;
     let bytes = Tracer::memory_needed(options.width, options.height);
@@ -177,7 +179,10 @@ fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
     if !args.placement.is_home() {
         // The same render at home, as the render was made (the first tracer's memory given
         // back), to say what moving the scene changed.
-        let tracer = Tracer::new(&gpu, stage.modules, home, &layers)?;
+        let mut tracer = Tracer::new(&gpu, stage.modules, home, &layers)?;
+        if let Some(texts) = edited {
+            tracer.set_texts(texts, &options)?;
+        }
         let (at_home, _, _) = render(stage.name, &gpu, tracer, &options)?;
         println!(
             "{}: at {}, {}",
@@ -187,6 +192,45 @@ fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
         );
     }
     Ok(())
+}
+
+/// With `RAYSTAGES_SHADERS` set, the modules' texts as they are in that folder (a module with no
+/// file there is the course's), as `--watch` reads them: what a headless render traces, said in
+/// one line. None without it: the modules built into the binary.
+fn edited_modules(stage: &Stage) -> Result<Option<Vec<String>>> {
+    if std::env::var_os("RAYSTAGES_SHADERS").is_none() {
+        return Ok(None);
+    }
+    let dir = crate::paths::shaders();
+    let mut read = Vec::new();
+    let texts = stage
+        .modules
+        .iter()
+        .map(|m| {
+            let path = dir.join(format!("{}.wgsl", m.name));
+            match std::fs::read_to_string(&path) {
+                Ok(text) => {
+                    if text != m.source {
+                        read.push(m.name);
+                    }
+                    Ok(text)
+                }
+                Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(m.source.to_string()),
+                Err(e) => Err(Error::runtime(format!("RAYSTAGES_SHADERS: cannot read {}: {e}", path.display()))),
+            }
+        })
+        .collect::<Result<Vec<String>>>()?;
+    println!(
+        "{}: tracing the modules in {} (RAYSTAGES_SHADERS){}",
+        stage.name,
+        dir.display(),
+        if read.is_empty() {
+            ", all as the course's".to_string()
+        } else {
+            format!("; edited: {}", read.join(", "))
+        }
+    );
+    Ok(Some(texts))
 }
 
 /// A headless render: compiled first (its milliseconds apart), then traced whole or, when it

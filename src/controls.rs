@@ -49,6 +49,11 @@ pub const KEYS: &[Binding] = &[
         "D",
         "show the pixels that differ from the lecture's image (at the lecture's view)",
     ),
+    binding(
+        "Y",
+        "with --exercise: the course's image of the setup where the check failed, then yours, then the live view",
+    ),
+    binding("H", "with --exercise: the next hint"),
     binding("arrow keys", "move the light"),
     binding("M", "switch between the lecture's and the robust methods"),
     binding(
@@ -87,6 +92,10 @@ pub enum Action {
     MoveLight(Vec3),
     /// Change the depth by this many levels.
     Depth(i32),
+    /// Y: the course's image or the learner's of the setup where the exercise's check failed.
+    FlipExercise,
+    /// H: the exercise's next hint.
+    Hint,
 }
 
 /// A step of F, N, + or -.
@@ -134,6 +143,8 @@ pub fn action(key: &str, has_stack: bool, has_sky: bool) -> Option<Action> {
         "r" | "R" => Action::ResetView,
         "d" | "D" => Action::ToggleDifference,
         "m" | "M" => Action::ToggleMethod,
+        "y" | "Y" => Action::FlipExercise,
+        "h" | "H" => Action::Hint,
         "f" | "F" => Action::Place(Step::Farther),
         "n" | "N" => Action::Place(Step::Nearer),
         "+" | "=" => Action::Place(Step::Bigger),

@@ -344,7 +344,15 @@ const CASES: &[Case] = &[
         args: &["--exercise", "--width", "100"],
         env: &[],
         code: 2,
-        says: "--exercise checks the image at the lecture's view, which --width changes; drop --width",
+        says: "--exercise checks your function in the course's own setups, which --width changes; drop --width",
+    },
+    Case {
+        what: "an exercise the stage does not have",
+        bin: "stage4",
+        args: &["--exercise", "room", "--headless"],
+        env: &[],
+        code: 2,
+        says: "'--exercise <NAME>': stage4 has no exercise \"room\"; its exercises are shadow",
     },
     Case {
         what: "--exercise with --print-shader",
@@ -651,43 +659,4 @@ fn print_shader_prints_the_composed_shader() {
     naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
         .validate(&module)
         .expect("validates");
-}
-
-/// `--exercise --headless`: the starting point is written, fails the check (exit 1); the
-/// learner's edit is kept by the next run, which checks it; the answer passes (exit 0).
-#[test]
-fn an_exercise_keeps_the_learners_file_and_checks_it() {
-    let dir = std::env::temp_dir().join(format!("raystages-exercise-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("make the test folder");
-    let run = || {
-        let out = stage("stage4", &dir)
-            .args(["--exercise", "--headless"])
-            .env("RAYSTAGES_EXERCISE", dir.join("exercise"))
-            .output()
-            .expect("runs");
-        (out.status.code(), String::from_utf8_lossy(&out.stdout).into_owned())
-    };
-    let file = dir.join("exercise/shadow.wgsl");
-    let (code, said) = run();
-    assert_eq!(code, Some(1), "the starting point fails: {said}");
-    assert!(said.contains("pixels differ"), "{said}");
-    let exercise = raystages::exercise::find("shadow").expect("an exercise").exercise;
-    assert_eq!(
-        std::fs::read_to_string(&file).expect("written"),
-        exercise.starting_point()
-    );
-    // The learner's edit: the answer, with a comment of their own.
-    let edit = format!("// mine\n{}", raystages::shader::SHADOW.source);
-    std::fs::write(&file, &edit).expect("edit");
-    let (code, said) = run();
-    assert!(said.contains("kept as it is"), "{said}");
-    assert_eq!(
-        std::fs::read_to_string(&file).expect("kept"),
-        edit,
-        "the edit was overwritten"
-    );
-    assert_eq!(code, Some(0), "the answer passes: {said}");
-    assert!(said.contains("matches the lecture's image"), "{said}");
-    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -141,13 +141,23 @@ impl Exercise {
 
     /// The learner's file: `exercise/<name>.wgsl`.
     pub fn path(&self) -> PathBuf {
-        dir().join(format!("{}.wgsl", self.name))
+        self.path_in(&dir())
+    }
+
+    /// The learner's file in the exercises' folder `dir`.
+    pub fn path_in(&self, dir: &std::path::Path) -> PathBuf {
+        dir.join(format!("{}.wgsl", self.name))
     }
 
     /// The check's images of a setup: `exercise/<name>-yours.png`, `-course.png` and
     /// `-difference.png`.
     pub fn image_path(&self, which: &str) -> PathBuf {
-        dir().join(format!("{}-{which}.png", self.name))
+        self.image_path_in(&dir(), which)
+    }
+
+    /// [`Exercise::image_path`] in the exercises' folder `dir`.
+    pub fn image_path_in(&self, dir: &std::path::Path, which: &str) -> PathBuf {
+        dir.join(format!("{}-{which}.png", self.name))
     }
 
     /// Whether the learner has a file for it.

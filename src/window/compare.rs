@@ -31,6 +31,10 @@ impl State {
                 format!("{}: not compared with home ({e})", self.placement.describe())
             }));
         }
+        // Under --exercise the check is the exercise's, in its own setups.
+        if let Some(exercise) = &self.exercise {
+            return Ok(exercise.line());
+        }
         let Some(lecture) = &self.lecture else {
             return Ok("no lecture's image to check against".to_string());
         };

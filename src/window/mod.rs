@@ -6,6 +6,7 @@
 //! frame, up to `--converge` ([`crate::progressive`]).
 
 mod compare;
+mod exercise;
 pub mod display;
 pub mod input;
 mod state;
@@ -77,9 +78,9 @@ pub struct WindowOptions {
 #[derive(Clone, Debug)]
 pub struct Watched {
     pub dir: PathBuf,
-    /// Only this exercise's module is read from there, from the exercise's file (`--exercise`);
-    /// every module, from `<module>.wgsl`, when None (`--watch`).
-    pub only: Option<&'static crate::exercise::Exercise>,
+    /// Only this exercise's module is read from there, from the exercise's file (`--exercise`),
+    /// and checked; every module, from `<module>.wgsl`, when None (`--watch`).
+    pub only: Option<crate::exercise::Lesson>,
 }
 
 /// Opens the stage's window and runs until it is closed.
@@ -127,6 +128,8 @@ pub(super) enum Wake {
     /// The view at home's pipeline, for the far count, compiled for the home tracer of this
     /// epoch (a later one has other texts or layers, and takes no part of it).
     HomeCompiled(Result<tracer::Compiled>, u64),
+    /// The exercise's check of the learner's last text.
+    Checked(Result<crate::exercise::judge::Verdict>),
 }
 
 struct App<'a> {
@@ -157,6 +160,10 @@ impl ApplicationHandler<Wake> for App<'_> {
             }
             Wake::HomeCompiled(compiled, epoch) => {
                 state.home_compiled(compiled, epoch);
+                return;
+            }
+            Wake::Checked(verdict) => {
+                state.exercise_checked(verdict);
                 return;
             }
         };
@@ -315,6 +322,7 @@ impl App<'_> {
             show_difference: false,
             checked: None,
             difference: None,
+            exercise: None,
         })
     }
 
@@ -378,8 +386,20 @@ impl App<'_> {
                         let sky = state.sky.toggled();
                         show_sky(self.stage, self.options, state, sky)?;
                     }
+                    Action::ToggleDifference if state.exercise.is_some() => {
+                        state.flip_exercise(true);
+                        return Ok(());
+                    }
                     Action::ToggleDifference => {
                         state.toggle_difference();
+                        return Ok(());
+                    }
+                    Action::FlipExercise => {
+                        state.flip_exercise(false);
+                        return Ok(());
+                    }
+                    Action::Hint => {
+                        state.hint();
                         return Ok(());
                     }
                     Action::ToggleMethod => state.options.method = state.options.method.toggled(),

@@ -88,6 +88,8 @@ pub(super) struct State {
     pub(super) checked: Option<image::RgbaImage>,
     /// The difference view, as the display shows it: made only while D shows it.
     pub(super) difference: Option<wgpu::Texture>,
+    /// `--exercise`: the check of the learner's file, and what it shows.
+    pub(super) exercise: Option<super::exercise::ExerciseCheck>,
 }
 
 impl State {
@@ -214,9 +216,10 @@ impl State {
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
         let difference = self
-            .difference
+            .exercise
             .as_ref()
-            .filter(|_| self.show_difference)
+            .and_then(|e| e.texture.as_ref())
+            .or(self.difference.as_ref().filter(|_| self.show_difference))
             .map(|texture| texture.create_view(&wgpu::TextureViewDescriptor::default()));
         let averaged = self
             .averaged

@@ -1,6 +1,7 @@
 //! `--watch` and `--exercise`: the window reads the modules from a folder, traces them, and
 //! again whenever one changes there; a mistake is said in one line and the last image stays.
 
+use super::exercise::ExerciseCheck;
 use super::state::State;
 use super::{Wake, Watched};
 use crate::error::{Error, Result};
@@ -43,6 +44,9 @@ impl State {
             traced: false,
         });
         println!("{}: watching {} for changes", stage.name, dir.display());
+        if let Some(lesson) = watched.only {
+            self.exercise = Some(ExerciseCheck::new(self.gpu.clone(), lesson, self.proxy.clone()));
+        }
         self.reload(stage);
         Ok(())
     }
@@ -59,8 +63,8 @@ impl State {
             .modules()
             .iter()
             .map(|m| {
-                let path = match watched.only {
-                    Some(exercise) if exercise.module == m.name => watched.dir.join(format!("{}.wgsl", exercise.name)),
+                let path = match watched.only.map(|l| l.exercise) {
+                    Some(exercise) if exercise.module == m.name => exercise.path(),
                     Some(_) => return Ok(m.source.to_string()),
                     None => watched.dir.join(format!("{}.wgsl", m.name)),
                 };
@@ -79,11 +83,19 @@ impl State {
             }
         };
         let first = last.is_empty();
+        let module = watched.only.map(|l| l.exercise.module);
         if let Some(watching) = &mut self.watch {
             watching.last = texts.clone();
         }
+        let learners = module.and_then(|name| {
+            let i = self.tracer.modules().iter().position(|m| m.name == name)?;
+            Some(texts[i].clone())
+        });
         match self.tracer.set_texts(texts, &self.options) {
             Ok(()) => {
+                if let (Some(exercise), Some(text)) = (&mut self.exercise, learners) {
+                    exercise.check(text);
+                }
                 // Made again, from these texts, when it is next needed.
                 self.forget_home();
                 if !first {
@@ -102,5 +114,58 @@ impl State {
                 self.show_title();
             }
         }
+    }
+}
+
+impl State {
+    /// The exercise's verdict on the learner's last text: the title's line.
+    pub(super) fn exercise_checked(&mut self, verdict: crate::Result<crate::exercise::judge::Verdict>) {
+        let Some(exercise) = &mut self.exercise else {
+            return;
+        };
+        let line = match verdict {
+            Ok(verdict) => exercise.checked(verdict),
+            Err(e) => {
+                exercise.checking = false;
+                format!("{}: not checked: {e}", exercise.lesson.exercise.name)
+            }
+        };
+        // The title ends with the check's line: the new one in its place.
+        let old = std::mem::replace(&mut self.check_line, line);
+        if let Some(start) = self.title.strip_suffix(&old) {
+            self.title = format!("{start}{}", self.check_line);
+        }
+        self.show_title();
+        // A frame, so that the frame log says it too.
+        self.window.request_redraw();
+    }
+
+    /// Y, or D under `--exercise`: the next of the failing setup's images, or the live view.
+    pub(super) fn flip_exercise(&mut self, difference: bool) {
+        let Some(exercise) = &mut self.exercise else {
+            self.status = Some("Y flips between your image and the course's with --exercise".to_string());
+            self.show_title();
+            return;
+        };
+        let (image, line) = exercise.flip(difference);
+        exercise.texture = image.map(|image| super::state::upload(&self.gpu, &image, "the check's image"));
+        self.status = Some(line);
+        self.show_title();
+        self.window.request_redraw();
+    }
+
+    /// H: the exercise's next hint, on the terminal and in the title.
+    pub(super) fn hint(&mut self) {
+        self.status = Some(match &self.exercise {
+            Some(exercise) => match exercise.lesson.exercise.next_hint() {
+                Ok(hint) => {
+                    println!("{hint}");
+                    hint
+                }
+                Err(e) => e.to_string(),
+            },
+            None => "H gives the exercise's hints with --exercise".to_string(),
+        });
+        self.show_title();
     }
 }
