@@ -19,8 +19,100 @@ import subprocess
 import sys
 import time
 
-# (name, file, the text to change, what it becomes, the test binaries that must catch it)
+# (name, file, the text to change, what it becomes, the tests that must catch it: see test_args)
 MUTANTS = [
+    # The exercises' check (issue 29): each promise broken at its edge.
+    (
+        "exercise check: a channel 2/255 off still counts as the same answer",
+        "src/exercise/judge.rs",
+        "pub const CLOSENESS: Closeness = Closeness { channel: 1, pixels: 0 };",
+        "pub const CLOSENESS: Closeness = Closeness { channel: 2, pixels: 0 };",
+        ["framework:where_line"],
+    ),
+    (
+        "exercise check: a pixel may differ",
+        "src/exercise/judge.rs",
+        "pub const CLOSENESS: Closeness = Closeness { channel: 1, pixels: 0 };",
+        "pub const CLOSENESS: Closeness = Closeness { channel: 1, pixels: 1 };",
+        ["framework:where_line"],
+    ),
+    (
+        "exercise check: the difference view marks pixels at the closeness, not past it",
+        "src/exercise/where_line.rs",
+        "a.0.iter().zip(b.0).any(|(&x, y)| x.abs_diff(y) > channel)",
+        "a.0.iter().zip(b.0).any(|(&x, y)| x.abs_diff(y) >= channel)",
+        ["framework:where_line"],
+    ),
+    (
+        "where-line: the room's faces named one off",
+        "src/exercise/where_line.rs",
+        'return format!("the sky box\'s {}", ROOM_FACES.get(face as usize).unwrap_or(&"face ?"));',
+        'return format!("the sky box\'s {}", ROOM_FACES.get(face as usize + 1).unwrap_or(&"face ?"));',
+        ["course:says_where"],
+    ),
+    (
+        "loop guard: half the turns a right answer's tree may take",
+        "src/exercise/guard.rs",
+        "(2 * nodes.min(1 << 16) + 16) as u32",
+        "(nodes.min(1 << 16) / 2 + 1) as u32",
+        ["framework:guard", "course:fresh_clone"],
+    ),
+    (
+        "loop guard: a `loop` body left unguarded",
+        "src/exercise/guard.rs",
+        '["loop", "for", "while"]',
+        '["for", "while"]',
+        ["framework:guard", "course:never_ends"],
+    ),
+    (
+        "reset: the old file kept under a number already taken",
+        "src/exercise/mod.rs",
+        '.find(|p| !p.exists())\n            .expect("a free number");',
+        '.next()\n            .expect("a free number");',
+        ["course:never_overwritten"],
+    ),
+    (
+        "a second start writes the starting point over a right answer",
+        "src/exercise/mod.rs",
+        "        if path.exists() {\n            // Around the learner's functions",
+        "        if path.exists() && false {\n            // Around the learner's functions",
+        ["course:never_overwritten"],
+    ),
+    (
+        "hints: the count not remembered",
+        "src/exercise/mod.rs",
+        'std::fs::write(&seen_path, format!("{shown}\\n"))',
+        'std::fs::write(&seen_path, "0\\n")',
+        ["course:hints"],
+    ),
+    (
+        "the check stops at the lecture's view",
+        "src/exercise/judge.rs",
+        "                for (index, setup) in setups.iter().enumerate() {",
+        "                for (index, setup) in setups.iter().enumerate().take(1) {",
+        ["course:says_where"],
+    ),
+    (
+        "not yet said as an error",
+        "src/app.rs",
+        "        Err(Error::NotYet) => std::process::exit(1),\n",
+        "",
+        ["course:says_where"],
+    ),
+    (
+        "headless renders ignore RAYSTAGES_SHADERS",
+        "src/app.rs",
+        '    if std::env::var_os("RAYSTAGES_SHADERS").is_none() {',
+        '    if std::env::var_os("RAYSTAGES_SHADERS").is_some() {',
+        ["course:edited_modules"],
+    ),
+    (
+        "the window's Y shows the learner's image where it promises the course's",
+        "src/window/exercise.rs",
+        'Shown::Course => (&w.course, "the course\'s image"),',
+        'Shown::Course => (&w.yours, "the course\'s image"),',
+        ["window:exercise"],
+    ),
     (
         "robust sphere roots: the discriminant from b^2 - c, as the lecture's cancels",
         "shaders/sphere.wgsl",
@@ -142,20 +234,33 @@ def copy_checkout(root, scratch):
         shutil.copy2(os.path.join(root, path), dest)
 
 
+def test_args(test):
+    """cargo test's arguments for one entry: a test binary of the root package, "lib" (the lab's
+    unit tests), "framework" (the root package's), or "binary:filter" for the tests of that binary
+    whose names contain the filter."""
+    name, _, only = test.partition(":")
+    if name == "lib":
+        args = ["-p", "raystages-lab", "--lib"]
+    elif name == "framework":
+        args = ["-p", "raystages", "--lib"]
+    else:
+        args = ["-p", "raystages", "--test", name]
+    return args, ([only] if only else [])
+
+
 def run_tests(scratch, target, tests):
     """'passes', 'fails', or 'does not build' (which would say nothing about the tests)."""
-    args = ["cargo", "test", "--quiet"]
-    for t in tests:
-        if t == "lib":
-            args += ["-p", "raystages-lab", "--lib"]
-        else:
-            args += ["-p", "raystages", "--test", t]
     env = dict(os.environ, CARGO_TARGET_DIR=target)
     env.pop("CI", None)
-    if subprocess.run(args + ["--no-run"], cwd=scratch, env=env, capture_output=True).returncode:
-        return "does not build"
-    result = subprocess.run(args, cwd=scratch, env=env, capture_output=True, text=True)
-    return "fails" if result.returncode else "passes"
+    failed = False
+    for test in tests:
+        args, only = test_args(test)
+        args = ["cargo", "test", "--release", "--quiet"] + args
+        if subprocess.run(args + ["--no-run"], cwd=scratch, env=env, capture_output=True).returncode:
+            return "does not build"
+        result = subprocess.run(args + ["--"] + only, cwd=scratch, env=env, capture_output=True, text=True)
+        failed |= result.returncode != 0
+    return "fails" if failed else "passes"
 
 
 def main():

@@ -42,13 +42,15 @@ fn binaries() -> Vec<(String, String)> {
         .collect()
 }
 
-/// The stages' binaries, in the list's order (the browser course's `web` is its own crate's).
+/// The stages' binaries, in the list's order, and the course runner (the browser course's `web` is
+/// its own crate's).
 #[test]
 fn the_binaries_are_the_stage_list() {
-    let expected: Vec<(String, String)> = stages::names()
+    let mut expected: Vec<(String, String)> = stages::names()
         .into_iter()
         .map(|n| (n.to_string(), format!("stages/{n}.rs")))
         .collect();
+    expected.push(("course".to_string(), "src/bin/course.rs".to_string()));
     assert_eq!(binaries(), expected, "Cargo.toml's [[bin]]s against stages/mod.rs");
 }
 
@@ -221,4 +223,86 @@ fn measurements_live_in_speed_md_and_the_readme() {
          docs/accuracy.md (the README may quote a figure, but names no commit):\n{}",
         found.join("\n")
     );
+}
+
+/// The exercises' sections of a guide page: every stage has at least two exercises, and its page
+/// a heading for each, in the course's order, naming it and the command that opens it.
+#[test]
+fn every_guide_page_heads_its_exercises_in_order() {
+    let mut stages: Vec<&str> = raystages::exercise::all().iter().map(|l| l.stage).collect();
+    stages.dedup();
+    assert_eq!(stages, stages::names(), "every stage has exercises, in the stage list's order");
+    for stage in stages {
+        let lessons: Vec<_> = raystages::exercise::all().into_iter().filter(|l| l.stage == stage).collect();
+        assert!(lessons.len() >= 2, "{stage} has {} exercise(s), not two or more", lessons.len());
+        let page = read(&format!("docs/{stage}.md"));
+        let mut last = 0;
+        for (n, lesson) in lessons.iter().enumerate() {
+            let e = lesson.exercise;
+            let heading = format!("### Exercise {}: {} (`{}`)", n + 1, e.title, e.name);
+            let at = page
+                .find(&heading)
+                .unwrap_or_else(|| panic!("docs/{stage}.md has no heading {heading:?}"));
+            assert!(at > last, "docs/{stage}.md: {heading:?} is out of order");
+            last = at;
+            let command = format!("--bin {stage} -- --exercise {}", e.name);
+            assert!(section(&page, at).contains(&command), "docs/{stage}.md: {} lacks {command:?}", e.name);
+        }
+    }
+}
+
+/// One exercise's section of a page, from its heading at `at` to the next heading.
+fn section(page: &str, at: usize) -> &str {
+    let rest = &page[at..];
+    let end = ["\n## ", "\n### "]
+        .iter()
+        .filter_map(|h| rest[1..].find(h))
+        .min()
+        .map_or(rest.len(), |i| i + 1);
+    &rest[..end]
+}
+
+/// The answer's lines that give it away: those of more than a few words, without comments.
+fn answer_lines(text: &str) -> Vec<String> {
+    text.lines()
+        .map(str::trim)
+        .filter(|l| l.len() >= 20 && !l.starts_with("//"))
+        .map(str::to_string)
+        .collect()
+}
+
+/// No guide page shows an exercise's answer before or outside its spoiler: each exercise's
+/// section folds the course's functions into a `<details>` block ("show the course's answer"),
+/// and none of the answer's lines appears anywhere else on the page.
+#[test]
+fn no_guide_page_shows_an_answer_outside_its_spoiler() {
+    const OPEN: &str = "<details><summary>show the course's answer</summary>";
+    for lesson in raystages::exercise::all() {
+        let e = lesson.exercise;
+        let path = format!("docs/{}.md", lesson.stage);
+        let page = read(&path);
+        let at = page
+            .find(&format!("(`{}`)", e.name))
+            .unwrap_or_else(|| panic!("{path} has no section for {}", e.name));
+        let own = section(&page, at);
+        let spoiler = own
+            .split(OPEN)
+            .nth(1)
+            .and_then(|s| s.split("</details>").next())
+            .unwrap_or_else(|| panic!("{path}: {}'s section has no {OPEN:?} block", e.name));
+        // The page with every spoiler folded away.
+        let folded: String = page
+            .split(OPEN)
+            .enumerate()
+            .map(|(i, part)| if i == 0 { part } else { part.split_once("</details>").map_or("", |(_, after)| after) })
+            .collect();
+        for function in e.functions() {
+            let answer = raystages::exercise::function_text(e.answer().source, function)
+                .unwrap_or_else(|| panic!("{}.wgsl has no fn {function}", e.module));
+            for line in answer_lines(&answer) {
+                assert!(spoiler.contains(&line), "{path}: {}'s spoiler lacks {line:?}", e.name);
+                assert!(!folded.contains(&line), "{path} shows {:?} of {}'s answer outside its spoiler", line, e.name);
+            }
+        }
+    }
 }

@@ -427,41 +427,44 @@ fn watch_traces_an_edited_module_and_keeps_the_image_on_a_mistake() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// `--exercise` in the window: a learner's file that does not compile is not checked (the
-/// image is still the course's), the starting point's image fails the check, and once the
-/// answer is saved over it the window traces it and the check passes. The exercise folder is
-/// the test's own (`RAYSTAGES_EXERCISE`), a scratch copy of the learner's checkout.
+/// `--exercise` in the window: a learner's file that does not compile is not checked, the
+/// starting point fails the check in every setup's terms, and Y then shows the course's image of
+/// the setup where it failed (the one the window writes beside the file); once the answer is
+/// saved over it the window checks it again and it passes. The exercise folder is the test's
+/// own (`RAYSTAGES_EXERCISE`).
 #[test]
 fn the_exercise_window_checks_each_save() {
-    if !common::has_xvfb() || !common::has_tools(&["timeout"], "apt-get install coreutils") {
+    if !common::has_xvfb() || !common::has_tools(&["timeout", "xdotool"], "apt-get install coreutils xdotool") {
         return;
     }
     let dir = std::env::temp_dir().join(format!("raystages-exercise-window-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("make the test folder");
-    let answer = dir.join("answer.wgsl");
-    std::fs::write(&answer, raystages::shader::SHADOW.source).expect("write the answer");
-    let start = dir.join("start.wgsl");
+    std::fs::create_dir_all(dir.join("exercise")).expect("make the test folder");
     let exercise = raystages::exercise::find("shadow").expect("an exercise").exercise;
+    let answer = dir.join("answer.wgsl");
+    std::fs::write(&answer, exercise.answered()).expect("write the answer");
+    let start = dir.join("start.wgsl");
     std::fs::write(&start, exercise.starting_point()).expect("write the starting point");
-    std::fs::create_dir_all(dir.join("exercise")).expect("the exercise folder");
-    let broken = raystages::shader::SHADOW.source.replacen("return", "retrun", 1);
+    let broken = exercise.answered().replacen("return", "retrun", 1);
     std::fs::write(dir.join("exercise/shadow.wgsl"), broken).expect("a file that does not compile");
     let script = format!(
         r#"
         export RAYSTAGES_EXERCISE="{dir}/exercise"
-        "$1" --exercise --frames 1000 > "$3" 2> "$3.err" &
+        "$1" --exercise shadow --frames 10000 --screenshot "$2" > "$3" 2> "$3.err" &
         app=$!
         until grep -q "frame 1 presented" "$3"; do sleep 0.1; done
         cp "{start}" "{dir}/exercise/shadow.wgsl"
-        until grep -q "pixels differ" "$3"; do sleep 0.1; done
-        cp "{answer}" "{dir}/exercise/shadow.wgsl"
-        until grep -q "matches the lecture's image" "$3"; do sleep 0.1; done
-        kill "$app"
+        until grep -q "presented.*shadow: not yet" "$3"; do sleep 0.1; done
+        n=$(grep -c presented "$3")
+        win=$(xdotool search --name stage4 | head -n 1)
+        xdotool windowfocus --sync "$win"
+        xdotool key y
+        until [ "$(grep -c presented "$3")" -gt "$n" ]; do sleep 0.1; done
+        xdotool key Escape
+        wait "$app"
         cat "$3.err" >&2
     "#,
         dir = dir.display(),
-        answer = answer.display(),
         start = start.display()
     );
     let (out, frames) = drive(&script, env!("CARGO_BIN_EXE_stage4"), &dir);
@@ -475,11 +478,29 @@ fn the_exercise_window_checks_each_save() {
         .lines()
         .find(|l| l.contains("frame 1 presented"))
         .expect("a first frame");
-    assert!(
-        first.contains("not checked"),
-        "a file that does not compile is not checked: {first}"
-    );
+    assert!(first.contains("not checked"), "a file that does not compile is not checked: {first}");
     assert!(frames.contains("pixels differ"), "the starting point fails: {frames}");
-    assert!(frames.contains("matches the lecture's image"), "{frames}");
+    let course = image::open(dir.join("exercise/shadow-course.png"))
+        .expect("the course's image, written beside the file")
+        .into_rgba8();
+    let shown = image::open(dir.join("shot.png")).expect("a screenshot").into_rgba8();
+    assert_shows(&shown, &course, "Y, the course's image of the setup that failed");
+    // The answer saved over it passes.
+    let script = format!(
+        r#"
+        export RAYSTAGES_EXERCISE="{dir}/exercise"
+        "$1" --exercise shadow --frames 10000 > "$3" 2> "$3.err" &
+        app=$!
+        until grep -q "presented.*shadow: not yet" "$3"; do sleep 0.1; done
+        cp "{answer}" "{dir}/exercise/shadow.wgsl"
+        until grep -q "presented.*shadow: passed" "$3"; do sleep 0.1; done
+        kill "$app"
+    "#,
+        dir = dir.display(),
+        answer = answer.display()
+    );
+    let (out, frames) = drive(&script, env!("CARGO_BIN_EXE_stage4"), &dir);
+    assert!(out.status.success(), "{frames}");
+    assert!(frames.contains("the same as the course's in all"), "{frames}");
     let _ = std::fs::remove_dir_all(&dir);
 }

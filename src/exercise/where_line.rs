@@ -200,3 +200,62 @@ pub fn object_name(scene: &Scene, object: i32, face: u32) -> String {
     let material = scene.spheres.get(i as usize).map(|s| s.material);
     named("sphere", i, scene.spheres.len(), material)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::exercise::judge::CLOSENESS;
+    use image::Rgba;
+
+    /// A 4 x 4 image of grey, the course's, with the object ids of a sphere on the left half
+    /// and the room's face 5 on the right.
+    fn course() -> (RgbaImage, RgbaImage, Scene) {
+        let image = RgbaImage::from_pixel(4, 4, Rgba([100, 100, 100, 255]));
+        let ids = RgbaImage::from_fn(4, 4, |x, _| {
+            if x < 2 {
+                Rgba([(OBJECT_SPHERE + 1) as u8, 0, 0, 255])
+            } else {
+                Rgba([(OBJECT_ROOM + 1) as u8, 5, 0, 255])
+            }
+        });
+        let mut scene = Scene::lecture();
+        scene.sphere(glam::Vec3::ZERO, 1.0, 0);
+        (image, ids, scene)
+    }
+
+    #[test]
+    fn a_step_within_the_closeness_is_the_same_and_one_past_it_is_not() {
+        let (c, ids, scene) = course();
+        let mut yours = c.clone();
+        yours.put_pixel(3, 2, Rgba([100 + CLOSENESS.channel, 100, 100, 255]));
+        assert!(compare("a view", &scene, &c, &yours, &ids, CLOSENESS).is_none());
+        yours.put_pixel(3, 2, Rgba([100, 100 - CLOSENESS.channel - 1, 100, 255]));
+        let w = compare("a view", &scene, &c, &yours, &ids, CLOSENESS).expect("differs");
+        assert_eq!((w.pixels, w.columns, w.rows), (1, (3, 3), (2, 2)));
+        assert_eq!(w.objects, vec![("the sky box's face 5 (behind the camera)".to_string(), 1)]);
+        assert_eq!(w.channel, "in green");
+        assert!(!w.brighter);
+        assert_eq!(
+            w.to_string(),
+            "in a view, 1 of 16 pixels differ (x 3-3, y 2-2), on the sky box's face 5 (behind the camera) (1), in green (yours darker, by up to 2/255)"
+        );
+        // The difference view shows that pixel, and only that one, whatever the closeness.
+        assert_eq!(w.difference.get_pixel(3, 2).0, [255, 0, 255, 255]);
+        assert_eq!(w.difference.get_pixel(3, 1).0, [33, 33, 33, 255]);
+        let exact = difference_view(&c, &yours, 0);
+        assert_eq!(exact.pixels().filter(|p| p.0 == [255, 0, 255, 255]).count(), 1);
+    }
+
+    #[test]
+    fn the_objects_come_most_first() {
+        let (c, ids, scene) = course();
+        let mut yours = c.clone();
+        for (x, y) in [(0, 0), (1, 0), (0, 1), (3, 3)] {
+            yours.put_pixel(x, y, Rgba([200, 200, 100, 255]));
+        }
+        let w = compare("a view", &scene, &c, &yours, &ids, CLOSENESS).expect("differs");
+        assert_eq!(w.objects[0], ("the sphere".to_string(), 3));
+        assert_eq!(w.channel, "in red and green");
+        assert!(w.brighter);
+    }
+}

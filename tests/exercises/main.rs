@@ -175,3 +175,99 @@ fn the_cases_name_exercises() {
         assert!(of(true) >= 1, "{}: no answer written another way", lesson.exercise.name);
     }
 }
+
+/// The starting point is the course's module but for the functions to write, and a file with
+/// the answer written in is current, while one with code the course no longer has is not.
+#[test]
+fn the_starting_point_is_the_module_with_the_functions_stubbed() {
+    for lesson in exercise::all() {
+        let e = lesson.exercise;
+        let start = e.starting_point();
+        assert_eq!(
+            exercise::splice(&start, e.answer().source),
+            e.answered(),
+            "{}: the starting point is the module with only {:?} changed",
+            e.name,
+            e.functions()
+        );
+        assert!(e.is_current(&start), "{}: the starting point", e.name);
+        assert!(e.is_current(&e.answered()), "{}: the answer written in", e.name);
+        let stale = format!("{}\n// a line the course no longer has\n", e.answered());
+        assert!(!e.is_current(&stale), "{}", e.name);
+    }
+}
+
+/// WGSL's own functions and types, which a starting point need not name.
+const BUILT_INS: &[&str] = &[
+    "abs", "all", "any", "array", "arrayLength", "bool", "ceil", "clamp", "cos", "cross", "distance", "dot", "exp",
+    "f32", "floor", "fract", "i32", "length", "mat3x3f", "mat4x4f", "max", "min", "mix", "normalize", "pow",
+    "reflect", "refract", "round", "select", "sign", "sin", "sqrt", "step", "textureSampleLevel", "transpose",
+    "u32", "vec2", "vec2f", "vec2u", "vec3", "vec3f", "vec3u", "vec4", "vec4f", "vec4u", "if", "for", "while",
+    "return",
+];
+
+/// The names an answer's function uses that a learner must be told: the fields it reads
+/// (`h.n`, `m.refract`), past swizzles, and the functions and constructors it calls, past
+/// WGSL's own.
+fn needed_names(function: &str) -> Vec<String> {
+    let mut names = Vec::new();
+    let bytes = function.as_bytes();
+    let word = |b: u8| b.is_ascii_alphanumeric() || b == b'_';
+    let mut i = 0;
+    while i < bytes.len() {
+        if !word(bytes[i]) || (i > 0 && word(bytes[i - 1])) {
+            i += 1;
+            continue;
+        }
+        let end = (i..bytes.len()).find(|&j| !word(bytes[j])).unwrap_or(bytes.len());
+        let name = &function[i..end];
+        let field = i > 0 && bytes[i - 1] == b'.' && i > 1 && word(bytes[i - 2]);
+        let call = bytes.get(end) == Some(&b'(');
+        let swizzle = name.len() <= 4 && name.chars().all(|c| "xyzwrgba".contains(c));
+        let numeric = name.starts_with(|c: char| c.is_ascii_digit());
+        if ((field && !swizzle) || (call && !BUILT_INS.contains(&name))) && !numeric && !names.iter().any(|n| n == name) {
+            names.push(name.to_string());
+        }
+        i = end;
+    }
+    names
+}
+
+/// Each starting point names every field, helper and constructor its answer needs, and its
+/// words spell out none of the answer's lines, which are the last hint's to give.
+#[test]
+fn every_starting_point_names_what_its_answer_needs() {
+    let mut missing = Vec::new();
+    for lesson in exercise::all() {
+        let e = lesson.exercise;
+        for function in e.functions() {
+            let answer = exercise::function_text(e.answer().source, function).expect("the answer's function");
+            // The function's own name and signature are the stub's too.
+            let body = answer.split_once('{').map_or("", |(_, b)| b);
+            for name in needed_names(body) {
+                if !e.stub.contains(&name) {
+                    missing.push(format!("{}: the starting point does not name `{name}`", e.name));
+                }
+            }
+            // What the stub's comments say, as one line of words.
+            let said: String = e
+                .stub
+                .lines()
+                .filter_map(|l| l.trim().strip_prefix("//"))
+                .collect::<Vec<_>>()
+                .join(" ")
+                .replace('`', "")
+                .split_whitespace()
+                .collect::<Vec<_>>()
+                .join(" ");
+            for line in body.lines().map(str::trim).filter(|l| l.len() >= 20 && !l.starts_with("//")) {
+                let line = line.split_whitespace().collect::<Vec<_>>().join(" ");
+                if said.contains(line.trim_end_matches(['{', ';']).trim_end()) {
+                    missing.push(format!("{}: the starting point's words give the answer's line {line:?}", e.name));
+                }
+            }
+        }
+        assert!(e.hints().len() >= 2, "{}: fewer than two hints", e.name);
+    }
+    assert!(missing.is_empty(), "{}", missing.join("\n"));
+}
