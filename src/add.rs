@@ -36,6 +36,7 @@ pub fn shader_source(modules: &[Module]) -> shader::Composed {
 /// The shader, validated and compiled once.
 pub struct Adder {
     pipeline: wgpu::ComputePipeline,
+    layout: wgpu::BindGroupLayout,
 }
 
 impl Adder {
@@ -51,10 +52,31 @@ impl Adder {
         Adder::compiled(gpu, &composed)
     }
 
+    /// The pipeline, with the three buffers' layout given rather than taken from the shader, so
+    /// that a shader that reads only some of them (a learner's `lhs[i] + lhs[i]`) still binds.
     fn compiled(gpu: &Gpu, composed: &shader::Composed) -> Result<Adder> {
         let module = gpu.shader("add", composed)?;
-        let pipeline = gpu.compute_pipeline("add", &module, None, "main", &[])?;
-        Ok(Adder { pipeline })
+        let entry = |binding, read_only| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility: wgpu::ShaderStages::COMPUTE,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Storage { read_only },
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        };
+        let layout = gpu.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("add"),
+            entries: &[entry(0, true), entry(1, true), entry(2, false)],
+        });
+        let pipeline_layout = gpu.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("add"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let pipeline = gpu.compute_pipeline("add", &module, Some(&pipeline_layout), "main", &[])?;
+        Ok(Adder { pipeline, layout })
     }
 
     /// `lhs[i] + rhs[i]` for every i, on the GPU.
@@ -89,7 +111,7 @@ impl Adder {
         let bind_group = gpu.scoped("the buffers could not be bound", |d| {
             d.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some("add"),
-                layout: &self.pipeline.get_bind_group_layout(0),
+                layout: &self.layout,
                 entries: &[
                     wgpu::BindGroupEntry {
                         binding: 0,

@@ -41,9 +41,11 @@ pub const EXERCISES: &[Exercise] = &[
                 name: "the lecture's arrays",
                 len: None,
             },
+            // Two rows of 65 535 x 64; past 4 259 775 elements, so that a second row started
+            // 65 535 elements in (a row counted in workgroups) leaves the last ones unwritten.
             Sums {
-                name: "4 200 000 seeded pairs, which need a second row of workgroups",
-                len: Some(4_200_000),
+                name: "6 000 000 seeded pairs, on two rows of workgroups",
+                len: Some(6_000_000),
             },
         ]),
     },
