@@ -16,16 +16,44 @@ pub const STAGE: Stage = Stage {
         SCENE, RAY, CAMERA, SPHERE, BOX, ALIGNED, WORLD, COLOR, PHONG, UNSHADOWED, TRACE, MAIN,
     ],
     scenes: &[scenes::SPHERE_AND_BOX],
-    exercises: &[LIGHTING],
+    exercises: &[AMBIENT_DIFFUSE, SPECULAR],
 };
 
-const LIGHTING: Exercise = Exercise {
+const AMBIENT_DIFFUSE: Exercise = Exercise {
     name: "phong",
-    title: "ADS lighting",
+    title: "ADS lighting: the ambient and diffuse terms",
     module: "phong",
     stub: include_str!("../shaders/exercises/phong.wgsl"),
     hints: include_str!("../shaders/exercises/phong.hints"),
-    checked: Checked::Images(&[setup::LECTURE, setup::CAMERA_MOVED, setup::LIGHT_MOVED, setup::INSIDE_SPHERE]),
+    checked: Checked::Images(&[
+        setup::LECTURE,
+        setup::CAMERA_MOVED,
+        // Surfaces that face away from the light: the clamp at 0.
+        setup::LIGHT_MOVED,
+        setup::INSIDE_SPHERE,
+        // Stage 3's scene has no unlit material and no shadow: stage 7's sky box is unlit, and
+        // its shadows show the ambient term outside the light's test.
+        setup::LECTURE
+            .named("stage 7's scene, with its unlit sky box")
+            .in_stage("stage7"),
+    ]),
+};
+
+const SPECULAR: Exercise = Exercise {
+    name: "specular",
+    title: "ADS lighting: the specular term",
+    module: "phong",
+    stub: include_str!("../shaders/exercises/specular.wgsl"),
+    hints: include_str!("../shaders/exercises/specular.hints"),
+    // The highlight moves with the eye and with the light.
+    checked: Checked::Images(&[
+        setup::LECTURE,
+        setup::CAMERA_MOVED,
+        setup::LIGHT_MOVED,
+        setup::INSIDE_SPHERE,
+        // Stage 3 has no shadow: in stage 4's, the box shades the sphere where the highlight is.
+        setup::LECTURE.named("stage 4's shadows").in_stage("stage4"),
+    ]),
 };
 
 fn main() {

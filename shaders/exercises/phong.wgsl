@@ -1,13 +1,27 @@
-// Stage 3's exercise: the ADS terms (Program 16.3). Write `lighting` below; the check says
-// "matches the lecture's image" when your lighting is the lecture's.
+// Stage 3's exercise 1: ADS lighting, the ambient and diffuse terms (Program 16.3). Write
+// `lighting` below (the specular term is given); the check traces your lighting beside the
+// course's in the lecture's view, with the camera moved, with the light moved and from inside
+// the sphere, then in stage 7's scene (an unlit sky box, and shadows), and says where they differ.
 
-// The lecture: a sky box's material is unlit (m.unlit != 0u) and gets 1. Otherwise the factor
-// is the global ambient light plus the light's ambient times the material's, and, where the
-// light is visible (`light_visible(h)`), the diffuse term (the light's diffuse x the
-// material's x max(cos theta, 0), theta between the normal and the direction to the light) and
-// the specular term (the light's specular x the material's x max(cos phi, 0) to the power of
-// the shininess, phi between the direction back to the eye and the light's direction mirrored
-// about the normal). The material is `material(h.material)`, the light `light`.
+// The lecture's ads_phong_lighting: the factor a hit's colour is multiplied by (`shade` does the
+// product), the same for r, g and b, so one f32 returned as a vec3f. It is ambient + diffuse +
+// specular. The ambient term, the global ambient light plus the light's ambient times the
+// material's, reaches every point. The other two only reach a point the light reaches
+// (`light_visible(h)`: always, until stage 4's shadows). The diffuse term is the light's diffuse
+// times the material's times max(cos theta, 0), theta the angle between the surface's normal
+// `h.n` (unit length, on the side the ray came from) and the direction from the point `h.p` to
+// the light (`to_light` below). A sky box is not lit at all: a material whose `unlit` is not 0
+// gets 1, whatever the light. `light` has position, ambient, diffuse, specular and
+// global_ambient; the material `m` has ambient, diffuse, specular, shininess and unlit (a u32).
 fn lighting(r: Ray, h: Hit) -> vec3f {
-    return vec3f(1.0);
+    let m = material(h.material);
+    var ads = 0.0;
+    if light_visible(h) {
+        let to_light = normalize(light.position - h.p);
+        // The specular term, given (the next exercise asks for it).
+        let mirrored = reflect(-to_light, h.n);
+        let cos_phi = dot(-r.dir, mirrored);
+        ads += light.specular * m.specular * pow(max(cos_phi, 0.0), m.shininess);
+    }
+    return vec3f(ads);
 }
