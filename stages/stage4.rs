@@ -4,6 +4,9 @@
 //! the light finds whether anything is closer than the light; if so, the point gets only the
 //! ambient term.
 
+use glam::vec3;
+use raystages::Method;
+use raystages::exercise::setup::Camera;
 use raystages::exercise::{Checked, Exercise, setup};
 use raystages::shader::*;
 use raystages::{Stage, scenes};
@@ -16,7 +19,7 @@ pub const STAGE: Stage = Stage {
         SCENE, RAY, CAMERA, SPHERE, BOX, ALIGNED, WORLD, COLOR, PHONG, SHADOW, TRACE, MAIN,
     ],
     scenes: &[scenes::SPHERE_AND_BOX],
-    exercises: &[SHADOW_RAY],
+    exercises: &[SHADOW_RAY, ROBUST_OFFSET],
 };
 
 const SHADOW_RAY: Exercise = Exercise {
@@ -25,7 +28,51 @@ const SHADOW_RAY: Exercise = Exercise {
     module: "shadow",
     stub: include_str!("../shaders/exercises/shadow.wgsl"),
     hints: include_str!("../shaders/exercises/shadow.hints"),
-    checked: Checked::Images(&[setup::LECTURE, setup::CAMERA_MOVED, setup::LIGHT_MOVED, setup::INSIDE_SPHERE]),
+    checked: Checked::Images(&[
+        setup::LECTURE,
+        setup::CAMERA_MOVED,
+        setup::LIGHT_MOVED,
+        setup::INSIDE_SPHERE,
+        // The sphere lit across the light, with the box beyond it, which must not shadow it.
+        setup::LECTURE
+            .named("the light between the objects")
+            .light(vec3(-0.2, -0.5, 0.8)),
+    ]),
+};
+
+/// The robust offset is checked with the robust method, at home and where the lecture's fixed
+/// 0.01 fails: far from the origin, where a hit point's rounding error outgrows it.
+const ROBUST_OFFSET: Exercise = Exercise {
+    name: "offset",
+    title: "the robust offset",
+    module: "ray",
+    stub: include_str!("../shaders/exercises/offset.wgsl"),
+    hints: include_str!("../shaders/exercises/offset.hints"),
+    checked: Checked::Images(&[
+        setup::LECTURE,
+        setup::LECTURE
+            .named("the lecture's view, robust")
+            .method(Method::Robust),
+        setup::LECTURE
+            .named("1e5 scene sizes away, robust")
+            .method(Method::Robust)
+            .far(1e5),
+        setup::CAMERA_MOVED
+            .named("the camera moved, robust")
+            .method(Method::Robust),
+        setup::LIGHT_MOVED
+            .named("the light moved, robust")
+            .method(Method::Robust),
+        // The box's face on the plane z = 0, lit, where the point's bound is 0.
+        setup::LIGHT_MOVED
+            .named("from behind, the light moved, robust")
+            .method(Method::Robust)
+            .camera(Camera::Orbit {
+                yaw: -2.3,
+                pitch: -0.3,
+                zoom: 2.0,
+            }),
+    ]),
 };
 
 fn main() {

@@ -1,13 +1,21 @@
-// Stage 5's exercise: the oriented box (Program 16.5). Write `hit_box` below; the check says
-// "matches the lecture's image" when your box is the lecture's.
+// Stage 5's exercise: an oriented box (Program 16.5). Write `hit_box` below; the check traces
+// the lecture's view, the camera moved, the light moved, the box stretched along its own axes,
+// and stage 6's textured box with the camera moved.
 
-// The lecture: move the ray into the box's own space with `b.box_from_world` (a point with
-// w = 1, the direction with w = 0, not renormalised so that t is the same in both spaces),
-// run the slab test there (`slab_t(local, b.mins, b.maxs)`), and if it hits in front of the
-// ray and nearer than `(*best).t`, set *best to the hit: the world point on the ray at s.t,
-// the box-space normal (`slab_normal`) moved back with the inverse transpose of
-// world_from_box, which is box_from_world transposed, and `box_uv` of the box-space point
-// (`slab_point`). The Hit's fields: t, p, n, uv, b.material, s.axis,
-// OBJECT_BOX + i32(i), s.inside, and vec3f(0.0) for the lecture's error bound.
+// Box i of the scene, `boxes[i]`: `mins` and `maxs` in its own space, and the two transforms
+// made on the CPU: `world_from_box` (the lecture's translation times rotation) and its inverse
+// `box_from_world`. The lecture: move the ray's origin and direction into box space with the
+// inverse (a point has w = 1, a direction w = 0); compute the hit distance there with the same
+// slab test as the axis-aligned box, `slab_t(local_ray, b.mins, b.maxs)`, a SlabHit: `t` (-1
+// for a miss), `axis` (the slab that gave t) and `inside`; then the world hit point from the
+// world ray's own origin and direction. Do not renormalise the box-space direction: a point on
+// both rays at the same t is then the same point. Keep a hit only in front of the ray and
+// nearer than the best so far, `(*best).t`; then set `*best` to
+// `Hit(t, p, n, uv, b.material, s.axis, OBJECT_BOX + i32(i), s.inside, vec3f(0.0))`: n is the
+// world normal, of unit length: `slab_normal(s, local_dir)` gives the face's normal in box
+// space, which goes back with the inverse transpose of world_from_box (in WGSL,
+// `transpose(m)`); uv is `box_uv(p_box, b.mins, b.maxs, s.axis)` of the box-space point
+// (`slab_point(local_ray, s, b.mins, b.maxs).p`). The last field is the robust method's error
+// bound, not checked here.
 fn hit_box(r: Ray, i: u32, best: ptr<function, Hit>) {
 }

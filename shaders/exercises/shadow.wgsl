@@ -1,10 +1,22 @@
 // Stage 4's exercise: the shadow ray (Program 16.4). Write `light_visible` below; the check
-// says "matches the lecture's image" when your shadows are the lecture's.
+// traces the lecture's view, the camera moved, the light moved, from inside the sphere, and the
+// light between the sphere and the box.
 
-// The lecture: send a ray from the hit point towards the light, started 0.01 along the normal
-// off the surface (`offset_origin(h, h.n, 0.01)`) so that it does not hit the surface it
-// starts on. The point is lit when that ray hits nothing (`closest_hit(ray).object < 0`) or
-// hits something no nearer than the light.
+// Whether the light reaches the hit point h: `lighting` (phong.wgsl) adds the diffuse and
+// specular terms only where this is true. The lecture: send a ray from the hit point towards
+// the light (`light.position`) and find its closest collision with the same intersection code,
+// `closest_hit(ray)` (not `trace`, which counts the image's rays). The point is in shadow when
+// that ray hits something nearer than the light. A miss is a Hit whose `object` is -1 (its `t`
+// is then T_FAR); a Ray is `Ray(origin, dir)`, and t is a distance only when `dir` is of unit
+// length. Start the ray just off the surface, as the book does, 0.01 along the normal `h.n`
+// (which faces the side the ray came from): `offset_origin(h, h.n, 0.01)` (ray.wgsl), so that
+// it does not hit the surface it starts on.
 fn light_visible(h: Hit) -> bool {
+    let to_light = light.position - h.p;
+    // Given: with the robust method (ROBUST), a face turned away from the light is in its own
+    // shadow before any ray, for one started off it near an edge could pass the edge.
+    if ROBUST && dot(h.n, to_light) <= 0.0 {
+        return false;
+    }
     return true;
 }
