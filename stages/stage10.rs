@@ -6,7 +6,8 @@
 //! weight is at most `--threshold` are not traced. The stage prints the rays traced per pixel,
 //! which answers the lecture's last question: how many rays are needed?
 
-use raystages::exercise::{Checked, Exercise, setup};
+use raystages::exercise::setup::{self, Setup};
+use raystages::exercise::{Checked, Exercise};
 use raystages::shader::*;
 use raystages::{SceneChoice, Stage, scenes};
 
@@ -43,8 +44,13 @@ pub const STAGE: Stage = Stage {
             depth: 5,
         },
     ],
-    exercises: &[WALK],
+    exercises: &[WALK, CUT_OFF],
 };
+
+const SPHERES: Setup = setup::LECTURE.named("the three spheres").scene("spheres");
+
+/// The cubes do not reflect: total internal reflection inside them is their only mirror ray.
+const CUBES: Setup = setup::LECTURE.named("the two cubes").scene("cubes");
 
 const WALK: Exercise = Exercise {
     name: "stack",
@@ -52,7 +58,36 @@ const WALK: Exercise = Exercise {
     module: "stack",
     stub: include_str!("../shaders/exercises/stack.wgsl"),
     hints: include_str!("../shaders/exercises/stack.hints"),
-    checked: Checked::Images(&[setup::LECTURE, setup::CAMERA_MOVED, setup::LIGHT_MOVED, setup::INSIDE_SPHERE, setup::LECTURE.named("depth 2").depth(2), setup::LECTURE.named("the hall of mirrors").scene("mirrors"), setup::LECTURE.named("the three spheres").scene("spheres"), setup::LECTURE.named("the two cubes").scene("cubes")]),
+    checked: Checked::Images(&[
+        setup::LECTURE,
+        setup::CAMERA_MOVED,
+        setup::LIGHT_MOVED,
+        setup::INSIDE_SPHERE,
+        SPHERES,
+        CUBES,
+    ]),
+};
+
+/// At the default threshold (0.5/255) a skipped ray cannot move a pixel past the check's
+/// closeness, so only a cut-off far from it shows: deep trees, where more rays are cut, and the
+/// cubes 12 deep, whose zero-weight mirror rays, if traced, swamp the walk.
+const CUT_OFF: Exercise = Exercise {
+    name: "cutoff",
+    title: "the weight cut-off",
+    module: "stack",
+    stub: include_str!("../shaders/exercises/cutoff.wgsl"),
+    hints: include_str!("../shaders/exercises/cutoff.hints"),
+    checked: Checked::Images(&[
+        setup::LECTURE,
+        setup::INSIDE_SPHERE,
+        SPHERES,
+        setup::LECTURE.named("8 rays deep").depth(8),
+        setup::LECTURE.named("the hall of mirrors").scene("mirrors"),
+        setup::LECTURE
+            .named("the two cubes, 12 rays deep")
+            .scene("cubes")
+            .depth(12),
+    ]),
 };
 
 fn main() {

@@ -3,7 +3,9 @@
 //! Builds on stage 7: `REFLECT` replaces `TRACE`. A hit on the mirror box sends one secondary
 //! ray, `reflect(d, n)` from just off the surface, and shows what it sees times the lighting.
 
-use raystages::exercise::{Checked, Exercise, setup};
+use glam::vec3;
+use raystages::exercise::setup::{self, Setup};
+use raystages::exercise::{Checked, Exercise};
 use raystages::shader::*;
 use raystages::{SceneChoice, Stage, scenes};
 
@@ -20,16 +22,41 @@ pub const STAGE: Stage = Stage {
         build: scenes::program_16_9,
         depth: 2,
     }],
-    exercises: &[MIRROR],
+    exercises: &[MIRROR_RAY, MIRROR],
 };
 
-const MIRROR: Exercise = Exercise {
+/// The light on the right, in front of the box: the mirror's own highlight, and those of what it
+/// shows, where each is seen from matters.
+const LIGHT_RIGHT: Setup = setup::LECTURE
+    .named("the light on the right")
+    .light(vec3(3.0, 1.0, 3.0));
+
+/// Both exercises write `raytrace`. Every ray ends on the room, so no miss shows; from inside
+/// the sphere no mirror does. The labelled sky shows a ray mirrored the wrong way.
+const SETUPS: &[Setup] = &[
+    setup::LECTURE,
+    setup::CAMERA_MOVED,
+    LIGHT_RIGHT,
+    setup::LIGHT_MOVED,
+    setup::LABELLED_BEHIND,
+];
+
+const MIRROR_RAY: Exercise = Exercise {
     name: "reflect",
     title: "the mirror ray",
     module: "reflect",
     stub: include_str!("../shaders/exercises/reflect.wgsl"),
     hints: include_str!("../shaders/exercises/reflect.hints"),
-    checked: Checked::Images(&[setup::LECTURE, setup::CAMERA_MOVED, setup::LIGHT_MOVED, setup::INSIDE_SPHERE, setup::LABELLED_BEHIND]),
+    checked: Checked::Images(SETUPS),
+};
+
+const MIRROR: Exercise = Exercise {
+    name: "mirror",
+    title: "what the mirror shows",
+    module: "reflect",
+    stub: include_str!("../shaders/exercises/mirror.wgsl"),
+    hints: include_str!("../shaders/exercises/mirror.hints"),
+    checked: Checked::Images(SETUPS),
 };
 
 fn main() {

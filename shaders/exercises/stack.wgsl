@@ -1,20 +1,36 @@
-// Stage 10's exercise: many rays with an explicit stack (Programs 16.11-16.13). Write
-// `raytrace` below; the check says "matches the lecture's image" when your ray tree is the
-// lecture's.
+// Stage 10's exercise 1: many rays with an explicit stack (Programs 16.11-16.13). Write
+// `raytrace` below; the check traces the lecture's view, the camera moved, the light moved,
+// from inside the glass sphere, the three spheres, and the two cubes.
 
-// The lecture, as this course walks the tree: start with the primary ray, weight 1, depth 1,
-// and an empty stack (`stack = array<Pending, STACK_SIZE>(); top = 0u;`). In a loop: trace the
-// ray; on a hit with material m, add weight x lighting(ray, h) x m.base x albedo(h) to the
-// colour. Below `params.max_depth`, a hit sends a mirror ray (weight x lighting x m.reflect)
-// and, where m.refract != 0, a refracted ray (weight x lighting x m.refract; under total
-// internal reflection its share goes to the mirror ray), each started 0.001 off the surface,
-// traced only where `worth_tracing(weight)`. Trace one next and `push` the other while
-// `top < STACK_SIZE`; after a miss, or a hit that sends none, `pop()` the next ray, and stop
-// when the stack is empty.
+// The lecture: GLSL (and WGSL) has no recursion, so the ray tree is walked with an explicit
+// stack. Every material is linear in what its secondary rays see,
+//     colour = lighting x (base x albedo + reflect x seen_reflected + refract x seen_refracted),
+// so a ray carries only its weight in the pixel, the product of the factors above it, and each
+// hit adds its own share, weight x lighting x m.base x albedo(h), straight to the colour; a miss
+// adds nothing. Start from the primary ray, of weight 1 and depth 1, with an empty stack. A hit
+// of a ray less deep than `params.max_depth` sends on a mirror ray, weighted weight x lighting x
+// m.reflect, and where m.refract is not 0 a refracted ray, weighted weight x lighting x
+// m.refract, each one level deeper, and each only if `worth_tracing(its weight)`. The refracted
+// direction is `refract(d, h.n, ratio)`, by m.ior_ratio going in and its inverse coming out
+// (`h.inside`: the ray started inside the object); under total internal reflection it is the
+// zero vector: no refracted ray then, and its share goes to the mirror ray. Trace one child next
+// and leave the other waiting on the stack; after a ray that sends none on, take the next off
+// the stack, and stop when none is waiting.
+// What you have: `Pending(ray, weight, depth)`; `push(p)` puts a Pending on top of the stack and
+// `pop()` takes the top one off and returns it (a Pending); `top` is how many wait (0: none).
+// The stack holds STACK_SIZE, room for the rays left waiting when one child of each hit is
+// traced next: push only while `top < STACK_SIZE`. A child starts 0.001 off the surface on the
+// side it leaves on: the mirror ray on the side the ray came from, `offset_origin(h, h.n,
+// 0.001)` (h.n faces that side), the refracted ray on the far side, `offset_origin(h, -h.n,
+// 0.001)`. `trace(ray)` gives the closest Hit (`object` -1 for a miss), `lighting(ray, h)` the ADS
+// factor at h for the ray that hit it.
 fn raytrace(primary: Ray) -> vec3f {
+    stack = array<Pending, STACK_SIZE>();
+    top = 0u;
     let h = trace(primary);
     if h.object < 0 {
         return vec3f(0.0);
     }
-    return lighting(primary, h) * material(h.material).base * albedo(h);
+    let m = material(h.material);
+    return lighting(primary, h) * m.base * albedo(h);
 }
