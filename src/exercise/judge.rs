@@ -15,7 +15,7 @@ use crate::gpu::Gpu;
 use crate::scene::Scene;
 use crate::shader;
 use crate::stage::Stage;
-use crate::tracer::Tracer;
+use crate::tracer::{RayStats, Tracer};
 
 /// How far the learner's image may be from the course's and still be the same answer: the
 /// smallest that answers written another way need (a `select` for an `if`, `x / length(x)`
@@ -42,6 +42,12 @@ pub enum Outcome {
     LoopNeverEnds { setup: &'static str },
     /// The image differs in a setup: where, and the three images.
     Differs(Box<Where>),
+    /// The image is the course's, but the ray tree is not: more or fewer rays traced.
+    RaysDiffer {
+        setup: &'static str,
+        yours: RayStats,
+        course: RayStats,
+    },
     /// Stage 1: sums that differ from the course's.
     SumsDiffer {
         setup: &'static str,
@@ -68,7 +74,9 @@ impl Verdict {
     /// The setup where the check failed, if it did there.
     pub fn failed_setup(&self) -> Option<&'static str> {
         match &self.outcome {
-            Outcome::LoopNeverEnds { setup } | Outcome::SumsDiffer { setup, .. } => Some(setup),
+            Outcome::LoopNeverEnds { setup } | Outcome::SumsDiffer { setup, .. } | Outcome::RaysDiffer { setup, .. } => {
+                Some(setup)
+            }
             Outcome::Differs(w) => Some(w.setup),
             Outcome::Passed | Outcome::DoesNotCompile(_) => None,
         }
@@ -88,9 +96,18 @@ impl std::fmt::Display for Verdict {
             Outcome::DoesNotCompile(reason) => write!(f, "not yet: it does not compile: {reason}"),
             Outcome::LoopNeverEnds { setup } => write!(
                 f,
-                "not yet: the loop never ends: does every path pop or break? (in {setup}, a pixel's loops ran past the check's limit)"
+                "not yet: the loop never ends: does every path pop or break? (in {setup}, a pixel's loops ran past the check's limit, far more turns than the course's ray tree takes)"
             ),
             Outcome::Differs(w) => write!(f, "not yet: {w}"),
+            Outcome::RaysDiffer { setup, yours, course } => write!(
+                f,
+                "not yet: in {setup}, your image is the course's, but your ray tree is not: {yours}, where the course's has {course}{}",
+                if yours.total > course.total {
+                    " (a ray traced that the course's does not, or a shadow ray counted as the tree's: shadow rays are closest_hit's, not trace's)"
+                } else {
+                    " (a ray the course's traces is missing)"
+                }
+            ),
             Outcome::SumsDiffer {
                 setup,
                 wrong,
@@ -107,6 +124,7 @@ impl std::fmt::Display for Verdict {
 /// The course's images of one setup: its render and which object each pixel shows.
 struct CourseView {
     image: RgbaImage,
+    rays: RayStats,
     objects: RgbaImage,
     scene: Scene,
 }
@@ -215,13 +233,14 @@ impl<'g> Judge<'g> {
         let course_key = format!("{}/{index}", exercise.name);
         if !self.course.contains_key(&course_key) {
             tracers.course.set_scene(scene.clone())?;
-            let image = tracers.course.render(self.gpu, &options)?.image;
+            let course = tracers.course.render(self.gpu, &options)?;
             tracers.objects.set_scene(scene.clone())?;
             let objects = tracers.objects.render(self.gpu, &options)?.image;
             self.course.insert(
                 course_key.clone(),
                 CourseView {
-                    image,
+                    image: course.image,
+                    rays: course.rays,
                     objects,
                     scene: scene.clone(),
                 },
@@ -260,8 +279,14 @@ impl<'g> Judge<'g> {
                 &course.objects,
                 CLOSENESS,
             ) {
-                None => Outcome::Passed,
                 Some(w) => Outcome::Differs(Box::new(w)),
+                // The same image from another ray tree: rays the cut-off should skip, say.
+                None if rendered.rays.total != course.rays.total => Outcome::RaysDiffer {
+                    setup: setup.name,
+                    yours: rendered.rays,
+                    course: course.rays,
+                },
+                None => Outcome::Passed,
             },
         )
     }

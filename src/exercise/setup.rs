@@ -43,12 +43,23 @@ pub struct Setup {
     pub light: Option<Vec3>,
     /// The ray depth; None for the scene's own.
     pub depth: Option<u32>,
+    /// The weight below which a ray is not traced (`--threshold`); None for the default.
+    pub threshold: Option<f32>,
+    /// The room taken away, so that rays that leave the objects miss everything.
+    pub no_room: bool,
+    /// The light's ambient, diffuse and specular terms; None for the scene's own.
+    pub light_terms: Option<Vec3>,
     pub method: Method,
     /// `--far`: how many scene sizes the whole scene is moved off the axes.
     pub far: f64,
+    /// `--scale`: how many times bigger the whole scene is, about its centre.
+    pub scale: f64,
     /// Each box stretched along its own axes by these factors (its transforms given the
     /// scale): a general affine box, where a direction's length in box space matters.
     pub stretch: Option<Vec3>,
+    /// Each box stretched along the world's axes (after its rotation): a sheared box, whose
+    /// normals only the inverse transpose turns right.
+    pub stretch_world: Option<Vec3>,
     /// The image is `size` x `size`.
     pub size: u32,
 }
@@ -62,9 +73,14 @@ pub const LECTURE: Setup = Setup {
     camera: Camera::Lecture,
     light: None,
     depth: None,
+    threshold: None,
+    no_room: false,
+    light_terms: None,
     method: Method::Lecture,
     far: 0.0,
+    scale: 1.0,
     stretch: None,
+    stretch_world: None,
     size: 512,
 };
 
@@ -146,6 +162,36 @@ impl Setup {
         Setup { far, ..self }
     }
 
+    pub const fn threshold(self, threshold: f32) -> Setup {
+        Setup {
+            threshold: Some(threshold),
+            ..self
+        }
+    }
+
+    pub const fn without_room(self) -> Setup {
+        Setup { no_room: true, ..self }
+    }
+
+    /// The light's ambient, diffuse and specular terms.
+    pub const fn light_terms(self, ads: Vec3) -> Setup {
+        Setup {
+            light_terms: Some(ads),
+            ..self
+        }
+    }
+
+    pub const fn scale(self, scale: f64) -> Setup {
+        Setup { scale, ..self }
+    }
+
+    pub const fn stretch_world(self, by: Vec3) -> Setup {
+        Setup {
+            stretch_world: Some(by),
+            ..self
+        }
+    }
+
     pub const fn in_stage(self, stage: &'static str) -> Setup {
         Setup {
             stage: Some(stage),
@@ -181,6 +227,7 @@ impl Setup {
             width: self.size,
             height: self.size,
             max_depth: self.depth.unwrap_or(choice.depth),
+            threshold: self.threshold.unwrap_or(crate::settings::DEFAULT_THRESHOLD),
             method: self.method,
             ..RenderOptions::default()
         };
@@ -218,19 +265,31 @@ impl Setup {
         if let Some(at) = self.light {
             scene.light.position = at;
         }
+        if let Some(ads) = self.light_terms {
+            (scene.light.ambient, scene.light.diffuse, scene.light.specular) = (ads.x, ads.y, ads.z);
+        }
+        if self.no_room {
+            scene.room = None;
+        }
         if let Some(by) = self.stretch {
             for b in &mut scene.boxes {
                 b.world_from_box *= Mat4::from_scale(by);
                 b.box_from_world = Mat4::from_scale(by.recip()) * b.box_from_world;
             }
         }
-        Ok(if self.far == 0.0 {
-            scene
-        } else {
-            scene.placed(Placement {
-                far: self.far,
-                scale: 1.0,
-            })
-        })
+        if let Some(by) = self.stretch_world {
+            // About each box's own centre, so that it stays where it was.
+            for b in &mut scene.boxes {
+                let centre = b.world_from_box.transform_point3(0.5 * (b.mins + b.maxs));
+                let about = Mat4::from_translation(centre) * Mat4::from_scale(by) * Mat4::from_translation(-centre);
+                b.world_from_box = about * b.world_from_box;
+                b.box_from_world *= about.inverse();
+            }
+        }
+        let placement = Placement {
+            far: self.far,
+            scale: self.scale,
+        };
+        Ok(if placement.is_home() { scene } else { scene.placed(placement) })
     }
 }

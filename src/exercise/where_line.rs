@@ -13,8 +13,8 @@ pub const ROOM_FACES: [&str; 6] = [
     "face 1 (the +x wall, on the right)",
     "face 2 (the floor)",
     "face 3 (the ceiling)",
-    "face 4 (the far wall, in front)",
-    "face 5 (behind the camera)",
+    "face 4 (the far wall, in front of the lecture's camera)",
+    "face 5 (behind the lecture's camera)",
 ];
 
 /// Where two images differ, and the images.
@@ -154,7 +154,7 @@ pub fn difference_view(course: &RgbaImage, yours: &RgbaImage, channel: u8) -> Rg
 }
 
 /// What the object-id image's `object` (-1 for none) and `face` name in `scene`: "the sphere",
-/// "the glass sphere", "box 2", "the sky box's face 5 (behind the camera)".
+/// "the glass sphere", "box 2", "the sky box's face 5 (behind the lecture's camera)".
 pub fn object_name(scene: &Scene, object: i32, face: u32) -> String {
     let named = |kind: &str, index: i32, count: usize, material: Option<u32>| {
         let adjective = material
@@ -163,7 +163,7 @@ pub fn object_name(scene: &Scene, object: i32, face: u32) -> String {
                 if m.refract != 0.0 {
                     "glass "
                 } else if m.reflect != 0.0 {
-                    "mirror "
+                    "reflective "
                 } else {
                     ""
                 }
@@ -180,7 +180,8 @@ pub fn object_name(scene: &Scene, object: i32, face: u32) -> String {
         return "the background".to_string();
     }
     if object >= OBJECT_ROOM {
-        return format!("the sky box's {}", ROOM_FACES.get(face as usize).unwrap_or(&"face ?"));
+        let room = if scene.has_sky() { "the sky box's" } else { "the room's" };
+        return format!("{room} {}", ROOM_FACES.get(face as usize).unwrap_or(&"face ?"));
     }
     if object >= OBJECT_PLANE {
         let i = object - OBJECT_PLANE;
@@ -232,12 +233,12 @@ mod tests {
         yours.put_pixel(3, 2, Rgba([100, 100 - CLOSENESS.channel - 1, 100, 255]));
         let w = compare("a view", &scene, &c, &yours, &ids, CLOSENESS).expect("differs");
         assert_eq!((w.pixels, w.columns, w.rows), (1, (3, 3), (2, 2)));
-        assert_eq!(w.objects, vec![("the sky box's face 5 (behind the camera)".to_string(), 1)]);
+        assert_eq!(w.objects, vec![("the room's face 5 (behind the lecture's camera)".to_string(), 1)]);
         assert_eq!(w.channel, "in green");
         assert!(!w.brighter);
         assert_eq!(
             w.to_string(),
-            "in a view, 1 of 16 pixels differ (x 3-3, y 2-2), on the sky box's face 5 (behind the camera) (1), in green (yours darker, by up to 2/255)"
+            "in a view, 1 of 16 pixels differ (x 3-3, y 2-2), on the room's face 5 (behind the lecture's camera) (1), in green (yours darker, by up to 2/255)"
         );
         // The difference view shows that pixel, and only that one, whatever the closeness.
         assert_eq!(w.difference.get_pixel(3, 2).0, [255, 0, 255, 255]);

@@ -22,7 +22,7 @@ pub const CASES: &[Case] = &[
     // The sky box's faces.
     wrong(
         "room",
-        "face 5 (behind the camera) mirrored",
+        "face 5 (behind the lecture's camera) mirrored",
         &[("face == 1u || face == 4u", "face == 1u || face == 4u || face == 5u")],
     )
     .saying("face 5"),
