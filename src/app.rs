@@ -105,16 +105,19 @@ where
 pub fn lesson_of(stage: &str, name: &str) -> Result<Lesson> {
     let lessons: Vec<Lesson> = exercise::all().into_iter().filter(|l| l.stage == stage).collect();
     if name.is_empty() {
-        return exercise::runner::first_not_passed(&lessons)
-            .map(|l| l.unwrap_or(lessons[lessons.len() - 1]));
+        return exercise::runner::first_not_passed(&lessons).map(|l| l.unwrap_or(lessons[lessons.len() - 1]));
     }
-    lessons.iter().find(|l| l.exercise.name == name).copied().ok_or_else(|| {
-        let names: Vec<&str> = lessons.iter().map(|l| l.exercise.name).collect();
-        Error::usage(format!(
-            "'--exercise <NAME>': {stage} has no exercise {name:?}; its exercises are {}",
-            names.join(", ")
-        ))
-    })
+    lessons
+        .iter()
+        .find(|l| l.exercise.name == name)
+        .copied()
+        .ok_or_else(|| {
+            let names: Vec<&str> = lessons.iter().map(|l| l.exercise.name).collect();
+            Error::usage(format!(
+                "'--exercise <NAME>': {stage} has no exercise {name:?}; its exercises are {}",
+                names.join(", ")
+            ))
+        })
 }
 
 /// `--exercise --headless`: the learner's file checked in every setup, the verdict printed and,
@@ -216,7 +219,10 @@ fn edited_modules(stage: &Stage) -> Result<Option<Vec<String>>> {
                     Ok(text)
                 }
                 Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(m.source.to_string()),
-                Err(e) => Err(Error::runtime(format!("RAYSTAGES_SHADERS: cannot read {}: {e}", path.display()))),
+                Err(e) => Err(Error::runtime(format!(
+                    "RAYSTAGES_SHADERS: cannot read {}: {e}",
+                    path.display()
+                ))),
             }
         })
         .collect::<Result<Vec<String>>>()?;

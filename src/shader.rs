@@ -311,7 +311,7 @@ impl Composed {
             let reason = report
                 .lines()
                 .filter_map(|l| l.trim_start().strip_prefix("= "))
-                .last()
+                .next_back()
                 .map(|r| format!(": {}", wgsl_types(r)))
                 .unwrap_or_default();
             Error::runtime(format!("{at}: {first}{reason}"))
@@ -348,7 +348,10 @@ fn wgsl_types(reason: &str) -> String {
     let mut rest = out.as_str();
     while let Some(open) = rest.find('[') {
         let tail = &rest[open..];
-        match tail.find("] (of type ").filter(|&close| tail[1..close].chars().all(|c| c.is_ascii_digit())) {
+        match tail
+            .find("] (of type ")
+            .filter(|&close| tail[1..close].chars().all(|c| c.is_ascii_digit()))
+        {
             Some(close) => {
                 let after = &tail[close + "] (of type ".len()..];
                 let end = after.find(')').unwrap_or(after.len());

@@ -81,13 +81,20 @@ fn the_learners_file_is_never_overwritten() {
         assert_eq!(code, Some(0), "{out}{err}");
         let kept = dir.join(format!("shadow.wgsl.{n}"));
         assert!(out.contains(&kept.display().to_string()), "{out}");
-        let expected = if n == 1 { shadow.answered() } else { shadow.starting_point() };
+        let expected = if n == 1 {
+            shadow.answered()
+        } else {
+            shadow.starting_point()
+        };
         assert_eq!(std::fs::read_to_string(&kept).expect("kept"), expected);
         assert_eq!(std::fs::read_to_string(&file).expect("fresh"), shadow.starting_point());
     }
     let (code, _, err) = run(COURSE, &dir, &["reset", "no-such"]);
     assert_eq!(code, Some(2), "{err}");
-    assert!(err.contains("no exercise is called \"no-such\"; the course has add, grid"), "{err}");
+    assert!(
+        err.contains("no exercise is called \"no-such\"; the course has add, grid"),
+        "{err}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -107,11 +114,17 @@ fn hints_come_one_at_a_time() {
             run(stage7, &dir, &["--exercise", "room", "--hint"])
         };
         assert_eq!(code, Some(0), "{err}");
-        assert!(out.contains(&format!("room hint {} of {}", i + 1, hints.len())), "{out}");
+        assert!(
+            out.contains(&format!("room hint {} of {}", i + 1, hints.len())),
+            "{out}"
+        );
         assert!(out.contains(hint.as_str()), "hint {}: {out}", i + 1);
     }
     let (_, out, _) = run(COURSE, &dir, &["hint", "room"]);
-    assert!(out.contains(&format!("hint {0} of {0}, the last", hints.len())), "{out}");
+    assert!(
+        out.contains(&format!("hint {0} of {0}, the last", hints.len())),
+        "{out}"
+    );
     // Another exercise's count is its own.
     let (_, out, _) = run(COURSE, &dir, &["hint", "shadow"]);
     assert!(out.contains("shadow hint 1 of"), "{out}");
@@ -136,12 +149,26 @@ fn a_failing_check_says_where_and_writes_the_images() {
     let (code, out, err) = run(
         stage7,
         &dir,
-        &["--exercise", "room", "--headless", "--output", output.to_str().expect("a path")],
+        &[
+            "--exercise",
+            "room",
+            "--headless",
+            "--output",
+            output.to_str().expect("a path"),
+        ],
     );
     assert_eq!(code, Some(1), "{out}{err}");
     assert!(!err.contains("error"), "{err}");
-    let line = out.lines().find(|l| l.contains("not yet")).unwrap_or_else(|| panic!("{out}"));
-    for words in ["in the labelled sky, looking back", "pixels differ (x ", "on the sky box's face 5", "(yours "] {
+    let line = out
+        .lines()
+        .find(|l| l.contains("not yet"))
+        .unwrap_or_else(|| panic!("{out}"));
+    for words in [
+        "in the labelled sky, looking back",
+        "pixels differ (x ",
+        "on the sky box's face 5",
+        "(yours ",
+    ] {
         assert!(line.contains(words), "{words:?} is not in {line}");
     }
     for which in ["yours", "course", "difference"] {
@@ -168,11 +195,16 @@ fn a_loop_that_never_ends_and_a_type_error_are_said() {
     let (code, out, err) = run(COURSE, &dir, &["check", "stack"]);
     let seconds = start.elapsed().as_secs_f64();
     assert_eq!(code, Some(1), "{out}{err}");
-    assert!(out.contains("the loop never ends: does every path pop or break?"), "{out}");
+    assert!(
+        out.contains("the loop never ends: does every path pop or break?"),
+        "{out}"
+    );
     assert!(seconds < 10.0, "the loop took {seconds:.1} s to be caught");
-    let typo = stack
-        .answered()
-        .replacen("let w = e.weight * lighting(e.ray, h);", "let w = e.weight * h.material;", 1);
+    let typo = stack.answered().replacen(
+        "let w = e.weight * lighting(e.ray, h);",
+        "let w = e.weight * h.material;",
+        1,
+    );
     std::fs::write(&file, typo).expect("write");
     let (_, out, _) = run(COURSE, &dir, &["check", "stack"]);
     assert!(
@@ -259,7 +291,11 @@ fn headless_renders_trace_edited_modules() {
     let color = raystages::shader::COLOR.source;
     let albedo = "return material(h.material).color;";
     assert!(color.contains(albedo), "color.wgsl is not as this test expects");
-    std::fs::write(dir.join("color.wgsl"), color.replacen(albedo, "return vec3f(0.0, 0.0, 1.0);", 1)).expect("write");
+    std::fs::write(
+        dir.join("color.wgsl"),
+        color.replacen(albedo, "return vec3f(0.0, 0.0, 1.0);", 1),
+    )
+    .expect("write");
     let out = command(env!("CARGO_BIN_EXE_stage2"), &dir)
         .env("RAYSTAGES_SHADERS", &dir)
         .args(["--headless", "--output", "blue.png", "--width", "64", "--height", "64"])

@@ -231,10 +231,21 @@ fn measurements_live_in_speed_md_and_the_readme() {
 fn every_guide_page_heads_its_exercises_in_order() {
     let mut stages: Vec<&str> = raystages::exercise::all().iter().map(|l| l.stage).collect();
     stages.dedup();
-    assert_eq!(stages, stages::names(), "every stage has exercises, in the stage list's order");
+    assert_eq!(
+        stages,
+        stages::names(),
+        "every stage has exercises, in the stage list's order"
+    );
     for stage in stages {
-        let lessons: Vec<_> = raystages::exercise::all().into_iter().filter(|l| l.stage == stage).collect();
-        assert!(lessons.len() >= 2, "{stage} has {} exercise(s), not two or more", lessons.len());
+        let lessons: Vec<_> = raystages::exercise::all()
+            .into_iter()
+            .filter(|l| l.stage == stage)
+            .collect();
+        assert!(
+            lessons.len() >= 2,
+            "{stage} has {} exercise(s), not two or more",
+            lessons.len()
+        );
         let page = read(&format!("docs/{stage}.md"));
         let mut last = 0;
         for (n, lesson) in lessons.iter().enumerate() {
@@ -246,7 +257,11 @@ fn every_guide_page_heads_its_exercises_in_order() {
             assert!(at > last, "docs/{stage}.md: {heading:?} is out of order");
             last = at;
             let command = format!("--bin {stage} -- --exercise {}", e.name);
-            assert!(section(&page, at).contains(&command), "docs/{stage}.md: {} lacks {command:?}", e.name);
+            assert!(
+                section(&page, at).contains(&command),
+                "docs/{stage}.md: {} lacks {command:?}",
+                e.name
+            );
         }
     }
 }
@@ -294,15 +309,46 @@ fn no_guide_page_shows_an_answer_outside_its_spoiler() {
         let folded: String = page
             .split(OPEN)
             .enumerate()
-            .map(|(i, part)| if i == 0 { part } else { part.split_once("</details>").map_or("", |(_, after)| after) })
+            .map(|(i, part)| {
+                if i == 0 {
+                    part
+                } else {
+                    part.split_once("</details>").map_or("", |(_, after)| after)
+                }
+            })
             .collect();
         for function in e.functions() {
             let answer = raystages::exercise::function_text(e.answer().source, function)
                 .unwrap_or_else(|| panic!("{}.wgsl has no fn {function}", e.module));
             for line in answer_lines(&answer) {
                 assert!(spoiler.contains(&line), "{path}: {}'s spoiler lacks {line:?}", e.name);
-                assert!(!folded.contains(&line), "{path} shows {:?} of {}'s answer outside its spoiler", line, e.name);
+                assert!(
+                    !folded.contains(&line),
+                    "{path} shows {:?} of {}'s answer outside its spoiler",
+                    line,
+                    e.name
+                );
             }
         }
+    }
+}
+
+/// The guide's index lists the course's path: each stage's exercises, by name and title, in
+/// the course's order, so that it cannot drift from the stage files.
+#[test]
+fn the_guides_index_lists_the_course_in_order() {
+    let index = read("docs/README.md");
+    let rows: Vec<&str> = index.lines().filter(|l| l.starts_with("| [")).collect();
+    let mut stages: Vec<&str> = raystages::exercise::all().iter().map(|l| l.stage).collect();
+    stages.dedup();
+    assert_eq!(rows.len(), stages.len(), "docs/README.md's table has a row per stage");
+    for (row, stage) in rows.iter().zip(stages) {
+        let listed: Vec<String> = raystages::exercise::all()
+            .iter()
+            .filter(|l| l.stage == stage)
+            .map(|l| format!("`{}` {}", l.exercise.name, l.exercise.title))
+            .collect();
+        let n = stage.trim_start_matches("stage");
+        assert_eq!(*row, format!("| [{n}]({stage}.md) | {} |", listed.join("; ")), "docs/README.md");
     }
 }

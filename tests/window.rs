@@ -478,7 +478,10 @@ fn the_exercise_window_checks_each_save() {
         .lines()
         .find(|l| l.contains("frame 1 presented"))
         .expect("a first frame");
-    assert!(first.contains("not checked"), "a file that does not compile is not checked: {first}");
+    assert!(
+        first.contains("not checked"),
+        "a file that does not compile is not checked: {first}"
+    );
     assert!(frames.contains("pixels differ"), "the starting point fails: {frames}");
     let course = image::open(dir.join("exercise/shadow-course.png"))
         .expect("the course's image, written beside the file")

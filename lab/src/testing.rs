@@ -113,7 +113,10 @@ pub fn llvmpipe_gl(what: &str) -> Option<Gpu> {
         Ok(gl) if is_llvmpipe_gl(&gl) => Some(gl),
         found => {
             let found = found.map_or_else(|e| e.to_string(), |g| g.describe());
-            assert!(std::env::var_os("CI").is_none(), "CI must have llvmpipe's OpenGL, found {found}");
+            assert!(
+                std::env::var_os("CI").is_none(),
+                "CI must have llvmpipe's OpenGL, found {found}"
+            );
             note_once(&format!("{what} is skipped: no llvmpipe GL ({found})"));
             None
         }

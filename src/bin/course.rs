@@ -6,7 +6,13 @@ use raystages::exercise::{self, runner};
 use raystages::{Error, Result};
 
 fn command() -> Command {
-    let names = || exercise::all().iter().map(|l| l.exercise.name).collect::<Vec<_>>().join(", ");
+    let names = || {
+        exercise::all()
+            .iter()
+            .map(|l| l.exercise.name)
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
     Command::new("course")
         .about("raystages' course runner: every exercise of stages 1 to 10 in the lecture's order, checked as you save")
         .long_about(format!(
@@ -61,8 +67,9 @@ fn run(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<()> {
         Some(("hint", m)) => {
             let lesson = match named(m)? {
                 Some(lesson) => lesson,
-                None => runner::first_not_passed(&exercise::all())?
-                    .ok_or_else(|| Error::usage("every exercise passes; name one for its hints: course hint EXERCISE"))?,
+                None => runner::first_not_passed(&exercise::all())?.ok_or_else(|| {
+                    Error::usage("every exercise passes; name one for its hints: course hint EXERCISE")
+                })?,
             };
             println!("{}", lesson.exercise.next_hint()?);
             Ok(())
@@ -73,7 +80,10 @@ fn run(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<()> {
             Ok(())
         }
         Some(("check", m)) => {
-            let names: Vec<String> = m.get_many::<String>("exercise").map(|v| v.cloned().collect()).unwrap_or_default();
+            let names: Vec<String> = m
+                .get_many::<String>("exercise")
+                .map(|v| v.cloned().collect())
+                .unwrap_or_default();
             runner::check_all(&names)
         }
         _ => {

@@ -23,17 +23,25 @@ pub fn guarded(text: &str, limit: u32) -> String {
             i = end;
             continue;
         }
+        if !c.is_ascii() {
+            // Code only in ASCII matters here; a letter of another script is copied whole.
+            let ch = text[i..].chars().next().expect("a char at a char boundary");
+            out.push(ch);
+            i += ch.len_utf8();
+            continue;
+        }
         let starts_word = i == 0 || !is_ident(bytes[i - 1]);
-        if starts_word && !opening {
-            if let Some(word) = ["loop", "for", "while"].into_iter().find(|w| {
-                text[i..].starts_with(w) && bytes.get(i + w.len()).is_none_or(|&b| !is_ident(b))
-            }) {
-                out.push_str(word);
-                i += word.len();
-                opening = true;
-                depth = 0;
-                continue;
-            }
+        if starts_word
+            && !opening
+            && let Some(word) = ["loop", "for", "while"]
+                .into_iter()
+                .find(|w| text[i..].starts_with(w) && bytes.get(i + w.len()).is_none_or(|&b| !is_ident(b)))
+        {
+            out.push_str(word);
+            i += word.len();
+            opening = true;
+            depth = 0;
+            continue;
         }
         out.push(c as char);
         if opening {
@@ -75,7 +83,7 @@ mod tests {
 
     #[test]
     fn every_loop_body_gets_the_guard_and_no_line_moves() {
-        let text = "fn f() {\n    loop {\n        for (var i = 0u; i < 3u; i += 1u) { x(); }\n    }\n    // a loop { in a comment\n    while (a) {\n    }\n    let floor = 1; let looped = 2;\n}\n";
+        let text = "fn f() {\n    /* × */ loop {\n        for (var i = 0u; i < 3u; i += 1u) { x(); }\n    }\n    // a loop { in a comment\n    while (a) {\n    }\n    let floor = 1; let looped = 2;\n}\n";
         let out = guarded(text, 7);
         assert_eq!(out.matches("if loop_guard() { break; }").count(), 3, "{out}");
         assert!(out.contains("// a loop { in a comment\n"));

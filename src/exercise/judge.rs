@@ -74,9 +74,9 @@ impl Verdict {
     /// The setup where the check failed, if it did there.
     pub fn failed_setup(&self) -> Option<&'static str> {
         match &self.outcome {
-            Outcome::LoopNeverEnds { setup } | Outcome::SumsDiffer { setup, .. } | Outcome::RaysDiffer { setup, .. } => {
-                Some(setup)
-            }
+            Outcome::LoopNeverEnds { setup }
+            | Outcome::SumsDiffer { setup, .. }
+            | Outcome::RaysDiffer { setup, .. } => Some(setup),
             Outcome::Differs(w) => Some(w.setup),
             Outcome::Passed | Outcome::DoesNotCompile(_) => None,
         }
@@ -260,10 +260,10 @@ impl<'g> Judge<'g> {
                 }
             })
             .collect();
-        if tracers.learner.texts() != Some(&texts[..]) {
-            if let Err(e) = tracers.learner.set_texts(texts, &options) {
-                return Ok(Outcome::DoesNotCompile(e.to_string()));
-            }
+        if tracers.learner.texts() != Some(&texts[..])
+            && let Err(e) = tracers.learner.set_texts(texts, &options)
+        {
+            return Ok(Outcome::DoesNotCompile(e.to_string()));
         }
         tracers.learner.set_scene(scene)?;
         let rendered = tracers.learner.render(self.gpu, &options)?;

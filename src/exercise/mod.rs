@@ -88,7 +88,10 @@ pub fn find(name: &str) -> Result<Lesson> {
     let all = all();
     all.iter().find(|l| l.exercise.name == name).copied().ok_or_else(|| {
         let names: Vec<&str> = all.iter().map(|l| l.exercise.name).collect();
-        Error::usage(format!("no exercise is called {name:?}; the course has {}", names.join(", ")))
+        Error::usage(format!(
+            "no exercise is called {name:?}; the course has {}",
+            names.join(", ")
+        ))
     })
 }
 
@@ -212,7 +215,11 @@ impl Exercise {
             .find(|p| !p.exists())
             .expect("a free number");
         std::fs::rename(&path, &kept).map_err(|e| {
-            Error::runtime(format!("cannot keep {} as {}: {e}; nothing was changed", path.display(), kept.display()))
+            Error::runtime(format!(
+                "cannot keep {} as {}: {e}; nothing was changed",
+                path.display(),
+                kept.display()
+            ))
         })?;
         write_new(&path, &self.starting_point())?;
         Ok(format!(

@@ -68,12 +68,20 @@ pub fn first_not_passed(lessons: &[Lesson]) -> Result<Option<Lesson>> {
 pub fn write_images(exercise: &super::Exercise, verdict: &Verdict, output: Option<&Path>) -> Result<()> {
     let Outcome::Differs(w) = &verdict.outcome else {
         if output.is_some() {
-            println!("{}: no image to write to --output: {}", exercise.name, verdict.outcome_word());
+            println!(
+                "{}: no image to write to --output: {}",
+                exercise.name,
+                verdict.outcome_word()
+            );
         }
         return Ok(());
     };
     let mut written = Vec::new();
-    for (which, image) in [("yours", &w.yours), ("course", &w.course), ("difference", &w.difference)] {
+    for (which, image) in [
+        ("yours", &w.yours),
+        ("course", &w.course),
+        ("difference", &w.difference),
+    ] {
         let path = exercise.image_path(which);
         crate::png::save(image, &path)?;
         written.push(path.display().to_string());
@@ -176,7 +184,10 @@ pub fn chosen(names: &[String]) -> Result<Vec<Lesson>> {
     for name in names {
         super::find(name)?;
     }
-    Ok(all().into_iter().filter(|l| names.iter().any(|n| n == l.exercise.name)).collect())
+    Ok(all()
+        .into_iter()
+        .filter(|l| names.iter().any(|n| n == l.exercise.name))
+        .collect())
 }
 
 /// What the runner waits for: a save, or a line typed.
@@ -197,7 +208,9 @@ pub fn run(from: Option<&str>) -> Result<()> {
     print!("{}", table(&lessons, &progress));
     let mut at = match from {
         Some(name) => lessons.iter().position(|l| l.exercise.name == name).ok_or_else(|| {
-            super::find(name).err().unwrap_or_else(|| Error::usage(format!("no exercise {name:?}")))
+            super::find(name)
+                .err()
+                .unwrap_or_else(|| Error::usage(format!("no exercise {name:?}")))
         })?,
         None => match progress.iter().position(|p| !matches!(p, Progress::Passed)) {
             Some(at) => at,
@@ -244,7 +257,9 @@ pub fn run(from: Option<&str>) -> Result<()> {
             exercise.title,
             exercise.prepare()?
         );
-        println!("each save is checked; type h and Enter for a hint, l for the list, n for the next exercise, q to quit");
+        println!(
+            "each save is checked; type h and Enter for a hint, l for the list, n for the next exercise, q to quit"
+        );
         let mut last = std::fs::read_to_string(exercise.path()).unwrap_or_default();
         let mut passed = say(&mut judge, &lesson, &last)?;
         loop {
@@ -285,11 +300,7 @@ fn say(judge: &mut Judge, lesson: &Lesson, text: &str) -> Result<bool> {
     }
     let start = std::time::Instant::now();
     let verdict = judge.check(lesson, text)?;
-    println!(
-        "{}: {verdict} ({:.1} s)",
-        exercise.name,
-        start.elapsed().as_secs_f64()
-    );
+    println!("{}: {verdict} ({:.1} s)", exercise.name, start.elapsed().as_secs_f64());
     write_images(exercise, &verdict, None)?;
     if verdict.passes() {
         println!("press Enter for the next exercise, or q to quit");

@@ -89,13 +89,11 @@ pub const LECTURE: Setup = Setup {
 const SMALL: u32 = 256;
 
 /// The camera orbited up and round, about no axis of the scene's: the objects' other sides.
-pub const CAMERA_MOVED: Setup = LECTURE
-    .named("the camera moved")
-    .camera(Camera::Orbit {
-        yaw: 0.7,
-        pitch: -0.45,
-        zoom: 1.15,
-    });
+pub const CAMERA_MOVED: Setup = LECTURE.named("the camera moved").camera(Camera::Orbit {
+    yaw: 0.7,
+    pitch: -0.45,
+    zoom: 1.15,
+});
 
 /// The light moved to the other side, low and behind the objects: other shadows and highlights,
 /// and surfaces that face away from it.
@@ -113,11 +111,13 @@ pub const LABELLED_SKY: Setup = LECTURE.named("the labelled sky").sky(Sky::Label
 
 /// The labelled faces, the camera turned round to face 5, behind the lecture's camera, with
 /// a wall and the ceiling beside it.
-pub const LABELLED_BEHIND: Setup = LABELLED_SKY.named("the labelled sky, looking back").camera(Camera::Orbit {
-    yaw: 2.6,
-    pitch: 0.5,
-    zoom: 1.0,
-});
+pub const LABELLED_BEHIND: Setup = LABELLED_SKY
+    .named("the labelled sky, looking back")
+    .camera(Camera::Orbit {
+        yaw: 2.6,
+        pitch: 0.5,
+        zoom: 1.0,
+    });
 
 impl Setup {
     pub const fn named(self, name: &'static str) -> Setup {
@@ -133,7 +133,10 @@ impl Setup {
     }
 
     pub const fn light(self, at: Vec3) -> Setup {
-        Setup { light: Some(at), ..self }
+        Setup {
+            light: Some(at),
+            ..self
+        }
     }
 
     pub const fn scene(self, scene: &'static str) -> Setup {
@@ -218,9 +221,12 @@ impl Setup {
     /// The stage's scene as this setup has it, its texture layers, and the render's options.
     pub fn load(&self, stage: &Stage) -> Result<(Scene, Vec<RgbaImage>, RenderOptions)> {
         let name = self.scene_name(stage);
-        let choice = stage
-            .scene(name)
-            .ok_or_else(|| Error::runtime(format!("{}: the setup {:?} names no scene of it", stage.name, self.name)))?;
+        let choice = stage.scene(name).ok_or_else(|| {
+            Error::runtime(format!(
+                "{}: the setup {:?} names no scene of it",
+                stage.name, self.name
+            ))
+        })?;
         let (scene, layers) = choice.load_with(None, self.sky)?;
         let scene = self.place(scene)?;
         let options = RenderOptions {
@@ -290,6 +296,10 @@ impl Setup {
             far: self.far,
             scale: self.scale,
         };
-        Ok(if placement.is_home() { scene } else { scene.placed(placement) })
+        Ok(if placement.is_home() {
+            scene
+        } else {
+            scene.placed(placement)
+        })
     }
 }

@@ -157,17 +157,15 @@ pub fn difference_view(course: &RgbaImage, yours: &RgbaImage, channel: u8) -> Rg
 /// "the glass sphere", "box 2", "the sky box's face 5 (behind the lecture's camera)".
 pub fn object_name(scene: &Scene, object: i32, face: u32) -> String {
     let named = |kind: &str, index: i32, count: usize, material: Option<u32>| {
-        let adjective = material
-            .and_then(|m| scene.materials.get(m as usize))
-            .map_or("", |m| {
-                if m.refract != 0.0 {
-                    "glass "
-                } else if m.reflect != 0.0 {
-                    "reflective "
-                } else {
-                    ""
-                }
-            });
+        let adjective = material.and_then(|m| scene.materials.get(m as usize)).map_or("", |m| {
+            if m.refract != 0.0 {
+                "glass "
+            } else if m.reflect != 0.0 {
+                "reflective "
+            } else {
+                ""
+            }
+        });
         if count <= 1 {
             format!("the {adjective}{kind}")
         } else if adjective.is_empty() {
@@ -233,7 +231,10 @@ mod tests {
         yours.put_pixel(3, 2, Rgba([100, 100 - CLOSENESS.channel - 1, 100, 255]));
         let w = compare("a view", &scene, &c, &yours, &ids, CLOSENESS).expect("differs");
         assert_eq!((w.pixels, w.columns, w.rows), (1, (3, 3), (2, 2)));
-        assert_eq!(w.objects, vec![("the room's face 5 (behind the lecture's camera)".to_string(), 1)]);
+        assert_eq!(
+            w.objects,
+            vec![("the room's face 5 (behind the lecture's camera)".to_string(), 1)]
+        );
         assert_eq!(w.channel, "in green");
         assert!(!w.brighter);
         assert_eq!(

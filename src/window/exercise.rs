@@ -70,7 +70,10 @@ impl ExerciseCheck {
     pub(super) fn line(&self) -> String {
         let name = self.lesson.exercise.name;
         match (&self.verdict, self.checking) {
-            (_, true) => format!("{name}: checking your {} in every setup…", self.lesson.exercise.functions().join(" and ")),
+            (_, true) => format!(
+                "{name}: checking your {} in every setup…",
+                self.lesson.exercise.functions().join(" and ")
+            ),
             (Some(verdict), false) => format!("{name}: {verdict}"),
             (None, false) => format!("{name}: not checked: your file does not compile yet"),
         }
@@ -97,7 +100,10 @@ impl ExerciseCheck {
         self.texture = None;
         let Some(Outcome::Differs(w)) = self.verdict.as_ref().map(|v| &v.outcome) else {
             self.shown = Shown::Live;
-            return (None, "Y and D show the setup where the check failed, once it has".to_string());
+            return (
+                None,
+                "Y and D show the setup where the check failed, once it has".to_string(),
+            );
         };
         self.shown = match (self.shown, difference) {
             (Shown::Difference, true) => Shown::Live,

@@ -6,8 +6,8 @@
 //! frame, up to `--converge` ([`crate::progressive`]).
 
 mod compare;
-mod exercise;
 pub mod display;
+mod exercise;
 pub mod input;
 mod state;
 mod watch;

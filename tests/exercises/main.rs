@@ -127,10 +127,17 @@ fn check_course(gpu: &Gpu) -> Vec<String> {
                     "{} / {}: {} ({line})",
                     e.name,
                     case.name,
-                    if case.passes { "fails, though it is the same answer" } else { "passes" }
+                    if case.passes {
+                        "fails, though it is the same answer"
+                    } else {
+                        "passes"
+                    }
                 ));
             } else if !case.says.is_empty() && !line.contains(case.says) {
-                failures.push(format!("{} / {}: the line does not say {:?}: {line}", e.name, case.name, case.says));
+                failures.push(format!(
+                    "{} / {}: the line does not say {:?}: {line}",
+                    e.name, case.name, case.says
+                ));
             }
         }
     }
@@ -199,10 +206,54 @@ fn the_starting_point_is_the_module_with_the_functions_stubbed() {
 
 /// WGSL's own functions and types, which a starting point need not name.
 const BUILT_INS: &[&str] = &[
-    "abs", "all", "any", "array", "arrayLength", "bool", "ceil", "clamp", "cos", "cross", "distance", "dot", "exp",
-    "f32", "floor", "fract", "i32", "length", "mat3x3f", "mat4x4f", "max", "min", "mix", "normalize", "pow",
-    "reflect", "refract", "round", "select", "sign", "sin", "sqrt", "step", "textureSampleLevel", "transpose",
-    "u32", "vec2", "vec2f", "vec2u", "vec3", "vec3f", "vec3u", "vec4", "vec4f", "vec4u", "if", "for", "while",
+    "abs",
+    "all",
+    "any",
+    "array",
+    "arrayLength",
+    "bool",
+    "ceil",
+    "clamp",
+    "cos",
+    "cross",
+    "distance",
+    "dot",
+    "exp",
+    "f32",
+    "floor",
+    "fract",
+    "i32",
+    "length",
+    "mat3x3f",
+    "mat4x4f",
+    "max",
+    "min",
+    "mix",
+    "normalize",
+    "pow",
+    "reflect",
+    "refract",
+    "round",
+    "select",
+    "sign",
+    "sin",
+    "sqrt",
+    "step",
+    "textureSampleLevel",
+    "transpose",
+    "u32",
+    "vec2",
+    "vec2f",
+    "vec2u",
+    "vec3",
+    "vec3f",
+    "vec3u",
+    "vec4",
+    "vec4f",
+    "vec4u",
+    "if",
+    "for",
+    "while",
     "return",
 ];
 
@@ -225,7 +276,8 @@ fn needed_names(function: &str) -> Vec<String> {
         let call = bytes.get(end) == Some(&b'(');
         let swizzle = name.len() <= 4 && name.chars().all(|c| "xyzwrgba".contains(c));
         let numeric = name.starts_with(|c: char| c.is_ascii_digit());
-        if ((field && !swizzle) || (call && !BUILT_INS.contains(&name))) && !numeric && !names.iter().any(|n| n == name) {
+        if ((field && !swizzle) || (call && !BUILT_INS.contains(&name))) && !numeric && !names.iter().any(|n| n == name)
+        {
             names.push(name.to_string());
         }
         i = end;
@@ -260,10 +312,17 @@ fn every_starting_point_names_what_its_answer_needs() {
                 .split_whitespace()
                 .collect::<Vec<_>>()
                 .join(" ");
-            for line in body.lines().map(str::trim).filter(|l| l.len() >= 20 && !l.starts_with("//")) {
+            for line in body
+                .lines()
+                .map(str::trim)
+                .filter(|l| l.len() >= 20 && !l.starts_with("//"))
+            {
                 let line = line.split_whitespace().collect::<Vec<_>>().join(" ");
                 if said.contains(line.trim_end_matches(['{', ';']).trim_end()) {
-                    missing.push(format!("{}: the starting point's words give the answer's line {line:?}", e.name));
+                    missing.push(format!(
+                        "{}: the starting point's words give the answer's line {line:?}",
+                        e.name
+                    ));
                 }
             }
         }
