@@ -429,8 +429,8 @@ fn watch_traces_an_edited_module_and_keeps_the_image_on_a_mistake() {
 
 /// `--exercise` in the window: a learner's file that does not compile is not checked, the
 /// starting point fails the check in every setup's terms, and Y then shows the course's image of
-/// the setup where it failed (the one the window writes beside the file); once the answer is
-/// saved over it the window checks it again and it passes. The exercise folder is the test's
+/// the setup where it failed (the one the window writes beside the file), and H a hint; once
+/// the answer is saved over it the window checks it again and it passes. The exercise folder is the test's
 /// own (`RAYSTAGES_EXERCISE`).
 #[test]
 fn the_exercise_window_checks_each_save() {
@@ -460,6 +460,8 @@ fn the_exercise_window_checks_each_save() {
         xdotool windowfocus --sync "$win"
         xdotool key y
         until [ "$(grep -c presented "$3")" -gt "$n" ]; do sleep 0.1; done
+        xdotool key h
+        until grep -q "shadow hint 1 of" "$3"; do sleep 0.1; done
         xdotool key Escape
         wait "$app"
         cat "$3.err" >&2
