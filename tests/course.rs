@@ -215,6 +215,24 @@ fn a_loop_that_never_ends_and_a_type_error_are_said() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// The same image from another ray tree is not the answer: a shadow ray traced with `trace`,
+/// which counts it as one of the tree's, gives the course's image and still fails, saying so.
+#[test]
+fn the_same_image_from_another_ray_tree_fails() {
+    let dir = scratch("rays");
+    let shadow = exercise("shadow");
+    let traced = shadow.answered().replacen("closest_hit(shadow_ray)", "trace(shadow_ray)", 1);
+    assert_ne!(traced, shadow.answered(), "shadow.wgsl is not as this test expects");
+    std::fs::write(shadow.path_in(&dir), traced).expect("write");
+    let (code, out, err) = run(COURSE, &dir, &["check", "shadow"]);
+    assert_eq!(code, Some(1), "{out}{err}");
+    assert!(
+        out.contains("in the lecture's view, your image is the course's, but your ray tree is not: 1.22 rays per pixel (max 2), where the course's has 1.00"),
+        "{out}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 /// Stage 1's exercises run from its binary, with no scene: the starting point fails, the
 /// answer passes.
 #[test]
