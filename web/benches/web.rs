@@ -111,18 +111,24 @@ fn write_screenshots(session: &browser::Session) {
     save("web-shadow-error.png");
     page.edit("shadow", &shadow);
     page.wait_until("raystages.page.error === null", "the mended module");
-    // The exercise: its starting point fails the check, shown with D; the answer passes.
-    let frames = page.idle();
+    // The exercise: its starting point fails the check, shown with D and the check's line and
+    // image; the answer passes.
+    let checked = |text: &str| {
+        let json = serde_json::to_string(text).expect("JSON");
+        page.wait_until(&format!("raystages.exercise.verdict()?.text === {json}"), "the check");
+        page.idle();
+    };
+    let start = raystages::exercise::find("shadow")
+        .expect("stage 4's exercise")
+        .exercise
+        .starting_point();
     page.eval("document.getElementById('exercise-start').click()");
-    page.wait_until(&format!("raystages.page.frames > {frames}"), "the starting point");
-    page.idle();
+    checked(&start);
     page.key("d");
     save("web-exercise-fails.png");
     page.key("d");
-    let frames = page.idle();
     page.edit("shadow", &shadow);
-    page.wait_until(&format!("raystages.page.frames > {frames}"), "the answer");
-    page.idle();
+    checked(&shadow);
     save("web-exercise-passes.png");
     page.eval("document.getElementById('exercise-restore').click()");
     page.idle();

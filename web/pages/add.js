@@ -2,6 +2,7 @@
 // as `cargo run --release --bin stage1` does. The shader is editable.
 
 import * as common from './common.js';
+import { choose } from './lesson.js';
 
 const { $ } = common;
 const stage = await common.json('data/stage1/stage.json');
@@ -10,6 +11,8 @@ $('status').remove();
 $('keys').remove();
 const sources = new Map();
 await Promise.all(stage.modules.map(async (name) => sources.set(name, await common.text(`shaders/${name}.wgsl`))));
+// The exercise chosen (lesson.js): the learner's text in place of the course's add.wgsl.
+const lesson = choose(stage, sources);
 document.title = `raystages ${stage.name}: ${stage.title}`;
 $('title').textContent = `${stage.name}: ${stage.title}`;
 $('program').textContent = `the book's Program ${stage.program}`;
@@ -88,7 +91,16 @@ let running = run();
 common.moduleEditors($('modules'), stage.modules, stage.modules, sources, (name, edited) => {
   sources.set(name, edited);
   running = running.then(run);
+  lesson?.edited(name, edited);
 });
+// A text into a module's editor, and run: the exercise's starting point, and back.
+function setModule(name, text) {
+  document.querySelector(`textarea[data-module="${name}"]`).value = text;
+  sources.set(name, text);
+  running = running.then(run);
+  return running;
+}
+lesson?.start(device, setModule);
 window.raystages = {
   page,
   idle: async () => {
@@ -96,6 +108,7 @@ window.raystages = {
     return page.frames;
   },
   sum: () => $('sum').textContent,
+  exercise: lesson?.api() ?? null,
   source: () => common.compose(stage.prelude, stage.modules.map((name) => [name, sources.get(name)])).source,
 };
 await running;

@@ -95,22 +95,32 @@ export function locate(parts, line) {
 // A shader that does not compile: its messages, each with its module and line.
 export class CompileError extends Error {}
 
+// The device's error scopes are one stack for the whole page: the frames and the exercise's
+// check each compile in their turn (`inTurn(device, work)`), so that an error is caught by the
+// scope of the code that made it, not by one pushed meanwhile by the other.
+const turns = new WeakMap();
+export function inTurn(device, work) {
+  const run = (turns.get(device) ?? Promise.resolve()).then(work);
+  turns.set(device, run.catch(() => {}));
+  return run;
+}
+
 // Compiles `composed` (from `compose`), throwing a CompileError that names module and line. The
 // error scope keeps an invalid module from reaching the console as an uncaptured error: the page
 // shows it instead.
-export async function shaderModule(device, composed, label) {
-  device.pushErrorScope('validation');
-  const module = device.createShaderModule({ label, code: composed.source });
-  const info = await module.getCompilationInfo();
-  const scoped = await device.popErrorScope();
-  const errors = info.messages.filter((m) => m.type === 'error');
-  if (errors.length > 0) {
-    throw new CompileError(
-      errors.map((m) => `${locate(composed.parts, m.lineNum)}: ${m.message}`).join('\n'),
-    );
-  }
-  if (scoped) throw new CompileError(scoped.message);
-  return module;
+export function shaderModule(device, composed, label) {
+  return inTurn(device, async () => {
+    device.pushErrorScope('validation');
+    const module = device.createShaderModule({ label, code: composed.source });
+    const info = await module.getCompilationInfo();
+    const scoped = await device.popErrorScope();
+    const errors = info.messages.filter((m) => m.type === 'error');
+    if (errors.length > 0) {
+      throw new CompileError(errors.map((m) => `${locate(composed.parts, m.lineNum)}: ${m.message}`).join('\n'));
+    }
+    if (scoped) throw new CompileError(scoped.message);
+    return module;
+  });
 }
 
 // The module list beside the image, the stage's new modules first and open, each editable.

@@ -17,7 +17,10 @@ use raystages::shader::{self, Module};
 use raystages::stage::{SceneChoice, Stage};
 use raystages::tracer::{self, Tuning};
 use raystages::{add, png};
-use raystages::{check, generated};
+use raystages::{check, exercise, generated};
+
+mod exercises;
+pub use exercises::{course_files, exercise_entry, exercise_files, judge_of, setup_scene};
 
 /// The uniform's fields that the page's controls write: the camera (drag, scroll, R), the
 /// light (the arrow keys), the depth (`[`, `]`) and the threshold.
@@ -100,7 +103,7 @@ pub fn module_change(stage: &[Module], previous: &[Module]) -> (Vec<&'static str
 /// `<scene>/uniform.bin`, `<scene>/placed.json` ([`placed_objects`]) and the layers
 /// `<scene>/layer<N>.png` (the labelled sky faces are [`sky_files`]'). `previous` is the stage before
 /// (for the module-list change).
-pub fn stage_files(stage: &Stage, previous: &[Module]) -> Result<Vec<File>> {
+pub fn stage_files(stage: &'static Stage, previous: &[Module]) -> Result<Vec<File>> {
     let dir = format!("data/{}", stage.name);
     let (added, removed) = module_change(stage.modules, previous);
     let fields: serde_json::Map<String, Value> = uniform_fields()?
@@ -116,12 +119,9 @@ pub fn stage_files(stage: &Stage, previous: &[Module]) -> Result<Vec<File>> {
         "guide": format!("guide/{}.html", stage.name),
         "modules": stage.modules.iter().map(|m| m.name).collect::<Vec<_>>(),
         "added": added,
-        "exercise": stage.exercises.first().map(|e| json!({
-            "name": e.name,
-            "module": e.module,
-            "functions": e.functions(),
-            "start": e.starting_point(),
-        })),
+        "exercises": stage.exercises.iter().map(|e| exercise_entry(stage.name, e)).collect::<Vec<_>>(),
+        "judge": judge_of(),
+        "actions": actions_of(stage),
         "removed": removed,
         "has_stack": features.stack,
         "scenes": stage.scenes.iter().map(|s| json!({"name": s.name, "about": s.about})).collect::<Vec<_>>(),
@@ -154,7 +154,32 @@ pub fn stage_files(stage: &Stage, previous: &[Module]) -> Result<Vec<File>> {
     for choice in stage.scenes {
         files.extend(scene_files(stage, choice, &format!("{dir}/{}", choice.name))?);
     }
+    files.extend(exercise_files(stage)?);
     Ok(files)
+}
+
+/// What each key the page listens to asks for, as the window's (`controls::action`): the
+/// action's name by the key's name as the browser gives it ("y", "ArrowLeft"), for the keys
+/// `controls::action` knows on this stage.
+pub fn actions_of(stage: &Stage) -> Value {
+    actions(stage.features().stack, stage.has_sky())
+}
+
+/// [`actions_of`] for a stage with a stack or not, and a sky or not.
+fn actions(stack: bool, sky: bool) -> Value {
+    let named = ["Escape", "ArrowLeft", "ArrowRight", "ArrowUp", "ArrowDown"].map(String::from);
+    let printable = (0x21u8..0x7f).map(|c| (c as char).to_string());
+    let actions: serde_json::Map<String, Value> = named
+        .into_iter()
+        .chain(printable)
+        .filter_map(|key| {
+            let action = controls::action(&key, stack, sky)?;
+            let name = format!("{action:?}");
+            let name = name.split('(').next().unwrap_or_default().to_string();
+            Some((key, json!(name)))
+        })
+        .collect();
+    Value::Object(actions)
 }
 
 /// One scene's files, under `dir`.
@@ -185,6 +210,7 @@ fn scene_files(stage: &Stage, choice: &SceneChoice, dir: &str) -> Result<Vec<Fil
         "threshold": options.threshold,
         "prelude": generated::scene_prelude(stage.modules, &scene, Tuning::default().rows_per_invocation),
         "stack_sizes": stack_sizes,
+        "guard_limits": (0..=MAX_DEPTH).map(|depth| exercise::guard::limit(scene.branching(), depth)).collect::<Vec<_>>(),
         "stacks": stacks,
         "constants": constants,
         "uniform": "uniform.bin",
@@ -318,6 +344,10 @@ pub fn add_files(modules: &[Module]) -> Result<Vec<File>> {
         "lhs": add::LECTURE_LHS,
         "rhs": add::LECTURE_RHS,
         "grid": add::grid(n, add::WORKGROUP, 65_535),
+        "exercises": raystages::stages::stage1::EXERCISES.iter().map(|e| exercise_entry("stage1", e)).collect::<Vec<_>>(),
+        "judge": judge_of(),
+        "actions": actions(false, false),
+        "workgroup": add::WORKGROUP,
     });
     Ok(vec![("data/stage1/stage.json".to_string(), pretty(&manifest))])
 }

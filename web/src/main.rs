@@ -14,10 +14,16 @@ use raystages::stages as list;
 use raystages_web as export;
 
 /// The files under `web/` that every page loads, built into the binary.
-const STATIC: [(&str, &str); 4] = [
+const STATIC: [(&str, &str); 10] = [
     ("common.js", include_str!("../pages/common.js")),
     ("app.js", include_str!("../pages/app.js")),
     ("add.js", include_str!("../pages/add.js")),
+    ("trace.js", include_str!("../pages/trace.js")),
+    ("exercise.js", include_str!("../pages/exercise.js")),
+    ("lesson.js", include_str!("../pages/lesson.js")),
+    ("course.js", include_str!("../pages/course.js")),
+    ("sums.js", include_str!("../pages/sums.js")),
+    ("guard.js", include_str!("../pages/guard.js")),
     ("style.css", include_str!("../pages/style.css")),
 ];
 
@@ -106,7 +112,7 @@ fn site() -> Result<BTreeMap<String, Vec<u8>>> {
         add(format!("{}.html", stage.name), page(stage.name, "app.js"));
         previous = stage.modules;
     }
-    for (path, bytes) in export::sky_files()? {
+    for (path, bytes) in export::sky_files()?.into_iter().chain(export::course_files()?) {
         add(path, bytes);
     }
     add("index.html".into(), index().into_bytes());
@@ -122,27 +128,59 @@ fn page(stage: &str, script: &str) -> Vec<u8> {
         .into_bytes()
 }
 
-/// The index: the stages in the lecture's order.
+/// The index: a card per stage, in the lecture's order, with its snapshot and its exercises,
+/// whose progress `course.js` fills in from the browser's storage, and a link to the first
+/// exercise not passed.
 fn index() -> String {
-    let mut items = format!(
-        "<li><a href=\"stage1.html\">stage1</a>: {} (Program {})</li>\n",
-        raystages::add::TITLE,
-        raystages::add::PROGRAM
-    );
+    use raystages::exercise::runner::Progress;
+    let mut stages = vec![(list::STAGE1, raystages::add::TITLE, raystages::add::PROGRAM, None)];
     for stage in list::RAY_STAGES {
-        items += &format!(
-            "<li><a href=\"{0}.html\">{0}</a>: {1} (Program {2})</li>\n",
-            stage.name, stage.title, stage.program
+        let snapshot = raystages::check::snapshot_name(stage, stage.scenes[0].name);
+        stages.push((stage.name, stage.title, stage.program, Some(snapshot)));
+    }
+    let lessons = raystages::exercise::all();
+    let mut cards = String::new();
+    for (name, title, program, snapshot) in stages {
+        let image = snapshot.map_or_else(
+            || "<span class=\"no-image\">a + b</span>".to_string(),
+            |s| format!("<img src=\"snapshots/{s}.snap.png\" alt=\"{name}'s image\" width=\"128\" height=\"128\" loading=\"lazy\">"),
+        );
+        let mut exercises = String::new();
+        for lesson in lessons.iter().filter(|l| l.stage == name) {
+            let e = lesson.exercise;
+            exercises += &format!(
+                "<li data-exercise=\"{0}\"><a href=\"{name}.html?exercise={0}\">{0}</a>: {1} · <span class=\"progress\">{2}</span></li>\n",
+                e.name,
+                html(e.title),
+                Progress::NotStarted.word()
+            );
+        }
+        cards += &format!(
+            "<li class=\"card\" data-stage=\"{name}\"><a href=\"{name}.html\">{image}</a>\n<div><h2><a href=\"{name}.html\">{name}</a>: {}</h2> \
+             <span class=\"hint\">(Program {program})</span>\n<ul class=\"exercises\">\n{exercises}</ul></div></li>\n",
+            html(title)
         );
     }
+    let first = lessons.first().expect("the course has exercises");
     format!(
         "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>raystages</title>\n\
-         <link rel=\"stylesheet\" href=\"style.css\">\n<link rel=\"icon\" href=\"data:,\">\n</head>\n<body>\n<header><h1>raystages</h1>: \
-         GPU ray tracing in compute shaders, stage by stage, after chapter 16 of Gordon &amp; Clevenger</header>\n\
-         <main><section>\n<p>Each page traces its stage on WebGPU with the same WGSL as \
+         <link rel=\"stylesheet\" href=\"style.css\">\n<link rel=\"icon\" href=\"data:,\">\n\
+         <script type=\"module\">import {{ showIndex }} from './course.js'; showIndex();</script>\n</head>\n<body>\n\
+         <header><h1>raystages</h1>: GPU ray tracing in compute shaders, stage by stage, after chapter 16 of Gordon &amp; Clevenger</header>\n\
+         <main class=\"index\"><section>\n<p>Each page traces its stage on WebGPU with the same WGSL as \
          <code>cargo run --release --bin stageN</code>. Drag to orbit, scroll to zoom, and edit the modules beside the image.</p>\n\
-         <ol>\n{items}</ol>\n<p><a href=\"guide/README.html\">The guide</a>, one page per stage.</p>\n</section></main>\n</body>\n</html>\n"
+         <p id=\"continue\"><a href=\"{0}.html?exercise={1}\">Start with the first exercise: {1}: {2} ({0})</a></p>\n\
+         <ol class=\"cards\">\n{cards}</ol>\n<p><a href=\"guide/README.html\">The guide</a>, one page per stage. \
+         Your progress is kept in this browser.</p>\n</section></main>\n</body>\n</html>\n",
+        first.stage,
+        first.exercise.name,
+        html(first.exercise.title)
     )
+}
+
+/// `text` safe inside HTML.
+fn html(text: &str) -> String {
+    text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
 
 /// The guide's pages (`docs/*.md`) as HTML under `guide/`, with the snapshots they show.

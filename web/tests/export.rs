@@ -48,6 +48,15 @@ fn the_export_is_what_the_binaries_trace() {
             // The prelude and the modules, at every depth the page can ask for.
             let prelude = scene_manifest["prelude"].as_str().expect("a prelude");
             let sizes = scene_manifest["stack_sizes"].as_array().expect("stack sizes");
+            let limits = scene_manifest["guard_limits"].as_array().expect("the guard's limits");
+            for (depth, limit) in limits.iter().enumerate() {
+                let expected = raystages::exercise::guard::limit(tracer.scene().branching(), depth as u32);
+                assert_eq!(
+                    limit.as_u64(),
+                    Some(u64::from(expected)),
+                    "{dir} depth {depth}: the guard's limit"
+                );
+            }
             for (depth, size) in sizes.iter().enumerate().skip(1) {
                 let deep = raystages::RenderOptions {
                     max_depth: depth as u32,
@@ -130,4 +139,181 @@ fn stage1_export_is_the_binary_s() {
     );
     assert_eq!(manifest["lhs"], serde_json::json!(raystages::add::LECTURE_LHS));
     assert_eq!(manifest["rhs"], serde_json::json!(raystages::add::LECTURE_RHS));
+}
+
+/// Every file of the site's data, every stage's and the sky's, by path.
+fn all_files() -> Vec<export::File> {
+    let mut files = export::sky_files().unwrap_or_else(|e| panic!("{e}"));
+    let mut previous: &[shader::Module] = &[];
+    for stage in RAY_STAGES {
+        files.extend(export::stage_files(stage, previous).unwrap_or_else(|e| panic!("{e}")));
+        previous = stage.modules;
+    }
+    files.extend(export::course_files().unwrap_or_else(|e| panic!("{e}")));
+    files
+}
+
+/// What the page's check traces is what the judge traces: for every exercise and setup, the
+/// exported prelude and the traced stage's modules compose the tracer's WGSL for the setup's
+/// scene and depth, the uniform's bytes, pipeline constants, size and loop guard's limit are
+/// the tracer's and the guard's, the layer files are the setup's images as the tracer pads
+/// them, and the object names are the where-line's.
+#[test]
+fn the_exercises_export_is_what_the_judge_traces() {
+    use raystages::exercise::{Checked, guard, judge, where_line};
+    use raystages::scene::OBJECT_ROOM;
+    let files = all_files();
+    let mut decoded = std::collections::HashMap::new();
+    for stage in RAY_STAGES {
+        let manifest = json(&files, &format!("data/{}/stage.json", stage.name));
+        let listed = manifest["exercises"].as_array().expect("a list of exercises");
+        assert_eq!(listed.len(), stage.exercises.len(), "{}", stage.name);
+        assert_eq!(manifest["judge"]["closeness"]["channel"], judge::CLOSENESS.channel);
+        assert_eq!(manifest["judge"]["closeness"]["pixels"], judge::CLOSENESS.pixels);
+        assert_eq!(manifest["judge"]["overrun"], guard::OVERRUN);
+        for (entry, exercise) in listed.iter().zip(stage.exercises) {
+            let what = format!("{} {}", stage.name, exercise.name);
+            assert_eq!(entry["name"], exercise.name, "{what}");
+            assert_eq!(entry["module"], exercise.module, "{what}");
+            assert_eq!(entry["start"], exercise.starting_point(), "{what}");
+            assert_eq!(entry["functions"], serde_json::json!(exercise.functions()), "{what}");
+            assert_eq!(entry["hints"], serde_json::json!(exercise.hints()), "{what}");
+            let Checked::Images(setups) = exercise.checked else {
+                panic!("{what}: a ray stage's exercise checks images")
+            };
+            let exported = json(&files, entry["setups"].as_str().expect("a path"));
+            let exported = exported["setups"].as_array().expect("setups");
+            assert_eq!(exported.len(), setups.len(), "{what}");
+            for (e, setup) in exported.iter().zip(setups) {
+                let what = format!("{what}, {}", setup.name);
+                let traced = setup.stage(stage).unwrap_or_else(|err| panic!("{err}"));
+                let (scene, layers, options) = setup.load(traced).unwrap_or_else(|err| panic!("{what}: {err}"));
+                assert!(
+                    export::setup_scene(traced, setup).unwrap_or_else(|err| panic!("{err}"))
+                        == (scene.clone(), options),
+                    "{what}: the export's scene is not Setup::load's"
+                );
+                assert_eq!(e["name"], setup.name);
+                assert_eq!(e["stage"], traced.name, "{what}");
+                let modules: Vec<&str> = traced.modules.iter().map(|m| m.name).collect();
+                assert_eq!(e["modules"], serde_json::json!(modules), "{what}");
+                let stack = generated::stack_size(traced.features(), &scene, options.max_depth);
+                let prelude = e["prelude"].as_str().expect("a prelude");
+                let composed = shader::compose_texts(prelude, traced.modules.iter().map(|m| (m.name, m.source)));
+                assert_eq!(
+                    composed.source,
+                    generated::shader_source(traced.modules, &scene, stack).source,
+                    "{what}: the WGSL"
+                );
+                // The object-id image's shader, as the judge makes it, is valid.
+                let objects = shader::compose_texts(
+                    prelude,
+                    traced.modules.iter().map(|m| {
+                        let text = if *m == shader::MAIN {
+                            shader::OBJECT_ID.source
+                        } else {
+                            m.source
+                        };
+                        (m.name, text)
+                    }),
+                );
+                objects
+                    .check_one_line()
+                    .unwrap_or_else(|err| panic!("{what}: the object ids: {err}"));
+                let uniform: Vec<u8> = serde_json::from_value(e["uniform"].clone()).expect("bytes");
+                assert_eq!(
+                    uniform,
+                    bytemuck::bytes_of(&tracer::uniform(&scene, &options, 0)),
+                    "{what}: the uniform"
+                );
+                let constants: serde_json::Map<String, serde_json::Value> =
+                    tracer::pipeline_constants(traced.modules, &scene, tracer::Tuning::default(), &options)
+                        .into_iter()
+                        .map(|(name, value)| (name.to_string(), serde_json::json!(value)))
+                        .collect();
+                assert_eq!(e["constants"], serde_json::Value::Object(constants), "{what}");
+                assert_eq!(e["size"], options.width, "{what}");
+                assert_eq!(e["tile"], serde_json::json!(tracer::Tuning::default().tile()), "{what}");
+                assert_eq!(e["limit"], guard::limit(scene.branching(), options.max_depth), "{what}");
+                let padded = tracer::padded_layers(&layers);
+                let paths = e["layers"].as_array().expect("layers");
+                assert_eq!(paths.len(), padded.len(), "{what}: the layers");
+                assert_eq!(e["layer_size"], padded[0].width(), "{what}");
+                for (path, layer) in paths.iter().zip(&padded) {
+                    let path = path.as_str().expect("a path");
+                    let png = decoded
+                        .entry(path.to_string())
+                        .or_insert_with(|| image::load_from_memory(file(&files, path)).expect("a PNG").into_rgba8());
+                    assert!(*png == *layer, "{what}: {path}");
+                }
+                // The names: an object's whatever its face, the sky box's by its face.
+                let names = &e["objects"];
+                for object in -1..OBJECT_ROOM {
+                    let name = where_line::object_name(&scene, object, 0);
+                    assert_eq!(names["objects"][(object + 1) as usize], name, "{what}: object {object}");
+                    assert_eq!(where_line::object_name(&scene, object, 3), name, "{what}: a face");
+                }
+                for face in 0..8 {
+                    let name = where_line::object_name(&scene, OBJECT_ROOM, face);
+                    let listed = names["room"].get(face as usize).unwrap_or(&names["room_other"]);
+                    assert_eq!(*listed, name, "{what}: face {face}");
+                    assert_eq!(where_line::object_name(&scene, OBJECT_ROOM + 3, face), name);
+                }
+            }
+        }
+    }
+    // The course's order is exercise::all()'s, each with its stage's page.
+    let course = json(&files, "data/course.json");
+    let lessons: Vec<(String, String)> = raystages::exercise::all()
+        .iter()
+        .map(|l| (l.stage.to_string(), l.exercise.name.to_string()))
+        .collect();
+    let listed: Vec<(String, String)> = course["lessons"]
+        .as_array()
+        .expect("lessons")
+        .iter()
+        .map(|l| {
+            (
+                l["stage"].as_str().expect("a stage").into(),
+                l["name"].as_str().expect("a name").into(),
+            )
+        })
+        .collect();
+    assert_eq!(listed, lessons);
+    // Stage 1's exercises are its page's.
+    let stage1 = export::add_files(common::stages::stage1::MODULES).unwrap_or_else(|e| panic!("{e}"));
+    let manifest = json(&stage1, "data/stage1/stage.json");
+    let names: Vec<&str> = common::stages::stage1::EXERCISES.iter().map(|e| e.name).collect();
+    let listed: Vec<&str> = manifest["exercises"]
+        .as_array()
+        .expect("exercises")
+        .iter()
+        .map(|e| e["name"].as_str().expect("a name"))
+        .collect();
+    assert_eq!(listed, names);
+}
+
+/// The page's keys are the window's: each key the export maps asks for what
+/// `controls::action` says.
+#[test]
+fn the_page_s_keys_are_the_window_s() {
+    for stage in RAY_STAGES {
+        let actions = export::actions_of(stage);
+        let map = actions.as_object().expect("a map");
+        assert!(!map.is_empty());
+        let (stack, sky) = (stage.features().stack, stage.has_sky());
+        for (key, name) in map {
+            let action = raystages::controls::action(key, stack, sky).expect("an action");
+            assert!(
+                format!("{action:?}").starts_with(name.as_str().expect("a name")),
+                "{key}"
+            );
+        }
+        for key in ["y", "Y", "h", "H"] {
+            if let Some(action) = raystages::controls::action(key, stack, sky) {
+                let name = format!("{action:?}");
+                assert_eq!(map[key], name.split('(').next().expect("a name"), "{key}");
+            }
+        }
+    }
 }

@@ -71,9 +71,20 @@ impl Session {
     pub fn has_adapter(&self) -> bool {
         let tab = self.browser.new_tab().expect("a new tab");
         tab.set_default_timeout(Duration::from_secs(30));
-        tab.navigate_to(&format!("{}index.html", self.url))
-            .and_then(|t| t.wait_until_navigated())
-            .expect("the index page loads");
+        // Parsed is enough, and polled for: `wait_until_navigated` waits for the network to go
+        // idle, which a request that headless Chromium stalls on a busy machine (see
+        // common.js's fetchOk) holds off, here one of the index's images.
+        let index = format!("{}index.html", self.url);
+        tab.navigate_to(&index).expect("navigates to the index page");
+        let start = Instant::now();
+        let loaded = format!("location.href.startsWith({index:?}) && document.readyState !== 'loading'");
+        while tab.evaluate(&loaded, false).ok().and_then(|r| r.value) != Some(serde_json::Value::Bool(true)) {
+            assert!(
+                start.elapsed() < Duration::from_secs(60),
+                "the index page was not parsed in a minute"
+            );
+            std::thread::sleep(Duration::from_millis(100));
+        }
         let found = tab
             .evaluate(
                 "(async () => !!(navigator.gpu && await navigator.gpu.requestAdapter()))()",
