@@ -220,6 +220,13 @@ impl Setup {
 
     /// The stage's scene as this setup has it, its texture layers, and the render's options.
     pub fn load(&self, stage: &Stage) -> Result<(Scene, Vec<RgbaImage>, RenderOptions)> {
+        let (scene, options) = self.scene_and_options(stage)?;
+        let layers = crate::assets::load_layers(&scene.textures, None)?;
+        Ok((scene, layers, options))
+    }
+
+    /// [`Setup::load`] without decoding the texture images: the scene and the render's options.
+    pub fn scene_and_options(&self, stage: &Stage) -> Result<(Scene, RenderOptions)> {
         let name = self.scene_name(stage);
         let choice = stage.scene(name).ok_or_else(|| {
             Error::runtime(format!(
@@ -227,8 +234,7 @@ impl Setup {
                 stage.name, self.name
             ))
         })?;
-        let (scene, layers) = choice.load_with(None, self.sky)?;
-        let scene = self.place(scene)?;
+        let scene = self.place((choice.build)().with_sky(self.sky))?;
         let options = RenderOptions {
             width: self.size,
             height: self.size,
@@ -237,7 +243,7 @@ impl Setup {
             method: self.method,
             ..RenderOptions::default()
         };
-        Ok((scene, layers, options))
+        Ok((scene, options))
     }
 
     /// The scene's name in `stage`.

@@ -7,8 +7,20 @@ import * as common from './common.js';
 
 const key = (what, name) => `raystages ${what} ${name}`;
 
+// A text kept before the exercises had names of their own, under `raystages <stage> <module>`
+// (each stage's first exercise is named as its module), moves to its name's key, once.
+function moveOld(name) {
+  const old = Object.keys(localStorage).find((k) => /^raystages stage\d+ /.test(k) && k.split(' ')[2] === name);
+  if (old === undefined) return;
+  if (localStorage.getItem(key('text', name)) === null) localStorage.setItem(key('text', name), localStorage.getItem(old));
+  localStorage.removeItem(old);
+}
+
 // The learner's text of the exercise `name`, or null before it is started.
-export const text = (name) => localStorage.getItem(key('text', name));
+export function text(name) {
+  moveOld(name);
+  return localStorage.getItem(key('text', name));
+}
 
 // Keeps the learner's text; a changed text has not been checked yet.
 export function keepText(name, value) {

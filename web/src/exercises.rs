@@ -14,7 +14,7 @@ use raystages::exercise::runner::Progress;
 use raystages::exercise::{self, Checked, Exercise, Setup, guard, where_line};
 use raystages::scene::{OBJECT_ROOM, Scene};
 use raystages::scenes::LABELLED_FACES;
-use raystages::settings::{DEFAULT_THRESHOLD, RenderOptions};
+use raystages::settings::RenderOptions;
 use raystages::stage::Stage;
 use raystages::tracer::{self, Tuning};
 use raystages::{assets, generated, png, shader};
@@ -74,22 +74,7 @@ pub fn judge_of() -> Value {
 /// them, without loading the texture layers (the export names the files that hold them; a test
 /// checks that both agree).
 pub fn setup_scene(stage: &Stage, setup: &Setup) -> Result<(Scene, RenderOptions)> {
-    let choice = stage.scene(setup.scene_name(stage)).ok_or_else(|| {
-        Error::runtime(format!(
-            "{}: the setup {:?} names no scene of it",
-            stage.name, setup.name
-        ))
-    })?;
-    let scene = setup.place((choice.build)().with_sky(setup.sky))?;
-    let options = RenderOptions {
-        width: setup.size,
-        height: setup.size,
-        max_depth: setup.depth.unwrap_or(choice.depth),
-        threshold: setup.threshold.unwrap_or(DEFAULT_THRESHOLD),
-        method: setup.method,
-        ..RenderOptions::default()
-    };
-    Ok((scene, options))
+    setup.scene_and_options(stage)
 }
 
 /// The files of a stage's exercises: one `<name>.json` each (its setups), and any texture layer

@@ -688,10 +688,12 @@ fn the_exercise_checks_on_the_page() {
         format!("{}.html?exercise={}", first_open.stage, first_open.exercise.name)
     );
     index.assert_console_clean("index.html");
-    // A text kept from before the course changed the code around the function is told apart.
+    // A text kept from before the course changed the code around the function is told apart,
+    // and one kept under the key of before the exercises had names is still the learner's.
     let json = serde_json::to_string(&answered).expect("JSON");
     index.eval(&format!(
-        "localStorage.setItem('raystages text shadow', {json} + '\\n// a line the course no longer has\\n')"
+        "localStorage.removeItem('raystages text shadow'); \
+         localStorage.setItem('raystages stage4 shadow', {json} + '\\n// a line the course no longer has\\n')"
     ));
     drop(index);
     let page = Page::open(&session, path);
@@ -699,6 +701,11 @@ fn the_exercise_checks_on_the_page() {
     assert!(
         said.as_str().is_some_and(|s| s.contains("not the course's now")),
         "{said}"
+    );
+    assert_eq!(
+        page.eval("localStorage.getItem('raystages stage4 shadow')"),
+        serde_json::Value::Null,
+        "the old key's text moved to its exercise's key"
     );
 
     // The course's module brought back: the text is forgotten, and the exercise not started.
