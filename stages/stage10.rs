@@ -68,9 +68,10 @@ const WALK: Exercise = Exercise {
     ]),
 };
 
-/// At the default threshold (0.5/255) a skipped ray cannot move a pixel past the check's
-/// closeness, so only a cut-off far from it shows: deep trees, where more rays are cut, and the
-/// cubes 12 deep, whose zero-weight mirror rays, if traced, swamp the walk.
+/// The check compares the ray trees too, so a cut-off that traces other rays fails even where
+/// the image is the same. Other thresholds show a cut-off that ignores `--threshold`, or takes
+/// some other measure of the weight than its largest channel; at 0, only a ray of weight 0 is
+/// cut. The cubes 12 deep: their zero-weight mirror rays, if traced, swamp the walk.
 const CUT_OFF: Exercise = Exercise {
     name: "cutoff",
     title: "the weight cut-off",
@@ -81,8 +82,10 @@ const CUT_OFF: Exercise = Exercise {
         setup::LECTURE,
         setup::INSIDE_SPHERE,
         SPHERES,
-        setup::LECTURE.named("8 rays deep").depth(8),
-        setup::LECTURE.named("the hall of mirrors").scene("mirrors"),
+        setup::LECTURE
+            .named("the lecture's view, threshold 0.05")
+            .threshold(0.05),
+        setup::LECTURE.named("the lecture's view, threshold 0").threshold(0.0),
         setup::LECTURE
             .named("the two cubes, 12 rays deep")
             .scene("cubes")

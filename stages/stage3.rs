@@ -4,7 +4,8 @@
 //! from one point light (`PHONG`). Program 16.3 has no shadow test yet, so every point sees the
 //! light (`UNSHADOWED`, which stage 4 replaces).
 
-use raystages::exercise::{Checked, Exercise, setup};
+use glam::vec3;
+use raystages::exercise::{Checked, Exercise, Setup, setup};
 use raystages::shader::*;
 use raystages::{Stage, scenes};
 
@@ -19,6 +20,12 @@ pub const STAGE: Stage = Stage {
     exercises: &[AMBIENT_DIFFUSE, SPECULAR],
 };
 
+/// The camera moved, and the light's terms unlike every material's (0.2, 0.7, 1.0): a term's two
+/// factors can no longer stand in for each other, nor a factor of 1 be left out.
+const CAMERA_MOVED: Setup = setup::CAMERA_MOVED
+    .named("the camera moved, the light's terms changed")
+    .light_terms(vec3(0.4, 0.5, 0.3));
+
 const AMBIENT_DIFFUSE: Exercise = Exercise {
     name: "phong",
     title: "ADS lighting: the ambient and diffuse terms",
@@ -27,7 +34,7 @@ const AMBIENT_DIFFUSE: Exercise = Exercise {
     hints: include_str!("../shaders/exercises/phong.hints"),
     checked: Checked::Images(&[
         setup::LECTURE,
-        setup::CAMERA_MOVED,
+        CAMERA_MOVED,
         // Surfaces that face away from the light: the clamp at 0.
         setup::LIGHT_MOVED,
         setup::INSIDE_SPHERE,
@@ -48,7 +55,7 @@ const SPECULAR: Exercise = Exercise {
     // The highlight moves with the eye and with the light.
     checked: Checked::Images(&[
         setup::LECTURE,
-        setup::CAMERA_MOVED,
+        CAMERA_MOVED,
         setup::LIGHT_MOVED,
         setup::INSIDE_SPHERE,
         // Stage 3 has no shadow: in stage 4's, the box shades the sphere where the highlight is.

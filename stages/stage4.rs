@@ -41,7 +41,8 @@ const SHADOW_RAY: Exercise = Exercise {
 };
 
 /// The robust offset is checked with the robust method, at home and where the lecture's fixed
-/// 0.01 fails: far from the origin, where a hit point's rounding error outgrows it.
+/// 0.01 fails: in a tiny scene, where it steps past what casts a shadow, and far from the
+/// origin, where a hit point's rounding error outgrows it.
 const ROBUST_OFFSET: Exercise = Exercise {
     name: "offset",
     title: "the robust offset",
@@ -53,13 +54,15 @@ const ROBUST_OFFSET: Exercise = Exercise {
         setup::LECTURE
             .named("the lecture's view, robust")
             .method(Method::Robust),
+        // The whole scene 1000 times smaller: 0.01 jumps past the box that shadows the sphere.
+        setup::CAMERA_MOVED
+            .named("the camera moved, 1000 times smaller, robust")
+            .method(Method::Robust)
+            .scale(1e-3),
         setup::LECTURE
             .named("1e5 scene sizes away, robust")
             .method(Method::Robust)
             .far(1e5),
-        setup::CAMERA_MOVED
-            .named("the camera moved, robust")
-            .method(Method::Robust),
         setup::LIGHT_MOVED
             .named("the light moved, robust")
             .method(Method::Robust),

@@ -31,6 +31,12 @@ pub const STAGE: Stage = Stage {
 const STRETCH: Vec3 = vec3(1.6, 0.6, 1.3);
 const STRETCHED: Setup = setup::LECTURE.named("the box stretched").stretch(STRETCH);
 
+/// The stretched box then stretched along the world's axes, after its rotation: sheared, so
+/// that only the inverse transpose turns its normals right (`world_from_box` turns them off
+/// their faces, which a stretch along the box's own axes alone does not).
+const SHEAR: Vec3 = vec3(1.8, 0.6, 1.0);
+const SHEARED: Setup = STRETCHED.named("the box stretched and sheared").stretch_world(SHEAR);
+
 const ORIENTED_BOX: Exercise = Exercise {
     name: "oriented",
     title: "an oriented box",
@@ -48,7 +54,7 @@ const ORIENTED_BOX: Exercise = Exercise {
                 pitch: -0.15,
                 zoom: 1.6,
             }),
-        STRETCHED,
+        SHEARED,
         // Stage 6's brick box shows the texture coordinates, which stage 5's plain box does not.
         setup::CAMERA_MOVED
             .named("the textured box (stage 6), the camera moved")
@@ -75,6 +81,7 @@ const BOX_NORMAL: Exercise = Exercise {
         setup::LIGHT_MOVED
             .named("the box stretched, the light moved")
             .stretch(STRETCH),
+        SHEARED,
     ]),
 };
 

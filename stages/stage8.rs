@@ -31,14 +31,16 @@ const LIGHT_RIGHT: Setup = setup::LECTURE
     .named("the light on the right")
     .light(vec3(3.0, 1.0, 3.0));
 
-/// Both exercises write `raytrace`. Every ray ends on the room, so no miss shows; from inside
-/// the sphere no mirror does. The labelled sky shows a ray mirrored the wrong way.
+/// Both exercises write `raytrace`. In the room every ray ends on a wall, so the misses show
+/// only with the room taken away; from inside the sphere no mirror shows. The labelled sky
+/// shows a ray mirrored the wrong way.
 const SETUPS: &[Setup] = &[
     setup::LECTURE,
     setup::CAMERA_MOVED,
     LIGHT_RIGHT,
     setup::LIGHT_MOVED,
     setup::LABELLED_BEHIND,
+    setup::LECTURE.named("the room taken away").without_room(),
 ];
 
 const MIRROR_RAY: Exercise = Exercise {

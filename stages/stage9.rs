@@ -62,6 +62,11 @@ const GLASS: Exercise = Exercise {
         LIGHT_INSIDE,
         setup::INSIDE_SPHERE,
         OFF_CENTRE,
+        // From inside, without the room, the ray bent out of the glass can miss everything:
+        // the lecture's white for a miss at the second level.
+        setup::INSIDE_SPHERE
+            .named("inside the sphere, the room taken away")
+            .without_room(),
     ]),
 };
 

@@ -1,7 +1,7 @@
 // Stage 5's second exercise: the normal back to world space. Make the normal `n` in `hit_box`
 // below a world-space normal; the check traces the lecture's view, the camera moved, the light
-// moved, and the box stretched along its own axes (as the lecture places it, and with the light
-// moved).
+// moved, the box stretched along its own axes (as the lecture places it, and with the light
+// moved), and the box stretched and then sheared.
 
 // The rest of `hit_box` is the course's. The lecture: the face's normal, which `slab_normal`
 // gives in box space, goes back to world space with the inverse transpose of world_from_box (a

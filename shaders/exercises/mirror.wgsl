@@ -1,6 +1,7 @@
 // Stage 8's exercise 2: what the mirror shows (Program 16.9). Write `raytrace` below; the check
-// traces the lecture's view, the camera moved, the light on the right, the light moved and the
-// labelled sky looking back, beside the course's, and says where they differ.
+// traces the lecture's view, the camera moved, the light on the right, the light moved, the
+// labelled sky looking back and the room taken away (where rays miss), beside the course's, and
+// says where they differ.
 
 // The lecture: trace the ray (`trace(r)` counts it, then finds the closest hit); a miss is
 // black. A hit on a material that does not reflect (`material(h.material).reflect == 0.0`) is

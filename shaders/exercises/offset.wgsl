@@ -1,7 +1,8 @@
 // Stage 4's second exercise: the robust offset (Physically Based Rendering, 4th ed., section
 // 6.8). Write the robust branch of `offset_origin` below; the check traces the lecture's view,
-// then the robust method (`--method robust`): in the lecture's view, 1e5 scene sizes away, with
-// the camera moved, with the light moved, and from behind with the light moved.
+// then the robust method (`--method robust`): in the lecture's view, with the camera moved and
+// the scene 1000 times smaller, 1e5 scene sizes away, with the light moved, and from behind
+// with the light moved.
 
 // Where a secondary or shadow ray starts: just off the surface at h.p, towards `side` (the unit
 // normal on the side the new ray leaves from). The lecture's branch steps a fixed `distance`:

@@ -1,6 +1,6 @@
 // Stage 5's exercise: an oriented box (Program 16.5). Write `hit_box` below; the check traces
-// the lecture's view, the camera moved, the light moved, the box stretched along its own axes,
-// and stage 6's textured box with the camera moved.
+// the lecture's view, the camera moved, the light moved, the box stretched along its own axes
+// and then sheared, stage 6's textured box with the camera moved, and stage 10's clear cubes.
 
 // Box i of the scene, `boxes[i]`: `mins` and `maxs` in its own space, and the two transforms
 // made on the CPU: `world_from_box` (the lecture's translation times rotation) and its inverse
@@ -16,6 +16,7 @@
 // space, which goes back with the inverse transpose of world_from_box (in WGSL,
 // `transpose(m)`); uv is `box_uv(p_box, b.mins, b.maxs, s.axis)` of the box-space point
 // (`slab_point(local_ray, s, b.mins, b.maxs).p`). The last field is the robust method's error
-// bound, not checked here.
+// bound, not checked here: with `ROBUST`, the point and its bound, a `Bounded` (`p`, `err`),
+// are the box-space point's moved back by `to_world(b.world_from_box, b.box_from_world, ...)`.
 fn hit_box(r: Ray, i: u32, best: ptr<function, Hit>) {
 }

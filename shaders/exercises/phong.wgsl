@@ -1,7 +1,8 @@
 // Stage 3's exercise 1: ADS lighting, the ambient and diffuse terms (Program 16.3). Write
 // `lighting` below (the specular term is given); the check traces your lighting beside the
-// course's in the lecture's view, with the camera moved, with the light moved and from inside
-// the sphere, then in stage 7's scene (an unlit sky box, and shadows), and says where they differ.
+// course's in the lecture's view, with the camera moved (and the light's terms changed), with
+// the light moved and from inside the sphere, then in stage 7's scene (an unlit sky box, and
+// shadows), and says where they differ.
 
 // The lecture's ads_phong_lighting: the factor a hit's colour is multiplied by (`shade` does the
 // product), the same for r, g and b, so one f32 returned as a vec3f. It is ambient + diffuse +

@@ -1,6 +1,7 @@
 // Stage 8's exercise 1: the mirror ray (Program 16.9). Write the mirror ray in `raytrace` below;
 // the check traces the lecture's view, the camera moved, the light on the right, the light
-// moved and the labelled sky looking back, beside the course's, and says where they differ.
+// moved, the labelled sky looking back and the room taken away, beside the course's, and says
+// where they differ.
 
 // The lecture: at a hit, make a new ray, the light reflected off the surface (a secondary
 // ray), and see where it goes. It starts 0.001 off the surface, on the side the first ray came

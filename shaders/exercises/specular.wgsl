@@ -1,7 +1,7 @@
 // Stage 3's exercise 2: ADS lighting, the specular term (Program 16.3). Add the specular term to
 // `lighting` below (the rest is given); the check traces your lighting beside the course's in the
-// lecture's view, with the camera moved, with the light moved, from inside the sphere and in
-// stage 4's shadows, and says where they differ.
+// lecture's view, with the camera moved (and the light's terms changed), with the light moved,
+// from inside the sphere and in stage 4's shadows, and says where they differ.
 
 // The lecture: the specular term is the light's specular times the material's times max(cos phi,
 // 0) to the power of the material's shininess, phi the angle between the direction back to the

@@ -19,7 +19,11 @@ pub const CASES: &[Case] = &[
         "the bounds check the wrong way round",
         &[("if i >= arrayLength(&sum) {", "if i < arrayLength(&sum) {")],
     ),
-    wrong("add", "one array added to itself", &[("lhs[i] + rhs[i]", "lhs[i] + lhs[i]")]),
+    wrong(
+        "add",
+        "one array added to itself",
+        &[("lhs[i] + rhs[i]", "lhs[i] + lhs[i]")],
+    ),
     wrong("add", "a term left out", &[("lhs[i] + rhs[i]", "lhs[i]")]),
     wrong("add", "id.y for id.x", &[(INDEX, "let i = id.y;")]),
     // Local ids are the global ones in the first workgroup, which holds the lecture's arrays.

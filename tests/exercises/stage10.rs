@@ -214,7 +214,9 @@ pub const CASES: &[Case] = &[
             }",
         )],
     ),
-    // The weight cut-off.
+    // The weight cut-off. Every weight in these scenes is grey (the lighting is one number, and
+    // so is each material's factor), so a cut-off on the smallest channel, the mean or one
+    // channel cannot be told from the largest.
     wrong(
         "cutoff",
         "the comparison the wrong way round",
@@ -225,7 +227,7 @@ pub const CASES: &[Case] = &[
         "a fixed threshold of 0.01",
         &[(CUT, "return max(max(weight.x, weight.y), weight.z) > 0.01;")],
     )
-    .saying("inside the sphere"),
+    .saying("your ray tree is not"),
     wrong(
         "cutoff",
         "the threshold taken in 255ths",
@@ -239,7 +241,46 @@ pub const CASES: &[Case] = &[
         "no cut-off: every ray traced, even of weight 0",
         &[(CUT, "return true;")],
     )
-    .saying("the two cubes, 12 rays deep"),
+    .saying("your ray tree is not"),
+    wrong(
+        "cutoff",
+        "the threshold ignored: any weight above 0",
+        &[(CUT, "return max(max(weight.x, weight.y), weight.z) > 0.0;")],
+    )
+    .saying("your ray tree is not"),
+    wrong(
+        "cutoff",
+        "at least the threshold, not above it",
+        &[(
+            CUT,
+            "return max(max(weight.x, weight.y), weight.z) >= params.threshold;",
+        )],
+    )
+    .saying("threshold 0,"),
+    wrong(
+        "cutoff",
+        "the weight's length for its largest channel",
+        &[(CUT, "return length(weight) > params.threshold;")],
+    )
+    .saying("your ray tree is not"),
+    wrong(
+        "cutoff",
+        "the channels' sum for the largest",
+        &[(CUT, "return weight.x + weight.y + weight.z > params.threshold;")],
+    )
+    .saying("your ray tree is not"),
+    wrong(
+        "cutoff",
+        "a fixed 1/255 for the threshold",
+        &[(CUT, "return max(max(weight.x, weight.y), weight.z) > 1.0 / 255.0;")],
+    )
+    .saying("your ray tree is not"),
+    wrong(
+        "cutoff",
+        "the default threshold written in, not params.threshold",
+        &[(CUT, "return max(max(weight.x, weight.y), weight.z) > 0.5 / 255.0;")],
+    )
+    .saying("threshold 0.05"),
     same(
         "cutoff",
         "the largest channel taken the other way round",

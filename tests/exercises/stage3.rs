@@ -43,6 +43,25 @@ pub const CASES: &[Case] = &[
         &[("let cos_theta = dot(to_light, h.n);", "let cos_theta = dot(to_light, select(h.n, -h.n, h.inside));")],
     )
     .saying("inside the sphere"),
+    wrong(
+        "phong",
+        "the light's diffuse left out",
+        &[(DIFFUSE, "ads += m.diffuse * max(cos_theta, 0.0);")],
+    ),
+    // The lecture's light and materials share their ambient (0.2) and diffuse (0.7) terms, so
+    // only a light of other terms tells one factor from the other.
+    wrong(
+        "phong",
+        "the material's ambient for the light's",
+        &[(AMBIENT, "var ads = light.global_ambient + m.ambient * m.ambient;")],
+    )
+    .saying("the light's terms changed"),
+    wrong(
+        "phong",
+        "the material's diffuse for the light's",
+        &[(DIFFUSE, "ads += m.diffuse * m.diffuse * max(cos_theta, 0.0);")],
+    )
+    .saying("the light's terms changed"),
     same(
         "phong",
         "the material's factors first",
@@ -105,6 +124,21 @@ pub const CASES: &[Case] = &[
             ("    return vec3f(ads);", "    ads += light.specular * m.specular * pow(max(dot(-r.dir, reflect(-normalize(light.position - h.p), h.n)), 0.0), m.shininess);\n    return vec3f(ads);"),
         ],
     ),
+    // The lecture's light and every material have a specular term of 1: only a light of other
+    // terms shows the light's left out. The material's left out cannot show: no scene has a
+    // material whose specular term is not 1.
+    wrong(
+        "specular",
+        "the light's specular left out",
+        &[(SPECULAR, "ads += m.specular * pow(max(cos_phi, 0.0), m.shininess);")],
+    )
+    .saying("the light's terms changed"),
+    wrong(
+        "specular",
+        "the material's specular for the light's",
+        &[(SPECULAR, "ads += m.specular * m.specular * pow(max(cos_phi, 0.0), m.shininess);")],
+    )
+    .saying("the light's terms changed"),
     same(
         "specular",
         "both directions normalised, as the lecture's code does",

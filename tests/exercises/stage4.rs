@@ -51,6 +51,12 @@ pub const CASES: &[Case] = &[
         )],
     )
     .saying("the light between the objects"),
+    wrong(
+        "shadow",
+        "trace for closest_hit: the shadow ray counted as the ray tree's",
+        &[("closest_hit(shadow_ray)", "trace(shadow_ray)")],
+    )
+    .saying("your ray tree is not"),
     same(
         "shadow",
         "no test of the object: a miss's t is T_FAR",
@@ -94,7 +100,7 @@ pub const CASES: &[Case] = &[
             (ULP_STEP, "    return moved;"),
         ],
     )
-    .saying("1e5 scene sizes away"),
+    .saying("1000 times smaller"),
     wrong(
         "offset",
         "no step past the bound, only the ulp",
@@ -142,7 +148,14 @@ pub const CASES: &[Case] = &[
             "max(dot(abs(side), h.err), MIN_STEP)",
             "max(dot(abs(side), h.err), distance)",
         )],
-    ),
+    )
+    .saying("1000 times smaller"),
+    wrong(
+        "offset",
+        "the lecture's fixed step for the step past the bound",
+        &[(BOUND_STEP, "    let moved = h.p + side * distance;")],
+    )
+    .saying("1000 times smaller"),
     wrong(
         "offset",
         "no floor for a point whose bound is 0",

@@ -93,6 +93,15 @@ pub const CASES: &[Case] = &[
         &[("OBJECT_BOX + i32(i), s.inside", "OBJECT_BOX + i32(i), false")],
     )
     .saying("clear cubes (stage 10)"),
+    wrong(
+        "oriented",
+        "the normal moved by world_from_box, normalised: right only for a rotation and a stretch",
+        &[(
+            NORMAL,
+            "let n = normalize((b.world_from_box * vec4f(slab_normal(s, local.dir), 0.0)).xyz);",
+        )],
+    )
+    .saying("sheared"),
     same(
         "oriented",
         "the point's terms in another order",
@@ -177,6 +186,15 @@ pub const CASES: &[Case] = &[
         "the normal reversed",
         &[("let n = normalize(", "let n = -normalize(")],
     ),
+    wrong(
+        "box_normal",
+        "the normal moved by world_from_box, normalised: right only for a rotation and a stretch",
+        &[(
+            NORMAL,
+            "let n = normalize((b.world_from_box * vec4f(slab_normal(s, local.dir), 0.0)).xyz);",
+        )],
+    )
+    .saying("sheared"),
     same(
         "box_normal",
         "a row vector times the matrix",

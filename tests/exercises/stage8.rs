@@ -27,7 +27,7 @@ pub const CASES: &[Case] = &[
         "reflected about the world's up, not the surface's normal",
         &[("reflect(r.dir, h.n)", "reflect(r.dir, vec3f(0.0, 1.0, 0.0))")],
     )
-    .saying("the mirror box"),
+    .saying("the reflective box"),
     wrong(
         "reflect",
         "reflect's arguments swapped",
@@ -164,6 +164,30 @@ pub const CASES: &[Case] = &[
         "no mirror test: every surface a mirror",
         &[("if material(h.material).reflect == 0.0 {", "if false {")],
     ),
+    wrong(
+        "mirror",
+        "the mirror ray found with closest_hit, not traced",
+        &[("let seen = trace(mirror_ray);", "let seen = closest_hit(mirror_ray);")],
+    )
+    .saying("your ray tree is not"),
+    wrong(
+        "mirror",
+        "the first ray found with closest_hit, not traced",
+        &[("let h = trace(r);", "let h = closest_hit(r);")],
+    )
+    .saying("your ray tree is not"),
+    wrong(
+        "mirror",
+        "no test for a miss of the first ray",
+        &[("    if h.object < 0 {\n        return vec3f(0.0);\n    }\n", "")],
+    )
+    .saying("the room taken away"),
+    wrong(
+        "mirror",
+        "a miss of the mirror ray shaded",
+        &[(SEEN, "    let color = shade(mirror_ray, seen);")],
+    )
+    .saying("the room taken away"),
     same(
         "mirror",
         "the miss as a select",

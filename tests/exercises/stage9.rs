@@ -146,6 +146,30 @@ pub const CASES: &[Case] = &[
         &[("color = shade(out_ray, seen);", "color = shade(r, seen);")],
     )
     .saying("the light behind the glass"),
+    wrong(
+        "refract",
+        "the miss inside the glass black, not the lecture's white",
+        &[("return vec3f(1.0);", "return vec3f(0.0);")],
+    )
+    .saying("the room taken away"),
+    wrong(
+        "refract",
+        "no test for a miss inside the glass",
+        &[("    if exit.object < 0 {\n        return vec3f(1.0);\n    }\n", "")],
+    )
+    .saying("the room taken away"),
+    wrong(
+        "refract",
+        "the ray going in found with closest_hit, not traced",
+        &[("let exit = trace(in_ray);", "let exit = closest_hit(in_ray);")],
+    )
+    .saying("your ray tree is not"),
+    wrong(
+        "refract",
+        "the ray going out found with closest_hit, not traced",
+        &[("let seen = trace(out_ray);", "let seen = closest_hit(out_ray);")],
+    )
+    .saying("your ray tree is not"),
     same(
         "refract",
         "the factors in another order",
