@@ -221,7 +221,9 @@ fn a_loop_that_never_ends_and_a_type_error_are_said() {
 fn the_same_image_from_another_ray_tree_fails() {
     let dir = scratch("rays");
     let shadow = exercise("shadow");
-    let traced = shadow.answered().replacen("closest_hit(shadow_ray)", "trace(shadow_ray)", 1);
+    let traced = shadow
+        .answered()
+        .replacen("closest_hit(shadow_ray)", "trace(shadow_ray)", 1);
     assert_ne!(traced, shadow.answered(), "shadow.wgsl is not as this test expects");
     std::fs::write(shadow.path_in(&dir), traced).expect("write");
     let (code, out, err) = run(COURSE, &dir, &["check", "shadow"]);

@@ -349,6 +349,10 @@ fn the_guides_index_lists_the_course_in_order() {
             .map(|l| format!("`{}` {}", l.exercise.name, l.exercise.title))
             .collect();
         let n = stage.trim_start_matches("stage");
-        assert_eq!(*row, format!("| [{n}]({stage}.md) | {} |", listed.join("; ")), "docs/README.md");
+        assert_eq!(
+            *row,
+            format!("| [{n}]({stage}.md) | {} |", listed.join("; ")),
+            "docs/README.md"
+        );
     }
 }
