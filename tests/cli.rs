@@ -349,7 +349,7 @@ const CASES: &[Case] = &[
     Case {
         what: "an exercise the stage does not have",
         bin: "stage4",
-        args: &["--exercise", "room", "--headless"],
+        args: &["--exercise", "room"],
         env: &[],
         code: 2,
         says: "'--exercise <NAME>': stage4 has no exercise \"room\"; its exercises are shadow",

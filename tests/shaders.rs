@@ -37,7 +37,7 @@ fn every_module_is_used() {
         .iter()
         .flat_map(|s| s.modules.iter().map(|m| m.name))
         .collect();
-    used.extend(["add", "display", "probe", "probe_float"]);
+    used.extend(["add", "display", "probe", "probe_float", "object_id"]);
     for module in shader::ALL {
         assert!(used.contains(&module.name), "{}.wgsl is in no stage", module.name);
     }

@@ -455,11 +455,11 @@ fn the_exercise_window_checks_each_save() {
         until grep -q "frame 1 presented" "$3"; do sleep 0.1; done
         cp "{start}" "{dir}/exercise/shadow.wgsl"
         until grep -q "presented.*shadow: not yet" "$3"; do sleep 0.1; done
-        n=$(grep -c presented "$3")
         win=$(xdotool search --name stage4 | head -n 1)
         xdotool windowfocus --sync "$win"
         xdotool key y
-        until [ "$(grep -c presented "$3")" -gt "$n" ]; do sleep 0.1; done
+        # A frame presented after the flip was said: the converging samples present others.
+        until sed -n '/showing the course/,$p' "$3" | grep -q presented; do sleep 0.1; done
         xdotool key h
         until grep -q "shadow hint 1 of" "$3"; do sleep 0.1; done
         xdotool key Escape

@@ -356,7 +356,11 @@ impl App<'_> {
                 state.frames += 1;
                 self.after_frame(event_loop)?;
             }
-            WindowEvent::KeyboardInput { event, .. } if event.state == ElementState::Pressed => {
+            // A synthetic press is winit's for a key held as the window gains focus: a press
+            // already acted on, or one that belongs to another window.
+            WindowEvent::KeyboardInput {
+                event, is_synthetic, ..
+            } if event.state == ElementState::Pressed && !is_synthetic => {
                 let has_sky = state.home.has_sky();
                 let Some(action) = input::action(event.logical_key.as_ref(), has_stack, has_sky) else {
                     return Ok(());

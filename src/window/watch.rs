@@ -149,6 +149,7 @@ impl State {
         };
         let (image, line) = exercise.flip(difference);
         exercise.texture = image.map(|image| super::state::upload(&self.gpu, &image, "the check's image"));
+        println!("{}: {line}", exercise.lesson.exercise.name);
         self.status = Some(line);
         self.show_title();
         self.window.request_redraw();
