@@ -254,27 +254,7 @@ where
                 .value_parser(|s: &str| whole(s, 0, u64::MAX))
                 .default_value("1"),
         )
-        .arg(
-            Arg::new("exercise")
-                .long("exercise")
-                .value_name("NAME")
-                .num_args(0..=1)
-                .default_missing_value("")
-                .conflicts_with_all(["len"])
-                .help(format!(
-                    "Write stage 1's shader yourself (add, then grid; the first not passed when no NAME is given): copies \
-                     its starting point into {} (never over your own file), checks it against the course's, and exits 0 \
-                     when it passes, 1 otherwise",
-                    crate::exercise::dir().display()
-                )),
-        )
-        .arg(
-            Arg::new("hint")
-                .long("hint")
-                .action(clap::ArgAction::SetTrue)
-                .conflicts_with_all(["len"])
-                .help("Print the next hint for the exercise (--exercise NAME, or the first not passed), and exit"),
-        );
+        .args(crate::cli::exercise_args(name, "checks it against the course's,").map(|a| a.conflicts_with("len")));
     let Some(matches) = crate::cli::matches(cmd, args)? else {
         return Ok(());
     };

@@ -80,27 +80,13 @@ pub fn command(stage: &Stage) -> Command {
                 .action(ArgAction::SetTrue)
                 .conflicts_with("headless"),
         )
-        .arg(
-            Arg::new("exercise")
-                .long("exercise")
-                .value_name("NAME")
-                .num_args(0..=1)
-                .default_missing_value("")
-                .help(format!(
-                    "Write one of this stage's functions yourself ({}; the first not passed when no NAME is given): \
-                     copies its starting point into {} (never over your own file), traces it as it is saved, and checks \
-                     it against the course's in every setup; with --headless, checks it once, writes your image, the \
-                     course's and their difference there, and exits 0 when it passes, 1 otherwise",
-                    stage.exercises.iter().map(|e| e.name).collect::<Vec<_>>().join(", "),
-                    crate::exercise::dir().display()
-                ))
-                .conflicts_with("watch"),
-        )
-        .arg(
-            Arg::new("hint")
-                .long("hint")
-                .help("Print the next hint for the exercise (--exercise NAME, or the first not passed), and exit")
-                .action(ArgAction::SetTrue),
+        .args(
+            exercise_args(
+                stage.name,
+                "traces it as it is saved, and checks it against the course's in every setup; with --headless, checks \
+                 it once, writes your image, the course's and their difference there,",
+            )
+            .map(|a| if a.get_id() == "exercise" { a.conflicts_with("watch") } else { a }),
         )
         .arg(
             Arg::new("method")
@@ -268,4 +254,30 @@ fn parse_size(s: &str) -> std::result::Result<(u32, u32), String> {
     let bad = || format!("{s:?} is not a size like 640x480");
     let (w, h) = s.split_once('x').ok_or_else(bad)?;
     Ok((w.parse().map_err(|_| bad())?, h.parse().map_err(|_| bad())?))
+}
+
+/// `--exercise [NAME]` and `--hint`, for `stage`'s exercises; `checks` says how the check is made.
+pub fn exercise_args(stage: &str, checks: &str) -> [Arg; 2] {
+    let names: Vec<&str> = crate::exercise::all()
+        .iter()
+        .filter(|l| l.stage == stage)
+        .map(|l| l.exercise.name)
+        .collect();
+    [
+        Arg::new("exercise")
+            .long("exercise")
+            .value_name("NAME")
+            .num_args(0..=1)
+            .default_missing_value("")
+            .help(format!(
+                "Write one of this stage's functions yourself ({}; the first not passed when no NAME is given): copies \
+                 its starting point into {} (never over your own file), {checks} and exits 0 when it passes, 1 otherwise",
+                names.join(", "),
+                crate::exercise::dir().display()
+            )),
+        Arg::new("hint")
+            .long("hint")
+            .help("Print the next hint for the exercise (--exercise NAME, or the first not passed), and exit")
+            .action(ArgAction::SetTrue),
+    ]
 }

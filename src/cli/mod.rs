@@ -9,7 +9,7 @@ use std::path::PathBuf;
 
 use clap::{ArgMatches, Command};
 
-pub use self::command::command;
+pub use self::command::{command, exercise_args};
 use crate::error::{Error, Result};
 use crate::placement::Placement;
 use crate::scenes::Sky;
