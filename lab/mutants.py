@@ -46,8 +46,8 @@ MUTANTS = [
     (
         "where-line: the room's faces named one off",
         "src/exercise/where_line.rs",
-        'return format!("the sky box\'s {}", ROOM_FACES.get(face as usize).unwrap_or(&"face ?"));',
-        'return format!("the sky box\'s {}", ROOM_FACES.get(face as usize + 1).unwrap_or(&"face ?"));',
+        'ROOM_FACES.get(face as usize).unwrap_or(&"face ?")',
+        'ROOM_FACES.get(face as usize + 1).unwrap_or(&"face ?")',
         ["course:says_where"],
     ),
     (

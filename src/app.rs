@@ -59,12 +59,12 @@ where
         println!("{}", lesson.exercise.next_hint()?);
         return Ok(());
     }
-    if let Some(lesson) = lesson {
-        println!("{}", lesson.exercise.prepare()?);
-    }
     // Refuse a bad output path before any work is done.
     for path in args.output.iter().chain(&args.screenshot) {
         png::check_writable(path)?;
+    }
+    if let Some(lesson) = lesson {
+        println!("{}", lesson.exercise.prepare()?);
     }
     if let (Some(lesson), true) = (lesson, args.headless) {
         return headless_check(&lesson, args.output.as_deref());

@@ -1,7 +1,8 @@
-//! The check: is a render the lecture's image? Each stage's image is locked by a snapshot in
+//! The check against the lecture's image: each stage's image is locked by a snapshot in
 //! `snapshots/`, exact on lavapipe (the adapter the snapshots were made on) and under a measured
-//! tolerance elsewhere. The window, `--exercise --headless` and the tests compare a render with
-//! it the same way, at the view the snapshot was made at.
+//! tolerance elsewhere. The window (away from an exercise) and the tests compare a render with it
+//! the same way, at the view the snapshot was made at; an exercise is checked beside the course's
+//! own module instead ([`crate::exercise::judge`]).
 
 use std::path::PathBuf;
 
@@ -11,7 +12,6 @@ use crate::error::{Error, Result};
 use crate::gpu::Gpu;
 use crate::settings::RenderOptions;
 use crate::stage::Stage;
-use crate::tracer::Tracer;
 
 /// How far a render may be from its snapshot off the reference adapter: the pixels with a
 /// channel more than 10% of full scale off, and the largest channel difference.
@@ -171,23 +171,6 @@ impl std::fmt::Display for Check {
     }
 }
 
-/// The stage's scene `scene` traced at its snapshot's view, with `text` in place of its module
-/// `module` (the learner's, for the exercises), and checked against the snapshot.
-pub fn check_module(gpu: &Gpu, stage: &Stage, scene: &str, module: &str, text: &str) -> Result<Check> {
-    let (built, layers) = stage.load(scene, None, crate::scenes::Sky::Sea)?;
-    let mut tracer = Tracer::new(gpu, stage.modules, built, &layers)?;
-    let options = snapshot_options(stage, scene);
-    let texts = stage
-        .modules
-        .iter()
-        .map(|m| if m.name == module { text } else { m.source }.to_string())
-        .collect();
-    tracer.set_texts(texts, &options)?;
-    let image = tracer.render(gpu, &options)?.image;
-    let name = snapshot_name(stage, scene);
-    Ok(Check::new(&snapshot(&name)?, &image, tolerance(gpu, &name)))
-}
-
 /// The snapshot of a stage's scene: `stage4`, or `stage10-mirrors` for a scene other than the
 /// first, as the stage's default output file is named.
 pub fn snapshot_name(stage: &Stage, scene: &str) -> String {
@@ -223,17 +206,8 @@ pub fn snapshot_options(stage: &Stage, scene: &str) -> RenderOptions {
 /// The difference view: the render dimmed to a third, with every differing pixel (as
 /// [`Check`] counts them) in bright magenta.
 pub fn difference_view(expected: &RgbaImage, actual: &RgbaImage, tolerance: Option<Tolerance>) -> RgbaImage {
-    let limit = differs_past(tolerance);
-    let mut view = actual.clone();
-    for (x, y, p) in view.enumerate_pixels_mut() {
-        let differs = expected
-            .get_pixel_checked(x, y)
-            .is_none_or(|e| e.0.iter().zip(p.0).any(|(&a, b)| a.abs_diff(b) > limit));
-        p.0 = if differs {
-            [255, 0, 255, 255]
-        } else {
-            [p[0] / 3, p[1] / 3, p[2] / 3, 255]
-        };
+    if expected.dimensions() != actual.dimensions() {
+        return RgbaImage::from_pixel(actual.width(), actual.height(), image::Rgba([255, 0, 255, 255]));
     }
-    view
+    crate::exercise::where_line::difference_view(expected, actual, differs_past(tolerance))
 }

@@ -47,7 +47,7 @@ pub const KEYS: &[Binding] = &[
     ),
     binding(
         "D",
-        "show the pixels that differ from the lecture's image (at the lecture's view)",
+        "show the pixels that differ from the lecture's image (at the lecture's view; with --exercise, from the course's in the setup that failed)",
     ),
     binding(
         "Y",

@@ -65,6 +65,8 @@ const WALK: Exercise = Exercise {
         setup::INSIDE_SPHERE,
         SPHERES,
         CUBES,
+        setup::LECTURE.named("the hall of mirrors").scene("mirrors"),
+        setup::LECTURE.named("2 rays deep").depth(2),
     ]),
 };
 

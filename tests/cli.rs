@@ -355,6 +355,22 @@ const CASES: &[Case] = &[
         says: "'--exercise <NAME>': stage4 has no exercise \"room\"; its exercises are shadow",
     },
     Case {
+        what: "a hint with a render's option",
+        bin: "stage4",
+        args: &["--hint", "--width", "100"],
+        env: &[],
+        code: 2,
+        says: "--hint prints an exercise's hint, which --width does not change; drop --width",
+    },
+    Case {
+        what: "a hint with --print-shader",
+        bin: "stage4",
+        args: &["--hint", "--print-shader"],
+        env: &[],
+        code: 2,
+        says: "--print-shader prints the course's shader, and --hint an exercise's hint; drop one",
+    },
+    Case {
         what: "--exercise with --print-shader",
         bin: "stage4",
         args: &["--exercise", "--print-shader"],

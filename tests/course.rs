@@ -167,9 +167,21 @@ fn a_failing_check_says_where_and_writes_the_images() {
         "in the labelled sky, looking back",
         "pixels differ (x ",
         "on the sky box's face 5",
-        "(yours ",
+        "in every channel (yours ",
     ] {
         assert!(line.contains(words), "{words:?} is not in {line}");
+    }
+    // The README quotes this line as lavapipe says it.
+    if line.contains("llvmpipe") && line.contains("(Vulkan)") {
+        let readme = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md")).expect("README");
+        let quoted = readme
+            .lines()
+            .find(|l| l.starts_with("room: not yet:"))
+            .expect("the README's line");
+        assert!(
+            line.starts_with(quoted),
+            "the README quotes {quoted:?}, lavapipe says {line:?}"
+        );
     }
     for which in ["yours", "course", "difference"] {
         let path = room.image_path_in(&dir, which);
@@ -295,6 +307,7 @@ fn the_runner_checks_each_save_and_goes_on() {
     std::fs::write(add.path_in(&dir), add.answered()).expect("save the answer");
     wait_for("add: passed");
     writeln!(stdin, "h").expect("type");
+    wait_for("add hint 1 of");
     writeln!(stdin).expect("type");
     let next = wait_for("exercise 2 of");
     assert!(next.contains("grid"), "{next}");

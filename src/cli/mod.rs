@@ -106,6 +106,11 @@ where
             "--print-shader prints the course's shader, and --exercise traces yours; drop one",
         ));
     }
+    if args.hint && args.print_shader {
+        return Err(Error::usage(
+            "--print-shader prints the course's shader, and --hint an exercise's hint; drop one",
+        ));
+    }
     if args.exercise.is_some() || args.hint {
         let given = |id: &str| {
             matched.try_contains_id(id).unwrap_or(false)
@@ -127,9 +132,11 @@ where
         .into_iter()
         .find(|id| given(id))
         {
-            return Err(Error::usage(format!(
-                "--exercise checks your function in the course's own setups, which --{id} changes; drop --{id}"
-            )));
+            return Err(Error::usage(if args.hint && args.exercise.is_none() {
+                format!("--hint prints an exercise's hint, which --{id} does not change; drop --{id}")
+            } else {
+                format!("--exercise checks your function in the course's own setups, which --{id} changes; drop --{id}")
+            }));
         }
     }
     if args.sky != Sky::Sea && stage.scene(&args.scene).is_some_and(|c| !c.has_sky()) {

@@ -1,19 +1,20 @@
 //! The check's loop guard: a learner's loop that never ends would hang the trace (a driver may
 //! run it for half a minute, or assume it away), so each loop of the text being checked counts
-//! its turns, and past a limit every loop breaks and the pixel's ray count says so.
+//! its own turns, and past a limit it breaks and the pixel's ray count says so.
 
 /// A pixel whose ray count is this or more ran a loop past its limit.
 pub const OVERRUN: u32 = 1 << 30;
 
-/// `text` with `if loop_guard() { break; }` first in every `loop`, `for` and `while` body, on
-/// the line the body opens on (so that naga's line numbers stay the learner's), and the guard
-/// itself appended: at most `limit` turns of all its loops for each pixel.
+/// `text` with each `loop`, `for` and `while` given a counter of its own, declared just before
+/// it (`var loop_turns_N = 0u;`) and counted first in its body, which breaks past `limit` turns
+/// of that loop; all on the lines they were on, so that naga's line numbers stay the learner's.
 pub fn guarded(text: &str, limit: u32) -> String {
     let mut out = String::with_capacity(text.len() + 400);
     let bytes = text.as_bytes();
     let mut i = 0;
-    // Whether a loop keyword was seen and its body's `{` is next (after a header's parentheses).
-    let mut opening = false;
+    // The loop whose body's `{` is next (after a header's parentheses), and how many so far.
+    let mut opening = None;
+    let mut loops = 0;
     let mut depth = 0usize;
     while i < bytes.len() {
         let c = bytes[i];
@@ -32,45 +33,42 @@ pub fn guarded(text: &str, limit: u32) -> String {
         }
         let starts_word = i == 0 || !is_ident(bytes[i - 1]);
         if starts_word
-            && !opening
+            && opening.is_none()
             && let Some(word) = ["loop", "for", "while"]
                 .into_iter()
                 .find(|w| text[i..].starts_with(w) && bytes.get(i + w.len()).is_none_or(|&b| !is_ident(b)))
         {
-            out.push_str(word);
+            out.push_str(&format!("var loop_turns_{loops} = 0u; {word}"));
             i += word.len();
-            opening = true;
+            opening = Some(loops);
+            loops += 1;
             depth = 0;
             continue;
         }
         out.push(c as char);
-        if opening {
+        if let Some(n) = opening {
             match c {
                 b'(' => depth += 1,
                 b')' => depth = depth.saturating_sub(1),
                 b'{' if depth == 0 => {
-                    out.push_str(" if loop_guard() { break; }");
-                    opening = false;
+                    out.push_str(&format!(
+                        " loop_turns_{n} += 1u; if loop_turns_{n} > {limit}u {{ rays_traced = {OVERRUN}u; break; }}"
+                    ));
+                    opening = None;
                 }
                 _ => {}
             }
         }
         i += 1;
     }
-    out.push_str(&format!(
-        "\n// The check's loop guard (not yours): past {limit} turns, every loop breaks.\n\
-         var<private> loop_turns: u32 = 0u;\n\
-         fn loop_guard() -> bool {{\n    loop_turns += 1u;\n    if loop_turns > {limit}u {{\n        rays_traced = {OVERRUN}u;\n        return true;\n    }}\n    return false;\n}}\n"
-    ));
     out
 }
 
-/// The turns a right answer's loops may take for one invocation, which traces up to
-/// `MAX_ROWS_PER_INVOCATION` pixels: for each, twice the nodes of the fullest ray tree of
-/// `depth` levels whose hits send at most `branching` rays each, and a few more.
+/// The turns a right answer's loop may take in one run of it: twice the nodes of the fullest
+/// ray tree of `depth` levels whose hits send at most `branching` rays each, and a few more.
 pub fn limit(branching: u32, depth: u32) -> u32 {
     let nodes: u64 = (0..depth.min(24)).map(|k| u64::from(branching.max(1)).pow(k)).sum();
-    (2 * nodes.min(1 << 16) + 16) as u32 * crate::generated::MAX_ROWS_PER_INVOCATION
+    (2 * nodes.min(1 << 16) + 16) as u32
 }
 
 fn is_ident(b: u8) -> bool {
@@ -82,24 +80,33 @@ mod tests {
     use super::*;
 
     #[test]
-    fn every_loop_body_gets_the_guard_and_no_line_moves() {
+    fn every_loop_counts_its_own_turns_and_no_line_moves() {
         let text = "fn f() {\n    /* × */ loop {\n        for (var i = 0u; i < 3u; i += 1u) { x(); }\n    }\n    // a loop { in a comment\n    while (a) {\n    }\n    let floor = 1; let looped = 2;\n}\n";
         let out = guarded(text, 7);
-        assert_eq!(out.matches("if loop_guard() { break; }").count(), 3, "{out}");
+        for n in 0..3 {
+            assert_eq!(out.matches(&format!("var loop_turns_{n} = 0u; ")).count(), 1, "{out}");
+            assert!(
+                out.contains(&format!(
+                    "loop_turns_{n} += 1u; if loop_turns_{n} > 7u {{ rays_traced = {OVERRUN}u; break; }}"
+                )),
+                "{out}"
+            );
+        }
+        assert!(
+            out.contains("var loop_turns_1 = 0u; for (var i = 0u; i < 3u; i += 1u) { loop_turns_1 += 1u;"),
+            "{out}"
+        );
         assert!(out.contains("// a loop { in a comment\n"));
         assert!(out.contains("let floor = 1; let looped = 2;"));
-        let body = out.split("\n// The check's loop guard").next().unwrap();
-        assert_eq!(body.lines().count(), text.lines().count());
-        assert!(out.contains("loop_turns > 7u"));
+        assert_eq!(out.lines().count(), text.lines().count());
     }
 
     #[test]
     fn the_limit_follows_the_tree() {
         // Stage 10's `combined`: two children a hit, depth 4, at most 15 nodes.
-        let rows = crate::generated::MAX_ROWS_PER_INVOCATION;
-        assert_eq!(limit(2, 4), 46 * rows);
+        assert_eq!(limit(2, 4), 46);
         // One ray a pixel, with no bounce.
-        assert_eq!(limit(0, 1), 18 * rows);
-        assert_eq!(limit(1, 14), 44 * rows);
+        assert_eq!(limit(0, 1), 18);
+        assert_eq!(limit(1, 14), 44);
     }
 }

@@ -38,6 +38,8 @@ pub enum Outcome {
     Passed,
     /// naga's reason, with the module and line.
     DoesNotCompile(String),
+    /// It compiles, but the device refused to run it: the device's reason.
+    DoesNotRun(String),
     /// A pixel's loops ran past the guard's limit in this setup.
     LoopNeverEnds { setup: &'static str },
     /// The image differs in a setup: where, and the three images.
@@ -78,7 +80,7 @@ impl Verdict {
             | Outcome::SumsDiffer { setup, .. }
             | Outcome::RaysDiffer { setup, .. } => Some(setup),
             Outcome::Differs(w) => Some(w.setup),
-            Outcome::Passed | Outcome::DoesNotCompile(_) => None,
+            Outcome::Passed | Outcome::DoesNotCompile(_) | Outcome::DoesNotRun(_) => None,
         }
     }
 }
@@ -94,6 +96,7 @@ impl std::fmt::Display for Verdict {
                 self.matched.join(", ")
             ),
             Outcome::DoesNotCompile(reason) => write!(f, "not yet: it does not compile: {reason}"),
+            Outcome::DoesNotRun(reason) => write!(f, "not yet: it compiles, but does not run: {reason}"),
             Outcome::LoopNeverEnds { setup } => write!(
                 f,
                 "not yet: the loop never ends: does every path pop or break? (in {setup}, a pixel's loops ran past the check's limit, far more turns than the course's ray tree takes)"
@@ -266,7 +269,10 @@ impl<'g> Judge<'g> {
             return Ok(Outcome::DoesNotCompile(e.to_string()));
         }
         tracers.learner.set_scene(scene)?;
-        let rendered = tracers.learner.render(self.gpu, &options)?;
+        let rendered = match tracers.learner.render(self.gpu, &options) {
+            Ok(rendered) => rendered,
+            Err(e) => return Ok(Outcome::DoesNotRun(e.to_string())),
+        };
         if rendered.rays.max >= guard::OVERRUN {
             return Ok(Outcome::LoopNeverEnds { setup: setup.name });
         }
@@ -304,7 +310,10 @@ fn check_sums(gpu: &Gpu, exercise: &Exercise, sums: &Sums, text: &str) -> Result
         Ok(adder) => adder,
         Err(e) => return Ok(Outcome::DoesNotCompile(e.to_string())),
     };
-    let got = learner.add(gpu, &lhs, &rhs)?;
+    let got = match learner.add(gpu, &lhs, &rhs) {
+        Ok(got) => got,
+        Err(e) => return Ok(Outcome::DoesNotRun(e.to_string())),
+    };
     let wrong: Vec<usize> = (0..course.len()).filter(|&i| course[i] != got[i]).collect();
     Ok(match wrong.first() {
         None => Outcome::Passed,

@@ -208,7 +208,7 @@ impl Exercise {
     pub fn reset(&self) -> Result<String> {
         let path = self.path();
         if !path.exists() {
-            return Ok(format!("{}: {}", self.name, self.prepare()?));
+            return self.prepare();
         }
         let kept = (1..)
             .map(|n| path.with_extension(format!("wgsl.{n}")))
@@ -287,11 +287,23 @@ impl Exercise {
     }
 }
 
-/// Writes a file that must not exist yet, making its folder.
+/// Writes a file that must not exist yet, making its folder; one that appeared meanwhile (an
+/// editor's, a second runner's) is kept.
 fn write_new(path: &std::path::Path, text: &str) -> Result<()> {
+    use std::io::Write as _;
     let parent = path.parent().expect("a file in a folder");
     std::fs::create_dir_all(parent).map_err(|e| Error::runtime(format!("cannot make {}: {e}", parent.display())))?;
-    std::fs::write(path, text).map_err(|e| Error::runtime(format!("cannot write {}: {e}", path.display())))
+    std::fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .open(path)
+        .and_then(|mut file| file.write_all(text.as_bytes()))
+        .map_err(|e| {
+            Error::runtime(format!(
+                "cannot write {}: {e}; nothing of yours was changed",
+                path.display()
+            ))
+        })
 }
 
 /// The top-level functions of a WGSL text, by name, each with the comment and attribute lines

@@ -33,8 +33,23 @@ impl Progress {
 /// The learner's progress with `lesson`, from its file.
 pub fn progress(judge: &mut Judge, lesson: &Lesson) -> Result<Progress> {
     let exercise = lesson.exercise;
-    let Ok(text) = std::fs::read_to_string(exercise.path()) else {
-        return Ok(Progress::NotStarted);
+    let text = match std::fs::read(exercise.path()) {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Progress::NotStarted),
+        Err(e) => {
+            return Ok(not_yet(
+                lesson,
+                format!("cannot read {}: {e}", exercise.path().display()),
+            ));
+        }
+        Ok(bytes) => match String::from_utf8(bytes) {
+            Ok(text) => text,
+            Err(_) => {
+                return Ok(not_yet(
+                    lesson,
+                    format!("{} is not UTF-8 text", exercise.path().display()),
+                ));
+            }
+        },
     };
     if text == exercise.starting_point() {
         return Ok(Progress::NotStarted);
@@ -45,6 +60,15 @@ pub fn progress(judge: &mut Judge, lesson: &Lesson) -> Result<Progress> {
     } else {
         Progress::NotYet(Box::new(verdict))
     })
+}
+
+/// "Not yet", for a file that cannot be checked, and why.
+fn not_yet(lesson: &Lesson, why: String) -> Progress {
+    Progress::NotYet(Box::new(Verdict {
+        exercise: lesson.exercise.name,
+        outcome: Outcome::DoesNotCompile(why),
+        matched: Vec::new(),
+    }))
 }
 
 /// The first of `lessons` not passed, checking the files up to it; None when all are.
@@ -104,7 +128,7 @@ impl Verdict {
     pub fn outcome_word(&self) -> &'static str {
         match self.outcome {
             Outcome::Passed => "it passed",
-            Outcome::DoesNotCompile(_) => "it does not compile",
+            Outcome::DoesNotCompile(_) | Outcome::DoesNotRun(_) => "it does not compile or run",
             _ => "not yet",
         }
     }
@@ -294,14 +318,26 @@ pub fn run(from: Option<&str>) -> Result<()> {
 /// Checks `text` and says the verdict, and what next; whether it passed.
 fn say(judge: &mut Judge, lesson: &Lesson, text: &str) -> Result<bool> {
     let exercise = lesson.exercise;
-    if text.is_empty() || *text == exercise.starting_point() {
+    if !exercise.started() {
+        println!(
+            "{}: not started: {} is gone (`course reset {}` makes it again)",
+            exercise.name,
+            exercise.path().display(),
+            exercise.name
+        );
+        return Ok(false);
+    }
+    if *text == exercise.starting_point() {
         println!("{}: not started: the starting point is as it was made", exercise.name);
         return Ok(false);
     }
     let start = std::time::Instant::now();
     let verdict = judge.check(lesson, text)?;
     println!("{}: {verdict} ({:.1} s)", exercise.name, start.elapsed().as_secs_f64());
-    write_images(exercise, &verdict, None)?;
+    // A file that cannot be written is said, and the runner goes on.
+    if let Err(e) = write_images(exercise, &verdict, None) {
+        println!("{}: {e}", exercise.name);
+    }
     if verdict.passes() {
         println!("press Enter for the next exercise, or q to quit");
     }

@@ -39,8 +39,8 @@ pub struct Where {
 }
 
 impl std::fmt::Display for Where {
-    /// "in the light moved, 1 234 of 65 536 pixels differ (x 120-300, y 40-210), on the
-    /// sphere (980) and the box (254), most in red (yours darker, by up to 168/255)".
+    /// "in the light moved, 1234 of 65536 pixels differ (x 120-300, y 40-210), on the sphere
+    /// (980) and the box (254), in red (yours darker, by up to 168/255)".
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let on: Vec<String> = self.objects.iter().map(|(name, n)| format!("{name} ({n})")).collect();
         let on = match on.len() {
@@ -244,8 +244,11 @@ mod tests {
         // The difference view shows that pixel, and only that one, whatever the closeness.
         assert_eq!(w.difference.get_pixel(3, 2).0, [255, 0, 255, 255]);
         assert_eq!(w.difference.get_pixel(3, 1).0, [33, 33, 33, 255]);
-        let exact = difference_view(&c, &yours, 0);
-        assert_eq!(exact.pixels().filter(|p| p.0 == [255, 0, 255, 255]).count(), 1);
+        // At its edge: one step off is marked under the exact check, not under the closeness.
+        yours.put_pixel(3, 2, Rgba([100, 100, 101, 255]));
+        let magenta = |view: &RgbaImage| view.pixels().filter(|p| p.0 == [255, 0, 255, 255]).count();
+        assert_eq!(magenta(&difference_view(&c, &yours, 0)), 1);
+        assert_eq!(magenta(&difference_view(&c, &yours, CLOSENESS.channel)), 0);
     }
 
     #[test]

@@ -410,7 +410,8 @@ impl App<'_> {
                     Action::Place(step) => state.placement = step.apply(state.placement),
                     Action::MoveLight(by) => state.home.light.position += by,
                     Action::Depth(by) => {
-                        state.options.max_depth = state.options.max_depth.saturating_add_signed(by).clamp(1, MAX_DEPTH)
+                        state.options.max_depth = state.options.max_depth.saturating_add_signed(by).clamp(1, MAX_DEPTH);
+                        state.reguard();
                     }
                 }
                 state.changed()?;

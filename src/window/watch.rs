@@ -91,7 +91,7 @@ impl State {
             let i = self.tracer.modules().iter().position(|m| m.name == name)?;
             Some(texts[i].clone())
         });
-        match self.tracer.set_texts(texts, &self.options) {
+        match self.trace_texts(texts) {
             Ok(()) => {
                 if let (Some(exercise), Some(text)) = (&mut self.exercise, learners) {
                     exercise.check(text);
@@ -111,9 +111,53 @@ impl State {
             Err(e) => {
                 eprintln!("{}: {e}", stage.name);
                 self.status = Some(e.to_string());
+                // The last verdict was of another text.
+                if let Some(exercise) = &mut self.exercise {
+                    exercise.verdict = None;
+                    exercise.checking = false;
+                    let line = exercise.line();
+                    self.set_check_line(line);
+                }
                 self.show_title();
             }
         }
+    }
+
+    /// Traces `texts`, the exercise's module among them with the check's loop guard, for the
+    /// window's scene and depth, so that a loop that never ends cannot hang the window.
+    fn trace_texts(&mut self, mut texts: Vec<String>) -> Result<()> {
+        if let Some(exercise) = &self.exercise {
+            let module = exercise.lesson.exercise.module;
+            let limit = crate::exercise::guard::limit(self.home.branching(), self.options.max_depth);
+            for (m, text) in self.tracer.modules().iter().zip(&mut texts) {
+                if m.name == module {
+                    *text = crate::exercise::guard::guarded(text, limit);
+                }
+            }
+        }
+        self.tracer.set_texts(texts, &self.options)
+    }
+
+    /// Under `--exercise`, after a change of depth: the learner's text guarded for the new one.
+    pub(super) fn reguard(&mut self) {
+        let Some(texts) = self.watch.as_ref().filter(|w| w.traced).map(|w| w.last.clone()) else {
+            return;
+        };
+        if self.exercise.is_some()
+            && let Err(e) = self.trace_texts(texts)
+        {
+            self.status = Some(e.to_string());
+        }
+    }
+
+    /// The title ends with the check's line: `line` in its place, and a frame, so that the frame
+    /// log says it too.
+    fn set_check_line(&mut self, line: String) {
+        let old = std::mem::replace(&mut self.check_line, line);
+        if let Some(start) = self.title.strip_suffix(&old) {
+            self.title = format!("{start}{}", self.check_line);
+        }
+        self.window.request_redraw();
     }
 }
 
@@ -130,14 +174,8 @@ impl State {
                 format!("{}: not checked: {e}", exercise.lesson.exercise.name)
             }
         };
-        // The title ends with the check's line: the new one in its place.
-        let old = std::mem::replace(&mut self.check_line, line);
-        if let Some(start) = self.title.strip_suffix(&old) {
-            self.title = format!("{start}{}", self.check_line);
-        }
+        self.set_check_line(line);
         self.show_title();
-        // A frame, so that the frame log says it too.
-        self.window.request_redraw();
     }
 
     /// Y, or D under `--exercise`: the next of the failing setup's images, or the live view.

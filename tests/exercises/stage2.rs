@@ -94,6 +94,16 @@ pub const CASES: &[Case] = &[
         )],
     ),
     // box
+    // A loop over the axes is a learner's way too: the check's loop guard counts each loop's own
+    // turns, so three a slab test pass.
+    same(
+        "box",
+        "the slabs sorted in a loop over the axes",
+        &[(
+            "t_min = min(t_mins, t_maxs);\n        t_max = max(t_mins, t_maxs);",
+            "for (var k = 0u; k < 3u; k += 1u) {\n            t_min[k] = min(t_mins[k], t_maxs[k]);\n            t_max[k] = max(t_mins[k], t_maxs[k]);\n        }",
+        )],
+    ),
     wrong(
         "box",
         "t_near the smallest entry, not the largest",
