@@ -26,6 +26,10 @@ const CAMERA_MOVED: Setup = setup::CAMERA_MOVED
     .named("the camera moved, the light's terms changed")
     .light_terms(vec3(0.4, 0.5, 0.3));
 
+/// The lecture's light with no specular term: what the first exercise, which leaves that term to
+/// the second, is checked with.
+const NO_SPECULAR: glam::Vec3 = vec3(0.2, 0.7, 0.0);
+
 const AMBIENT_DIFFUSE: Exercise = Exercise {
     name: "phong",
     title: "ADS lighting: the ambient and diffuse terms",
@@ -33,16 +37,19 @@ const AMBIENT_DIFFUSE: Exercise = Exercise {
     stub: include_str!("../shaders/exercises/phong.wgsl"),
     hints: include_str!("../shaders/exercises/phong.hints"),
     checked: Checked::Images(&[
-        setup::LECTURE,
-        CAMERA_MOVED,
+        setup::LECTURE.light_terms(NO_SPECULAR),
+        setup::CAMERA_MOVED
+            .named("the camera moved, the light's terms changed")
+            .light_terms(vec3(0.4, 0.5, 0.0)),
         // Surfaces that face away from the light: the clamp at 0.
-        setup::LIGHT_MOVED,
-        setup::INSIDE_SPHERE,
+        setup::LIGHT_MOVED.light_terms(NO_SPECULAR),
+        setup::INSIDE_SPHERE.light_terms(NO_SPECULAR),
         // Stage 3's scene has no unlit material and no shadow: stage 7's sky box is unlit, and
         // its shadows show the ambient term outside the light's test.
         setup::LECTURE
             .named("stage 7's scene, with its unlit sky box")
-            .in_stage("stage7"),
+            .in_stage("stage7")
+            .light_terms(NO_SPECULAR),
     ]),
 };
 

@@ -1,8 +1,8 @@
 // Stage 3's exercise 1: ADS lighting, the ambient and diffuse terms (Program 16.3). Write
-// `lighting` below (the specular term is given); the check traces your lighting beside the
-// course's in the lecture's view, with the camera moved (and the light's terms changed), with
-// the light moved and from inside the sphere, then in stage 7's scene (an unlit sky box, and
-// shadows), and says where they differ.
+// `lighting` below, all but its specular term, which is the next exercise's: the check turns the
+// light's specular term off, and traces your lighting beside the course's in the lecture's view,
+// with the camera moved (and the light's terms changed), with the light moved and from inside
+// the sphere, then in stage 7's scene (an unlit sky box, and shadows), and says where they differ.
 
 // The lecture's ads_phong_lighting: the factor a hit's colour is multiplied by (`shade` does the
 // product), the same for r, g and b, so one f32 returned as a vec3f. It is ambient + diffuse +
@@ -14,15 +14,8 @@
 // the light (`to_light` below). A sky box is not lit at all: a material whose `unlit` is not 0
 // gets 1, whatever the light. `light` has position, ambient, diffuse, specular and
 // global_ambient; the material `m` has ambient, diffuse, specular, shininess and unlit (a u32).
+// The specular term (with `light.specular`, `m.specular` and `m.shininess`) comes next.
 fn lighting(r: Ray, h: Hit) -> vec3f {
     let m = material(h.material);
-    var ads = 0.0;
-    if light_visible(h) {
-        let to_light = normalize(light.position - h.p);
-        // The specular term, given (the next exercise asks for it).
-        let mirrored = reflect(-to_light, h.n);
-        let cos_phi = dot(-r.dir, mirrored);
-        ads += light.specular * m.specular * pow(max(cos_phi, 0.0), m.shininess);
-    }
-    return vec3f(ads);
+    return vec3f(0.0);
 }
