@@ -72,9 +72,15 @@ fn the_learners_file_is_never_overwritten() {
     let file = shadow.path_in(&dir);
     std::fs::write(&file, shadow.answered()).expect("write the answer");
     let stage4 = env!("CARGO_BIN_EXE_stage4");
-    let (code, out, _) = run(stage4, &dir, &["--exercise", "shadow", "--headless"]);
+    let (code, out, _) = run(
+        stage4,
+        &dir,
+        &["--exercise", "shadow", "--headless", "--output", "mine.png"],
+    );
     assert_eq!(code, Some(0), "{out}");
     assert!(out.contains("kept as it is"), "{out}");
+    let mine = image::open(dir.join("mine.png")).expect("--output gets the lecture's view on a pass too");
+    assert_eq!((mine.width(), mine.height()), (512, 512));
     assert_eq!(std::fs::read_to_string(&file).expect("kept"), shadow.answered());
     for n in 1..=2 {
         let (code, out, err) = run(COURSE, &dir, &["reset", "shadow"]);

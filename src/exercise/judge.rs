@@ -66,6 +66,8 @@ pub struct Verdict {
     pub outcome: Outcome,
     /// The setups checked and found the same, in order.
     pub matched: Vec<&'static str>,
+    /// The learner's image of the first setup, the lecture's view, where it was traced.
+    pub first: Option<RgbaImage>,
 }
 
 impl Verdict {
@@ -145,6 +147,8 @@ pub struct Judge<'g> {
     gpu: &'g Gpu,
     course: HashMap<String, CourseView>,
     tracers: HashMap<String, Tracers>,
+    /// The learner's image of the setup last checked.
+    last_image: Option<RgbaImage>,
 }
 
 impl<'g> Judge<'g> {
@@ -153,6 +157,7 @@ impl<'g> Judge<'g> {
             gpu,
             course: HashMap::new(),
             tracers: HashMap::new(),
+            last_image: None,
         }
     }
 
@@ -163,11 +168,16 @@ impl<'g> Judge<'g> {
             exercise: exercise.name,
             outcome: Outcome::Passed,
             matched: Vec::new(),
+            first: None,
         };
         match (exercise.checked, lesson.ray_stage) {
             (Checked::Images(setups), Some(stage)) => {
                 for (index, setup) in setups.iter().enumerate() {
-                    match self.check_setup(stage, exercise, index, setup, text)? {
+                    let outcome = self.check_setup(stage, exercise, index, setup, text)?;
+                    if index == 0 {
+                        verdict.first = self.last_image.take();
+                    }
+                    match outcome {
                         Outcome::Passed => verdict.matched.push(setup.name),
                         outcome => {
                             verdict.outcome = outcome;
@@ -273,6 +283,7 @@ impl<'g> Judge<'g> {
             Ok(rendered) => rendered,
             Err(e) => return Ok(Outcome::DoesNotRun(e.to_string())),
         };
+        self.last_image = Some(rendered.image.clone());
         if rendered.rays.max >= guard::OVERRUN {
             return Ok(Outcome::LoopNeverEnds { setup: setup.name });
         }

@@ -68,6 +68,7 @@ fn not_yet(lesson: &Lesson, why: String) -> Progress {
         exercise: lesson.exercise.name,
         outcome: Outcome::DoesNotCompile(why),
         matched: Vec::new(),
+        first: None,
     }))
 }
 
@@ -91,12 +92,18 @@ pub fn first_not_passed(lessons: &[Lesson]) -> Result<Option<Lesson>> {
 /// failed, beside the learner's file, and says where; `output` gets the learner's image too.
 pub fn write_images(exercise: &super::Exercise, verdict: &Verdict, output: Option<&Path>) -> Result<()> {
     let Outcome::Differs(w) = &verdict.outcome else {
-        if output.is_some() {
-            println!(
+        // No setup failed by its image: --output gets the lecture's view, where there is one.
+        match (output, &verdict.first) {
+            (Some(path), Some(image)) => {
+                crate::png::save(image, path)?;
+                println!("{}: the lecture's view as traced: {}", exercise.name, path.display());
+            }
+            (Some(_), None) => println!(
                 "{}: no image to write to --output: {}",
                 exercise.name,
                 verdict.outcome_word()
-            );
+            ),
+            (None, _) => {}
         }
         return Ok(());
     };

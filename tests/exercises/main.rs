@@ -330,3 +330,23 @@ fn every_starting_point_names_what_its_answer_needs() {
     }
     assert!(missing.is_empty(), "{}", missing.join("\n"));
 }
+
+/// Every image exercise is checked first in the lecture's view, at the lecture's size, and in at
+/// least three more setups.
+#[test]
+fn every_exercise_starts_in_the_lectures_view() {
+    use raystages::exercise::setup::{Camera, LECTURE};
+    for lesson in exercise::all() {
+        let exercise::Checked::Images(setups) = lesson.exercise.checked else {
+            continue;
+        };
+        let first = setups[0];
+        assert!(
+            first.camera == Camera::Lecture && first.size == LECTURE.size && first.light.is_none() && first.far == 0.0,
+            "{}: the first setup, {:?}, is not the lecture's view",
+            lesson.exercise.name,
+            first.name
+        );
+        assert!(setups.len() >= 4, "{}: {} setups", lesson.exercise.name, setups.len());
+    }
+}

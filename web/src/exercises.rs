@@ -14,7 +14,6 @@ use raystages::exercise::runner::Progress;
 use raystages::exercise::{self, Checked, Exercise, Setup, guard, where_line};
 use raystages::scene::{OBJECT_ROOM, Scene};
 use raystages::scenes::LABELLED_FACES;
-use raystages::settings::RenderOptions;
 use raystages::stage::Stage;
 use raystages::tracer::{self, Tuning};
 use raystages::{assets, generated, png, shader};
@@ -58,6 +57,7 @@ pub fn judge_of() -> Value {
         exercise: "",
         outcome: Outcome::Passed,
         matched: Vec::new(),
+        first: None,
     };
     json!({
         "closeness": {"channel": CLOSENESS.channel, "pixels": CLOSENESS.pixels},
@@ -68,13 +68,6 @@ pub fn judge_of() -> Value {
             "passed": Progress::Passed.word(),
         },
     })
-}
-
-/// The scene and the render's options of `setup` traced in `stage`, as [`Setup::load`] makes
-/// them, without loading the texture layers (the export names the files that hold them; a test
-/// checks that both agree).
-pub fn setup_scene(stage: &Stage, setup: &Setup) -> Result<(Scene, RenderOptions)> {
-    setup.scene_and_options(stage)
 }
 
 /// The files of a stage's exercises: one `<name>.json` each (its setups), and any texture layer
@@ -106,7 +99,7 @@ fn setup_entry(stage: &'static Stage, e: &Exercise, index: usize, setup: &Setup)
             e.name, setup.name, traced.name, e.module
         )));
     }
-    let (scene, options) = setup_scene(traced, setup)?;
+    let (scene, options) = setup.scene_and_options(traced)?;
     let tuning = Tuning::default();
     let stack = generated::stack_size(traced.features(), &scene, options.max_depth);
     let constants: serde_json::Map<String, Value> =

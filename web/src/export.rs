@@ -20,7 +20,7 @@ use raystages::{add, png};
 use raystages::{check, exercise, generated};
 
 mod exercises;
-pub use exercises::{course_files, exercise_entry, exercise_files, judge_of, setup_scene};
+pub use exercises::{course_files, exercise_entry, exercise_files, judge_of};
 
 /// The uniform's fields that the page's controls write: the camera (drag, scroll, R), the
 /// light (the arrow keys), the depth (`[`, `]`) and the threshold.

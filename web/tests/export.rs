@@ -188,11 +188,6 @@ fn the_exercises_export_is_what_the_judge_traces() {
                 let what = format!("{what}, {}", setup.name);
                 let traced = setup.stage(stage).unwrap_or_else(|err| panic!("{err}"));
                 let (scene, layers, options) = setup.load(traced).unwrap_or_else(|err| panic!("{what}: {err}"));
-                assert!(
-                    export::setup_scene(traced, setup).unwrap_or_else(|err| panic!("{err}"))
-                        == (scene.clone(), options),
-                    "{what}: the export's scene is not Setup::load's"
-                );
                 assert_eq!(e["name"], setup.name);
                 assert_eq!(e["stage"], traced.name, "{what}");
                 let modules: Vec<&str> = traced.modules.iter().map(|m| m.name).collect();
