@@ -612,6 +612,7 @@ fn the_exercise_checks_on_the_page() {
         exercise: exercise.name,
         outcome: Outcome::LoopNeverEnds { setup: setups[0].name },
         matched: Vec::new(),
+        first: None,
     };
     assert_eq!(verdict_of(&page, &endless), never.to_string());
     // The live view traces it guarded too, and says the loop was stopped.
