@@ -6,9 +6,8 @@
 //! `target/bench/web.csv`.
 //!
 //! `cargo bench -p raystages-web --bench web -- --screenshots` also writes the guide's pictures of the page
-//! (`docs/web-*.png`): stage 4 as it is, after an edit to `shadow.wgsl`, after a mistake, and its
-//! exercise failing the check (with the difference view) and passing it; `--only-screenshots`
-//! writes them without timing the pages.
+//! (`docs/web-*.png`): stage 4's exercise failing the check (with the difference view) and
+//! passing it; `--only-screenshots` writes them without timing the pages.
 
 #[path = "../tests/common/browser.rs"]
 #[allow(
@@ -87,9 +86,9 @@ fn main() {
     }
 }
 
-/// Stage 4's page as it is, after `shadow.wgsl` loses its offset (shadow acne), after a typing
-/// mistake in it, and with its exercise failing the check (the difference view) and passing it,
-/// into `docs/`.
+/// Stage 4's page with its exercise failing the check (the difference view) and passing it,
+/// into `docs/`: the guide shows no picture of the page with the course's module in its editor
+/// before the exercise, since that is the answer.
 fn write_screenshots(session: &browser::Session) {
     let docs = raystages_lab::root().join("docs");
     let page = browser::Page::open(session, "stage4.html");
@@ -99,18 +98,7 @@ fn write_screenshots(session: &browser::Session) {
         std::fs::write(&path, page.screenshot()).expect("write a screenshot");
         println!("wrote {}", path.display());
     };
-    save("web-stage4.png");
     let shadow = page.module_text("shadow");
-    let frames = page.idle();
-    page.edit("shadow", &shadow.replace("offset_origin(h, h.n, 0.01)", "h.p"));
-    page.wait_until(&format!("raystages.page.frames > {frames}"), "the edit");
-    page.idle();
-    save("web-shadow-edit.png");
-    page.edit("shadow", &shadow.replacen("return", "retrun", 1));
-    page.wait_until("raystages.page.error !== null", "the mistake");
-    save("web-shadow-error.png");
-    page.edit("shadow", &shadow);
-    page.wait_until("raystages.page.error === null", "the mended module");
     // The exercise: its starting point fails the check, shown with D and the check's line and
     // image; the answer passes.
     let checked = |text: &str| {

@@ -469,6 +469,8 @@ async function frame(fresh) {
   const note = presents ? '' : ' · shown through a 2D canvas';
   page.check = atLectureView(now) ? check(bytes) : null;
   let checked = page.check ? page.check.line : "off the lecture's view: R goes back to it, and the check";
+  // Once an exercise is started its own check speaks, as in the window under --exercise.
+  if (lesson?.started()) checked = `${lesson.exercise.name}: its check's line is the one above the modules`;
   if (homeBytes) checked = `${describePlacement(now)}: ${movedLine(homeBytes, bytes)} (R goes back, and to the check)`;
   showView();
   page.line = `${width}x${height} · ${ms.toFixed(1)} ms · ${page.rays} · ${method} method${depth}${note} · ${checked}`;
