@@ -72,7 +72,7 @@ where
     if !args.headless {
         let mut options = args.window();
         if let Some(lesson) = lesson {
-            options.watch = Some(window::Watched {
+            options.watch = Some(window::WatchRequest {
                 dir: exercise::dir(),
                 only: Some(lesson),
             });

@@ -15,7 +15,7 @@ use crate::placement::Placement;
 use crate::scenes::Sky;
 use crate::settings::{DEFAULT_THRESHOLD, Method, RenderOptions};
 use crate::stage::Stage;
-use crate::window::{Watched, WindowOptions};
+use crate::window::{WatchRequest, WindowOptions};
 
 /// The largest `--frames` for the window's test hook.
 pub const MAX_FRAMES: u64 = 100_000;
@@ -78,7 +78,7 @@ impl Args {
             placement: self.placement,
             sky: self.sky,
             converge: self.converge,
-            watch: self.watch.then(|| Watched {
+            watch: self.watch.then(|| WatchRequest {
                 dir: crate::paths::shaders(),
                 only: None,
             }),

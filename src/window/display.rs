@@ -76,3 +76,44 @@ impl Display {
         pass.draw(0..3, 0..1);
     }
 }
+
+/// An image as a texture the display can show.
+pub(super) fn upload(gpu: &Gpu, image: &image::RgbaImage, label: &str) -> wgpu::Texture {
+    use wgpu::util::DeviceExt as _;
+    gpu.device.create_texture_with_data(
+        &gpu.queue,
+        &wgpu::TextureDescriptor {
+            label: Some(label),
+            size: wgpu::Extent3d {
+                width: image.width(),
+                height: image.height(),
+                depth_or_array_layers: 1,
+            },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: crate::tracer::FORMAT,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+            view_formats: &[],
+        },
+        wgpu::util::TextureDataOrder::LayerMajor,
+        image.as_raw(),
+    )
+}
+
+/// `image` into `texture`, uploaded anew where the sizes differ.
+pub(super) fn replace(gpu: &Gpu, texture: &mut Option<wgpu::Texture>, image: &image::RgbaImage, label: &str) {
+    match texture {
+        Some(t) if (t.width(), t.height()) == image.dimensions() => gpu.queue.write_texture(
+            t.as_image_copy(),
+            image.as_raw(),
+            wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(4 * image.width()),
+                rows_per_image: None,
+            },
+            t.size(),
+        ),
+        _ => *texture = Some(upload(gpu, image, label)),
+    }
+}

@@ -5,10 +5,12 @@
 
 use std::sync::{Arc, mpsc};
 
-use super::Wake;
+use super::display;
+use super::wake::Wake;
 use crate::exercise::judge::{Judge, Outcome, Verdict};
-use crate::exercise::{Lesson, runner};
+use crate::exercise::{Lesson, guard, runner};
 use crate::gpu::Gpu;
+use crate::shader::Module;
 
 /// What the window shows in place of its own image.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -29,9 +31,9 @@ pub(super) struct ExerciseCheck {
     /// Texts for the checking thread.
     texts: mpsc::Sender<String>,
     /// The last verdict, and whether a newer text is being checked.
-    pub(super) verdict: Option<Verdict>,
-    pub(super) checking: bool,
-    pub(super) shown: Shown,
+    verdict: Option<Verdict>,
+    checking: bool,
+    shown: Shown,
     /// The image shown in place of the window's own, as the display takes it.
     pub(super) texture: Option<wgpu::Texture>,
 }
@@ -79,13 +81,35 @@ impl ExerciseCheck {
         }
     }
 
+    /// The learner's text does not compile: the last verdict was of another text. The line to
+    /// show.
+    pub(super) fn not_compiled(&mut self) -> String {
+        self.verdict = None;
+        self.checking = false;
+        self.line()
+    }
+
+    /// `texts` with the exercise's module guarded for `limit` turns of each loop, so that a loop
+    /// that never ends cannot hang the window.
+    pub(super) fn guard(&self, modules: &[Module], texts: &mut [String], limit: u32) {
+        for (m, text) in modules.iter().zip(texts) {
+            if m.name == self.lesson.exercise.module {
+                *text = guard::guarded(text, limit);
+            }
+        }
+    }
+
     /// A verdict from the thread: kept, said on the terminal, its images written beside the
     /// learner's file. The line to show.
-    pub(super) fn checked(&mut self, verdict: Verdict) -> String {
+    pub(super) fn checked(&mut self, verdict: crate::Result<Verdict>) -> String {
         self.checking = false;
+        let exercise = self.lesson.exercise;
+        let verdict = match verdict {
+            Ok(verdict) => verdict,
+            Err(e) => return format!("{}: not checked: {e}", exercise.name),
+        };
         self.shown = Shown::Live;
         self.texture = None;
-        let exercise = self.lesson.exercise;
         println!("{}: {verdict}", exercise.name);
         if let Err(e) = runner::write_images(exercise, &verdict, None) {
             eprintln!("{}: {e}", exercise.name);
@@ -94,9 +118,28 @@ impl ExerciseCheck {
         self.line()
     }
 
-    /// Y (or D, for the difference): the next image to show (None for the window's own), and
-    /// the status line saying which, or why there is none.
-    pub(super) fn flip(&mut self, difference: bool) -> (Option<image::RgbaImage>, String) {
+    /// H: the exercise's next hint, said on the terminal too.
+    pub(super) fn hint(&self) -> String {
+        match self.lesson.exercise.next_hint() {
+            Ok(hint) => {
+                println!("{hint}");
+                hint
+            }
+            Err(e) => e.to_string(),
+        }
+    }
+
+    /// Y (or D, for the difference): the next image shown in place of the window's own, said on
+    /// the terminal; the status line saying which, or why there is none.
+    pub(super) fn flip(&mut self, gpu: &Gpu, difference: bool) -> String {
+        let (image, line) = self.next_image(difference);
+        self.texture = image.map(|image| display::upload(gpu, &image, "the check's image"));
+        println!("{}: {line}", self.lesson.exercise.name);
+        line
+    }
+
+    /// The next image to show (None for the window's own), and the status line saying which.
+    fn next_image(&mut self, difference: bool) -> (Option<image::RgbaImage>, String) {
         self.texture = None;
         let Some(Outcome::Differs(w)) = self.verdict.as_ref().map(|v| &v.outcome) else {
             self.shown = Shown::Live;

@@ -6,35 +6,41 @@
 //! frame, up to `--converge` ([`crate::progressive`]).
 
 mod compare;
+mod converge;
 pub mod display;
 mod exercise;
+mod home;
 pub mod input;
+mod options;
+mod screen;
 mod state;
+mod title;
+mod view;
+mod wake;
 mod watch;
 
 use std::collections::VecDeque;
 use std::path::PathBuf;
-use std::sync::Arc;
 
 use winit::application::ApplicationHandler;
 use winit::dpi::PhysicalSize;
 use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop, EventLoopProxy};
-use winit::window::{Window, WindowId};
+use winit::window::WindowId;
 
-use self::display::Display;
+pub use self::options::WindowOptions;
+use self::screen::Screen;
 use self::state::State;
-use crate::check;
-use crate::controls::{self, Action, Orbit};
+use self::wake::Wake;
+pub use self::watch::WatchRequest;
+use crate::controls::{self, Action};
 use crate::error::{Error, Result};
-use crate::gpu::{self, Gpu};
-use crate::placement::Placement;
+use crate::gpu;
 use crate::png;
 use crate::scene::Scene;
 use crate::scenes::Sky;
-use crate::settings::{MAX_DEPTH, RenderOptions};
+use crate::settings::MAX_DEPTH;
 use crate::stage::Stage;
-use crate::tracer::{self, Tracer};
 
 pub enum WindowError {
     /// No display to open a window on: the caller writes a PNG instead.
@@ -46,41 +52,6 @@ impl From<Error> for WindowError {
     fn from(e: Error) -> Self {
         WindowError::Failed(e)
     }
-}
-
-/// What the window is asked to show and do (the command line's `Args::window` fills it in).
-#[derive(Clone, Debug)]
-pub struct WindowOptions {
-    pub scene: String,
-    /// An image in place of the scene's first texture.
-    pub texture: Option<PathBuf>,
-    /// The first frame's size, method, samples, depth and threshold.
-    pub render: RenderOptions,
-    /// Where the scene starts: `--far` and `--scale`.
-    pub placement: Placement,
-    /// The sky box's faces: `--sky`.
-    pub sky: Sky,
-    /// `--converge`: the most samples per pixel to average while nothing changes.
-    pub converge: u32,
-    /// `--watch` or `--exercise`: the modules to read from a folder and trace again when one changes.
-    pub watch: Option<Watched>,
-    /// Where S saves, numbered; the stage's default name when None.
-    pub output: Option<PathBuf>,
-    /// Test hook: close the window after this many frames.
-    pub frames: Option<u64>,
-    /// Test hook: save the last frame the window showed.
-    pub screenshot: Option<PathBuf>,
-    /// Test hook: resize the window to these sizes, one per frame, before the last frames.
-    pub resize: Vec<(u32, u32)>,
-}
-
-/// A folder whose modules the window traces as they are saved.
-#[derive(Clone, Debug)]
-pub struct Watched {
-    pub dir: PathBuf,
-    /// Only this exercise's module is read from there, from the exercise's file (`--exercise`),
-    /// and checked; every module, from `<module>.wgsl`, when None (`--watch`).
-    pub only: Option<crate::exercise::Lesson>,
 }
 
 /// Opens the stage's window and runs until it is closed.
@@ -119,19 +90,6 @@ pub fn run(stage: &Stage, options: &WindowOptions) -> Result<(), WindowError> {
     }
 }
 
-/// What wakes the event loop from elsewhere.
-pub(super) enum Wake {
-    /// A pipeline compiled on another thread, and how long that took (or why it failed).
-    Compiled(Result<tracer::Compiled>, f64),
-    /// A file in `shaders/` changed (`--watch`).
-    ShadersChanged,
-    /// The view at home's pipeline, for the far count, compiled for the home tracer of this
-    /// epoch (a later one has other texts or layers, and takes no part of it).
-    HomeCompiled(Result<tracer::Compiled>, u64),
-    /// The exercise's check of the learner's last text.
-    Checked(Result<crate::exercise::judge::Verdict>),
-}
-
 struct App<'a> {
     stage: &'a Stage,
     options: &'a WindowOptions,
@@ -152,41 +110,20 @@ impl ApplicationHandler<Wake> for App<'_> {
         let Some(state) = self.state.as_mut() else {
             return;
         };
-        let (compiled, ms) = match wake {
-            Wake::Compiled(compiled, ms) => (compiled, ms),
-            Wake::ShadersChanged => {
-                state.reload(self.stage);
-                return;
-            }
-            Wake::HomeCompiled(compiled, epoch) => {
-                state.home_compiled(compiled, epoch);
-                return;
-            }
-            Wake::Checked(verdict) => {
-                state.exercise_checked(verdict);
-                return;
-            }
-        };
-        state.compiling = false;
-        match compiled {
-            Ok(compiled) => {
-                state.tracer.add_compiled(compiled);
-                // The options may have moved on while it compiled: then the next frame starts
-                // the next compile, and this one's time is not the frame's.
-                if state.tracer.is_compiled(&state.options) {
-                    state.compile_ms = Some(ms);
+        match wake {
+            Wake::Compiled(compiled, ms) => match state.compiled(compiled, ms) {
+                Ok(()) => {}
+                // Under --watch a module may compile with naga and still fail as a pipeline (an
+                // override renamed, say): said like any other mistake, and the last image stays.
+                Err(e) if state.watch.is_some() => {
+                    eprintln!("{}: {e}", self.stage.name);
+                    state.say(e.to_string());
                 }
-                state.dirty = true;
-                state.window.request_redraw();
-            }
-            // Under --watch a module may compile with naga and still fail as a pipeline (an
-            // override renamed, say): said like any other mistake, and the last image stays.
-            Err(e) if state.watch.is_some() => {
-                eprintln!("{}: {e}", self.stage.name);
-                state.status = Some(e.to_string());
-                state.show_title();
-            }
-            Err(e) => self.fail(event_loop, e),
+                Err(e) => self.fail(event_loop, e),
+            },
+            Wake::ShadersChanged => state.reload(self.stage),
+            Wake::HomeCompiled(compiled, epoch) => state.home_compiled(compiled, epoch),
+            Wake::Checked(verdict) => state.exercise_checked(verdict),
         }
     }
 
@@ -201,7 +138,7 @@ impl ApplicationHandler<Wake> for App<'_> {
                 {
                     return self.fail(event_loop, e);
                 }
-                state.window.request_redraw();
+                state.screen.window.request_redraw();
                 self.state = Some(state);
             }
             Err(e) => self.fail(event_loop, e),
@@ -223,125 +160,10 @@ impl App<'_> {
     }
 
     fn open(&mut self, event_loop: &ActiveEventLoop) -> Result<State> {
-        let attributes = Window::default_attributes()
-            .with_title(self.stage.name)
-            .with_inner_size(PhysicalSize::new(self.options.render.width, self.options.render.height));
-        let window = Arc::new(
-            event_loop
-                .create_window(attributes)
-                .map_err(|e| Error::runtime(format!("could not open a window: {e}")))?,
-        );
-        let instance = wgpu::Instance::new(gpu::instance_descriptor(Some(Box::new(
-            event_loop.owned_display_handle(),
-        )))?);
-        let surface = instance
-            .create_surface(Arc::clone(&window))
-            .map_err(|e| Error::runtime(format!("could not draw into the window: {e}")))?;
-        let gpu = pollster::block_on(Gpu::with_instance(instance, Some(&surface)))?;
-        if let Some(note) = gpu.backend_note() {
-            println!("{}: {note}", self.stage.name);
-        }
-        let caps = surface.get_capabilities(&gpu.adapter);
-        // The image is stored as it is, with no gamma: show it that way, through a format that
-        // is not sRGB-encoded, or it would look brighter than its PNG.
-        let format = caps
-            .formats
-            .iter()
-            .copied()
-            .find(|f| !f.is_srgb())
-            .or_else(|| caps.formats.first().copied())
-            .ok_or_else(|| Error::runtime("the window's surface offers no format"))?;
-        let size = window.inner_size();
-        let mut usage = wgpu::TextureUsages::RENDER_ATTACHMENT;
-        if caps.usages.contains(wgpu::TextureUsages::COPY_SRC) {
-            // For --screenshot, which reads back exactly what was presented.
-            usage |= wgpu::TextureUsages::COPY_SRC;
-        }
-        let config = wgpu::SurfaceConfiguration {
-            usage,
-            format,
-            color_space: wgpu::SurfaceColorSpace::Auto,
-            width: size.width,
-            height: size.height,
-            present_mode: wgpu::PresentMode::AutoVsync,
-            desired_maximum_frame_latency: 2,
-            alpha_mode: wgpu::CompositeAlphaMode::Auto,
-            view_formats: vec![],
-        };
-        if size.width > 0 && size.height > 0 {
-            surface.configure(&gpu.device, &config);
-        }
-        let tracer = Tracer::new(
-            &gpu,
-            self.stage.modules,
-            self.scene.placed(self.options.placement),
-            &self.layers,
-        )?;
-        let lecture = self.lecture(&gpu);
-        let display = Display::new(&gpu, format)?;
-        let orbit = Orbit::for_scene(&self.scene);
-        Ok(State {
-            window,
-            surface,
-            config,
-            gpu: Arc::new(gpu),
-            proxy: self.proxy.clone(),
-            compiling: false,
-            compile_ms: None,
-            tracer,
-            display,
-            options: RenderOptions {
-                width: size.width,
-                height: size.height,
-                ..self.options.render
-            },
-            home: self.scene.clone(),
-            layers: self.layers.clone(),
-            placement: self.options.placement,
-            sky: self.options.sky,
-            home_tracer: None,
-            home_compiling: false,
-            home_epoch: 0,
-            converge: self.options.converge,
-            mean: None,
-            averaged: None,
-            orbit,
-            home_orbit: orbit,
-            drag_from: None,
-            cursor: (0.0, 0.0),
-            dirty: true,
-            frames: 0,
-            heading: format!("{} ({})", self.stage.name, self.stage.title),
-            title: self.stage.name.to_string(),
-            status: None,
-            capture: self.options.screenshot.is_some(),
-            captured: None,
-            watch: None,
-            lecture,
-            check_line: String::new(),
-            show_difference: false,
-            checked: None,
-            difference: None,
-            exercise: None,
-        })
-    }
-
-    /// What the check compares with, where the window shows the stage's own scene: its
-    /// snapshot, read from the checkout (a missing one is said in one line, and the check is off).
-    fn lecture(&self, gpu: &Gpu) -> Option<compare::Lecture> {
-        if self.options.texture.is_some() {
-            return None;
-        }
-        let name = check::snapshot_name(self.stage, &self.options.scene);
-        let image = check::snapshot(&name)
-            .inspect_err(|e| eprintln!("{}: {e}; the check is off", self.stage.name))
-            .ok()?;
-        Some(compare::Lecture {
-            image,
-            tolerance: check::tolerance(gpu, &name),
-            options: check::snapshot_options(self.stage, &self.options.scene),
-            light: self.scene.light,
-        })
+        let size = PhysicalSize::new(self.options.render.width, self.options.render.height);
+        let opened = Screen::open(event_loop, self.stage.name, size)?;
+        let scene = (self.scene.clone(), self.layers.clone());
+        State::new(opened, self.proxy.clone(), self.stage, self.options, scene)
     }
 
     fn handle(&mut self, event_loop: &ActiveEventLoop, event: WindowEvent) -> Result<()> {
@@ -353,7 +175,7 @@ impl App<'_> {
             WindowEvent::CloseRequested => event_loop.exit(),
             WindowEvent::Resized(size) => state.resize(size),
             WindowEvent::RedrawRequested if state.draw()? => {
-                state.frames += 1;
+                state.hooks.frames += 1;
                 self.after_frame(event_loop)?;
             }
             // A synthetic press is winit's for a key held as the window gains focus: a press
@@ -361,7 +183,7 @@ impl App<'_> {
             WindowEvent::KeyboardInput {
                 event, is_synthetic, ..
             } if event.state == ElementState::Pressed && !is_synthetic => {
-                let has_sky = state.home.has_sky();
+                let has_sky = state.view.home.has_sky();
                 let Some(action) = input::action(event.logical_key.as_ref(), has_stack, has_sky) else {
                     return Ok(());
                 };
@@ -382,12 +204,12 @@ impl App<'_> {
                     }
                     Action::ResetView => {
                         state.reset_view();
-                        if state.sky != Sky::Sea {
+                        if state.view.sky != Sky::Sea {
                             show_sky(self.stage, self.options, state, Sky::Sea)?;
                         }
                     }
                     Action::ToggleSky => {
-                        let sky = state.sky.toggled();
+                        let sky = state.view.sky.toggled();
                         show_sky(self.stage, self.options, state, sky)?;
                     }
                     Action::ToggleDifference if state.exercise.is_some() => {
@@ -407,8 +229,8 @@ impl App<'_> {
                         return Ok(());
                     }
                     Action::ToggleMethod => state.options.method = state.options.method.toggled(),
-                    Action::Place(step) => state.placement = step.apply(state.placement),
-                    Action::MoveLight(by) => state.home.light.position += by,
+                    Action::Place(step) => state.view.placement = step.apply(state.view.placement),
+                    Action::MoveLight(by) => state.view.home.light.position += by,
                     Action::Depth(by) => {
                         state.options.max_depth = state.options.max_depth.saturating_add_signed(by).clamp(1, MAX_DEPTH);
                         state.reguard();
@@ -420,23 +242,16 @@ impl App<'_> {
                 state: pressed,
                 button: MouseButton::Left,
                 ..
-            } => {
-                state.drag_from = (pressed == ElementState::Pressed).then_some(state.cursor);
-            }
-            WindowEvent::CursorMoved { position, .. } => {
-                state.cursor = (position.x, position.y);
-                if let Some((x, y)) = state.drag_from {
-                    state.drag_from = Some(state.cursor);
-                    state.orbit.drag(position.x - x, position.y - y);
-                    state.changed()?;
-                }
+            } => state.view.press(pressed == ElementState::Pressed),
+            WindowEvent::CursorMoved { position, .. } if state.view.cursor_moved(position.x, position.y) => {
+                state.changed()?;
             }
             WindowEvent::MouseWheel { delta, .. } => {
                 let lines = match delta {
                     MouseScrollDelta::LineDelta(_, y) => y,
                     MouseScrollDelta::PixelDelta(p) => (p.y / controls::PIXELS_PER_LINE) as f32,
                 };
-                state.orbit.zoom(lines);
+                state.view.orbit.zoom(lines);
                 state.changed()?;
             }
             _ => {}
@@ -452,6 +267,7 @@ impl App<'_> {
             return Ok(());
         };
         let image = state
+            .hooks
             .captured
             .take()
             .ok_or_else(|| Error::runtime("no frame was presented"))?;
@@ -459,7 +275,7 @@ impl App<'_> {
         println!(
             "{}: saved the window's frame {} to {}",
             self.stage.name,
-            state.frames,
+            state.hooks.frames,
             path.display()
         );
         Ok(())
@@ -476,16 +292,16 @@ impl App<'_> {
         println!(
             "{}: frame {} presented{}; {}; {}",
             self.stage.name,
-            state.frames,
+            state.hooks.frames,
             if state.compiling { " while compiling" } else { "" },
-            state.check_line,
+            state.check_line(),
             state.samples_line()
         );
         if let Some((w, h)) = self.resizes.pop_front() {
-            if let Some(size) = state.window.request_inner_size(PhysicalSize::new(w, h)) {
+            if let Some(size) = state.screen.window.request_inner_size(PhysicalSize::new(w, h)) {
                 state.resize(size);
             }
-        } else if state.frames >= frames {
+        } else if state.hooks.frames >= frames {
             self.save_screenshot()?;
             event_loop.exit();
             return Ok(());
@@ -495,7 +311,7 @@ impl App<'_> {
         // (an expose, a restore), which show the last image again.
         if !self.options.resize.is_empty() {
             state.dirty = true;
-            state.window.request_redraw();
+            state.screen.window.request_redraw();
         }
         Ok(())
     }
