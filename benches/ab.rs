@@ -22,7 +22,7 @@ mod common;
 
 use std::time::Instant;
 
-use common::{RAY_STAGES, median_of_sorted, summarize};
+use common::{median_of_sorted, summarize};
 use raystages::shader::Module;
 use raystages::tracer::Tuning;
 use raystages::{Gpu, Method, RenderOptions, Tracer};
@@ -107,10 +107,7 @@ fn main() {
     for case in cases {
         let mut parts = case.split(':');
         let stage_name = parts.next().unwrap_or_default();
-        let stage = RAY_STAGES
-            .iter()
-            .find(|s| s.name == stage_name)
-            .unwrap_or_else(|| panic!("no stage {stage_name}"));
+        let stage = raystages::stages::by_name(stage_name).unwrap_or_else(|| panic!("no stage {stage_name}"));
         let scene_name = parts.next();
         let choice = match scene_name {
             Some(name) => stage.scenes.iter().find(|c| c.name == name),

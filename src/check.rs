@@ -9,98 +9,14 @@ use std::path::PathBuf;
 use image::RgbaImage;
 
 use crate::error::{Error, Result};
-use crate::gpu::Gpu;
 use crate::settings::RenderOptions;
 use crate::stage::Stage;
-
-/// How far a render may be from its snapshot off the reference adapter: the pixels with a
-/// channel more than 10% of full scale off, and the largest channel difference.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Tolerance {
-    pub pixels: usize,
-    pub channel: u8,
-    /// The backend it was measured on, for the line that says so.
-    pub measured_on: &'static str,
-}
-
-/// A channel more than this far off counts a pixel as differing, under a tolerance.
-pub const FAR_OFF: u8 = 25;
-
-/// How far off a channel may be before its pixel counts as differing: not at all when exact,
-/// else [`FAR_OFF`] or the tolerance's largest difference, whichever is less.
-pub fn differs_past(tolerance: Option<Tolerance>) -> u8 {
-    tolerance.map_or(0, |t| FAR_OFF.min(t.channel))
-}
-
-/// The tolerance the tests hold llvmpipe's OpenGL to, per snapshot (`tests/snapshots.rs` adds a
-/// FLIP bound): stages 2-5 are identical; where a scene has the checkerboard floor, a few dozen
-/// pixels on the squares' edges take the neighbouring square's colour.
-pub fn opengl_tolerance(snapshot: &str) -> Option<Tolerance> {
-    let (pixels, channel) = match snapshot {
-        "stage2" | "stage3" | "stage4" | "stage5" | "stage4-robust" => (0, 0),
-        "stage6" | "stage10-mirrors" | "stage10-cubes" => (0, 2),
-        "stage7" => (90, 255),
-        "stage8" => (80, 255),
-        "stage9" => (70, 255),
-        "stage10" | "stage10-robust" => (50, 255),
-        "stage10-spheres" => (62, 255),
-        _ => return None,
-    };
-    Some(Tolerance {
-        pixels,
-        channel,
-        measured_on: "llvmpipe's OpenGL",
-    })
-}
-
-/// The tolerance the browser tests hold SwiftShader's WebGPU (headless Chromium) to, per
-/// snapshot (they add a FLIP bound): about twice the measured pixels and largest difference.
-/// Textured surfaces differ by a few steps, SwiftShader's bilinear filter weighing the texels
-/// with less precision; a few dozen pixels on the checkerboard's edges take the neighbour's
-/// colour, as on OpenGL.
-pub fn swiftshader_tolerance(snapshot: &str) -> Option<Tolerance> {
-    let (pixels, channel) = match snapshot {
-        "stage2" | "stage3" | "stage4" | "stage5" | "stage4-robust" => (0, 0),
-        "stage6" => (0, 10),
-        "stage7" => (90, 255),
-        "stage8" => (80, 255),
-        "stage9" => (70, 255),
-        "stage10" => (50, 255),
-        "stage10-mirrors" | "stage10-cubes" => (0, 2),
-        "stage10-spheres" => (62, 255),
-        _ => return None,
-    };
-    Some(Tolerance {
-        pixels,
-        channel,
-        measured_on: "SwiftShader's WebGPU",
-    })
-}
-
-/// Any other adapter (a learner's GPU): not measured on one yet, so a first guess of 1% of the
-/// lecture's 512 x 512 pixels.
-pub const OTHER_TOLERANCE: Tolerance = Tolerance {
-    pixels: 2621,
-    channel: u8::MAX,
-    measured_on: "an adapter the course has not measured (a first guess)",
-};
-
-/// The check `gpu` gets for `snapshot`: exact (None) on the reference adapter.
-pub fn tolerance(gpu: &Gpu, snapshot: &str) -> Option<Tolerance> {
-    if gpu.is_reference() {
-        return None;
-    }
-    let info = gpu.info();
-    let gl = info.backend == wgpu::Backend::Gl && info.name.contains("llvmpipe");
-    gl.then(|| opengl_tolerance(snapshot))
-        .flatten()
-        .or(Some(OTHER_TOLERANCE))
-}
+use crate::tolerance::{self, FAR_OFF, Tolerance, channel_limit};
 
 /// What a comparison found.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Check {
-    /// Pixels that differ: in any channel when exact, past [`differs_past`] under a tolerance.
+    /// Pixels that differ: in any channel when exact, past [`channel_limit`] under a tolerance.
     pub differing: usize,
     /// The largest channel difference anywhere.
     pub largest: u8,
@@ -110,25 +26,19 @@ pub struct Check {
 impl Check {
     /// `actual` against the snapshot `expected`, exact or under `tolerance`.
     pub fn new(expected: &RgbaImage, actual: &RgbaImage, tolerance: Option<Tolerance>) -> Check {
-        let limit = differs_past(tolerance);
-        let mut check = Check {
-            differing: 0,
-            largest: 0,
-            tolerance,
-        };
+        let limit = channel_limit(tolerance);
         if expected.dimensions() != actual.dimensions() {
-            check.differing = (actual.width() * actual.height()) as usize;
-            check.largest = u8::MAX;
-            return check;
+            return Check {
+                differing: (actual.width() * actual.height()) as usize,
+                largest: u8::MAX,
+                tolerance,
+            };
         }
-        for (e, a) in expected.pixels().zip(actual.pixels()) {
-            let most = e.0.iter().zip(a.0).map(|(&x, y)| x.abs_diff(y)).max().unwrap_or(0);
-            check.largest = check.largest.max(most);
-            if most > limit {
-                check.differing += 1;
-            }
+        Check {
+            differing: tolerance::count_differing(expected, actual, limit),
+            largest: tolerance::largest_difference(expected, actual),
+            tolerance,
         }
-        check
     }
 
     /// Whether the render is the lecture's image.
@@ -209,5 +119,5 @@ pub fn difference_view(expected: &RgbaImage, actual: &RgbaImage, tolerance: Opti
     if expected.dimensions() != actual.dimensions() {
         return RgbaImage::from_pixel(actual.width(), actual.height(), image::Rgba([255, 0, 255, 255]));
     }
-    crate::exercise::where_line::difference_view(expected, actual, differs_past(tolerance))
+    crate::exercise::where_line::difference_view(expected, actual, channel_limit(tolerance))
 }

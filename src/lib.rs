@@ -36,9 +36,11 @@ pub mod scene;
 pub mod scenes;
 pub mod settings;
 pub mod shader;
+pub mod sky;
 pub mod stage;
 #[path = "../stages/mod.rs"]
 pub mod stages;
+pub mod tolerance;
 pub mod tracer;
 pub mod window;
 

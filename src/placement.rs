@@ -237,10 +237,7 @@ impl Scene {
 
 /// How many pixels of `image` differ from `home` by more than [`MOVED_CHANNEL`] in a channel.
 pub fn moved_pixels(home: &RgbaImage, image: &RgbaImage) -> usize {
-    home.pixels()
-        .zip(image.pixels())
-        .filter(|(a, b)| a.0.iter().zip(b.0).any(|(&x, y)| x.abs_diff(y) > MOVED_CHANNEL))
-        .count()
+    crate::tolerance::count_differing(home, image, MOVED_CHANNEL)
 }
 
 /// "1234 pixels (0.47%) differ from far 0, scale 1 by more than 2/255": what the title, the

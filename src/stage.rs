@@ -7,8 +7,8 @@ use image::RgbaImage;
 
 use crate::error::{Error, Result};
 use crate::scene::Scene;
-use crate::scenes::Sky;
 use crate::shader::{Features, Module};
+use crate::sky::Sky;
 
 /// One scene a stage can trace.
 #[derive(Clone, Copy, Debug)]
@@ -54,7 +54,7 @@ pub struct Stage {
     /// The first is the default.
     pub scenes: &'static [SceneChoice],
     /// What the learner writes, in the lecture's order.
-    pub exercises: &'static [crate::exercise::Exercise],
+    pub exercises: &'static [crate::exercise::spec::Exercise],
 }
 
 impl Stage {

@@ -32,7 +32,8 @@ fn committed_assets_match_the_generator() {
 #[test]
 fn the_sky_has_no_seam() {
     use glam::{EulerRot, Mat4};
-    use raystages::scenes::{ROOM_HALF, SKY_FACES};
+    use raystages::scenes::ROOM_HALF;
+    use raystages::sky::SKY_FACES;
     use raystages::{Material, RenderOptions, Scene, Tracer};
     let mut scene = Scene::lecture();
     let first = scene.texture(SKY_FACES[0]);

@@ -593,7 +593,7 @@ fn sky_labelled_writes_the_labelled_faces() {
     let written = image::open(dir.join("labelled.png")).expect("written").into_rgba8();
     let stage7 = &raystages::stages::stage7::STAGE;
     let (scene, layers) = stage7.scenes[0]
-        .load_with(None, raystages::scenes::Sky::Labelled)
+        .load_with(None, raystages::sky::Sky::Labelled)
         .expect("loads");
     let gpu = raystages_lab::testing::gpu();
     let options = raystages::RenderOptions {

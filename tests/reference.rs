@@ -5,7 +5,8 @@ mod common;
 
 use common::{RAY_STAGES, stages};
 use glam::{Mat4, Vec3, vec3};
-use raystages::{Material, RenderOptions, Scene};
+use raystages::tolerance::{Adapter, tolerance};
+use raystages::{Material, RenderOptions, Scene, Stage};
 use raystages_lab::compare::compare;
 use raystages_lab::reference::{self, Features, Method, Options, Reference};
 
@@ -378,23 +379,13 @@ fn reference_render<T: reference::Real>(stage: &raystages::Stage, scene: &str, s
     reference::render::<T>(Features::from_modules(stage.modules), &built, &layers, &options)
 }
 
-/// The FLIP mean allowed between the GPU's render and the f64 reference, per scene: about twice
-/// the largest that lavapipe (Mesa 22.3.6, Vulkan) gave at 128 x 128 over the three variants
-/// below, and at least 0.002. Stages 2-5 matched exactly, stage 6 and the mirrors differed only by
-/// 1-3 levels in the textures (0.0008, 0.00001); the rest differ mostly where an f32 and an f64
-/// checkerboard cell boundary fall on either side of a pixel: stage 7 0.0062, stage 8 0.0046,
-/// stage 9 0.0056, combined 0.0032, spheres 0.0086, cubes 0.0033.
-fn flip_bound(stage: &str, scene: &str) -> f32 {
-    match (stage, scene) {
-        ("stage2" | "stage3" | "stage4" | "stage5" | "stage6", _) | ("stage10", "mirrors") => 0.002,
-        ("stage7", _) => 0.0125,
-        ("stage8", _) => 0.0095,
-        ("stage9", _) => 0.0115,
-        ("stage10", "combined") => 0.0065,
-        ("stage10", "spheres") => 0.0175,
-        ("stage10", "cubes") => 0.0067,
-        _ => panic!("no FLIP bound measured for {stage} {scene}"),
-    }
+/// The FLIP mean allowed between the GPU's render and the f64 reference, per scene: its row of
+/// the tolerance table (`raystages::tolerance`).
+fn flip_bound(stage: &Stage, scene: &str) -> f32 {
+    let name = raystages::check::snapshot_name(stage, scene);
+    tolerance(Adapter::F64Tracer, &name)
+        .unwrap_or_else(|| panic!("no FLIP bound measured for {name}"))
+        .flip
 }
 
 /// Every stage's scene, and each of stage 10's, traced by the GPU and by the f64 reference, with
@@ -439,7 +430,7 @@ fn the_gpu_matches_the_f64_reference() {
                     d.max_channel,
                     gpu.rays.mean()
                 );
-                let bound = flip_bound(stage.name, choice.name);
+                let bound = flip_bound(stage, choice.name);
                 assert!(d.flip_mean <= bound, "{name}: FLIP mean {} above {bound}", d.flip_mean);
                 assert!(
                     (rays - gpu.rays.mean()).abs() <= 0.01 * gpu.rays.mean(),

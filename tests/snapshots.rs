@@ -7,7 +7,8 @@
 
 mod common;
 
-use common::{RAY_STAGES, gpu, pink_pixels, pixels_off, snapshot_image, snapshot_name};
+use common::{RAY_STAGES, gpu, pink_pixels, pixels_off, snapshot_image, snapshot_name, stages};
+use raystages::tolerance::{Adapter, tolerance};
 use raystages::{Gpu, Method, RenderOptions, Stage, Tracer};
 
 /// The renders locked with `--method robust` too, as (stage, scene): the shadows, and the ray
@@ -17,11 +18,7 @@ const ROBUST: [(&str, &str); 2] = [("stage4", "lecture"), ("stage10", "combined"
 /// The stages and scenes of [`ROBUST`], with their snapshot names.
 fn robust_renders() -> impl Iterator<Item = (&'static Stage, &'static str, String)> {
     ROBUST.iter().map(|&(stage, scene)| {
-        let stage = RAY_STAGES
-            .iter()
-            .copied()
-            .find(|s| s.name == stage)
-            .expect("a stage of the list");
+        let stage = stages::by_name(stage).expect("a stage of the list");
         let choice = stage.scene(scene).expect("a scene of the stage");
         (
             stage,
@@ -29,51 +26,6 @@ fn robust_renders() -> impl Iterator<Item = (&'static Stage, &'static str, Strin
             format!("{}-robust", snapshot_name(stage, choice.name)),
         )
     })
-}
-
-/// How far a render may be from its snapshot off the reference adapter: the FLIP mean, the
-/// pixels with a channel more than 10% off ([`pixels_off`]) and the largest channel difference.
-#[derive(Clone, Copy, Debug)]
-struct Tolerance {
-    flip: f32,
-    pixels: usize,
-    channel: u8,
-}
-
-/// OpenGL on llvmpipe (Mesa 22.3.6, LLVM 15), the backend wgpu falls back to without a Vulkan
-/// driver, per snapshot: about twice what `cargo test --test snapshots -- --nocapture` measured
-/// (docs/accuracy.md quotes the measurements). The pixels and the channel are the check's
-/// (`raystages::check::opengl_tolerance`, which the binaries hold a render to); the FLIP bound
-/// is the tests' own. Stages 2-5 are identical; where a scene has the checkerboard floor, a few
-/// dozen pixels on the squares' edges take the neighbouring square's colour, since a last-bit
-/// difference in the floor's texture coordinate crosses the edge.
-fn opengl_tolerance(name: &str) -> Tolerance {
-    let flip = match name {
-        "stage2" | "stage3" | "stage4" | "stage5" | "stage4-robust" => 0.0,
-        "stage6" | "stage10-mirrors" | "stage10-cubes" => 0.0001,
-        "stage7" | "stage8" => 0.0011,
-        "stage9" => 0.0010,
-        "stage10" | "stage10-robust" | "stage10-spheres" => 0.0007,
-        _ => panic!("no OpenGL tolerance measured for {name}"),
-    };
-    let check = raystages::check::opengl_tolerance(name).unwrap_or_else(|| panic!("no OpenGL tolerance for {name}"));
-    Tolerance {
-        flip,
-        pixels: check.pixels,
-        channel: check.channel,
-    }
-}
-
-/// Any other adapter (a learner's GPU). Not yet measured on one: a first guess, to be set from
-/// the first real-GPU run (wgpu's own examples allow a FLIP mean of 0.01-0.05).
-const OTHER_TOLERANCE: Tolerance = Tolerance {
-    flip: 0.02,
-    pixels: usize::MAX,
-    channel: u8::MAX,
-};
-
-fn is_llvmpipe_gl(gpu: &Gpu) -> bool {
-    gpu.info().backend == wgpu::Backend::Gl && gpu.info().name.contains("llvmpipe")
 }
 
 fn check(stage: &Stage, scene: &str, name: &str, method: Method) {
@@ -109,11 +61,9 @@ fn check_on(gpu: &Gpu, stage: &Stage, scene: &str, name: &str, method: Method) {
         });
         return;
     }
-    let tolerance = if is_llvmpipe_gl(gpu) {
-        opengl_tolerance(name)
-    } else {
-        OTHER_TOLERANCE
-    };
+    // The table the binaries' check reads; the FLIP bound is the tests' own column.
+    let tolerance = tolerance(Adapter::of(gpu), name)
+        .unwrap_or_else(|| panic!("no tolerance measured for {name} on {}", gpu.describe()));
     let expected = snapshot_image(name);
     let d = raystages_lab::compare::compare(&expected, &rendered.image);
     let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/snapshot-diffs");
@@ -168,13 +118,13 @@ fn every_scene_matches_its_snapshot() {
 /// machine without a Vulkan driver falls back to it. In CI it must be there.
 #[test]
 fn every_scene_on_opengl_is_within_its_tolerance() {
-    if is_llvmpipe_gl(gpu()) {
+    if Adapter::of(gpu()) == Adapter::LlvmpipeGl {
         // The default adapter is that backend already: the test above held it to these
         // tolerances.
         return;
     }
     let gl = match Gpu::headless_on(wgpu::Backends::GL) {
-        Ok(gl) if is_llvmpipe_gl(&gl) => gl,
+        Ok(gl) if Adapter::of(&gl) == Adapter::LlvmpipeGl => gl,
         found => {
             let what = found.map_or_else(|e| e.to_string(), |g| g.describe());
             assert!(

@@ -5,6 +5,8 @@
 //! figures those pages name the runs of.
 
 mod common;
+#[path = "structure/shape.rs"]
+mod shape;
 
 use std::path::{Path, PathBuf};
 

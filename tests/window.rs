@@ -224,7 +224,7 @@ fn l_switches_to_the_labelled_sky() {
     assert!(frames.contains("presented; off the lecture's view"), "{frames}");
     let stage = &common::stages::stage7::STAGE;
     let (scene, layers) = stage.scenes[0]
-        .load_with(None, raystages::scenes::Sky::Labelled)
+        .load_with(None, raystages::sky::Sky::Labelled)
         .expect("loads");
     let options = raystages::RenderOptions::default();
     let labelled = common::render_scene(stage, scene, &layers, &options);

@@ -36,17 +36,10 @@ pub fn compare(reference: &RgbaImage, test: &RgbaImage) -> Difference {
         let i = 3 * (y * w + x) as usize;
         image::Rgba([colored[i], colored[i + 1], colored[i + 2], 255])
     });
-    let mut max_channel = 0;
-    let mut pixels_differing = 0;
-    for (a, b) in reference.pixels().zip(test.pixels()) {
-        let d = a.0.iter().zip(b.0).map(|(x, y)| x.abs_diff(y)).max().unwrap_or(0);
-        max_channel = max_channel.max(d);
-        pixels_differing += usize::from(d > 0);
-    }
     Difference {
         flip_mean,
-        max_channel,
-        pixels_differing,
+        max_channel: raystages::tolerance::largest_difference(reference, test),
+        pixels_differing: raystages::tolerance::count_differing(reference, test, 0),
         error_map,
     }
 }

@@ -200,16 +200,8 @@ pub fn snapshot_image(name: &str) -> image::RgbaImage {
     raystages::check::snapshot(name).unwrap_or_else(|e| panic!("{e}"))
 }
 
-/// Pixels with a channel more than 10% of full scale ([`raystages::check::FAR_OFF`], 25 of 255)
-/// away from the snapshot's.
+/// Pixels with a channel more than 10% of full scale ([`raystages::tolerance::FAR_OFF`]) away
+/// from the snapshot's.
 pub fn pixels_off(expected: &image::RgbaImage, actual: &image::RgbaImage) -> usize {
-    expected
-        .pixels()
-        .zip(actual.pixels())
-        .filter(|(a, b)| {
-            a.0.iter()
-                .zip(b.0)
-                .any(|(&x, y)| x.abs_diff(y) > raystages::check::FAR_OFF)
-        })
-        .count()
+    raystages::tolerance::count_differing(expected, actual, raystages::tolerance::FAR_OFF)
 }

@@ -7,8 +7,8 @@ use clap::{Arg, ArgAction, Command, value_parser};
 use super::MAX_FRAMES;
 use crate::controls;
 use crate::placement;
-use crate::scenes::Sky;
 use crate::settings::{DEFAULT_THRESHOLD, MAX_DEPTH, MAX_SAMPLES, Method, sample_grid};
+use crate::sky::Sky;
 use crate::stage::Stage;
 
 pub fn command(stage: &Stage) -> Command {

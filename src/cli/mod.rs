@@ -12,8 +12,8 @@ use clap::{ArgMatches, Command};
 pub use self::command::{command, exercise_args};
 use crate::error::{Error, Result};
 use crate::placement::Placement;
-use crate::scenes::Sky;
 use crate::settings::{DEFAULT_THRESHOLD, Method, RenderOptions};
+use crate::sky::Sky;
 use crate::stage::Stage;
 use crate::window::{WatchRequest, WindowOptions};
 

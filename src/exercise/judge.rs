@@ -17,16 +17,7 @@ use crate::shader;
 use crate::stage::Stage;
 use crate::tracer::{RayStats, Tracer};
 
-/// How far the learner's image may be from the course's and still be the same answer: the
-/// smallest that answers written another way need (a `select` for an `if`, `x / length(x)`
-/// for `normalize(x)`, terms in another order), measured in `tests/exercises/`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Closeness {
-    /// A pixel differs when a channel is more than this many 255ths off.
-    pub channel: u8,
-    /// At most this many pixels may differ.
-    pub pixels: usize,
-}
+pub use super::where_line::Closeness;
 
 /// The check's closeness.
 pub const CLOSENESS: Closeness = Closeness { channel: 1, pixels: 0 };

@@ -11,6 +11,8 @@ pub mod guard;
 pub mod judge;
 pub mod runner;
 pub mod setup;
+pub mod spec;
+mod staged;
 pub mod where_line;
 
 use std::path::PathBuf;
@@ -19,41 +21,7 @@ use crate::error::{Error, Result};
 use crate::shader::{self, Module};
 use crate::stage::Stage;
 pub use setup::Setup;
-
-/// One exercise.
-#[derive(Clone, Copy, Debug)]
-pub struct Exercise {
-    /// The learner's file is `exercise/<name>.wgsl`, and `course` calls it so: "shadow".
-    pub name: &'static str,
-    /// What it asks for, in a few words: "the shadow ray".
-    pub title: &'static str,
-    /// The module whose function(s) the exercise asks for.
-    pub module: &'static str,
-    /// The stub: a header that says what to do, a blank line, then the function(s), each with
-    /// the lecture's words above it.
-    pub stub: &'static str,
-    /// The hints, a paragraph each, from a nudge to nearly the answer.
-    pub hints: &'static str,
-    /// What the check traces, the learner's module and the course's side by side.
-    pub checked: Checked,
-}
-
-/// What an exercise's check runs.
-#[derive(Clone, Copy, Debug)]
-pub enum Checked {
-    /// A ray stage's image, in each of these setups, the lecture's view first.
-    Images(&'static [Setup]),
-    /// Stage 1's sums, of each of these arrays.
-    Sums(&'static [Sums]),
-}
-
-/// Arrays stage 1's check adds: the lecture's own, or `len` seeded random pairs.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Sums {
-    pub name: &'static str,
-    /// None for the lecture's arrays.
-    pub len: Option<usize>,
-}
+pub use spec::{Checked, Exercise, Sums};
 
 /// One exercise of the course, with the stage it is part of.
 #[derive(Clone, Copy, Debug)]

@@ -4,8 +4,8 @@
 
 use image::RgbaImage;
 
-use super::judge::Closeness;
 use crate::scene::{OBJECT_BOX, OBJECT_PLANE, OBJECT_ROOM, OBJECT_SPHERE, Scene};
+use crate::tolerance::pixel_differs;
 
 /// The sky box's faces, by the index `room.wgsl` gives them.
 pub const ROOM_FACES: [&str; 6] = [
@@ -65,9 +65,15 @@ impl std::fmt::Display for Where {
     }
 }
 
-/// Whether pixels `a` and `b` differ past `channel` in any channel.
-pub fn differs(a: &image::Rgba<u8>, b: &image::Rgba<u8>, channel: u8) -> bool {
-    a.0.iter().zip(b.0).any(|(&x, y)| x.abs_diff(y) > channel)
+/// How far the learner's image may be from the course's and still be the same answer: the
+/// smallest that answers written another way need (a `select` for an `if`, `x / length(x)`
+/// for `normalize(x)`, terms in another order), measured in `tests/exercises/`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Closeness {
+    /// A pixel differs when a channel is more than this many 255ths off.
+    pub channel: u8,
+    /// At most this many pixels may differ.
+    pub pixels: usize,
 }
 
 /// Where `yours` differs from `course` past `closeness`, or None where it is the same answer.
@@ -88,7 +94,7 @@ pub fn compare(
     let mut largest = 0;
     for (x, y, c) in course.enumerate_pixels() {
         let mine = yours.get_pixel(x, y);
-        if !differs(c, mine, closeness.channel) {
+        if !pixel_differs(c, mine, closeness.channel) {
             continue;
         }
         pixels += 1;
@@ -144,7 +150,7 @@ fn channels(sums: [u64; 3]) -> String {
 pub fn difference_view(course: &RgbaImage, yours: &RgbaImage, channel: u8) -> RgbaImage {
     let mut view = yours.clone();
     for (x, y, p) in view.enumerate_pixels_mut() {
-        p.0 = if differs(course.get_pixel(x, y), p, channel) {
+        p.0 = if pixel_differs(course.get_pixel(x, y), p, channel) {
             [255, 0, 255, 255]
         } else {
             [p[0] / 3, p[1] / 3, p[2] / 3, 255]

@@ -10,15 +10,15 @@ use crate::check::{self, Check};
 use crate::error::Result;
 use crate::gpu::Gpu;
 use crate::scene::Light;
-use crate::scenes::Sky;
 use crate::settings::RenderOptions;
+use crate::sky::Sky;
 use crate::stage::Stage;
 use crate::tracer::Tracer;
 
 /// The lecture's image of the stage's scene, and the view it was made at.
 pub(super) struct Lecture {
     pub(super) image: RgbaImage,
-    pub(super) tolerance: Option<check::Tolerance>,
+    pub(super) tolerance: Option<crate::tolerance::Tolerance>,
     /// The render options and the light of the snapshot's view.
     pub(super) options: RenderOptions,
     pub(super) light: Light,
@@ -34,7 +34,7 @@ impl Lecture {
             .ok()?;
         Some(Lecture {
             image,
-            tolerance: check::tolerance(gpu, &name),
+            tolerance: crate::tolerance::for_gpu(gpu, &name),
             options: check::snapshot_options(stage, scene),
             light,
         })

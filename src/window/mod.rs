@@ -38,8 +38,8 @@ use crate::error::{Error, Result};
 use crate::gpu;
 use crate::png;
 use crate::scene::Scene;
-use crate::scenes::Sky;
 use crate::settings::MAX_DEPTH;
+use crate::sky::Sky;
 use crate::stage::Stage;
 
 pub enum WindowError {

@@ -4,8 +4,8 @@ use std::path::PathBuf;
 
 use super::watch::WatchRequest;
 use crate::placement::Placement;
-use crate::scenes::Sky;
 use crate::settings::RenderOptions;
+use crate::sky::Sky;
 
 /// What the window is asked to show and do (the command line's `Args::window` fills it in).
 #[derive(Clone, Debug)]

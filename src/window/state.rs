@@ -25,8 +25,8 @@ use crate::gpu::Gpu;
 use crate::placement::Placement;
 use crate::png;
 use crate::scene::Scene;
-use crate::scenes::Sky;
 use crate::settings::RenderOptions;
+use crate::sky::Sky;
 use crate::stage::Stage;
 use crate::tracer::{Compiled, Tracer};
 

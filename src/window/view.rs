@@ -4,7 +4,7 @@
 use crate::controls::Orbit;
 use crate::placement::Placement;
 use crate::scene::Scene;
-use crate::scenes::Sky;
+use crate::sky::Sky;
 
 pub(super) struct View {
     /// The scene as the stage made it, with the light as the arrow keys moved it: the scene at

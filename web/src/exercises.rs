@@ -13,7 +13,7 @@ use raystages::exercise::judge::{CLOSENESS, Outcome, Verdict};
 use raystages::exercise::runner::Progress;
 use raystages::exercise::{self, Checked, Exercise, Setup, guard, where_line};
 use raystages::scene::{OBJECT_ROOM, Scene};
-use raystages::scenes::LABELLED_FACES;
+use raystages::sky::LABELLED_FACES;
 use raystages::stage::Stage;
 use raystages::tracer::{self, Tuning};
 use raystages::{assets, generated, png, shader};

@@ -11,10 +11,11 @@ use raystages::controls::{self, Orbit};
 use raystages::error::{Error, Result};
 use raystages::placement::{self, Placement};
 use raystages::scene::Scene;
-use raystages::scenes::{LABELLED_FACES, Sky};
 use raystages::settings::{MAX_DEPTH, Method, RenderOptions};
 use raystages::shader::{self, Module};
+use raystages::sky::{LABELLED_FACES, Sky};
 use raystages::stage::{SceneChoice, Stage};
+use raystages::tolerance::Adapter;
 use raystages::tracer::{self, Tuning};
 use raystages::{add, png};
 use raystages::{check, exercise, generated};
@@ -236,14 +237,14 @@ fn scene_files(stage: &Stage, choice: &SceneChoice, dir: &str) -> Result<Vec<Fil
 /// it, and the tolerance on SwiftShader and elsewhere.
 fn check_of(stage: &Stage, scene: &str) -> Value {
     let name = check::snapshot_name(stage, scene);
-    let tolerance = |t: Option<check::Tolerance>| {
+    let tolerance = |t: Option<raystages::tolerance::Tolerance>| {
         t.map(|t| json!({"pixels": t.pixels, "channel": t.channel, "measured_on": t.measured_on}))
     };
     json!({
         "snapshot": format!("snapshots/{name}.snap.png"),
-        "far_off": check::FAR_OFF,
-        "swiftshader": tolerance(check::swiftshader_tolerance(&name)),
-        "other": tolerance(Some(check::OTHER_TOLERANCE)),
+        "far_off": raystages::tolerance::FAR_OFF,
+        "swiftshader": tolerance(raystages::tolerance::tolerance(Adapter::SwiftShader, &name)),
+        "other": tolerance(raystages::tolerance::tolerance(Adapter::Other, &name)),
     })
 }
 

@@ -19,35 +19,13 @@ use common::{RAY_STAGES, pixels_off, snapshot_image, snapshot_name};
 use raystages::{SceneChoice, Stage, generated};
 use raystages_web as export;
 
-/// How far a page's image may be from the stage's snapshot on SwiftShader (Chromium 156): the
-/// FLIP mean and the pixels with a channel more than 10% off, about twice what was measured
-/// (`cargo test -p raystages-web --test browser -- --nocapture` prints the measurements). Stages 2-5 are
-/// identical. Two kinds of pixel differ past them:
-/// - textured surfaces, by a few steps of 255: SwiftShader's bilinear filter weighs the texels
-///   with less precision than lavapipe's;
-/// - a few dozen pixels on the checkerboard's square edges and the floor's rim, which take the
-///   neighbour's colour: a last-bit difference in the hit point crosses the edge there, as on
-///   llvmpipe's OpenGL (`tests/snapshots.rs`).
-///
-/// The pixels and the largest channel difference are the check's
-/// (`raystages::check::swiftshader_tolerance`, which the page holds its image to); the FLIP
-/// bound is the tests' own.
+/// How far a page's image may be from the stage's snapshot on SwiftShader: its row of the
+/// table the page's own check reads (`raystages::tolerance`); `cargo test -p raystages-web --test
+/// browser -- --nocapture` prints the measurements.
 fn swiftshader_tolerance(name: &str) -> (f32, usize, u8) {
-    let flip = match name {
-        "stage2" | "stage3" | "stage4" | "stage5" | "stage4-robust" => 0.0,
-        "stage6" => 0.0015,
-        "stage7" => 0.0098,
-        "stage8" => 0.0086,
-        "stage9" => 0.0099,
-        "stage10" => 0.0028,
-        "stage10-mirrors" => 0.000005,
-        "stage10-spheres" => 0.0092,
-        "stage10-cubes" => 0.0035,
-        _ => panic!("no SwiftShader tolerance measured for {name}"),
-    };
-    let check =
-        raystages::check::swiftshader_tolerance(name).unwrap_or_else(|| panic!("no SwiftShader tolerance for {name}"));
-    (flip, check.pixels, check.channel)
+    let t = raystages::tolerance::tolerance(raystages::tolerance::Adapter::SwiftShader, name)
+        .unwrap_or_else(|| panic!("no SwiftShader tolerance measured for {name}"));
+    (t.flip, t.pixels, t.channel)
 }
 
 /// A server and browser for one test, or None (after one line saying why) where, outside CI,
@@ -138,11 +116,7 @@ fn assert_same_source(page: &Page, expected: &str, what: &str) {
 }
 
 fn stage(name: &str) -> &'static Stage {
-    RAY_STAGES
-        .iter()
-        .copied()
-        .find(|s| s.name == name)
-        .expect("a stage of the list")
+    raystages::stages::by_name(name).expect("a stage of the list")
 }
 
 /// Every ray stage's page, and every scene of stage 10, traces its snapshot's image within the
@@ -331,7 +305,7 @@ fn l_shows_the_labelled_sky_on_the_page() {
     let labelled = page.image();
     let stage7 = stage("stage7");
     let (scene, layers) = stage7.scenes[0]
-        .load_with(None, raystages::scenes::Sky::Labelled)
+        .load_with(None, raystages::sky::Sky::Labelled)
         .expect("loads");
     let expected = common::render_scene(stage7, scene, &layers, &raystages::RenderOptions::default());
     let d = raystages_lab::compare::compare(&expected, &labelled);
