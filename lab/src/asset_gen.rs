@@ -23,10 +23,10 @@ pub fn generate() -> Vec<(&'static str, RgbaImage)> {
         ("ice.png", ice()),
         ("stars.png", stars()),
     ];
-    for (face, file) in raystages::scenes::SKY_FACES.iter().enumerate() {
+    for (face, file) in raystages::sky::SKY_FACES.iter().enumerate() {
         assets.push((*file, sea_face(face)));
     }
-    for ((face, file), seed) in LABELLED_FACES.iter().zip(raystages::scenes::LABELLED_FACES).zip(50..) {
+    for ((face, file), seed) in LABELLED_FACES.iter().zip(raystages::sky::LABELLED_FACES).zip(50..) {
         assets.push((file, labelled_face(face, seed)));
     }
     assets
@@ -388,7 +388,7 @@ struct Face {
 }
 
 /// The labelled faces (`--sky labelled`), in the layer order of the room's faces
-/// ([`raystages::scenes::LABELLED_FACES`]).
+/// ([`raystages::sky::LABELLED_FACES`]).
 const LABELLED_FACES: [Face; 6] = [
     Face {
         label: "-X LEFT",
