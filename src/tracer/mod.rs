@@ -5,7 +5,9 @@
 
 mod layers;
 mod pipelines;
+mod stats;
 mod target;
+mod tuning;
 
 use std::collections::HashMap;
 
@@ -21,31 +23,11 @@ use crate::shader::{self, Composed, Features, Module};
 pub use crate::generated::MAX_ROWS_PER_INVOCATION;
 pub use layers::{padded_layers, texture_layers};
 use pipelines::PipelineKey;
-pub use pipelines::{CompileJob, Compiled, FORMAT, Tuning, binding, warm_up_size};
+pub use pipelines::{CompileJob, Compiled, FORMAT, binding, warm_up_size};
+pub use stats::RayStats;
 use target::Target;
 pub use target::{PINK, encode_pink_clear};
-
-/// How many rays of the ray tree were traced.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct RayStats {
-    pub total: u64,
-    /// The most in one pixel.
-    pub max: u32,
-    pub pixels: u64,
-}
-
-impl RayStats {
-    pub fn mean(&self) -> f64 {
-        self.total as f64 / self.pixels.max(1) as f64
-    }
-}
-
-impl std::fmt::Display for RayStats {
-    /// "1.00 rays per pixel (max 1)".
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{:.2} rays per pixel (max {})", self.mean(), self.max)
-    }
-}
+pub use tuning::Tuning;
 
 /// A finished render.
 #[derive(Clone, Debug)]

@@ -107,9 +107,9 @@ fn target(at: &[String], path: &[String], modules: &BTreeSet<Vec<String>>) -> Op
         rest = &rest[1..];
     }
     (0..=rest.len())
+        .rev()
         .map(|n| [base.clone(), rest[..n].to_vec()].concat())
-        .filter(|m| modules.contains(m))
-        .last()
+        .find(|m| modules.contains(m))
 }
 
 #[test]
