@@ -263,7 +263,7 @@ fn render(name: &str, gpu: &Gpu, mut tracer: Tracer, options: &RenderOptions) ->
             first_seconds
         }
     };
-    let rendered = tracer.finish(gpu)?;
+    let rendered = tracer.read_render(gpu)?;
     Ok((rendered, (start.elapsed().as_secs_f64() + kept) * 1e3, compile_ms))
 }
 

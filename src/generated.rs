@@ -47,13 +47,13 @@ pub fn scene_prelude(modules: &[Module], scene: &Scene, rows: u32) -> String {
         wgsl += &material_choice(scene.materials.len().min(MAX_MATERIALS) as u32);
     }
     if has("sphere") {
-        wgsl += &calls("hit_spheres", "hit_sphere", c.spheres);
+        wgsl += &per_object_calls("hit_spheres", "hit_sphere", c.spheres);
     }
     if has("aligned") || has("oriented") {
-        wgsl += &calls("hit_boxes", "hit_box", c.boxes);
+        wgsl += &per_object_calls("hit_boxes", "hit_box", c.boxes);
     }
     if has("plane") {
-        wgsl += &calls("hit_planes", "hit_plane", c.planes);
+        wgsl += &per_object_calls("hit_planes", "hit_plane", c.planes);
     }
     if has("main") {
         wgsl += &entry_point(rows);
@@ -89,7 +89,7 @@ fn material_choice(materials: u32) -> String {
 /// `all(r, best)`: one call of `one(r, k, best)` per object of the scene, rather than a loop,
 /// which a WGSL `for` becomes on OpenGL, where Mesa keeps it and reads the objects from memory
 /// (docs/speed.md, rule 7).
-fn calls(all: &str, one: &str, count: u32) -> String {
+fn per_object_calls(all: &str, one: &str, count: u32) -> String {
     let mut wgsl = format!(
         "\n// One call per object of the scene (docs/speed.md, rule 7).\nfn {all}(r: Ray, best: ptr<function, Hit>) {{\n"
     );

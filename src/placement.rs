@@ -77,7 +77,7 @@ impl Placement {
 
     /// "far 1e5, scale 0.01", as the title and the headless line say it.
     pub fn describe(self) -> String {
-        format!("far {}, scale {}", short(self.far), short(self.scale))
+        format!("far {}, scale {}", as_written(self.far), as_written(self.scale))
     }
 
     /// The scene's centre, which the scale keeps, and the move, in f64 (the page places the
@@ -88,10 +88,10 @@ impl Placement {
     }
 
     /// The map from the scene at home to the scene here.
-    fn map(self, scene: &Scene) -> Map {
+    fn map(self, scene: &Scene) -> PlacementMap {
         let (centre, size) = extent(scene);
         let direction = DVec3::from_array(DIRECTION).normalize();
-        Map {
+        PlacementMap {
             centre,
             scale: self.scale,
             offset: direction * (self.far * size),
@@ -111,7 +111,7 @@ fn tenfold(x: f64, by: i32) -> f64 {
 }
 
 /// A number as the user would write it: "0", "1", "0.01", "1e5".
-pub fn short(x: f64) -> String {
+pub fn as_written(x: f64) -> String {
     if x != 0.0 && !(1e-2..1e3).contains(&x) {
         format!("{x:e}")
     } else {
@@ -175,13 +175,13 @@ pub fn extent(scene: &Scene) -> (DVec3, f64) {
 }
 
 /// p -> centre + scale (p - centre) + offset, in f64, rounded to f32 once.
-struct Map {
+struct PlacementMap {
     centre: DVec3,
     scale: f64,
     offset: DVec3,
 }
 
-impl Map {
+impl PlacementMap {
     fn point(&self, p: Vec3) -> Vec3 {
         (self.centre + (p.as_dvec3() - self.centre) * self.scale + self.offset).as_vec3()
     }

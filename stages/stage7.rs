@@ -12,7 +12,7 @@ use raystages::{SceneChoice, Stage, scenes};
 
 pub const STAGE: Stage = Stage {
     name: "stage7",
-    title: "a skybox",
+    title: "a sky box and a checkerboard floor",
     program: "16.7-16.8",
     modules: &[
         SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, PLANE, ROOM, WORLD_ROOM, TEXTURE, PHONG, SHADOW, TRACE, MAIN,

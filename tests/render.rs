@@ -319,7 +319,7 @@ fn bands_trace_the_same_image() {
         for band in [0..7, 7..40, 40..41, 41..80] {
             t.dispatch_rows(gpu(), &options, band).expect("renders");
         }
-        let banded = t.finish(gpu()).expect("reads back");
+        let banded = t.read_render(gpu()).expect("reads back");
         assert!(
             banded.image == whole.image,
             "{} {scene}: the bands' image differs",
@@ -329,7 +329,7 @@ fn bands_trace_the_same_image() {
         // The first band clears; a later band alone leaves the rows it does not trace pink.
         t.dispatch_rows(gpu(), &options, 0..16).expect("renders");
         t.dispatch_rows(gpu(), &options, 64..80).expect("renders");
-        let partial = t.finish(gpu()).expect("reads back").image;
+        let partial = t.read_render(gpu()).expect("reads back").image;
         assert_eq!(
             pink_pixels(&partial),
             96 * 48,

@@ -100,6 +100,28 @@ fn the_readme_table_follows_the_stage_list() {
     }
 }
 
+/// One title per stage: the binary's (`STAGE.title`, the window's title and the page's), the
+/// README's table, the guide's index and the stage's page say the same words.
+#[test]
+fn every_stage_has_one_title() {
+    let readme = read("README.md");
+    let guide = read("docs/README.md");
+    let titles = std::iter::once(("stage1", raystages::add::TITLE)).chain(RAY_STAGES.iter().map(|s| (s.name, s.title)));
+    for (name, title) in titles {
+        let n = name.trim_start_matches("stage");
+        let row = format!("| [{n}](docs/{name}.md) | {title} |");
+        assert!(
+            readme.contains(&row),
+            "the README's row for {name} does not say {title:?}"
+        );
+        let entry = format!("[Stage {n}: {title}]({name}.md)");
+        assert!(guide.contains(&entry), "the guide's index does not say {entry:?}");
+        let page = read(&format!("docs/{name}.md"));
+        let heading = format!("# Stage {n}: {title}");
+        assert_eq!(page.lines().next(), Some(heading.as_str()), "docs/{name}.md's heading");
+    }
+}
+
 #[test]
 fn every_stage_has_a_guide_page() {
     let guide = read("docs/README.md");

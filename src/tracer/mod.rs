@@ -368,12 +368,12 @@ impl Tracer {
     /// Renders one image and reads it back.
     pub fn render(&mut self, gpu: &Gpu, options: &RenderOptions) -> Result<Rendered> {
         self.dispatch(gpu, options)?;
-        self.finish(gpu)
+        self.read_render(gpu)
     }
 
     /// Reads back the image, and the ray counts where they were counted, of a render already
     /// dispatched (whole, or band by band).
-    pub fn finish(&self, gpu: &Gpu) -> Result<Rendered> {
+    pub fn read_render(&self, gpu: &Gpu) -> Result<Rendered> {
         let rays = if self.count_rays {
             self.read_rays(gpu)?
         } else {

@@ -287,12 +287,12 @@ fn placement_of(scene: &Scene) -> Value {
         .into_iter()
         .map(|far| {
             let (_, offset) = Placement { far, scale: 1.0 }.centre_and_offset(scene);
-            json!({"value": far, "label": placement::short(far), "offset": offset.to_array()})
+            json!({"value": far, "label": placement::as_written(far), "offset": offset.to_array()})
         })
         .collect();
     let scale: Vec<Value> = placement::scale_stops()
         .into_iter()
-        .map(|scale| json!({"value": scale, "label": placement::short(scale)}))
+        .map(|scale| json!({"value": scale, "label": placement::as_written(scale)}))
         .collect();
     json!({
         "centre": centre.to_array(),
