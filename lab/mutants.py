@@ -178,7 +178,7 @@ MUTANTS = [
     ),
     (
         "reference: the two transforms' f32 disagreement left out of its bound",
-        "lab/src/reference/port.rs",
+        "lab/src/reference/port/ray.rs",
         "            + own * data_gamma::<T>(8.0),",
         "            + own * c::<T>(0.0),",
         ["reference"],
@@ -199,7 +199,7 @@ MUTANTS = [
     ),
     (
         "reference: its robust offset ignores the error bound",
-        "lab/src/reference/port.rs",
+        "lab/src/reference/port/ray.rs",
         "let moved = h.p + side * side.abs().dot(h.err).max(c(MIN_STEP));",
         "let moved = h.p + side * c::<T>(MIN_STEP);",
         ["reference"],
@@ -241,14 +241,14 @@ MUTANTS = [
     ),
     (
         "reference: its robust sphere takes the lecture's discriminant",
-        "lab/src/reference/port.rs",
+        "lab/src/reference/port/sphere.rs",
         "let disc = s.radius * s.radius - g.dot(g);",
         "let disc = b * b - cc;",
         ["stability", "reference"],
     ),
     (
         "reference: its bend passes a ray straight on past the critical angle",
-        "lab/src/reference/port.rs",
+        "lab/src/reference/port/refract.rs",
         "    if t.dot(t) == c(0.0) {\n        return reflect(d, n);",
         "    if t.dot(t) == c(0.0) {\n        return d;",
         ["stability", "lib"],

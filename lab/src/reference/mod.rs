@@ -1,9 +1,9 @@
 //! A CPU reference tracer: the ray stages' shaders ported to Rust, function by function.
 //!
-//! This file is its public face. [`real`] is the number kernel, and `port.rs` the port itself:
-//! each of its functions is named after, and follows, the WGSL function it ports (the file is
-//! named in a `// ---- file.wgsl ----` line above it), with the same constants, the same order
-//! of operations where it matters and the same edge cases: the lecture's pixel mapping, the
+//! This file is its public face. [`real`] is the number kernel, and `port/` the port itself, one
+//! file per WGSL module: each of its functions is named after, and follows, the WGSL function it
+//! ports, with the same constants, the same order of operations where it matters and the same
+//! edge cases: the lecture's pixel mapping, the
 //! `T_FAR` "no hit", the shadow and secondary-ray offsets, the room's face numbering, the stack
 //! walk with its weights, threshold, depth and size bound, and the seeded antialiasing samples.
 //! Which WGSL a stage composes comes from the roles its modules declare

@@ -1,0 +1,33 @@
+//! Ports phong.wgsl, and flat.wgsl where the composition shades flat.
+
+use super::CpuTracer;
+use super::ray::{Hit, Ray};
+use crate::reference::real::{Real, V3, c, reflect};
+
+impl<T: Real> CpuTracer<'_, T> {
+    pub(super) fn shade(&self, r: &Ray<T>, h: &Hit<T>) -> V3<T> {
+        if self.features.phong {
+            self.lighting(r, h) * self.albedo(h)
+        } else {
+            self.albedo(h)
+        }
+    }
+
+    pub(super) fn lighting(&self, r: &Ray<T>, h: &Hit<T>) -> V3<T> {
+        let m = self.material(h);
+        if m.unlit != 0 {
+            return V3::splat(c(1.0));
+        }
+        let light = &self.light;
+        let mut ads = light.global_ambient + light.ambient * m.ambient;
+        if self.light_visible(h) {
+            let to_light = (light.position - h.p).normalize();
+            let mirrored = reflect(-to_light, h.n);
+            let cos_theta = to_light.dot(h.n);
+            let cos_phi = (-r.dir).dot(mirrored);
+            ads = ads + light.diffuse * m.diffuse * cos_theta.max(c(0.0));
+            ads = ads + light.specular * m.specular * cos_phi.max(c(0.0)).powf(m.shininess);
+        }
+        V3::splat(ads)
+    }
+}
