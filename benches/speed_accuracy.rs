@@ -26,7 +26,7 @@ use std::time::Instant;
 use charts::{Point, chart_far_sphere, chart_speed_accuracy, pareto, register_font};
 use common::{progress, summarize, time};
 use raystages::{Gpu, Method, RenderOptions};
-use raystages_lab::reference::{self, Features};
+use raystages_lab::reference::{self, Composition};
 
 const SIZE: u32 = 256;
 
@@ -37,7 +37,7 @@ fn main() {
     let stage = &common::stage10::STAGE;
     let choice = stage.scene("combined").expect("stage 10 has combined");
     let (scene, layers, mut tracer) = common::tracer(&gpu, stage, choice);
-    let features = Features::from_modules(stage.modules);
+    let features = Composition::from_modules(stage.modules);
     let base = RenderOptions {
         width: SIZE,
         height: SIZE,

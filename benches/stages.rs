@@ -149,7 +149,7 @@ fn main() {
     let bar = progress(cases.len() as u64, "cpu");
     let mut cpu_rows = Vec::new();
     for ((stage, choice), (scene, layers)) in cases.iter().zip(&loaded) {
-        let features = raystages_lab::reference::Features::from_modules(stage.modules);
+        let features = raystages_lab::reference::Composition::from_modules(stage.modules);
         let options: raystages_lab::reference::Options = (&RenderOptions {
             max_depth: choice.depth,
             ..RenderOptions::default()

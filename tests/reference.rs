@@ -7,7 +7,7 @@ use common::{RAY_STAGES, stages};
 use glam::{Mat4, Vec3, vec3};
 use raystages::{Material, RenderOptions, Scene};
 use raystages_lab::compare::compare;
-use raystages_lab::reference::{self, Features, Method, Options, Reference};
+use raystages_lab::reference::{self, Composition, Method, Options, Reference};
 
 /// The library's splitmix64, with the draws these tests need, so that every run draws the same rays.
 struct SplitMix(raystages::rng::SplitMix64);
@@ -85,8 +85,8 @@ fn into(rng: &mut SplitMix, n: [f64; 3]) -> [f64; 3] {
 }
 
 /// The stage-5 shader: spheres and oriented boxes, no planes or room.
-fn world() -> Features {
-    Features::from_modules(stages::stage5::STAGE.modules)
+fn world() -> Composition {
+    Composition::from_modules(stages::stage5::STAGE.modules)
 }
 
 fn one_sphere(center: Vec3, radius: f32) -> Scene {
@@ -309,7 +309,7 @@ fn robust_slabs_need_no_inf() {
     let mut scene = Scene::lecture();
     let m = scene.material(Material::lecture(Vec3::ONE));
     scene.aabb(Vec3::splat(-1.0), Vec3::splat(1.0), m);
-    let aligned = Features::from_modules(stages::stage4::STAGE.modules);
+    let aligned = Composition::from_modules(stages::stage4::STAGE.modules);
     let (origin, dir) = ([1.0, 0.0, 5.0], [0.0, 0.0, -1.0]);
     assert_eq!(
         reference::closest_hit::<f32>(aligned, &scene, origin, dir, Method::Robust),
@@ -329,18 +329,18 @@ fn robust_slabs_need_no_inf() {
 
 #[test]
 fn features_follow_the_module_lists() {
-    let stage2 = Features::from_modules(stages::stage2::STAGE.modules);
+    let stage2 = Composition::from_modules(stages::stage2::STAGE.modules);
     assert!(!stage2.phong && !stage2.oriented && !stage2.texture && !stage2.room);
     assert_eq!(stage2.walk, reference::Walk::Trace);
-    let stage4 = Features::from_modules(stages::stage4::STAGE.modules);
+    let stage4 = Composition::from_modules(stages::stage4::STAGE.modules);
     assert!(stage4.phong && stage4.shadow && !stage4.oriented);
-    assert!(!Features::from_modules(stages::stage3::STAGE.modules).shadow);
-    let stage10 = Features::from_modules(stages::stage10::STAGE.modules);
+    assert!(!Composition::from_modules(stages::stage3::STAGE.modules).shadow);
+    let stage10 = Composition::from_modules(stages::stage10::STAGE.modules);
     assert!(stage10.phong && stage10.shadow && stage10.oriented && stage10.texture && stage10.room);
     assert_eq!(stage10.walk, reference::Walk::Stack);
     let walks: Vec<_> = RAY_STAGES
         .iter()
-        .map(|s| Features::from_modules(s.modules).walk)
+        .map(|s| Composition::from_modules(s.modules).walk)
         .collect();
     use reference::Walk::*;
     assert_eq!(
@@ -375,7 +375,7 @@ fn reference_render<T: reference::Real>(stage: &raystages::Stage, scene: &str, s
         method,
         ..RenderOptions::default()
     });
-    reference::render::<T>(Features::from_modules(stage.modules), &built, &layers, &options)
+    reference::render::<T>(Composition::from_modules(stage.modules), &built, &layers, &options)
 }
 
 /// The FLIP mean allowed between the GPU's render and the f64 reference, per scene: about twice
@@ -414,7 +414,7 @@ fn the_gpu_matches_the_f64_reference() {
         common::gpu().describe()
     );
     for stage in RAY_STAGES {
-        let features = Features::from_modules(stage.modules);
+        let features = Composition::from_modules(stage.modules);
         for choice in stage.scenes {
             let (scene, layers) = choice.load(None).unwrap_or_else(|e| panic!("{e}"));
             let mut tracer = common::tracer(stage, choice.name);

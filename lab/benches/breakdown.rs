@@ -345,7 +345,7 @@ fn main() {
                 m / base
             );
         }
-        let features = raystages_lab::reference::Features::from_modules(stage.modules);
+        let features = raystages_lab::reference::Composition::from_modules(stage.modules);
         let flop = raystages_lab::reference::count_flop(features, &scene, &layers, &(&options(SIZE)).into());
         let per_pixel = flop as f64 / f64::from(SIZE * SIZE);
         if let Some((_, flops)) = peak {

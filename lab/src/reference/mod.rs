@@ -7,11 +7,11 @@
 //! `T_FAR` "no hit", the shadow and secondary-ray offsets, the room's face numbering, the stack
 //! walk with its weights, threshold, depth and size bound, and the seeded antialiasing samples.
 //! Which WGSL a stage composes comes from the roles its modules declare
-//! ([`Features::from_modules`]); both of
-//! the shaders' methods are here ([`Method`], the shaders' `ROBUST`). The robust hit points'
-//! error bounds are the shaders' too, in the precision of `T`: in f64 they and the offsets past
-//! them are some 5e8 times smaller, except where the scene's own f32 data sets the error (an
-//! oriented box's two transforms, which are each other's inverse only to f32 rounding).
+//! ([`Composition::from_modules`]); both of the shaders' methods are here ([`Method`], the
+//! shaders' `ROBUST`). The robust hit points' error bounds are the shaders' too, in the precision
+//! of `T`: in f64 they and the offsets past them are some 5e8 times smaller, except where the
+//! scene's own f32 data sets the error (an oriented box's two transforms, which are each other's
+//! inverse only to f32 rounding).
 //!
 //! It is generic over the float type ([`Real`]): in `f64` it is the oracle that the GPU's `f32`
 //! renders are measured against; in `f32` it is the same arithmetic as the shaders, a CPU path
@@ -39,7 +39,7 @@ pub use raystages::settings::Method;
 
 /// Which WGSL a stage composes, where the modules differ in what they compute.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Features {
+pub struct Composition {
     /// `PHONG` rather than `FLAT`.
     pub phong: bool,
     /// `SHADOW` rather than `UNSHADOWED`.
@@ -53,14 +53,18 @@ pub struct Features {
     pub walk: Walk,
 }
 
-impl Features {
+/// The old name, for `tests/stability.rs` alone until its split (issue 30) imports `Composition`;
+/// delete it then.
+pub type Features = Composition;
+
+impl Composition {
     /// Reads what a stage's modules declare they are (their [`Role`]s).
     ///
     /// # Panics
     /// If the list fills a slot twice or leaves one of `hit_box`, `closest_hit`, `albedo`,
     /// `shade` and `raytrace` empty, or combines `flat` with a walk that calls `lighting`
     /// (which only `phong.wgsl` defines): such a shader would not compile either.
-    pub fn from_modules(modules: &[Module]) -> Features {
+    pub fn from_modules(modules: &[Module]) -> Composition {
         let walk = required(
             "raytrace",
             filled(modules, |r| match r {
@@ -104,7 +108,7 @@ impl Features {
                 _ => None,
             }),
         );
-        Features {
+        Composition {
             phong: shade == Shade::Phong,
             // Stages without lighting never ask whether the light is visible.
             shadow: visibility == Some(Visibility::Shadow),
@@ -175,12 +179,12 @@ pub struct Reference {
     pub hits: Vec<PixelHit>,
 }
 
-/// Renders `scene` as the stage with `features` does on the GPU, rows in parallel.
+/// Renders `scene` as the stage with `composition` does on the GPU, rows in parallel.
 ///
 /// # Panics
 /// If the scene breaks the uniform's capacities ([`Scene::check`]), as `Tracer::new` refuses it.
-pub fn render<T: Real>(features: Features, scene: &Scene, layers: &[RgbaImage], options: &Options) -> Reference {
-    let tracer = CpuTracer::<T>::new(features, scene, layers, options);
+pub fn render<T: Real>(composition: Composition, scene: &Scene, layers: &[RgbaImage], options: &Options) -> Reference {
+    let tracer = CpuTracer::<T>::new(composition, scene, layers, options);
     let (width, height) = (options.render.width, options.render.height);
     let row = width.max(1) as usize;
     let mut pixels = vec![0u8; 4 * width as usize * height as usize];
@@ -210,12 +214,12 @@ pub fn render<T: Real>(features: Features, scene: &Scene, layers: &[RgbaImage], 
     }
 }
 
-/// The floating-point operations of a whole render of `scene` as the stage with `features` does
+/// The floating-point operations of a whole render of `scene` as the stage with `composition` does
 /// it, counted on the f32 port ([`real::Counted`] says what counts), pixel by pixel on this
 /// thread. The bilinear filter counts as the port computes it, since on a CPU driver the
 /// sampler is code too.
-pub fn count_flop(features: Features, scene: &Scene, layers: &[RgbaImage], options: &Options) -> u64 {
-    let tracer = CpuTracer::<real::Counted>::new(features, scene, layers, options);
+pub fn count_flop(composition: Composition, scene: &Scene, layers: &[RgbaImage], options: &Options) -> u64 {
+    let tracer = CpuTracer::<real::Counted>::new(composition, scene, layers, options);
     let (width, height) = (options.render.width, options.render.height);
     real::take_flop();
     for py in 0..height {
@@ -227,7 +231,7 @@ pub fn count_flop(features: Features, scene: &Scene, layers: &[RgbaImage], optio
 }
 
 /// A tracer for single rays (not pixels), with no textures.
-fn one_ray<T: Real>(features: Features, scene: &Scene, method: Method) -> CpuTracer<'_, T> {
+fn one_ray<T: Real>(composition: Composition, scene: &Scene, method: Method) -> CpuTracer<'_, T> {
     let options = Options::from(&RenderOptions {
         width: 1,
         height: 1,
@@ -236,19 +240,19 @@ fn one_ray<T: Real>(features: Features, scene: &Scene, method: Method) -> CpuTra
         method,
         samples: 1,
     });
-    CpuTracer::<T>::new(features, scene, &[], &options)
+    CpuTracer::<T>::new(composition, scene, &[], &options)
 }
 
 /// One ray against the scene, for probes: the closest hit (among the planes and the room too
-/// if `features.room`), as (t, normal, object id as in `ray.wgsl`).
+/// if `composition.room`), as (t, normal, object id as in `ray.wgsl`).
 pub fn closest_hit<T: Real>(
-    features: Features,
+    composition: Composition,
     scene: &Scene,
     origin: [f64; 3],
     dir: [f64; 3],
     method: Method,
 ) -> Option<(f64, [f64; 3], i32)> {
-    let tracer = one_ray::<T>(features, scene, method);
+    let tracer = one_ray::<T>(composition, scene, method);
     let h = tracer.closest_hit(&Ray {
         origin: V3::from_f64(origin),
         dir: V3::from_f64(dir),
@@ -279,14 +283,14 @@ pub fn primary_ray_at(
 /// the next leaves the hit along `leaving`: off the surface on that side, by the method's offset
 /// (the robust one from the hit's error bound), computed in `T`. None for a miss.
 pub fn spawn<T: Real>(
-    features: Features,
+    composition: Composition,
     scene: &Scene,
     origin: [f64; 3],
     dir: [f64; 3],
     method: Method,
     leaving: [f64; 3],
 ) -> Option<[f64; 3]> {
-    let tracer = one_ray::<T>(features, scene, method);
+    let tracer = one_ray::<T>(composition, scene, method);
     let h = tracer.closest_hit(&Ray {
         origin: V3::from_f64(origin),
         dir: V3::from_f64(dir),

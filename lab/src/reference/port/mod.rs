@@ -39,7 +39,7 @@ use raystages::settings::{SEED, sample_grid};
 use self::ray::{Hit, Tally};
 use self::scene::{Light, Material, OrientedBox, Plane, Room, Sphere, material};
 use super::real::{M4, Real, V3};
-use super::{Features, Method, Options, Walk};
+use super::{Composition, Method, Options, Walk};
 
 pub(super) use self::camera::camera_ray;
 pub(super) use self::ray::Ray;
@@ -47,7 +47,7 @@ pub(super) use self::ray::Ray;
 /// The scene in `T`, as the shader reads its uniform and its prelude's constants, and the
 /// render's settings.
 pub(super) struct CpuTracer<'a, T> {
-    features: Features,
+    composition: Composition,
     method: Method,
     camera: M4<T>,
     light: Light<T>,
@@ -70,7 +70,7 @@ pub(super) struct CpuTracer<'a, T> {
 
 impl<'a, T: Real> CpuTracer<'a, T> {
     pub(super) fn new(
-        features: Features,
+        composition: Composition,
         scene: &Scene,
         layers: &'a [RgbaImage],
         options: &Options,
@@ -83,7 +83,7 @@ impl<'a, T: Real> CpuTracer<'a, T> {
         let counts = scene.counts();
         let l = u.light;
         CpuTracer {
-            features,
+            composition,
             method: o.method,
             camera: M4::from_mat4(u.camera.world_from_camera),
             light: Light {
@@ -133,7 +133,7 @@ impl<'a, T: Real> CpuTracer<'a, T> {
             threshold: T::of_f32(o.threshold),
             stack_size: match stack_entries {
                 Some(entries) => entries,
-                None if features.walk == Walk::Stack => {
+                None if composition.walk == Walk::Stack => {
                     let stack = raystages::shader::Features {
                         stack: true,
                         ..Default::default()
@@ -153,7 +153,7 @@ impl<'a, T: Real> CpuTracer<'a, T> {
 
     /// The `raytrace` of the walk the composition links.
     fn raytrace(&self, r: Ray<T>, tally: &mut Tally<T>) -> V3<T> {
-        match self.features.walk {
+        match self.composition.walk {
             Walk::Trace => self.raytrace_trace(r, tally),
             Walk::Reflect => self.raytrace_reflect(r, tally),
             Walk::Refract => self.raytrace_refract(r, tally),

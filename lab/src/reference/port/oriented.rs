@@ -12,7 +12,7 @@ impl<T: Real> CpuTracer<'_, T> {
         for (i, b) in self.boxes.iter().enumerate() {
             // Aligned boxes test the world ray; oriented ones move it into box space first
             // (the direction not renormalised, so that t is the same in both spaces).
-            let local = if self.features.oriented {
+            let local = if self.composition.oriented {
                 Ray {
                     origin: b.box_from_world.mul(r.origin, c(1.0)),
                     dir: b.box_from_world.mul(r.dir, c(0.0)),
@@ -26,7 +26,7 @@ impl<T: Real> CpuTracer<'_, T> {
                 continue;
             }
             let p_local = slab_point(self.method, &local, slab, b.mins, b.maxs);
-            let (p, n) = if self.features.oriented {
+            let (p, n) = if self.composition.oriented {
                 let n = b.box_from_world.transpose_mul(slab_normal(axis, local.dir)).normalize();
                 let p = match self.method {
                     Method::Lecture => Bounded {

@@ -6,7 +6,7 @@ use crate::reference::real::{Real, V3, c, reflect};
 
 impl<T: Real> CpuTracer<'_, T> {
     pub(super) fn shade(&self, r: &Ray<T>, h: &Hit<T>) -> V3<T> {
-        if self.features.phong {
+        if self.composition.phong {
             self.lighting(r, h) * self.albedo(h)
         } else {
             self.albedo(h)

@@ -6,7 +6,7 @@ use crate::reference::real::{Real, c};
 
 impl<T: Real> CpuTracer<'_, T> {
     pub(super) fn light_visible(&self, h: &Hit<T>) -> bool {
-        if !self.features.shadow {
+        if !self.composition.shadow {
             return true;
         }
         let to_light = self.light.position - h.p;

@@ -9,7 +9,7 @@ use crate::reference::real::{Real, V3, c};
 impl<T: Real> CpuTracer<'_, T> {
     pub(super) fn albedo(&self, h: &Hit<T>) -> V3<T> {
         let m = self.material(h);
-        if !self.features.texture {
+        if !self.composition.texture {
             return m.color;
         }
         match m.pattern {

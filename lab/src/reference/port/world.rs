@@ -9,7 +9,7 @@ impl<T: Real> CpuTracer<'_, T> {
         let mut best = no_hit();
         self.hit_spheres(r, &mut best);
         self.hit_boxes(r, &mut best);
-        if self.features.room {
+        if self.composition.room {
             self.hit_planes(r, &mut best);
             self.hit_room(r, &mut best);
         }
