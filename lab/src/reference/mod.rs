@@ -3,9 +3,9 @@
 //! This file is its public face. [`real`] is the number kernel, and `port/` the port itself, one
 //! file per WGSL module: each of its functions is named after, and follows, the WGSL function it
 //! ports, with the same constants, the same order of operations where it matters and the same
-//! edge cases: the lecture's pixel mapping, the
-//! `T_FAR` "no hit", the shadow and secondary-ray offsets, the room's face numbering, the stack
-//! walk with its weights, threshold, depth and size bound, and the seeded antialiasing samples.
+//! edge cases: the lecture's pixel mapping, the `T_FAR` "no hit", the shadow and secondary-ray
+//! offsets, the room's face numbering, the stack walk with its weights, threshold, depth and size
+//! bound, and the seeded antialiasing samples.
 //! Which WGSL a stage composes comes from the roles its modules declare
 //! ([`Composition::from_modules`]); both of the shaders' methods are here ([`Method`], the
 //! shaders' `ROBUST`). The robust hit points' error bounds are the shaders' too, in the precision
@@ -214,8 +214,8 @@ pub fn render<T: Real>(composition: Composition, scene: &Scene, layers: &[RgbaIm
     }
 }
 
-/// The floating-point operations of a whole render of `scene` as the stage with `composition` does
-/// it, counted on the f32 port ([`real::Counted`] says what counts), pixel by pixel on this
+/// The floating-point operations of a whole render of `scene` as the stage with `composition`
+/// does it, counted on the f32 port ([`real::Counted`] says what counts), pixel by pixel on this
 /// thread. The bilinear filter counts as the port computes it, since on a CPU driver the
 /// sampler is code too.
 pub fn count_flop(composition: Composition, scene: &Scene, layers: &[RgbaImage], options: &Options) -> u64 {

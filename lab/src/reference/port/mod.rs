@@ -1,5 +1,4 @@
 //! The port itself, one file per WGSL module, named like it: each function is named after, and
-
 //! follows, the WGSL function it ports. Where a slot has two modules and the port one function
 //! switched by the composition, the file is the fuller module's:
 //!
