@@ -53,14 +53,17 @@ pub fn chart_speed_accuracy(points: &[Point], front: &[usize], path: &std::path:
             .margin(15)
             .x_label_area_size(45)
             .y_label_area_size(70)
-            .build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())
+            .build_cartesian_2d(
+                (x0..x1).log_scale().with_key_points(decades(x0, x1)),
+                (y0..y1).log_scale().with_key_points(decades(y0, y1)),
+            )
             .expect("a chart");
         chart
             .configure_mesh()
             .x_desc("ms per frame; the converging window's ms since the view's first frame (log)")
             .y_desc("FLIP mean against the converged f64 reference (log)")
-            .x_label_formatter(&|v| format!("{v:.0}"))
-            .y_label_formatter(&|v| format!("{v:.3}"))
+            .x_label_formatter(&|v| decade_label(*v))
+            .y_label_formatter(&|v| decade_label(*v))
             .label_style(("sans-serif", 14))
             .draw()
             .expect("draw");
@@ -243,6 +246,22 @@ pub fn chart_far_sphere(
 }
 
 /// Log-scale bounds with a margin.
+/// Every power of ten from `lo` to `hi`, so that a log axis labels each decade.
+fn decades(lo: f64, hi: f64) -> Vec<f64> {
+    (lo.log10().ceil() as i32..=hi.log10().floor() as i32)
+        .map(|e| 10f64.powi(e))
+        .collect()
+}
+
+/// "1000", "1", "0.01": a decade as it is written.
+fn decade_label(v: f64) -> String {
+    if v >= 1.0 {
+        format!("{v:.0}")
+    } else {
+        format!("{}", 10f64.powi(v.log10().round() as i32))
+    }
+}
+
 fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
     let (lo, hi) = values.fold((f64::MAX, f64::MIN), |(lo, hi), v| (lo.min(v), hi.max(v)));
     (lo / 1.5, hi * 1.5)

@@ -243,9 +243,7 @@ fn edited_modules(stage: &Stage) -> Result<Option<Vec<String>>> {
 /// will take long, in bands of rows with a progress bar. The image, the ms it took to trace,
 /// and the ms compiling. The tracer is dropped with its target.
 fn render(name: &str, gpu: &Gpu, mut tracer: Tracer, options: &RenderOptions) -> Result<(Rendered, f64, f64)> {
-    // The pipeline is made, and lavapipe compiles its shader, at the first dispatch: a tiny
-    // render first keeps that out of the render time printed (dispatch, wait and readback), and
-    // it is printed on its own.
+    // Compiled first, so that the render time printed leaves the shader's compile out.
     let start = Instant::now();
     tracer.compile(gpu, options)?;
     let compile_ms = start.elapsed().as_secs_f64() * 1e3;

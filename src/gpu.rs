@@ -131,10 +131,8 @@ impl Gpu {
         composed: &crate::shader::Composed,
     ) -> Result<(wgpu::ShaderModule, naga::Module)> {
         let (ir, _) = composed.validate()?;
-        // wgpu otherwise adds a counter to every loop, so that the driver's compiler never meets
-        // one that does not end, which it may assume away; inside the ray stack's loop those
-        // counters take a measurable share of stage 10's time on lavapipe (docs/speed.md,
-        // rule 11).
+        // wgpu otherwise counts every loop's turns, which costs stage 10's stack loop a
+        // measurable share of its time (docs/speed.md, rule 11).
         let checks = wgpu::ShaderRuntimeChecks {
             force_loop_bounding: !composed.loops_end(),
             ..wgpu::ShaderRuntimeChecks::checked()
@@ -144,13 +142,9 @@ impl Gpu {
                 label: Some(label),
                 source: wgpu::ShaderSource::Wgsl(composed.source.as_str().into()),
             };
-            // SAFETY: the only check left out is the loop counter, and only where every loop
-            // ends (`Composed::loops_end`, which only `shader::compose` sets, for the modules a
-            // program is built with). The course's modules' loops run over a constant count (the
-            // stack's entries) or a validated one (the samples), and the ray stack's loop traces
-            // each node of a ray tree of at most `--depth` levels once; a learner who edits
-            // `shaders/` and builds again takes that promise over, while `--watch` keeps the
-            // counters for what it reads. Bounds checks stay on.
+            // SAFETY: only the loop counter is left out, and only where `Composed::loops_end`
+            // says every loop ends: the built-in modules' loops run over bounded counts, and an
+            // edited text (`--watch`, `--exercise`) keeps its counters. Bounds checks stay on.
             unsafe { d.create_shader_module_trusted(desc, checks) }
         })?;
         Ok((module, ir))

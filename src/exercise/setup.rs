@@ -5,6 +5,7 @@
 
 use glam::{Vec3, vec3};
 
+use crate::placement::Placement;
 use crate::settings::Method;
 use crate::sky::Sky;
 
@@ -44,10 +45,8 @@ pub struct Setup {
     /// The light's ambient, diffuse and specular terms; None for the scene's own.
     pub light_terms: Option<Vec3>,
     pub method: Method,
-    /// `--far`: how many scene sizes the whole scene is moved off the axes.
-    pub far: f64,
-    /// `--scale`: how many times bigger the whole scene is, about its centre.
-    pub scale: f64,
+    /// `--far` and `--scale`: where the whole scene is placed.
+    pub placement: Placement,
     /// Each box stretched along its own axes by these factors (its transforms given the
     /// scale): a general affine box, where a direction's length in box space matters.
     pub stretch: Option<Vec3>,
@@ -71,8 +70,7 @@ pub const LECTURE: Setup = Setup {
     no_room: false,
     light_terms: None,
     method: Method::Lecture,
-    far: 0.0,
-    scale: 1.0,
+    placement: Placement::HOME,
     stretch: None,
     stretch_world: None,
     size: 512,
@@ -156,7 +154,10 @@ impl Setup {
     }
 
     pub const fn far(self, far: f64) -> Setup {
-        Setup { far, ..self }
+        Setup {
+            placement: Placement { far, ..self.placement },
+            ..self
+        }
     }
 
     pub const fn threshold(self, threshold: f32) -> Setup {
@@ -179,7 +180,10 @@ impl Setup {
     }
 
     pub const fn scale(self, scale: f64) -> Setup {
-        Setup { scale, ..self }
+        Setup {
+            placement: Placement { scale, ..self.placement },
+            ..self
+        }
     }
 
     pub const fn stretch_world(self, by: Vec3) -> Setup {

@@ -7,7 +7,6 @@ use image::RgbaImage;
 use super::setup::{Camera, Setup};
 use crate::controls::Orbit;
 use crate::error::{Error, Result};
-use crate::placement::Placement;
 use crate::scene::Scene;
 use crate::settings::RenderOptions;
 use crate::stage::Stage;
@@ -102,14 +101,10 @@ impl Setup {
                 b.box_from_world *= about.inverse();
             }
         }
-        let placement = Placement {
-            far: self.far,
-            scale: self.scale,
-        };
-        Ok(if placement.is_home() {
+        Ok(if self.placement.is_home() {
             scene
         } else {
-            scene.placed(placement)
+            scene.placed(self.placement)
         })
     }
 }

@@ -306,9 +306,8 @@ impl App<'_> {
             event_loop.exit();
             return Ok(());
         }
-        // Through the resizes, keep tracing, so that the count advances even if the window
-        // manager ignores a resize. Without resizes the frames come from the window's own events
-        // (an expose, a restore), which show the last image again.
+        // Through the resizes, keep tracing, so that the count advances even where the window
+        // manager ignores a resize.
         if !self.options.resize.is_empty() {
             state.dirty = true;
             state.screen.window.request_redraw();

@@ -281,7 +281,7 @@ fn far_puts_the_scene_where_the_binary_does() {
         .and_then(|n| n.parse().ok())
         .unwrap_or_else(|| panic!("{status}"));
     println!("far 1e5 on the page: {moved} pixels moved");
-    // Measured 35,400 (lavapipe 35,402 from home, tests/stability.rs counts from far 1).
+    // Measured 35,400 (tests/stability/far.rs counts from far 1).
     assert!((34_000..=37_000).contains(&moved), "{status}");
     page.key("r");
     assert!(page.image() == first, "R did not bring the scene home");
