@@ -5,7 +5,7 @@
 
 import * as common from './common.js';
 import { guarded } from './guard.js';
-import { SetupTracer } from './trace.js';
+import { SetupTracer } from './tracer.js';
 
 // Whether the pixels at byte `i` of `a` and `b` differ past `channel` in any channel.
 const differs = (a, b, i, channel) => [0, 1, 2, 3].some((k) => Math.abs(a[i + k] - b[i + k]) > channel);

@@ -16,9 +16,9 @@ use raystages_web as export;
 /// The files under `web/` that every page loads, built into the binary.
 const STATIC: [(&str, &str); 10] = [
     ("common.js", include_str!("../pages/common.js")),
-    ("app.js", include_str!("../pages/app.js")),
+    ("main.js", include_str!("../pages/main.js")),
     ("add.js", include_str!("../pages/add.js")),
-    ("trace.js", include_str!("../pages/trace.js")),
+    ("tracer.js", include_str!("../pages/tracer.js")),
     ("exercise.js", include_str!("../pages/exercise.js")),
     ("lesson.js", include_str!("../pages/lesson.js")),
     ("course.js", include_str!("../pages/course.js")),
@@ -109,7 +109,7 @@ fn site() -> Result<BTreeMap<String, Vec<u8>>> {
         for (path, bytes) in export::stage_files(stage, previous)? {
             add(path, bytes);
         }
-        add(format!("{}.html", stage.name), page(stage.name, "app.js"));
+        add(format!("{}.html", stage.name), page(stage.name, "main.js"));
         previous = stage.modules;
     }
     for (path, bytes) in export::sky_files()?.into_iter().chain(export::course_files()?) {

@@ -64,7 +64,7 @@ fn the_export_is_what_the_binaries_trace() {
                 };
                 let stack = generated::stack_size(tracer.features(), tracer.scene(), deep.max_depth);
                 assert_eq!(size.as_u64(), Some(u64::from(stack)), "{dir} depth {depth}");
-                // The page's composition, as app.js makes it, is the tracer's shader.
+                // The page's composition, as main.js makes it, is the tracer's shader.
                 let stack_part = scene_manifest["stacks"][stack.to_string()]
                     .as_str()
                     .expect("a stack part");

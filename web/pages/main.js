@@ -4,7 +4,7 @@
 // src/tracer/ does.
 
 import * as common from './common.js';
-import * as trace from './trace.js';
+import * as trace from './tracer.js';
 import { choose } from './lesson.js';
 import { guardEdited } from './guard.js';
 
