@@ -92,7 +92,7 @@ class Lesson {
     window.addEventListener('keydown', (e) => {
       const typing = e.target instanceof HTMLTextAreaElement || e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement;
       if (typing || e.ctrlKey || e.metaKey || e.altKey) return;
-      const action = stage.actions[e.key];
+      const action = stage.actions[e.key]?.name;
       if (action === 'FlipExercise') this.flip();
       else if (action === 'Hint') this.nextHint();
       else return;

@@ -7,7 +7,7 @@
 
 use serde_json::{Value, json};
 
-use raystages::controls::{self, Orbit};
+use raystages::controls::{self, Action, Orbit, Step};
 use raystages::error::{Error, Result};
 use raystages::placement::{self, Placement};
 use raystages::scene::Scene;
@@ -158,9 +158,9 @@ pub fn stage_files(stage: &'static Stage, previous: &[Module]) -> Result<Vec<Fil
     Ok(files)
 }
 
-/// What each key the page listens to asks for, as the window's (`controls::action`): the
-/// action's name by the key's name as the browser gives it ("y", "ArrowLeft"), for the keys
-/// `controls::action` knows on this stage.
+/// The page's key map, the window's (`controls::action`): by the key's name as the browser gives
+/// it ("y", "ArrowLeft"), for the keys `controls::action` knows on this stage, the action's name
+/// and what it moves by.
 pub fn actions_of(stage: &Stage) -> Value {
     actions(stage.features().stack, stage.has_sky())
 }
@@ -173,13 +173,32 @@ fn actions(stack: bool, sky: bool) -> Value {
         .into_iter()
         .chain(printable)
         .filter_map(|key| {
-            let action = controls::action(&key, stack, sky)?;
-            let name = format!("{action:?}");
-            let name = name.split('(').next().unwrap_or_default().to_string();
-            Some((key, json!(name)))
+            let action = action_json(controls::action(&key, stack, sky)?);
+            Some((key, action))
         })
         .collect();
     Value::Object(actions)
+}
+
+/// One action for the page: `{"name": "Place", "slider": "far", "by": 1}` and the like. A step
+/// of F, N, + or - is one stop of a slider (a test holds it to `Step::apply`).
+fn action_json(action: Action) -> Value {
+    let name = format!("{action:?}");
+    let name = name.split('(').next().unwrap_or_default();
+    match action {
+        Action::MoveLight(by) => json!({"name": name, "by": by.to_array()}),
+        Action::Depth(by) => json!({"name": name, "by": by}),
+        Action::Place(step) => {
+            let (slider, by) = match step {
+                Step::Farther => ("far", 1),
+                Step::Nearer => ("far", -1),
+                Step::Bigger => ("scale", 1),
+                Step::Smaller => ("scale", -1),
+            };
+            json!({"name": name, "slider": slider, "by": by})
+        }
+        _ => json!({"name": name}),
+    }
 }
 
 /// One scene's files, under `dir`.
@@ -233,11 +252,15 @@ fn scene_files(stage: &Stage, choice: &SceneChoice, dir: &str) -> Result<Vec<Fil
 }
 
 /// What the page's check compares with (`raystages::check`): the snapshot, as the site serves
-/// it, and the tolerance on SwiftShader and elsewhere.
+/// it, and the tolerance on SwiftShader and elsewhere, each with the channel difference past
+/// which a pixel counts as differing.
 fn check_of(stage: &Stage, scene: &str) -> Value {
     let name = check::snapshot_name(stage, scene);
     let tolerance = |t: Option<check::Tolerance>| {
-        t.map(|t| json!({"pixels": t.pixels, "channel": t.channel, "measured_on": t.measured_on}))
+        t.map(|t| {
+            let limit = check::differs_past(Some(t));
+            json!({"pixels": t.pixels, "channel": t.channel, "limit": limit, "measured_on": t.measured_on})
+        })
     };
     json!({
         "snapshot": format!("snapshots/{name}.snap.png"),

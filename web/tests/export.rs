@@ -289,25 +289,82 @@ fn the_exercises_export_is_what_the_judge_traces() {
 }
 
 /// The page's keys are the window's: each key the export maps asks for what
-/// `controls::action` says.
+/// `controls::action` says, and moves by what it says; a step of F, N, + or - moves one slider
+/// one stop, to where `Step::apply` puts the scene from every pair of stops.
 #[test]
 fn the_page_s_keys_are_the_window_s() {
+    use raystages::controls::Action;
+    use raystages::placement::{Placement, far_stops, scale_stops};
+    let (far, scale) = (far_stops(), scale_stops());
     for stage in RAY_STAGES {
         let actions = export::actions_of(stage);
         let map = actions.as_object().expect("a map");
         assert!(!map.is_empty());
         let (stack, sky) = (stage.features().stack, stage.has_sky());
-        for (key, name) in map {
+        for (key, exported) in map {
             let action = raystages::controls::action(key, stack, sky).expect("an action");
-            assert!(
-                format!("{action:?}").starts_with(name.as_str().expect("a name")),
-                "{key}"
-            );
+            let name = format!("{action:?}");
+            assert_eq!(exported["name"], name.split('(').next().expect("a name"), "{key}");
+            match action {
+                Action::MoveLight(by) => assert_eq!(exported["by"], serde_json::json!(by.to_array()), "{key}"),
+                Action::Depth(by) => assert_eq!(exported["by"], by, "{key}"),
+                Action::Place(step) => {
+                    let by = exported["by"].as_i64().expect("a step");
+                    let moved =
+                        |at: usize, stops: &[f64]| stops[(at as i64 + by).clamp(0, stops.len() as i64 - 1) as usize];
+                    for (i, j) in (0..far.len()).flat_map(|i| (0..scale.len()).map(move |j| (i, j))) {
+                        let to = match exported["slider"].as_str() {
+                            Some("far") => Placement {
+                                far: moved(i, &far),
+                                scale: scale[j],
+                            },
+                            Some("scale") => Placement {
+                                far: far[i],
+                                scale: moved(j, &scale),
+                            },
+                            other => panic!("{key}: no slider {other:?}"),
+                        };
+                        let from = Placement {
+                            far: far[i],
+                            scale: scale[j],
+                        };
+                        assert_eq!(step.apply(from), to, "{key} from stops {i}, {j}");
+                    }
+                }
+                _ => {}
+            }
         }
         for key in ["y", "Y", "h", "H"] {
             if let Some(action) = raystages::controls::action(key, stack, sky) {
                 let name = format!("{action:?}");
-                assert_eq!(map[key], name.split('(').next().expect("a name"), "{key}");
+                assert_eq!(map[key]["name"], name.split('(').next().expect("a name"), "{key}");
+            }
+        }
+    }
+}
+
+/// The page's check is `raystages::check`'s: on SwiftShader the tolerance the browser tests
+/// hold it to, elsewhere the one for an adapter not measured, each counting a pixel past the
+/// check's channel limit.
+#[test]
+fn the_page_s_check_is_the_window_s() {
+    use raystages::check::{self, OTHER_TOLERANCE};
+    for stage in RAY_STAGES {
+        let files = export::stage_files(stage, &[]).unwrap_or_else(|e| panic!("{e}"));
+        for choice in stage.scenes {
+            let name = check::snapshot_name(stage, choice.name);
+            let exported = &json(&files, &format!("data/{}/{}/scene.json", stage.name, choice.name))["check"];
+            assert_eq!(exported["snapshot"], format!("snapshots/{name}.snap.png"));
+            assert_eq!(exported["far_off"], check::FAR_OFF);
+            let swiftshader = check::swiftshader_tolerance(&name).unwrap_or_else(|| panic!("{name}: no tolerance"));
+            for (t, exported) in [
+                (swiftshader, &exported["swiftshader"]),
+                (OTHER_TOLERANCE, &exported["other"]),
+            ] {
+                assert_eq!(exported["pixels"], t.pixels, "{name}");
+                assert_eq!(exported["channel"], t.channel, "{name}");
+                assert_eq!(exported["limit"], check::differs_past(Some(t)), "{name}");
+                assert_eq!(exported["measured_on"], t.measured_on, "{name}");
             }
         }
     }
