@@ -9,23 +9,11 @@ const stage = await common.json('data/stage1/stage.json');
 $('image').remove();
 $('status').remove();
 $('keys').remove();
-const sources = new Map();
-await Promise.all(stage.modules.map(async (name) => sources.set(name, await common.text(`shaders/${name}.wgsl`))));
+const sources = await common.moduleTexts(stage.modules);
 // The exercise chosen (lesson.js): the learner's text in place of the course's add.wgsl.
 const lesson = choose(stage, sources);
-document.title = `raystages ${stage.name}: ${stage.title}`;
-$('title').textContent = `${stage.name}: ${stage.title}`;
-$('program').textContent = `the book's Program ${stage.program}`;
-$('guide').href = stage.guide;
-$('change').textContent = stage.modules.map((m) => `+ ${m}.wgsl`).join('  ');
-
-let device;
-try {
-  ({ device } = await common.device());
-} catch (e) {
-  $('error').textContent = e.message;
-  throw e;
-}
+common.showHeader(stage, stage.modules.map((m) => `+ ${m}.wgsl`));
+const { device } = await common.requestDevice();
 
 const n = stage.lhs.length;
 const bytes = n * 4;
@@ -44,10 +32,12 @@ const readback = device.createBuffer({ size: bytes, usage: GPUBufferUsage.MAP_RE
 const list = (values) => `[${values.join(', ')}]`;
 const page = { frames: 0, error: null, ms: [], refetched: common.refetched };
 
+// The shader as edited.
+const composed = () => common.compose(stage.prelude, stage.modules.map((name) => [name, sources.get(name)]));
+
 async function run() {
-  const composed = common.compose(stage.prelude, stage.modules.map((name) => [name, sources.get(name)]));
   try {
-    const module = await common.shaderModule(device, composed, 'add');
+    const module = await common.shaderModule(device, composed(), 'add');
     device.pushErrorScope('validation');
     let pipeline;
     let group;
@@ -109,7 +99,7 @@ window.raystages = {
   },
   sum: () => $('sum').textContent,
   exercise: lesson?.api() ?? null,
-  source: () => common.compose(stage.prelude, stage.modules.map((name) => [name, sources.get(name)])).source,
+  source: () => composed().source,
 };
 await running;
 document.body.dataset.ready = 'yes';

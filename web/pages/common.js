@@ -60,11 +60,18 @@ for (const event of ['error', 'unhandledrejection']) {
 export const json = async (path) => (await fetchOk(path)).json();
 export const text = async (path) => (await fetchOk(path)).text();
 
+// The texts of the modules `names`, by name, as the site serves them.
+export async function moduleTexts(names) {
+  const texts = new Map();
+  await Promise.all(names.map(async (name) => texts.set(name, await text(`shaders/${name}.wgsl`))));
+  return texts;
+}
+
 // Lines as Rust's `str::lines` counts them: a final newline ends the last line, it does not
 // start another.
-function lineCount(text) {
-  if (text === '') return 0;
-  return text.split('\n').length - (text.endsWith('\n') ? 1 : 0);
+function lineCount(body) {
+  if (body === '') return 0;
+  return body.split('\n').length - (body.endsWith('\n') ? 1 : 0);
 }
 
 // The prelude, then each module under a `// ---- name.wgsl ----` header: the same text as the
@@ -181,14 +188,36 @@ export function canvasPresents() {
   return !/HeadlessChrome/.test(navigator.userAgent);
 }
 
-// The adapter and device, or a message that says what is missing.
-export async function device() {
-  if (!navigator.gpu) {
-    throw new Error('this browser has no WebGPU (Chrome or Edge 113+, or Chromium with --enable-unsafe-webgpu)');
+// The adapter and device; else the page says what is missing, and this throws it.
+export async function requestDevice() {
+  try {
+    if (!navigator.gpu) {
+      throw new Error('this browser has no WebGPU (Chrome or Edge 113+, or Chromium with --enable-unsafe-webgpu)');
+    }
+    const adapter = await navigator.gpu.requestAdapter();
+    if (!adapter) throw new Error('WebGPU found no adapter on this machine');
+    const made = await adapter.requestDevice();
+    made.addEventListener('uncapturederror', (e) => console.error(`WebGPU: ${e.error.message}`));
+    return { adapter, device: made };
+  } catch (e) {
+    $('error').textContent = e.message;
+    throw e;
   }
-  const adapter = await navigator.gpu.requestAdapter();
-  if (!adapter) throw new Error('WebGPU found no adapter on this machine');
-  const device = await adapter.requestDevice();
-  device.addEventListener('uncapturederror', (e) => console.error(`WebGPU: ${e.error.message}`));
-  return { adapter, device };
+}
+
+// The page's header: the stage's name and title, its Program in the book, its guide page, and
+// `change`, the modules it adds and drops.
+export function showHeader(stage, change) {
+  document.title = `raystages ${stage.name}: ${stage.title}`;
+  $('title').textContent = `${stage.name}: ${stage.title}`;
+  $('program').textContent = `the book's Program ${stage.program}`;
+  $('guide').href = stage.guide;
+  $('change').textContent = change.join('  ');
+}
+
+// Whether a key press is the page's: not while typing in an editor, or while a control has the
+// focus (it takes the arrows), nor with a modifier held.
+export function forThePage(e) {
+  const typing = e.target instanceof HTMLTextAreaElement || e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement;
+  return !(typing || e.ctrlKey || e.metaKey || e.altKey);
 }

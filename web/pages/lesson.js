@@ -90,8 +90,7 @@ class Lesson {
     $('exercise-hint').addEventListener('click', () => this.nextHint());
     $('exercise-flip').addEventListener('click', () => this.flip());
     window.addEventListener('keydown', (e) => {
-      const typing = e.target instanceof HTMLTextAreaElement || e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement;
-      if (typing || e.ctrlKey || e.metaKey || e.altKey) return;
+      if (!common.forThePage(e)) return;
       const action = stage.actions[e.key]?.name;
       if (action === 'FlipExercise') this.flip();
       else if (action === 'Hint') this.nextHint();

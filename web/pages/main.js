@@ -144,7 +144,7 @@ step('asking for a device');
 const presents = common.canvasPresents();
 let gpu;
 try {
-  gpu = await common.device();
+  gpu = await common.requestDevice();
 } catch (e) {
   $('error').textContent = e.message;
   throw e;
