@@ -3,12 +3,10 @@
 // loops guarded (guard.js), beside the course's in every setup the framework exported, in
 // order, and stops at the first where they differ. Its words are the Rust Verdict's.
 
+import { countDiffering, farthest } from './check.js';
 import * as common from './common.js';
 import { guarded } from './guard.js';
 import { SetupTracer } from './tracer.js';
-
-// Whether the pixels at byte `i` of `a` and `b` differ past `channel` in any channel.
-const differs = (a, b, i, channel) => [0, 1, 2, 3].some((k) => Math.abs(a[i + k] - b[i + k]) > channel);
 
 // What the object-id image's pixel at byte `i` shows, by the setup's exported names
 // (where_line::object_name): red is the object plus one, green the sky box's face.
@@ -24,9 +22,7 @@ function channels(sums) {
 // Whether `yours` differs from `course` (RGBA bytes of `size` x `size`) in more pixels than
 // `closeness` lets pass.
 export function anyDiffer(course, yours, closeness) {
-  let pixels = 0;
-  for (let i = 0; i < course.length; i += 4) if (differs(course, yours, i, closeness.channel)) pixels += 1;
-  return pixels > closeness.pixels;
+  return countDiffering(course, yours, closeness.channel).pixels > closeness.pixels;
 }
 
 // Where `yours` differs from `course` past `closeness`, or null (where_line::compare): the
@@ -42,7 +38,7 @@ export function compare(setup, course, yours, objects, closeness) {
   let signed = 0;
   let largest = 0;
   for (let i = 0; i < course.length; i += 4) {
-    if (!differs(course, yours, i, closeness.channel)) continue;
+    if (farthest(course, yours, i) <= closeness.channel) continue;
     const [x, y] = [(i / 4) % size, Math.floor(i / 4 / size)];
     pixels += 1;
     [columns[0], columns[1]] = [Math.min(columns[0], x), Math.max(columns[1], x)];

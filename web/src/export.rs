@@ -131,7 +131,6 @@ pub fn stage_files(stage: &'static Stage, previous: &[Module]) -> Result<Vec<Fil
         "methods": Method::ALL.map(|m| json!({"name": m.name(), "value": m.constant().1})),
         "max_depth": MAX_DEPTH,
         "samples": (0..raystages::settings::MAX_SAMPLES).map(raystages::progressive::offset).map(|(x, y)| [x, y]).collect::<Vec<_>>(),
-        "light_step": controls::LIGHT_STEP,
         "orbit": {
             "near": Orbit::NEAR,
             "radians_per_pixel": controls::RADIANS_PER_PIXEL,

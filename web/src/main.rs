@@ -13,17 +13,24 @@ use raystages::error::{Error, Result};
 use raystages::stages as list;
 use raystages_web as export;
 
-/// The files under `web/` that every page loads, built into the binary.
-const STATIC: [(&str, &str); 10] = [
-    ("common.js", include_str!("../pages/common.js")),
+/// The files under `web/pages/` that the pages load, built into the binary: the stage pages'
+/// modules (`main.js` first, which imports the rest), stage 1's page, and the index's.
+const STATIC: [(&str, &str); 16] = [
     ("main.js", include_str!("../pages/main.js")),
-    ("add.js", include_str!("../pages/add.js")),
-    ("tracer.js", include_str!("../pages/tracer.js")),
+    ("check.js", include_str!("../pages/check.js")),
+    ("common.js", include_str!("../pages/common.js")),
+    ("controls.js", include_str!("../pages/controls.js")),
+    ("converge.js", include_str!("../pages/converge.js")),
+    ("display.js", include_str!("../pages/display.js")),
     ("exercise.js", include_str!("../pages/exercise.js")),
-    ("lesson.js", include_str!("../pages/lesson.js")),
-    ("course.js", include_str!("../pages/course.js")),
-    ("sums.js", include_str!("../pages/sums.js")),
     ("guard.js", include_str!("../pages/guard.js")),
+    ("lesson.js", include_str!("../pages/lesson.js")),
+    ("sky.js", include_str!("../pages/sky.js")),
+    ("sums.js", include_str!("../pages/sums.js")),
+    ("tracer.js", include_str!("../pages/tracer.js")),
+    ("uniform.js", include_str!("../pages/uniform.js")),
+    ("add.js", include_str!("../pages/add.js")),
+    ("course.js", include_str!("../pages/course.js")),
     ("style.css", include_str!("../pages/style.css")),
 ];
 
