@@ -1,7 +1,6 @@
-// The check against the lecture's image, as src/check.rs makes it: the page's image against the
-// stage's snapshot, at the view the snapshot was made at, exact where the tests found the page
-// identical, else within the tolerance they hold this adapter to (both exported with the scene).
-// Its pixel count is the sliders' line's and the exercise judge's too.
+// The check against the lecture's image, as src/check.rs makes it: at the snapshot's view, under
+// the tolerance the framework exported for this adapter. The sliders' line and the judge count
+// pixels with it too.
 
 // The largest channel difference of the pixel at byte `i` of `a` from `b`'s.
 export function farthest(a, b, i) {

@@ -1,8 +1,6 @@
-// The tracers, as src/tracer/ makes them: the stage page's (its images at the scene's size, its
-// layers, uniform and pipelines), and the exercise check's, which traces one exported setup at a
-// time. They share the bind group at the exported bindings, the pipelines from a composed shader
-// (a mistake thrown as a CompileError that names module and line), the pink clear, the trace's
-// dispatch and the readback.
+// The tracers, as src/tracer/ makes them: the stage page's, and the exercise check's, which
+// traces one exported setup at a time. They share the bind group, the pipelines (a mistake
+// thrown as a CompileError that names module and line), the pink clear, dispatch and readback.
 
 import * as common from './common.js';
 

@@ -347,7 +347,7 @@ fn the_page_s_keys_are_the_window_s() {
 /// hold it to, elsewhere the one for an adapter not measured, each counting a pixel past the
 /// check's channel limit.
 #[test]
-fn the_page_s_check_is_the_window_s() {
+fn the_page_s_tolerances_are_the_check_s() {
     use raystages::check::{self, OTHER_TOLERANCE};
     for stage in RAY_STAGES {
         let files = export::stage_files(stage, &[]).unwrap_or_else(|e| panic!("{e}"));
