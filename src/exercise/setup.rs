@@ -181,7 +181,10 @@ impl Setup {
 
     pub const fn scale(self, scale: f64) -> Setup {
         Setup {
-            placement: Placement { scale, ..self.placement },
+            placement: Placement {
+                scale,
+                ..self.placement
+            },
             ..self
         }
     }

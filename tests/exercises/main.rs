@@ -342,7 +342,10 @@ fn every_exercise_starts_in_the_lectures_view() {
         };
         let first = setups[0];
         assert!(
-            first.camera == Camera::Lecture && first.size == LECTURE.size && first.light.is_none() && first.far == 0.0,
+            first.camera == Camera::Lecture
+                && first.size == LECTURE.size
+                && first.light.is_none()
+                && first.placement.is_home(),
             "{}: the first setup, {:?}, is not the lecture's view",
             lesson.exercise.name,
             first.name
