@@ -46,7 +46,7 @@ where
             .scene(&args.scene)
             .ok_or_else(|| Error::usage(format!("unknown scene {:?}", args.scene)))?;
         let scene = (choice.build)().with_sky(args.sky).placed(args.placement);
-        let stack = generated::stack_size(stage.features(), &scene, args.depth);
+        let stack = generated::stack_size(stage.features(), &scene, args.render.max_depth);
         print!("{}", generated::shader_source(stage.modules, &scene, stack).source);
         return Ok(());
     }
@@ -60,7 +60,7 @@ where
         return Ok(());
     }
     // Refuse a bad output path before any work is done.
-    for path in args.output.iter().chain(&args.screenshot) {
+    for path in args.output.iter().chain(&args.hooks.screenshot) {
         png::check_writable(path)?;
     }
     if let Some(lesson) = lesson {
@@ -144,7 +144,7 @@ fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
         println!("{}: {note}", stage.name);
     }
     let mut tracer = Tracer::new(&gpu, stage.modules, home.placed(args.placement), &layers)?;
-    let options = args.render_options();
+    let options = args.render;
     let edited = edited_modules(stage)?;
     if let Some(texts) = &edited {
         tracer.set_texts(texts.clone(), &options)?;

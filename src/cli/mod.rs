@@ -23,17 +23,13 @@ pub const MAX_FRAMES: u64 = 100_000;
 /// What the command line asked for.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Args {
-    pub width: u32,
-    pub height: u32,
+    /// The size, depth, threshold, method and samples of what is rendered.
+    pub render: RenderOptions,
     pub output: Option<PathBuf>,
     pub headless: bool,
     /// Print the composed shader and exit.
     pub print_shader: bool,
     pub scene: String,
-    pub depth: u32,
-    pub threshold: f32,
-    pub method: Method,
-    pub samples: u32,
     /// `--far` and `--scale`: where the scene is put.
     pub placement: Placement,
     /// `--sky`: the sky box's faces.
@@ -48,33 +44,27 @@ pub struct Args {
     pub exercise: Option<String>,
     /// `--hint`: print the exercise's next hint.
     pub hint: bool,
-    /// Test hook: close the window after this many frames.
+    pub hooks: TestHooks,
+}
+
+/// The window's hooks, for tests.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct TestHooks {
+    /// Close the window after this many frames.
     pub frames: Option<u64>,
-    /// Test hook: save the last frame the window showed.
+    /// Save the last frame the window showed.
     pub screenshot: Option<PathBuf>,
-    /// Test hook: resize the window to these sizes, one per frame, before the last frames.
+    /// Resize the window to these sizes, one per frame, before the last frames.
     pub resize: Vec<(u32, u32)>,
 }
 
 impl Args {
-    /// What a render is asked for, as the tracer and the reference take it.
-    pub fn render_options(&self) -> RenderOptions {
-        RenderOptions {
-            width: self.width,
-            height: self.height,
-            max_depth: self.depth,
-            threshold: self.threshold,
-            method: self.method,
-            samples: self.samples,
-        }
-    }
-
     /// What the window is asked for.
     pub fn window(&self) -> WindowOptions {
         WindowOptions {
             scene: self.scene.clone(),
             texture: self.texture.clone(),
-            render: self.render_options(),
+            render: self.render,
             placement: self.placement,
             sky: self.sky,
             converge: self.converge,
@@ -83,9 +73,9 @@ impl Args {
                 only: None,
             }),
             output: self.output.clone(),
-            frames: self.frames,
-            screenshot: self.screenshot.clone(),
-            resize: self.resize.clone(),
+            frames: self.hooks.frames,
+            screenshot: self.hooks.screenshot.clone(),
+            resize: self.hooks.resize.clone(),
         }
     }
 }
@@ -147,12 +137,13 @@ where
             with.join(" or ")
         )));
     }
-    if args.headless && (args.frames.is_some() || args.screenshot.is_some() || !args.resize.is_empty()) {
+    let hooks = &args.hooks;
+    if args.headless && (hooks.frames.is_some() || hooks.screenshot.is_some() || !hooks.resize.is_empty()) {
         return Err(Error::usage(
             "--frames, --resize and --screenshot drive the window, and --headless opens none; drop one or the other",
         ));
     }
-    if args.screenshot.is_some() && args.frames.is_none() {
+    if hooks.screenshot.is_some() && hooks.frames.is_none() {
         return Err(Error::usage(
             "--screenshot saves the window's frame after --frames N frames; give --frames too",
         ));
@@ -218,17 +209,10 @@ fn args_from(stage: &Stage, m: &ArgMatches) -> Args {
         .flatten()
         .map_or(stage.scenes[0].name, String::as_str);
     let choice = stage.scene(scene).unwrap_or(&stage.scenes[0]);
-    Args {
+    let render = RenderOptions {
         width: *m.get_one::<u32>("width").expect("has a default"),
         height: *m.get_one::<u32>("height").expect("has a default"),
-        output: get("output"),
-        headless: m.get_flag("headless"),
-        print_shader: m.get_flag("print-shader"),
-        watch: m.get_flag("watch"),
-        exercise: m.get_one::<String>("exercise").cloned(),
-        hint: m.get_flag("hint"),
-        scene: choice.name.to_string(),
-        depth: m
+        max_depth: m
             .try_get_one::<u32>("depth")
             .ok()
             .flatten()
@@ -245,6 +229,16 @@ fn args_from(stage: &Stage, m: &ArgMatches) -> Args {
             .find(|method| m.get_one::<String>("method").is_some_and(|name| name == method.name()))
             .unwrap_or_default(),
         samples: *m.get_one::<u32>("samples").expect("has a default"),
+    };
+    Args {
+        render,
+        output: get("output"),
+        headless: m.get_flag("headless"),
+        print_shader: m.get_flag("print-shader"),
+        watch: m.get_flag("watch"),
+        exercise: m.get_one::<String>("exercise").cloned(),
+        hint: m.get_flag("hint"),
+        scene: choice.name.to_string(),
         placement: Placement {
             far: *m.get_one::<f64>("far").expect("has a default"),
             scale: *m.get_one::<f64>("scale").expect("has a default"),
@@ -260,12 +254,14 @@ fn args_from(stage: &Stage, m: &ArgMatches) -> Args {
             })
             .unwrap_or_default(),
         texture: get("texture"),
-        frames: m.get_one::<u64>("frames").copied(),
-        screenshot: get("screenshot"),
-        resize: m
-            .get_many::<(u32, u32)>("resize")
-            .map(|v| v.copied().collect())
-            .unwrap_or_default(),
+        hooks: TestHooks {
+            frames: m.get_one::<u64>("frames").copied(),
+            screenshot: get("screenshot"),
+            resize: m
+                .get_many::<(u32, u32)>("resize")
+                .map(|v| v.copied().collect())
+                .unwrap_or_default(),
+        },
     }
 }
 

@@ -29,23 +29,23 @@ impl<T: Real> CpuTracer<'_, T> {
     /// `pixel_color`: the mean of the pixel's samples' rays.
     pub(super) fn pixel_color(&self, px: u32, py: u32, width: u32, height: u32, tally: &mut Tally<T>) -> V3<T> {
         let mut color = V3::splat(c(0.0));
-        for sy in 0..self.grid {
-            for sx in 0..self.grid {
+        for sy in 0..self.jitter.grid {
+            for sx in 0..self.jitter.grid {
                 let offset = self.sample_offset(px, py, sx, sy);
                 color = color + self.raytrace(camera_ray(&self.camera, px, py, width, height, offset), tally);
             }
         }
-        color / c::<T>(f64::from(self.grid * self.grid))
+        color / c::<T>(f64::from(self.jitter.grid * self.jitter.grid))
     }
 
     /// Where in the pixel sample (sx, sy) of the grid falls: a seeded random point in its stratum.
     fn sample_offset(&self, px: u32, py: u32, sx: u32, sy: u32) -> (T, T) {
-        if self.grid == 1 {
+        if self.jitter.grid == 1 {
             return (c(0.0), c(0.0));
         }
-        let h = hash(hash(hash(px ^ self.seed) ^ py) ^ (sy * self.grid + sx));
+        let h = hash(hash(hash(px ^ self.jitter.seed) ^ py) ^ (sy * self.jitter.grid + sx));
         let jitter = |bits: u32| c::<T>(f64::from(bits)) / c(65536.0);
-        let grid = c::<T>(f64::from(self.grid));
+        let grid = c::<T>(f64::from(self.jitter.grid));
         (
             (c::<T>(f64::from(sx)) + jitter(h & 0xffff)) / grid,
             (c::<T>(f64::from(sy)) + jitter(h >> 16)) / grid,

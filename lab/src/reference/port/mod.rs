@@ -62,7 +62,11 @@ pub(super) struct CpuTracer<'a, T> {
     threshold: T,
     /// `STACK_SIZE`, as the tracer prepends it.
     stack_size: usize,
-    /// `SAMPLE_GRID`, and the frame's seed for the jitter.
+    jitter: Jitter,
+}
+
+/// `SAMPLE_GRID`, and the frame's seed for the jitter.
+struct Jitter {
     grid: u32,
     seed: u32,
 }
@@ -141,8 +145,10 @@ impl<'a, T: Real> CpuTracer<'a, T> {
                 }
                 None => 1,
             },
-            grid: sample_grid(o.samples),
-            seed: u.params.seed,
+            jitter: Jitter {
+                grid: sample_grid(o.samples),
+                seed: u.params.seed,
+            },
         }
     }
 
