@@ -1,0 +1,221 @@
+//! Far from the origin: a sphere, a rotated box and the whole of stage 4 moved up to 1e6 of
+//! their size away, where f32 runs out of digits.
+
+use crate::common::{gpu, stages};
+use crate::oracle::oracle_hit;
+use crate::shared::run;
+use glam::{Vec3, vec3};
+use raystages::{Material, Method, Scene};
+use raystages_lab::probe::{Layout, ProbeKind, ProbeRay, SweepPoint, f32_ulp, far_sphere_sweep};
+
+/// A sphere of radius 1 at distance D from the rays' origin, for D from 2 to 1e6, in three
+/// layouts (see [`far_sphere_sweep`]: the truth is exact, in f64, for the very f32 origin,
+/// direction and centre the GPU has). The lecture's b^2 - 4ac loses the discriminant to
+/// cancellation as D^2 grows; the perpendicular-distance form keeps it until f32 cannot place
+/// the ray itself: in every layout it gets right every ray that passes the silhouette by more
+/// than 8 ulps of |o - c|, and its 1%-break distance is at least 100 times the lecture's.
+#[test]
+fn far_spheres() {
+    let modules = stages::stage4::STAGE.modules;
+    let distances = [2.0, 10.0, 100.0, 1e3, 3e3, 1e4, 3e4, 1e5, 3e5, 1e6];
+    for layout in Layout::ALL {
+        let sweep = |method| {
+            far_sphere_sweep(gpu(), modules, &distances, 4000, method, layout).unwrap_or_else(|e| panic!("{e}"))
+        };
+        let (lecture, robust) = (sweep(Method::Lecture), sweep(Method::Robust));
+        println!("sphere {}:", layout.name());
+        println!(
+            "{:>9} {:>10} {:>30} {:>30}",
+            "D/r", "unresolved", "lecture: wrong (resolved), t err", "robust: wrong (resolved), t err"
+        );
+        for (l, r) in lecture.iter().zip(&robust) {
+            println!(
+                "{:>9.0e} {:>9.2}%   {:>8.3}% ({:>4}), {:>9.2e}   {:>8.3}% ({:>4}), {:>9.2e}",
+                l.distance,
+                100.0 * l.unresolved,
+                100.0 * l.wrong,
+                l.wrong_resolved,
+                l.t_error,
+                100.0 * r.wrong,
+                r.wrong_resolved,
+                r.t_error
+            );
+        }
+        // Broken: over 1% of rays hit where they miss or the reverse, or t off by 1e-3.
+        let breaks = |s: &[SweepPoint]| {
+            s.iter()
+                .find(|p| p.wrong > 0.01 || p.t_error > 1e-3)
+                .map(|p| p.distance)
+        };
+        let (lb, rb) = (breaks(&lecture), breaks(&robust));
+        println!("breaks at D/r = lecture {lb:?}, robust {rb:?}");
+        let lb = lb.expect("the lecture's quadratic breaks somewhere in 2..1e6");
+        assert!(
+            (1e3..=3e3).contains(&lb),
+            "{}: the lecture's discriminant breaks at D/r 1e3 to 3e3 (got {lb})",
+            layout.name()
+        );
+        assert!(
+            rb.is_none_or(|d| d >= 100.0 * lb),
+            "{}: the robust form breaks 100 times later than the lecture's at least ({rb:?} against {lb})",
+            layout.name()
+        );
+        for (l, r) in lecture.iter().zip(&robust) {
+            let at = format!("{} at {:e}", layout.name(), r.distance);
+            assert_eq!(r.wrong_resolved, 0, "{at}: the robust form gets a resolvable ray wrong");
+            assert!(r.wrong <= l.wrong, "{at}: robust worse than the lecture's");
+            // The rays f32 cannot resolve: those aimed within 8 ulps of D of the silhouette (of
+            // radius 1), among rays aimed evenly at a disc of radius 1.2; to three standard
+            // deviations of 4000 rays.
+            let w = 8.0 * f32_ulp(r.distance);
+            let band = ((1.0 + w).min(1.2).powi(2) - (1.0 - w).max(0.0).powi(2)) / 1.44;
+            assert!(
+                (r.unresolved - band).abs() <= 3.0 * (band * (1.0 - band) / 4000.0).sqrt() + 1e-3,
+                "{at}: {:.3}% of rays unresolved, the band predicts {:.3}%",
+                100.0 * r.unresolved,
+                100.0 * band
+            );
+            // The robust roots' median relative error: measured 1.6e-8 to 5.5e-8 at every
+            // distance; the lecture's grows with D until it breaks (1.6e-5 and more at 1e3).
+            assert!(r.t_error < 7e-8, "{at}: robust t error {}", r.t_error);
+            if l.distance >= 1e3 && l.distance <= 1e4 {
+                assert!(l.t_error > 1e-5, "{at}: lecture t error {}", l.t_error);
+            }
+            // Past its break, the lecture's misses about a third of the rays (measured 28.3% to
+            // 32.9%).
+            if l.distance >= 3e3 {
+                assert!((0.25..0.36).contains(&l.wrong), "{at}: lecture wrong {}", l.wrong);
+            }
+        }
+    }
+}
+
+/// A rotated box (half-sizes 1, 0.6 and 0.8, turned by (10, 70, 55) degrees) at distance D from
+/// the rays' origin, in the far-sphere sweep's three layouts: 2000 seeded rays aimed at a disc of
+/// 1.5 around its centre, against the independent oracle. A ray whose answer changes when its
+/// direction turns by 8 ulps of D over D, in any of four ways, is one f32 cannot resolve; every
+/// other ray must be right. Slabs do not cancel as b^2 - 4ac does, so both methods hold.
+#[test]
+fn far_boxes() {
+    let modules = stages::stage5::STAGE.modules;
+    println!(
+        "{:>20} {:>7} {:>11} {:>22} {:>22}",
+        "layout", "D", "unresolved", "lecture: wrong (resolved)", "robust: wrong (resolved)"
+    );
+    for layout in Layout::ALL {
+        for distance in [10.0, 1e3, 1e5, 1e6] {
+            let o = glam::DVec3::from_array(layout.origin()).as_vec3();
+            let axis = glam::DVec3::from_array(layout.axis());
+            let c = (o.as_dvec3() + axis * distance).as_vec3();
+            let mut scene = Scene::lecture();
+            let m = scene.material(Material::lecture(Vec3::ONE));
+            scene.oriented_box(
+                vec3(-1.0, -0.6, -0.8),
+                vec3(1.0, 0.6, 0.8),
+                c,
+                vec3(10.0, 70.0, 55.0),
+                m,
+            );
+            let (u, v) = axis.any_orthonormal_pair();
+            let mut rng = raystages::rng::SplitMix64(11);
+            let turn = 8.0 * f32_ulp(distance) / distance;
+            let (mut rays, mut truth) = (Vec::new(), Vec::new());
+            for _ in 0..2000 {
+                let (a, rho) = (rng.next_f64() * std::f64::consts::TAU, 1.5 * rng.next_f64().sqrt());
+                let aim = c.as_dvec3() + (u * a.cos() + v * a.sin()) * rho - o.as_dvec3();
+                let dir = aim.normalize().as_vec3();
+                let (o64, d64) = (o.as_dvec3(), dir.as_dvec3());
+                let hits = |d: glam::DVec3| oracle_hit(&scene, o64.to_array(), d.to_array()).is_some();
+                let answer = hits(d64);
+                let unresolved = [u, -u, v, -v].iter().any(|&w| hits(d64 + w * turn) != answer);
+                truth.push((answer, unresolved));
+                rays.push(ProbeRay::new(o.to_array(), dir.to_array()));
+            }
+            let unresolved = truth.iter().filter(|t| t.1).count();
+            let wrong = |method| {
+                let hits = run(modules, &scene, method, ProbeKind::Hit, &rays);
+                let all = hits.iter().zip(&truth).filter(|(h, t)| (h.object >= 0) != t.0).count();
+                let resolved = hits
+                    .iter()
+                    .zip(&truth)
+                    .filter(|(h, t)| !t.1 && (h.object >= 0) != t.0)
+                    .count();
+                (all, resolved)
+            };
+            let (lecture, robust) = (wrong(Method::Lecture), wrong(Method::Robust));
+            let share = |n: usize| 100.0 * n as f64 / 2000.0;
+            println!(
+                "{:>20} {distance:>7.0e} {:>10.2}% {:>15.2}% ({:>3}) {:>15.2}% ({:>3})",
+                layout.name(),
+                share(unresolved),
+                share(lecture.0),
+                lecture.1,
+                share(robust.0),
+                robust.1
+            );
+            let at = format!("{} at {distance:e}", layout.name());
+            assert!(truth.iter().filter(|t| t.0).count() > 500, "{at}: too few rays hit");
+            assert_eq!((lecture.1, robust.1), (0, 0), "{at}: a resolvable ray is wrong");
+            // Both methods miss the same rays (measured), all in the band of 8 ulps of D about
+            // the outline: none at 10, 0.1-0.15% at 1e3, 12.7-14.1% at 1e5, 79-85% at 1e6.
+            assert_eq!(lecture.0, robust.0, "{at}: the methods differ");
+            let band = match distance {
+                10.0 => 0.0..=0.0,
+                1e3 => 0.05..=0.25,
+                1e5 => 11.0..=16.0,
+                _ => 76.0..=88.0,
+            };
+            assert!(
+                band.contains(&share(unresolved)),
+                "{at}: {}% unresolved",
+                share(unresolved)
+            );
+        }
+    }
+}
+
+/// The whole of stage 4 moved `--far` D scene sizes off the axes, or scaled: how many of its
+/// 512 x 512 pixels differ by more than 2/255 from the same stage at one scene size (at home, for
+/// the scale), by each method. Measured on lavapipe (llvmpipe GL within 4):
+/// - far: the lecture's 17, 24 and 35,419 (13.5%) at 1e3, 1e4 and 1e5, where its acne covers the
+///   sphere and the box falls in its own shadow; the robust 20, 39 and 460 (0.18%): silhouette
+///   and shadow-edge pixels, where f32 places the objects themselves a few hundred-thousandths of
+///   their size apart;
+/// - scaled by 1e-3: the lecture's 0.01 offset is past the whole scene, and its shadow is lost
+///   (11,197 pixels); the robust method's 0.
+#[test]
+fn far_scene_shares() {
+    use raystages::Placement;
+    use raystages::placement::moved_pixels;
+    let stage = &stages::stage4::STAGE;
+    let mut traced = raystages_lab::far::Far::new(gpu(), stage).unwrap_or_else(|e| panic!("{e}"));
+    let mut at = |far, scale, method| {
+        traced
+            .render(gpu(), Placement { far, scale }, method, 512)
+            .unwrap_or_else(|e| panic!("{e}"))
+    };
+    // (far, scale, method, the pixels measured, the range a run may give), against far 1 or home
+    let expected = [
+        (1e3, 1.0, Method::Lecture, 17, 0..=35),
+        (1e4, 1.0, Method::Lecture, 24, 0..=50),
+        (1e5, 1.0, Method::Lecture, 35_419, 31_000..=40_000),
+        (0.0, 1e-3, Method::Lecture, 11_197, 10_000..=12_500),
+        (1e3, 1.0, Method::Robust, 20, 0..=40),
+        (1e4, 1.0, Method::Robust, 39, 0..=80),
+        (1e5, 1.0, Method::Robust, 460, 250..=700),
+        (0.0, 1e-3, Method::Robust, 0, 0..=30),
+    ];
+    for method in Method::ALL {
+        let (one, home) = (at(1.0, 1.0, method), at(0.0, 1.0, method));
+        for (far, scale, _, measured, range) in expected.iter().filter(|e| e.2 == method) {
+            let from = if *far == 0.0 { &home } else { &one };
+            let moved = moved_pixels(from, &at(*far, *scale, method));
+            let what = format!("{} at far {far:e}, scale {scale:e}", method.name());
+            println!("{what}: {moved} pixels differ");
+            assert!(
+                range.contains(&moved),
+                "{what}: {moved} pixels differ, measured {measured} ({range:?} allowed)"
+            );
+        }
+    }
+}
