@@ -3,6 +3,7 @@
 
 use crate::common::{self, gpu, stages};
 use glam::Vec3;
+use image::RgbaImage;
 use raystages::{Material, Method, RenderOptions, Scene, Tracer};
 use raystages_lab::reference::{self, Features};
 
@@ -71,42 +72,23 @@ fn stack_never_drops_a_ray() {
     let features = Features::from_modules(stage.modules);
     let (mut deepest, mut fullest) = (0, 0);
     for depth in 1..=12 {
-        let options = RenderOptions {
-            width: 32,
-            height: 32,
-            max_depth: depth,
-            threshold: 0.0,
-            ..RenderOptions::default()
-        };
-        let entries = raystages::generated::stack_size(t.features(), t.scene(), options.max_depth);
-        let counts = t
-            .render(gpu(), &options)
-            .and_then(|_| t.read_ray_counts(gpu()))
-            .expect("renders");
-        let rays = |stack_entries| {
-            let o = reference::Options {
-                stack_entries,
-                ..reference::Options::from(&options)
-            };
-            reference::render::<f64>(features, &scene, &layers, &o)
-                .hits
-                .iter()
-                .map(|h| h.rays)
-                .collect::<Vec<u32>>()
-        };
-        let bounded = rays(None);
-        let unbounded = rays(Some(16 * entries.max(1) as usize));
+        let d = StackDepth::traced(&mut t, features, &scene, &layers, 32, depth);
+        let bounded = d.reference_rays(None);
+        let unbounded = d.reference_rays(Some(16 * d.entries.max(1)));
         assert_eq!(
             bounded, unbounded,
             "depth {depth}: the CPU's bounded stack dropped a ray"
         );
-        assert_eq!(counts, unbounded, "depth {depth}: the GPU's stack dropped a ray");
+        assert_eq!(d.gpu_rays, unbounded, "depth {depth}: the GPU's stack dropped a ray");
         // The fewest entries that drop nothing: how full the stack actually gets.
-        let needed = (0..=entries as usize)
-            .find(|&k| rays(Some(k)) == unbounded)
+        let needed = (0..=d.entries)
+            .find(|&k| d.reference_rays(Some(k)) == unbounded)
             .expect("the bound itself drops nothing");
-        let max = counts.iter().copied().max().unwrap_or(0);
-        println!("depth {depth:2}: stack of {entries:2}, {needed} used at most, at most {max:3} rays in a pixel");
+        let max = d.gpu_rays.iter().copied().max().unwrap_or(0);
+        println!(
+            "depth {depth:2}: stack of {:2}, {needed} used at most, at most {max:3} rays in a pixel",
+            d.entries
+        );
         deepest = deepest.max(max);
         fullest = fullest.max(needed);
     }
@@ -136,42 +118,85 @@ fn the_stack_bound_is_reached() {
     let mut t = Tracer::new(gpu(), stage.modules, scene.clone(), &[]).expect("a tracer");
     let features = Features::from_modules(stage.modules);
     for depth in 2..=8 {
-        let options = RenderOptions {
-            width: 16,
-            height: 16,
-            max_depth: depth,
-            threshold: 0.0,
-            ..RenderOptions::default()
-        };
-        let entries = raystages::generated::stack_size(t.features(), t.scene(), options.max_depth) as usize;
+        let d = StackDepth::traced(&mut t, features, &scene, &[], 16, depth);
+        let entries = d.entries;
         assert_eq!(entries, depth as usize - 1, "(D - 1)(B - 1) with B = 2");
-        let counts = t
-            .render(gpu(), &options)
-            .and_then(|_| t.read_ray_counts(gpu()))
-            .expect("renders");
-        let rays = |stack_entries| {
-            let o = reference::Options {
-                stack_entries: Some(stack_entries),
-                ..reference::Options::from(&options)
-            };
-            reference::render::<f64>(features, &scene, &[], &o)
-                .hits
-                .iter()
-                .map(|h| h.rays)
-                .collect::<Vec<u32>>()
-        };
-        let unbounded = rays(16 * entries);
+        let unbounded = d.reference_rays(Some(16 * entries));
         println!(
             "depth {depth}: a stack of {entries}, {} rays in a pixel",
             unbounded.iter().max().unwrap_or(&0)
         );
-        assert_eq!(rays(entries), unbounded, "depth {depth}: the CPU's bound dropped a ray");
-        assert_eq!(counts, unbounded, "depth {depth}: the GPU's stack dropped a ray");
-        assert_ne!(rays(entries - 1), unbounded, "depth {depth}: a smaller stack would do");
+        assert_eq!(
+            d.reference_rays(Some(entries)),
+            unbounded,
+            "depth {depth}: the CPU's bound dropped a ray"
+        );
+        assert_eq!(d.gpu_rays, unbounded, "depth {depth}: the GPU's stack dropped a ray");
+        assert_ne!(
+            d.reference_rays(Some(entries - 1)),
+            unbounded,
+            "depth {depth}: a smaller stack would do"
+        );
         // Every ray of the chain and each one that waits: 2 (D - 1) + 1 in every pixel.
         assert!(
             unbounded.iter().all(|&n| n == 2 * depth - 1),
             "depth {depth}: {unbounded:?}"
         );
+    }
+}
+
+/// One depth of a stack study with no cut-off, traced once on the GPU: the stack's
+/// (D - 1)(B - 1) entries and the rays in each pixel, beside which the reference is run.
+struct StackDepth<'a> {
+    entries: usize,
+    gpu_rays: Vec<u32>,
+    features: Features,
+    scene: &'a Scene,
+    layers: &'a [RgbaImage],
+    options: RenderOptions,
+}
+
+impl<'a> StackDepth<'a> {
+    fn traced(
+        t: &mut Tracer,
+        features: Features,
+        scene: &'a Scene,
+        layers: &'a [RgbaImage],
+        size: u32,
+        depth: u32,
+    ) -> StackDepth<'a> {
+        let options = RenderOptions {
+            width: size,
+            height: size,
+            max_depth: depth,
+            threshold: 0.0,
+            ..RenderOptions::default()
+        };
+        let entries = raystages::generated::stack_size(t.features(), t.scene(), options.max_depth) as usize;
+        let gpu_rays = t
+            .render(gpu(), &options)
+            .and_then(|_| t.read_ray_counts(gpu()))
+            .expect("renders");
+        StackDepth {
+            entries,
+            gpu_rays,
+            features,
+            scene,
+            layers,
+            options,
+        }
+    }
+
+    /// The rays the f64 reference traces in each pixel with `stack_entries` (None: the bound).
+    fn reference_rays(&self, stack_entries: Option<usize>) -> Vec<u32> {
+        let o = reference::Options {
+            stack_entries,
+            ..reference::Options::from(&self.options)
+        };
+        reference::render::<f64>(self.features, self.scene, self.layers, &o)
+            .hits
+            .iter()
+            .map(|h| h.rays)
+            .collect()
     }
 }
