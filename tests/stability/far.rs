@@ -4,7 +4,7 @@
 use crate::common::{gpu, stages};
 use crate::oracle::oracle_hit;
 use crate::shared::run;
-use glam::{Vec3, vec3};
+use glam::{DVec3, Vec3, vec3};
 use raystages::{Material, Method, Scene};
 use raystages_lab::probe::{Layout, ProbeKind, ProbeRay, SweepPoint, f32_ulp, far_sphere_sweep};
 
@@ -104,8 +104,8 @@ fn far_boxes() {
     );
     for layout in Layout::ALL {
         for distance in [10.0, 1e3, 1e5, 1e6] {
-            let o = glam::DVec3::from_array(layout.origin()).as_vec3();
-            let axis = glam::DVec3::from_array(layout.axis());
+            let o = DVec3::from_array(layout.origin()).as_vec3();
+            let axis = DVec3::from_array(layout.axis());
             let c = (o.as_dvec3() + axis * distance).as_vec3();
             let mut scene = Scene::lecture();
             let m = scene.material(Material::lecture(Vec3::ONE));
@@ -125,7 +125,7 @@ fn far_boxes() {
                 let aim = c.as_dvec3() + (u * a.cos() + v * a.sin()) * rho - o.as_dvec3();
                 let dir = aim.normalize().as_vec3();
                 let (o64, d64) = (o.as_dvec3(), dir.as_dvec3());
-                let hits = |d: glam::DVec3| oracle_hit(&scene, o64.to_array(), d.to_array()).is_some();
+                let hits = |d: DVec3| oracle_hit(&scene, o64, d).is_some();
                 let answer = hits(d64);
                 let unresolved = [u, -u, v, -v].iter().any(|&w| hits(d64 + w * turn) != answer);
                 truth.push((answer, unresolved));

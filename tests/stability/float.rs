@@ -2,8 +2,8 @@
 //! grazing rays, hit points put back on the sphere, and the f32 reference's own arithmetic.
 
 use crate::common::{gpu, stages};
-use crate::shared::{finite, normalize, run};
-use glam::{Vec3, vec3};
+use crate::shared::{dvec3, finite, run, unit};
+use glam::{DVec3, Vec3, vec3};
 use raystages::{Material, Method, Scene};
 use raystages_lab::probe::{ProbeHit, ProbeKind, ProbeRay, float_behaviour};
 use raystages_lab::reference::{self, Features};
@@ -132,7 +132,7 @@ fn grazing_in(layout: &str, shift: Vec3, edge_holes: usize) {
     let mut rng = raystages::rng::SplitMix64(7);
     let sphere = scene.spheres[0];
     let c = sphere.center.as_dvec3();
-    let eye = glam::DVec3::new(0.0, 0.0, 5.0) + shift.as_dvec3();
+    let eye = DVec3::new(0.0, 0.0, 5.0) + shift.as_dvec3();
     let axis = (c - eye).normalize();
     let (u, v) = axis.any_orthonormal_pair();
     let mut rays = Vec::new();
@@ -174,8 +174,8 @@ fn grazing_in(layout: &str, shift: Vec3, edge_holes: usize) {
                     let truth = reference::closest_hit::<f64>(
                         features,
                         &scene,
-                        r.origin.map(f64::from)[..3].try_into().unwrap(),
-                        r.dir.map(f64::from)[..3].try_into().unwrap(),
+                        dvec3(r.origin).to_array(),
+                        dvec3(r.dir).to_array(),
                         reference::Method::Robust,
                     );
                     truth.is_some() && h.object < 0
@@ -220,13 +220,13 @@ fn robust_sphere_hits_lie_on_the_sphere() {
     let m = scene.material(Material::lecture(Vec3::ONE));
     let center = vec3(0.3, -0.2, 0.1);
     scene.sphere(center, 1.0, m);
-    let origin = [6000.0f32, 4000.0, 6500.0];
+    let origin = vec3(6000.0, 4000.0, 6500.0);
     let mut rng = raystages::rng::SplitMix64(5);
     let rays: Vec<ProbeRay> = (0..1000)
         .map(|_| {
-            let aim = [0.0, 1.0, 2.0].map(|_| 0.7 * (2.0 * rng.next_f64() - 1.0));
-            let to = [0, 1, 2].map(|k| f64::from(center[k]) + aim[k] - f64::from(origin[k]));
-            ProbeRay::new(origin, normalize(to).map(|c| c as f32))
+            let aim = DVec3::from_array([0.0, 1.0, 2.0].map(|_| 0.7 * (2.0 * rng.next_f64() - 1.0)));
+            let to = center.as_dvec3() + aim - origin.as_dvec3();
+            ProbeRay::new(origin.to_array(), unit(to).as_vec3().to_array())
         })
         .collect();
     let off_surface = |method| {
@@ -234,10 +234,7 @@ fn robust_sphere_hits_lie_on_the_sphere() {
         let off: Vec<f64> = hits
             .iter()
             .filter(|h| h.object >= 0)
-            .map(|h| {
-                let d = [0, 1, 2].map(|k| f64::from(h.p[k]) - f64::from(center[k]));
-                ((d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt() - 1.0).abs()
-            })
+            .map(|h| ((dvec3(h.p) - center.as_dvec3()).length() - 1.0).abs())
             .collect();
         (off.len(), off.into_iter().fold(0.0, f64::max))
     };
@@ -269,15 +266,15 @@ fn the_f32_reference_has_the_shaders_robust_roots() {
         let rays: Vec<ProbeRay> = (0..2000)
             .map(|_| {
                 let (a, rho) = (rng.next_f64() * std::f64::consts::TAU, 1.2 * rng.next_f64().sqrt());
-                let d = normalize([rho * a.cos(), rho * a.sin(), -f64::from(distance)]);
-                ProbeRay::new([0.0; 3], d.map(|c| c as f32))
+                let d = unit(DVec3::new(rho * a.cos(), rho * a.sin(), -f64::from(distance)));
+                ProbeRay::new([0.0; 3], d.as_vec3().to_array())
             })
             .collect();
         let hits = run(modules, &scene, Method::Robust, ProbeKind::Hit, &rays);
         let (mut disagree, mut worst) = (0, 0.0f64);
         let mut lecture_wrong = 0;
         for (r, h) in rays.iter().zip(&hits) {
-            let dir = [r.dir[0], r.dir[1], r.dir[2]].map(f64::from);
+            let dir = dvec3(r.dir).to_array();
             let cpu = reference::closest_hit::<f32>(features, &scene, [0.0; 3], dir, Method::Robust);
             let lecture = reference::closest_hit::<f32>(features, &scene, [0.0; 3], dir, Method::Lecture);
             if cpu.is_some() != (h.object >= 0) {

@@ -33,13 +33,9 @@ fn refraction_cases() {
     ];
     for method in [Method::Lecture, Method::Robust] {
         for (r, h) in rays.iter().zip(run(modules, &scene, method, ProbeKind::Hit, &rays)) {
-            let p = [
-                r.origin[0] + h.t * r.dir[0],
-                r.origin[1] + h.t * r.dir[1],
-                r.origin[2] + h.t * r.dir[2],
-            ];
-            let radius = (p.iter().map(|c| c * c).sum::<f32>()).sqrt();
-            let facing = h.n[0] * r.dir[0] + h.n[1] * r.dir[1] + h.n[2] * r.dir[2];
+            let dir = Vec3::from_slice(&r.dir);
+            let radius = (Vec3::from_slice(&r.origin) + dir * h.t).length();
+            let facing = Vec3::from_slice(&h.n).dot(dir);
             println!(
                 "{:8} inside: t {:.6}, |p| {radius:.6}, n.d {facing:.3}",
                 method.name(),

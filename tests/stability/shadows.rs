@@ -3,7 +3,7 @@
 
 use crate::common::stages;
 use crate::oracle::{oracle_hit, oracle_lit, surface_distance};
-use crate::shared::run;
+use crate::shared::{dvec3, run};
 use glam::{Vec3, vec3};
 use raystages::{Method, Scene};
 use raystages_lab::probe::{ProbeKind, ProbeRay, f32_ulp};
@@ -160,19 +160,16 @@ fn robust_rays_leave_past_the_error_bound() {
                     continue;
                 }
                 checked += 1;
-                let p = h.p.map(f64::from);
-                let n = h.n.map(f64::from);
-                let err = h.err.map(f64::from);
-                let spawn = h.spawn.map(f64::from);
-                let bound = (0..3).map(|k| n[k].abs() * err[k]).sum::<f64>();
-                let off = surface_distance(&study.scene, id, [p[0], p[1], p[2]]);
+                let (p, n) = (dvec3(h.p), dvec3(h.n));
+                let bound = n.abs().dot(dvec3(h.err));
+                let off = surface_distance(&study.scene, id, p);
                 worst = worst.max(off / bound.max(1e-30));
                 assert!(
                     off <= bound,
                     "{} at {scale:e}, ray {i}: the point is {off:e} off its surface, beyond its bound {bound:e}",
                     layout.name()
                 );
-                let step = (0..3).map(|k| (spawn[k] - p[k]) * n[k]).sum::<f64>();
+                let step = (dvec3(h.spawn) - p).dot(n);
                 assert!(
                     step >= bound,
                     "{} at {scale:e}, ray {i}: the next ray starts {step:e} off, short of the bound {bound:e}",
@@ -291,17 +288,13 @@ impl ShadowStudy {
         let truth: Vec<Option<(i32, Option<bool>)>> = rays
             .iter()
             .map(|r| {
-                let (o, d) = (
-                    [0, 1, 2].map(|k| f64::from(r.origin[k])),
-                    [0, 1, 2].map(|k| f64::from(r.dir[k])),
-                );
-                let (_, p, n, id) = oracle_hit(&scene, o, d)?;
+                let (_, p, n, id) = oracle_hit(&scene, dvec3(r.origin), dvec3(r.dir))?;
                 // On a box's edge the point belongs to two faces, lit and unlit alike: within a
                 // millionth of the scene's size, or within a few ulps of the point's coordinates,
                 // where f32 cannot settle which face the GPU hits.
-                let ulps = 8.0 * f32_ulp(p.iter().fold(0.0f64, |m, c| m.max(c.abs())));
+                let ulps = 8.0 * f32_ulp(p.abs().max_element());
                 let on_edge = scene.boxes.iter().any(|b| {
-                    let q = b.box_from_world.as_dmat4().transform_point3(glam::DVec3::from_array(p));
+                    let q = b.box_from_world.as_dmat4().transform_point3(p);
                     let (lo, hi) = (b.mins.as_dvec3(), b.maxs.as_dvec3());
                     let near = |a: f64, b: f64| (a - b).abs() <= (1e-6 * f64::from(scale)).max(ulps);
                     (0..3).filter(|&k| near(q[k], lo[k]) || near(q[k], hi[k])).count() >= 2
