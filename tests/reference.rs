@@ -4,7 +4,7 @@
 mod common;
 
 use common::{RAY_STAGES, stages};
-use glam::{Mat4, Vec3, vec3};
+use glam::{DVec3, Vec3, vec3};
 use raystages::{Material, RenderOptions, Scene};
 use raystages_lab::compare::compare;
 use raystages_lab::reference::{self, Features, Method, Options, Reference};
@@ -19,11 +19,11 @@ impl SplitMix {
     }
 
     /// Uniform on the unit sphere.
-    fn unit(&mut self) -> [f64; 3] {
+    fn unit(&mut self) -> DVec3 {
         let z = self.range(-1.0, 1.0);
         let phi = self.range(0.0, std::f64::consts::TAU);
         let s = (1.0 - z * z).sqrt();
-        [s * phi.cos(), s * phi.sin(), z]
+        DVec3::new(s * phi.cos(), s * phi.sin(), z)
     }
 
     fn vec3(&mut self, lo: f32, hi: f32) -> Vec3 {
@@ -32,53 +32,12 @@ impl SplitMix {
     }
 }
 
-fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn scale(a: [f64; 3], s: f64) -> [f64; 3] {
-    [a[0] * s, a[1] * s, a[2] * s]
-}
-
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn length(a: [f64; 3]) -> f64 {
-    dot(a, a).sqrt()
-}
-
-fn normalize(a: [f64; 3]) -> [f64; 3] {
-    scale(a, 1.0 / length(a))
-}
-
-fn reflect(d: [f64; 3], n: [f64; 3]) -> [f64; 3] {
-    sub(d, scale(n, 2.0 * dot(n, d)))
-}
-
-fn f64s(v: Vec3) -> [f64; 3] {
-    [f64::from(v.x), f64::from(v.y), f64::from(v.z)]
-}
-
-/// `(m * vec4(p, w)).xyz` in f64, from the f32 matrix.
-fn transform(m: &Mat4, p: [f64; 3], w: f64) -> [f64; 3] {
-    let c = m.to_cols_array_2d();
-    let row = |r: usize| {
-        f64::from(c[0][r]) * p[0] + f64::from(c[1][r]) * p[1] + f64::from(c[2][r]) * p[2] + f64::from(c[3][r]) * w
-    };
-    [row(0), row(1), row(2)]
-}
-
 /// A direction into the side of a surface that `n` points away from, at least 17 degrees
 /// from grazing, so that a real second hit on a convex object is far away.
-fn into(rng: &mut SplitMix, n: [f64; 3]) -> [f64; 3] {
+fn into(rng: &mut SplitMix, n: DVec3) -> DVec3 {
     loop {
-        let d = normalize(sub(rng.unit(), scale(n, 1.5)));
-        if dot(d, n) < -0.3 {
+        let d = (rng.unit() - n * 1.5).normalize();
+        if d.dot(n) < -0.3 {
             return d;
         }
     }
@@ -98,16 +57,11 @@ fn one_sphere(center: Vec3, radius: f32) -> Scene {
 
 /// Leaving the hit of the ray from `origin` along `dir` in `next`, from the robust origin: a hit
 /// back on the same surface this close is a self-hit.
-fn self_hit(
-    scene: &Scene,
-    origin: [f64; 3],
-    dir: [f64; 3],
-    next: [f64; 3],
-    same: impl Fn([f64; 3], i32) -> bool,
-) -> bool {
+fn self_hit(scene: &Scene, origin: DVec3, dir: DVec3, next: DVec3, same: impl Fn(DVec3, i32) -> bool) -> bool {
+    let (origin, dir, next) = (origin.to_array(), dir.to_array(), next.to_array());
     let start = reference::spawn::<f64>(world(), scene, origin, dir, Method::Robust, next).expect("a hit to leave");
     reference::closest_hit::<f64>(world(), scene, start, next, Method::Robust)
-        .is_some_and(|(t, normal, object)| t < 1e-6 && same(normal, object))
+        .is_some_and(|(t, normal, object)| t < 1e-6 && same(normal.into(), object))
 }
 
 /// Seeded rays at random spheres, from far outside, near and inside: the robust f64 hit is on
@@ -122,7 +76,7 @@ fn sphere_hits_are_exact() {
         let center = rng.vec3(-10.0, 10.0);
         let radius = rng.range(0.05, 5.0) as f32;
         let scene = one_sphere(center, radius);
-        let (c, r) = (f64s(center), f64::from(radius));
+        let (c, r) = (center.as_dvec3(), f64::from(radius));
         // Near (up to 20 radii), far (up to 1000) and inside, aimed at a point up to 1.2 radii
         // from the centre, so that some miss and some graze.
         let distance = match i % 4 {
@@ -130,20 +84,20 @@ fn sphere_hits_are_exact() {
             2 => r * rng.range(20.0, 1000.0),
             _ => r * rng.range(0.0, 0.99),
         };
-        let origin = add(c, scale(rng.unit(), distance));
-        let target = add(c, scale(rng.unit(), r * rng.range(0.0, 1.2)));
-        let dir = normalize(sub(target, origin));
+        let origin = c + rng.unit() * distance;
+        let target = c + rng.unit() * (r * rng.range(0.0, 1.2));
+        let dir = (target - origin).normalize();
         // The closed form, from the ray's closest approach to the centre.
-        let f = sub(origin, c);
-        let t_mid = -dot(f, dir);
-        let h2 = r * r - dot(add(f, scale(dir, t_mid)), add(f, scale(dir, t_mid)));
+        let f = origin - c;
+        let t_mid = -f.dot(dir);
+        let h2 = r * r - (f + dir * t_mid).length_squared();
         if h2.abs() < 1e-6 * r * r {
             continue; // grazing: hit or miss is a matter of rounding
         }
         let expected = (h2 > 0.0)
             .then(|| [t_mid - h2.sqrt(), t_mid + h2.sqrt()])
             .and_then(|roots| roots.into_iter().find(|&t| t > 0.0));
-        let got = reference::closest_hit::<f64>(world(), &scene, origin, dir, Method::Robust);
+        let got = reference::closest_hit::<f64>(world(), &scene, origin.to_array(), dir.to_array(), Method::Robust);
         let (Some(t_exp), Some((t, n, object))) = (expected, got) else {
             assert_eq!(
                 expected.is_some(),
@@ -153,22 +107,23 @@ fn sphere_hits_are_exact() {
             continue;
         };
         hits += 1;
+        let n = DVec3::from(n);
         assert_eq!(object, 0);
         assert!(
             (t - t_exp).abs() <= 1e-9 * t_exp.max(1.0),
             "ray {i}: t {t} against {t_exp}"
         );
-        let p = add(origin, scale(dir, t));
+        let p = origin + dir * t;
         assert!(
-            (length(sub(p, c)) - r).abs() <= 1e-9 * r,
+            ((p - c).length() - r).abs() <= 1e-9 * r,
             "ray {i}: |p - c| {} against r {r}",
-            length(sub(p, c))
+            (p - c).length()
         );
-        assert!((length(n) - 1.0).abs() <= 1e-12, "ray {i}: |n| = {}", length(n));
-        assert!(dot(n, dir) <= 0.0, "ray {i}: the normal faces away from the ray");
-        let on_sphere = |_: [f64; 3], object: i32| object == 0;
+        assert!((n.length() - 1.0).abs() <= 1e-12, "ray {i}: |n| = {}", n.length());
+        assert!(n.dot(dir) <= 0.0, "ray {i}: the normal faces away from the ray");
+        let on_sphere = |_: DVec3, object: i32| object == 0;
         assert!(
-            !self_hit(&scene, origin, dir, reflect(dir, n), on_sphere),
+            !self_hit(&scene, origin, dir, dir.reflect(n), on_sphere),
             "ray {i}: the mirror ray hits its own sphere"
         );
         assert!(
@@ -177,14 +132,16 @@ fn sphere_hits_are_exact() {
         );
         // Well conditioned: not far, not inside, not within a tenth of a radius of grazing.
         if i % 4 < 2 && h2 > 0.01 * r * r {
-            let lecture = reference::closest_hit::<f64>(world(), &scene, origin, dir, Method::Lecture);
+            let lecture =
+                reference::closest_hit::<f64>(world(), &scene, origin.to_array(), dir.to_array(), Method::Lecture);
             let (t_l, n_l, _) = lecture.unwrap_or_else(|| panic!("ray {i}: the lecture misses"));
+            let n_l = DVec3::from(n_l);
             assert!(
                 (t_l - t).abs() <= 1e-9 * t.max(1.0),
                 "ray {i}: lecture t {t_l} against {t}"
             );
             assert!(
-                length(sub(n_l, n)) <= 1e-9,
+                (n_l - n).length() <= 1e-9,
                 "ray {i}: lecture normal {n_l:?} against {n:?}"
             );
             agreed += 1;
@@ -211,34 +168,28 @@ fn box_hits_are_exact() {
         scene.oriented_box(-half, half, rng.vec3(-5.0, 5.0), rng.vec3(-180.0, 180.0), m);
         let b = scene.boxes[0];
         let size = f64::from(half.max_element());
-        let local_point = |rng: &mut SplitMix, k: f64| {
-            let h = f64s(half);
-            [
-                h[0] * rng.range(-k, k),
-                h[1] * rng.range(-k, k),
-                h[2] * rng.range(-k, k),
-            ]
-        };
+        let (world_from_box, box_from_world) = (b.world_from_box.as_dmat4(), b.box_from_world.as_dmat4());
+        let h = half.as_dvec3();
+        let local_point =
+            |rng: &mut SplitMix, k: f64| h * DVec3::new(rng.range(-k, k), rng.range(-k, k), rng.range(-k, k));
         let inside = i % 4 == 3;
         let origin = if inside {
-            transform(&b.world_from_box, local_point(&mut rng, 0.99), 1.0)
+            world_from_box.transform_point3(local_point(&mut rng, 0.99))
         } else {
-            add(
-                f64s(b.world_from_box.w_axis.truncate()),
-                scale(rng.unit(), size * rng.range(2.0, 50.0)),
-            )
+            world_from_box.w_axis.truncate() + rng.unit() * (size * rng.range(2.0, 50.0))
         };
-        let target = transform(&b.world_from_box, local_point(&mut rng, 1.2), 1.0);
-        let dir = normalize(sub(target, origin));
-        let Some((t, n, object)) = reference::closest_hit::<f64>(world(), &scene, origin, dir, Method::Robust) else {
+        let target = world_from_box.transform_point3(local_point(&mut rng, 1.2));
+        let dir = (target - origin).normalize();
+        let Some(hit) =
+            reference::closest_hit::<f64>(world(), &scene, origin.to_array(), dir.to_array(), Method::Robust)
+        else {
             continue;
         };
+        let (t, n, object) = (hit.0, DVec3::from(hit.1), hit.2);
         hits += 1;
         assert_eq!(object, 4);
-        let p = add(origin, scale(dir, t));
-        let q = transform(&b.box_from_world, p, 1.0);
+        let q = box_from_world.transform_point3(origin + dir * t);
         let tol = 1e-9 * size.max(1.0);
-        let h = f64s(half);
         assert!(
             (0..3).all(|a| q[a].abs() <= h[a] + tol),
             "ray {i}: {q:?} is outside the box"
@@ -246,27 +197,26 @@ fn box_hits_are_exact() {
         let face = (0..3)
             .find(|&a| (q[a].abs() - h[a]).abs() <= tol)
             .unwrap_or_else(|| panic!("ray {i}: {q:?} is on no face"));
-        assert!((length(n) - 1.0).abs() <= 1e-12, "ray {i}: |n| = {}", length(n));
-        assert!(dot(n, dir) <= 0.0, "ray {i}: the normal faces away from the ray");
-        let mut axis = [0.0; 3];
-        axis[face] = 1.0;
-        let face_normal = normalize(transform(&b.world_from_box, axis, 0.0));
+        assert!((n.length() - 1.0).abs() <= 1e-12, "ray {i}: |n| = {}", n.length());
+        assert!(n.dot(dir) <= 0.0, "ray {i}: the normal faces away from the ray");
+        let face_normal = world_from_box.transform_vector3(DVec3::AXES[face]).normalize();
         assert!(
-            dot(n, face_normal).abs() >= 1.0 - 1e-6,
+            n.dot(face_normal).abs() >= 1.0 - 1e-6,
             "ray {i}: {n:?} is not face {face}'s normal"
         );
         // A plane face can only be met again by a ray that turns back: any hit on it is a self-hit.
-        let same_face = |normal: [f64; 3], object: i32| object == 4 && dot(normal, n).abs() > 0.999;
+        let same_face = |normal: DVec3, object: i32| object == 4 && normal.dot(n).abs() > 0.999;
         assert!(
-            !self_hit(&scene, origin, dir, reflect(dir, n), same_face),
+            !self_hit(&scene, origin, dir, dir.reflect(n), same_face),
             "ray {i}: the mirror ray hits its own face"
         );
         assert!(
             !self_hit(&scene, origin, dir, into(&mut rng, n), same_face),
             "ray {i}: the inward ray hits its own face"
         );
-        let lecture = reference::closest_hit::<f64>(world(), &scene, origin, dir, Method::Lecture);
-        assert_eq!(lecture, Some((t, n, object)), "ray {i}: the lecture's slabs differ");
+        let lecture =
+            reference::closest_hit::<f64>(world(), &scene, origin.to_array(), dir.to_array(), Method::Lecture);
+        assert_eq!(lecture, Some(hit), "ray {i}: the lecture's slabs differ");
     }
     assert!(hits > 1500, "too few hits to judge: {hits}");
 }
@@ -283,14 +233,17 @@ fn robust_f32_origins_leave_the_surface() {
         let center = rng.vec3(-10.0, 10.0);
         let radius = rng.range(0.05, 5.0) as f32;
         let scene = one_sphere(center, radius);
-        let (c, r) = (f64s(center), f64::from(radius));
-        let origin = add(c, scale(rng.unit(), r * 10f64.powf(rng.range(0.05, 3.0))));
-        let dir = normalize(sub(add(c, scale(rng.unit(), r * 0.95)), origin));
+        let (c, r) = (center.as_dvec3(), f64::from(radius));
+        let origin = c + rng.unit() * (r * 10f64.powf(rng.range(0.05, 3.0)));
+        let dir = (c + rng.unit() * (r * 0.95) - origin).normalize();
+        let (origin, dir) = (origin.to_array(), dir.to_array());
         let Some((_, n, _)) = reference::closest_hit::<f32>(world(), &scene, origin, dir, Method::Robust) else {
             continue;
         };
         hits += 1;
-        for (what, d) in [("mirror", reflect(dir, n)), ("inward", into(&mut rng, n))] {
+        let n = DVec3::from(n);
+        for (what, d) in [("mirror", DVec3::from(dir).reflect(n)), ("inward", into(&mut rng, n))] {
+            let d = d.to_array();
             let o = reference::spawn::<f32>(world(), &scene, origin, dir, Method::Robust, d).expect("the same hit");
             let again = reference::closest_hit::<f32>(world(), &scene, o, d, Method::Robust);
             assert!(
@@ -358,11 +311,14 @@ fn primary_rays_follow_the_lecture() {
         ([0.0, 0.0, 5.0], [0.0, 0.0, -1.0])
     );
     let (_, top_left) = reference::primary_ray(&scene, 0, 0, 128, 128);
-    let expected = normalize([-1.0, 1.0 - 2.0 / 128.0, -1.0]);
-    assert!(length(sub(top_left, expected)) < 1e-15, "{top_left:?}");
+    let expected = DVec3::new(-1.0, 1.0 - 2.0 / 128.0, -1.0).normalize();
+    assert!(DVec3::from(top_left).distance(expected) < 1e-15, "{top_left:?}");
     // Twice as wide: x spans twice the range, pixels stay square.
     let (_, left) = reference::primary_ray(&scene, 0, 31, 128, 64);
-    assert!(length(sub(left, normalize([-2.0, 0.0, -1.0]))) < 1e-15, "{left:?}");
+    assert!(
+        DVec3::from(left).distance(DVec3::new(-2.0, 0.0, -1.0).normalize()) < 1e-15,
+        "{left:?}"
+    );
 }
 
 fn reference_render<T: reference::Real>(stage: &raystages::Stage, scene: &str, size: u32, method: Method) -> Reference {
@@ -478,7 +434,7 @@ fn f32_and_f64_agree() {
         if b.object >= 0 {
             assert!((a.t - b.t).abs() <= 5e-5 * b.t, "pixel {i}: t {} against {}", a.t, b.t);
             assert!(
-                length(sub(a.normal, b.normal)) <= 1.5e-4,
+                DVec3::from(a.normal).distance(b.normal.into()) <= 1.5e-4,
                 "pixel {i}: {:?} against {:?}",
                 a.normal,
                 b.normal
