@@ -1,5 +1,5 @@
-//! Far from the origin: a sphere, a rotated box and the whole of stage 4 moved up to 1e6 of
-//! their size away, where f32 runs out of digits.
+//! Far from the origin, where f32 runs out of digits: a sphere and a rotated box up to 1e6 of
+//! their size away, and the whole of stage 4 moved off the axes or scaled down.
 
 use crate::common::{gpu, stages};
 use crate::oracle::oracle_hit;
