@@ -53,10 +53,6 @@ pub struct Composition {
     pub walk: Walk,
 }
 
-/// The old name, for `tests/stability.rs` alone until its split (issue 30) imports `Composition`;
-/// delete it then.
-pub type Features = Composition;
-
 impl Composition {
     /// Reads what a stage's modules declare they are (their [`Role`]s).
     ///
