@@ -38,10 +38,39 @@ MUTANTS = [
     ),
     (
         "exercise check: the difference view marks pixels at the closeness, not past it",
-        "src/exercise/where_line.rs",
-        "a.0.iter().zip(b.0).any(|(&x, y)| x.abs_diff(y) > channel)",
-        "a.0.iter().zip(b.0).any(|(&x, y)| x.abs_diff(y) >= channel)",
-        ["framework:where_line"],
+        "src/tolerance.rs",
+        "a.0.iter().zip(b.0).any(|(&x, y)| x.abs_diff(y) > limit)",
+        "a.0.iter().zip(b.0).any(|(&x, y)| x.abs_diff(y) >= limit)",
+        ["framework:where_line", "framework:tolerance"],
+    ),
+    # The house (issue 30): one tolerance table, read by the tests; the house's shape, tested.
+    (
+        "tolerance table: stage 7's pixels on GL held under what llvmpipe measures",
+        "src/tolerance.rs",
+        '("stage7", (0.0011, 90, 255), Some((0.0098, 90, 255)), Some(0.0125)),',
+        '("stage7", (0.0011, 30, 255), Some((0.0098, 90, 255)), Some(0.0125)),',
+        ["snapshots:opengl"],
+    ),
+    (
+        "tolerance table: stage 7's FLIP against the f64 tracer under what lavapipe measures",
+        "src/tolerance.rs",
+        '("stage7", (0.0011, 90, 255), Some((0.0098, 90, 255)), Some(0.0125)),',
+        '("stage7", (0.0011, 90, 255), Some((0.0098, 90, 255)), Some(0.0050)),',
+        ["reference:the_gpu_matches"],
+    ),
+    (
+        "house shape: an exercise's setup reaches back to the stage that holds it",
+        "src/exercise/setup.rs",
+        "use crate::placement::Placement;",
+        "use crate::placement::Placement;\n#[allow(unused_imports, reason = \"a mutant\")]\nuse crate::stage::Stage;",
+        ["structure:no_import_circle"],
+    ),
+    (
+        "house shape: a stage's title differs from its page's",
+        "stages/stage7.rs",
+        'title: "a sky box and a checkerboard floor",',
+        'title: "a skybox",',
+        ["structure:one_title"],
     ),
     (
         "where-line: the room's faces named one off",
