@@ -253,8 +253,14 @@ where
                 .allow_negative_numbers(true)
                 .value_parser(|s: &str| whole(s, 0, u64::MAX))
                 .default_value("1"),
-        )
-        .args(crate::cli::exercise_args(name, "checks it against the course's,").map(|a| a.conflicts_with("len")));
+        );
+    let cmd = crate::cli::explain_exercises(cmd, name, "checks it against the course's,").mut_args(|a| {
+        if a.get_id() == "exercise" {
+            a.conflicts_with("len")
+        } else {
+            a
+        }
+    });
     let Some(matches) = crate::cli::matches(cmd, args)? else {
         return Ok(());
     };

@@ -1,8 +1,10 @@
-//! Every ray stage's options, with their help, values and ranges, as `--help` prints them.
+//! Every ray stage's options, with their help, values and ranges, as `--help` prints them: the
+//! ones every stage has, in groups (clap's derive), and the knobs only some stages have (a
+//! second scene, the ray stack's, the sky's, a texture), added where the stage has them.
 
 use std::path::PathBuf;
 
-use clap::{Arg, ArgAction, Command, value_parser};
+use clap::{Arg, Args, Command, CommandFactory, Parser, value_parser};
 
 use super::MAX_FRAMES;
 use crate::controls;
@@ -11,8 +13,111 @@ use crate::settings::{DEFAULT_THRESHOLD, MAX_DEPTH, MAX_SAMPLES, Method, sample_
 use crate::sky::Sky;
 use crate::stage::Stage;
 
+// The options every ray stage has (`command` gives them the stage's about).
+#[derive(Parser, Debug)]
+pub struct Options {
+    #[command(flatten)]
+    pub render: RenderArgs,
+    #[command(flatten)]
+    pub output: OutputArgs,
+    #[command(flatten)]
+    pub window: WindowArgs,
+    #[command(flatten)]
+    pub exercise: ExerciseArgs,
+    #[command(flatten)]
+    pub hooks: HookArgs,
+}
+
+// What to render. (A plain comment: clap takes a doc comment here for the command's about.)
+#[derive(Args, Debug)]
+#[command(next_help_heading = "What to render")]
+pub struct RenderArgs {
+    #[arg(long, value_name = "PIXELS", help = "Image width", default_value_t = 512,
+          allow_negative_numbers = true, value_parser = value_parser!(u32).range(1..))]
+    pub width: u32,
+    #[arg(long, value_name = "PIXELS", help = "Image height", default_value_t = 512,
+          allow_negative_numbers = true, value_parser = value_parser!(u32).range(1..))]
+    pub height: u32,
+    #[arg(long, value_name = "METHOD", default_value = "lecture", value_parser = Method::ALL.map(Method::name),
+          help = "lecture: the lecture's formulas, as in the course's images; robust: stable sphere roots, \
+                  slabs without inf or NaN, ray offsets scaled to the hit point")]
+    pub method: String,
+    #[arg(long, value_name = "N", default_value_t = 1, allow_negative_numbers = true, value_parser = parse_samples,
+          help = "Antialiasing: N stratified, seeded rays per pixel, a square from 1 (the lecture's one ray) to 64")]
+    pub samples: u32,
+    #[arg(long, value_name = "D", default_value = "0", allow_negative_numbers = true, value_parser = placement::parse_far,
+          help = "Move the whole scene, camera and light too, D scene sizes from where the stage puts it, \
+                  along a direction off the axes: the same picture, in bigger numbers, 0 to 1e7")]
+    pub far: f64,
+    #[arg(long, value_name = "S", default_value = "1", allow_negative_numbers = true, value_parser = placement::parse_scale,
+          help = "Scale the whole scene by S about its centre: the same picture, in smaller or bigger numbers, 1e-4 to 1e4")]
+    pub scale: f64,
+}
+
+// Where the image goes.
+#[derive(Args, Debug)]
+#[command(next_help_heading = "Where the image goes")]
+pub struct OutputArgs {
+    /// Its help names the stage's default file ([`command`]).
+    #[arg(long, short = 'o', value_name = "FILE.png")]
+    pub output: Option<PathBuf>,
+    #[arg(long, help = "Render once and write a PNG, with no window")]
+    pub headless: bool,
+    #[arg(
+        long,
+        help = "Print the WGSL shader the stage traces with (the prelude Rust generates for the scene, \
+                        then the modules) and exit"
+    )]
+    pub print_shader: bool,
+}
+
+// The window.
+#[derive(Args, Debug)]
+#[command(next_help_heading = "The window")]
+pub struct WindowArgs {
+    /// Its help names the folder it reads ([`command`]).
+    #[arg(long, conflicts_with = "headless")]
+    pub watch: bool,
+    #[arg(long, value_name = "N", default_value_t = 64, allow_negative_numbers = true, conflicts_with = "headless",
+          value_parser = value_parser!(u32).range(1..=i64::from(MAX_SAMPLES)))]
+    pub converge: u32,
+}
+
+// `--exercise [NAME]` and `--hint`: the stage's exercises (their help names them, `explain_exercises`).
+#[derive(Args, Debug)]
+#[command(next_help_heading = "The exercise")]
+pub struct ExerciseArgs {
+    #[arg(long, value_name = "NAME", num_args = 0..=1, default_missing_value = "")]
+    pub exercise: Option<String>,
+    #[arg(
+        long,
+        help = "Print the next hint for the exercise (--exercise NAME, or the first not passed), and exit"
+    )]
+    pub hint: bool,
+}
+
+// The window's hooks, for tests: left out of the short help.
+#[derive(Args, Debug)]
+#[command(next_help_heading = "For tests")]
+pub struct HookArgs {
+    #[arg(long, value_name = "N", hide_short_help = true, allow_negative_numbers = true,
+          value_parser = value_parser!(u64).range(1..=MAX_FRAMES), help = "Close the window after N frames (for tests)")]
+    pub frames: Option<u64>,
+    #[arg(
+        long,
+        value_name = "FILE.png",
+        hide_short_help = true,
+        help = "Save the window's last frame here when it closes, after --frames N or on Esc (for tests)"
+    )]
+    pub screenshot: Option<PathBuf>,
+    #[arg(long, value_name = "WxH", hide_short_help = true, value_parser = parse_size,
+          help = "Resize the window to each of these sizes in turn, one per frame (for tests)")]
+    pub resize: Vec<(u32, u32)>,
+}
+
 pub fn command(stage: &Stage) -> Command {
-    let mut cmd = Command::new(stage.name)
+    let cmd = Options::command()
+        .name(stage.name)
         .about(format!(
             "raystages {}: {} (the book's Program {})",
             stage.name, stage.title, stage.program
@@ -29,147 +134,31 @@ pub fn command(stage: &Stage) -> Command {
                 .collect::<Vec<_>>()
                 .join("\n")
         ))
-        .arg(
-            Arg::new("width")
-                .long("width")
-                .value_name("PIXELS")
-                .help("Image width")
-                .allow_negative_numbers(true)
-                .value_parser(value_parser!(u32).range(1..))
-                .default_value("512"),
-        )
-        .arg(
-            Arg::new("height")
-                .long("height")
-                .value_name("PIXELS")
-                .help("Image height")
-                .allow_negative_numbers(true)
-                .value_parser(value_parser!(u32).range(1..))
-                .default_value("512"),
-        )
-        .arg(
-            Arg::new("output")
-                .long("output")
-                .short('o')
-                .value_name("FILE.png")
-                .help(format!(
-                    "Where to write the PNG [default: {}]",
-                    stage.default_output(stage.scenes[0].name)
-                ))
-                .value_parser(value_parser!(PathBuf)),
-        )
-        .arg(
-            Arg::new("headless")
-                .long("headless")
-                .help("Render once and write a PNG, with no window")
-                .action(ArgAction::SetTrue),
-        )
-        .arg(
-            Arg::new("print-shader")
-                .long("print-shader")
-                .help("Print the WGSL shader the stage traces with (the prelude Rust generates for the scene, then the modules) and exit")
-                .action(ArgAction::SetTrue),
-        )
-        .arg(
-            Arg::new("watch")
-                .long("watch")
-                .help(format!(
-                    "In the window, trace the modules as they are in {} and again whenever one changes; a mistake is shown in the title and the last image stays",
-                    crate::paths::shaders().display()
-                ))
-                .action(ArgAction::SetTrue)
-                .conflicts_with("headless"),
-        )
-        .args(
-            exercise_args(
-                stage.name,
-                "traces it as it is saved, and checks it against the course's in every setup; with --headless, checks \
-                 it once, writes your image, the course's and their difference there,",
-            )
-            .map(|a| if a.get_id() == "exercise" { a.conflicts_with("watch") } else { a }),
-        )
-        .arg(
-            Arg::new("method")
-                .long("method")
-                .value_name("METHOD")
-                .help(
-                    "lecture: the lecture's formulas, as in the course's images; robust: stable sphere roots, \
-                     slabs without inf or NaN, ray offsets scaled to the hit point",
-                )
-                .value_parser(Method::ALL.map(Method::name))
-                .default_value("lecture"),
-        )
-        .arg(
-            Arg::new("samples")
-                .long("samples")
-                .value_name("N")
-                .help(
-                    "Antialiasing: N stratified, seeded rays per pixel, a square from 1 (the lecture's one ray) to 64",
-                )
-                .allow_negative_numbers(true)
-                .value_parser(parse_samples)
-                .default_value("1"),
-        )
-        .arg(
-            Arg::new("converge")
-                .long("converge")
-                .value_name("N")
-                .help(format!(
-                    "In the window, with --samples 1: while nothing changes, trace the view again and show the mean, \
-                     one more seeded, stratified sample per pixel each frame, up to N (1, the lecture's single ray, to {MAX_SAMPLES})"
-                ))
-                .allow_negative_numbers(true)
-                .value_parser(value_parser!(u32).range(1..=i64::from(MAX_SAMPLES)))
-                .default_value("64")
-                .conflicts_with("headless"),
-        )
-        .arg(
-            Arg::new("far")
-                .long("far")
-                .value_name("D")
-                .help(
-                    "Move the whole scene, camera and light too, D scene sizes from where the stage puts it, \
-                     along a direction off the axes: the same picture, in bigger numbers, 0 to 1e7",
-                )
-                .allow_negative_numbers(true)
-                .value_parser(placement::parse_far)
-                .default_value("0"),
-        )
-        .arg(
-            Arg::new("scale")
-                .long("scale")
-                .value_name("S")
-                .help("Scale the whole scene by S about its centre: the same picture, in smaller or bigger numbers, 1e-4 to 1e4")
-                .allow_negative_numbers(true)
-                .value_parser(placement::parse_scale)
-                .default_value("1"),
-        )
-        .arg(
-            Arg::new("frames")
-                .long("frames")
-                .value_name("N")
-                .help("Close the window after N frames (for tests)")
-                .allow_negative_numbers(true)
-                .value_parser(value_parser!(u64).range(1..=MAX_FRAMES))
-                .hide_short_help(true),
-        )
-        .arg(
-            Arg::new("screenshot")
-                .long("screenshot")
-                .value_name("FILE.png")
-                .help("Save the window's last frame here when it closes, after --frames N or on Esc (for tests)")
-                .value_parser(value_parser!(PathBuf))
-                .hide_short_help(true),
-        )
-        .arg(
-            Arg::new("resize")
-                .long("resize")
-                .value_name("WxH")
-                .help("Resize the window to each of these sizes in turn, one per frame (for tests)")
-                .value_parser(parse_size)
-                .action(ArgAction::Append)
-                .hide_short_help(true),
-        );
+        // In place, so that each group keeps its place in --help.
+        .mut_args(|a| match a.get_id().as_str() {
+            "output" => a.help(format!(
+                "Where to write the PNG [default: {}]",
+                stage.default_output(stage.scenes[0].name)
+            )),
+            "watch" => a.help(format!(
+                "In the window, trace the modules as they are in {} and again whenever one changes; a mistake is \
+                 shown in the title and the last image stays",
+                crate::paths::shaders().display()
+            )),
+            "converge" => a.help(format!(
+                "In the window, with --samples 1: while nothing changes, trace the view again and show the mean, \
+                 one more seeded, stratified sample per pixel each frame, up to N (1, the lecture's single ray, to {MAX_SAMPLES})"
+            )),
+            "exercise" => a.conflicts_with("watch"),
+            _ => a,
+        });
+    let mut cmd = explain_exercises(
+        cmd,
+        stage.name,
+        "traces it as it is saved, and checks it against the course's in every setup; with --headless, checks \
+         it once, writes your image, the course's and their difference there,",
+    )
+    .next_help_heading("What to render");
     if stage.scenes.len() > 1 {
         let names: Vec<&'static str> = stage.scenes.iter().map(|s| s.name).collect();
         let help: Vec<String> = stage
@@ -231,6 +220,34 @@ pub fn command(stage: &Stage) -> Command {
     cmd
 }
 
+/// `cmd` with `--exercise [NAME]` and `--hint` for `stage`'s exercises, added unless it has them;
+/// `checks` says how the check is made.
+pub fn explain_exercises(cmd: Command, stage: &str, checks: &str) -> Command {
+    let cmd = if cmd.get_arguments().any(|a| a.get_id() == "exercise") {
+        cmd
+    } else {
+        ExerciseArgs::augment_args(cmd)
+    };
+    let names: Vec<&str> = crate::exercise::all()
+        .iter()
+        .filter(|l| l.stage == stage)
+        .map(|l| l.exercise.name)
+        .collect();
+    let help = format!(
+        "Write one of this stage's functions yourself ({}; the first not passed when no NAME is given): copies its \
+         starting point into {} (never over your own file), {checks} and exits 0 when it passes, 1 otherwise",
+        names.join(", "),
+        crate::exercise::dir().display()
+    );
+    cmd.mut_args(|a| {
+        if a.get_id() == "exercise" {
+            a.help(help.clone())
+        } else {
+            a
+        }
+    })
+}
+
 fn parse_samples(s: &str) -> std::result::Result<u32, String> {
     let n: u32 = s.parse().map_err(|_| format!("{s:?} is not a whole number"))?;
     let side = sample_grid(MAX_SAMPLES);
@@ -254,30 +271,4 @@ fn parse_size(s: &str) -> std::result::Result<(u32, u32), String> {
     let bad = || format!("{s:?} is not a size like 640x480");
     let (w, h) = s.split_once('x').ok_or_else(bad)?;
     Ok((w.parse().map_err(|_| bad())?, h.parse().map_err(|_| bad())?))
-}
-
-/// `--exercise [NAME]` and `--hint`, for `stage`'s exercises; `checks` says how the check is made.
-pub fn exercise_args(stage: &str, checks: &str) -> [Arg; 2] {
-    let names: Vec<&str> = crate::exercise::all()
-        .iter()
-        .filter(|l| l.stage == stage)
-        .map(|l| l.exercise.name)
-        .collect();
-    [
-        Arg::new("exercise")
-            .long("exercise")
-            .value_name("NAME")
-            .num_args(0..=1)
-            .default_missing_value("")
-            .help(format!(
-                "Write one of this stage's functions yourself ({}; the first not passed when no NAME is given): copies \
-                 its starting point into {} (never over your own file), {checks} and exits 0 when it passes, 1 otherwise",
-                names.join(", "),
-                crate::exercise::dir().display()
-            )),
-        Arg::new("hint")
-            .long("hint")
-            .help("Print the next hint for the exercise (--exercise NAME, or the first not passed), and exit")
-            .action(ArgAction::SetTrue),
-    ]
 }

@@ -9,7 +9,7 @@ use std::path::PathBuf;
 
 use clap::{ArgMatches, Command};
 
-pub use self::command::{command, exercise_args};
+pub use self::command::{Options, command, explain_exercises};
 use crate::error::{Error, Result};
 use crate::placement::Placement;
 use crate::settings::{DEFAULT_THRESHOLD, Method, RenderOptions};
@@ -202,65 +202,52 @@ where
 }
 
 fn args_from(stage: &Stage, m: &ArgMatches) -> Args {
-    let get = |id: &str| m.try_get_one::<PathBuf>(id).ok().flatten().cloned();
+    use clap::FromArgMatches as _;
+    let o = Options::from_arg_matches(m).expect("the options every stage has");
+    // The knobs only some stages have: absent where the stage lacks them.
     let scene = m
         .try_get_one::<String>("scene")
         .ok()
         .flatten()
         .map_or(stage.scenes[0].name, String::as_str);
     let choice = stage.scene(scene).unwrap_or(&stage.scenes[0]);
+    let depth = m.try_get_one::<u32>("depth").ok().flatten().copied();
+    let threshold = m.try_get_one::<f32>("threshold").ok().flatten().copied();
+    let sky = m.try_get_one::<String>("sky").ok().flatten();
     let render = RenderOptions {
-        width: *m.get_one::<u32>("width").expect("has a default"),
-        height: *m.get_one::<u32>("height").expect("has a default"),
-        max_depth: m
-            .try_get_one::<u32>("depth")
-            .ok()
-            .flatten()
-            .copied()
-            .unwrap_or(choice.depth),
-        threshold: m
-            .try_get_one::<f32>("threshold")
-            .ok()
-            .flatten()
-            .copied()
-            .unwrap_or(DEFAULT_THRESHOLD),
+        width: o.render.width,
+        height: o.render.height,
+        max_depth: depth.unwrap_or(choice.depth),
+        threshold: threshold.unwrap_or(DEFAULT_THRESHOLD),
         method: Method::ALL
             .into_iter()
-            .find(|method| m.get_one::<String>("method").is_some_and(|name| name == method.name()))
+            .find(|method| o.render.method == method.name())
             .unwrap_or_default(),
-        samples: *m.get_one::<u32>("samples").expect("has a default"),
+        samples: o.render.samples,
     };
     Args {
         render,
-        output: get("output"),
-        headless: m.get_flag("headless"),
-        print_shader: m.get_flag("print-shader"),
-        watch: m.get_flag("watch"),
-        exercise: m.get_one::<String>("exercise").cloned(),
-        hint: m.get_flag("hint"),
+        output: o.output.output,
+        headless: o.output.headless,
+        print_shader: o.output.print_shader,
+        watch: o.window.watch,
+        exercise: o.exercise.exercise,
+        hint: o.exercise.hint,
         scene: choice.name.to_string(),
         placement: Placement {
-            far: *m.get_one::<f64>("far").expect("has a default"),
-            scale: *m.get_one::<f64>("scale").expect("has a default"),
+            far: o.render.far,
+            scale: o.render.scale,
         },
-        converge: *m.get_one::<u32>("converge").expect("has a default"),
+        converge: o.window.converge,
         sky: Sky::ALL
             .into_iter()
-            .find(|sky| {
-                m.try_get_one::<String>("sky")
-                    .ok()
-                    .flatten()
-                    .is_some_and(|name| name == sky.name())
-            })
+            .find(|s| sky.is_some_and(|name| name == s.name()))
             .unwrap_or_default(),
-        texture: get("texture"),
+        texture: m.try_get_one::<PathBuf>("texture").ok().flatten().cloned(),
         hooks: TestHooks {
-            frames: m.get_one::<u64>("frames").copied(),
-            screenshot: get("screenshot"),
-            resize: m
-                .get_many::<(u32, u32)>("resize")
-                .map(|v| v.copied().collect())
-                .unwrap_or_default(),
+            frames: o.hooks.frames,
+            screenshot: o.hooks.screenshot,
+            resize: o.hooks.resize,
         },
     }
 }
