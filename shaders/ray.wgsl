@@ -33,8 +33,8 @@ struct Bounded {
 }
 
 // OBJECT_SPHERE, OBJECT_BOX, OBJECT_PLANE, OBJECT_ROOM and T_FAR (further than anything in a
-// scene, and finite: lavapipe compiles with fast math, so no inf) are constants of
-// `src/scene.rs`, in the prelude.
+// scene, and finite, for WGSL does not promise inf) are constants of `src/scene.rs`, in the
+// prelude.
 
 fn no_hit() -> Hit {
     var h: Hit;
@@ -43,21 +43,22 @@ fn no_hit() -> Hit {
     return h;
 }
 
-// The numerical methods: the lecture's (false, the default, so the images match the course)
-// or the robust ones beside them, chosen per pipeline (`--method robust`).
+// The numerical methods: the lecture's (false, the default, so the images match the course) or
+// the robust twins beside its functions, `<name>_robust`, chosen per pipeline (`--method robust`)
+// by one line, first in the lecture's function or in the generated `hit_spheres` and the like.
 override ROBUST: bool = false;
 
 // Where a secondary or shadow ray starts: just off the surface at h.p, towards `side` (the unit
-// normal on the side the new ray leaves from). The lecture steps a fixed `distance`: too little
-// far from the origin, where the hit point's rounding error is larger, and too much for small
-// detail, where the step jumps over what casts the shadow. The robust method (Pharr, Jakob and
-// Humphreys, Physically Based Rendering, 4th ed., section 6.8) steps just past the hit point's
-// own error bound, projected on the normal, and then one float further in each coordinate, so
-// that rounding the sum cannot bring the point back onto the surface.
+// normal on the side the new ray leaves from), a fixed `distance` away, as the lecture steps.
 fn offset_origin(h: Hit, side: vec3f, distance: f32) -> vec3f {
-    if !ROBUST {
-        return h.p + side * distance;
-    }
+    if ROBUST { return offset_origin_robust(h, side); }
+    return h.p + side * distance;
+}
+
+// The robust method's offset_origin (Physically Based Rendering, 4th ed., section 6.8): a fixed
+// step is too little far from the origin and too much for small detail, so step just past the
+// point's own error bound, then one float further, so that rounding cannot undo the step.
+fn offset_origin_robust(h: Hit, side: vec3f) -> vec3f {
     // A floor far below any scene's scale, but a normal float (WGSL lets a driver flush
     // subnormals to zero), for a face on a coordinate plane (y = 0) has no error to step past.
     let moved = h.p + max(dot(abs(side), h.err), MIN_STEP) * side;

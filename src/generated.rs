@@ -47,13 +47,13 @@ pub fn scene_prelude(modules: &[Module], scene: &Scene, rows: u32) -> String {
         wgsl += &material_choice(scene.materials.len().min(MAX_MATERIALS) as u32);
     }
     if has("sphere") {
-        wgsl += &calls("hit_spheres", "hit_sphere", c.spheres);
+        wgsl += &calls(modules, "hit_spheres", "hit_sphere", c.spheres);
     }
     if has("aligned") || has("oriented") {
-        wgsl += &calls("hit_boxes", "hit_box", c.boxes);
+        wgsl += &calls(modules, "hit_boxes", "hit_box", c.boxes);
     }
     if has("plane") {
-        wgsl += &calls("hit_planes", "hit_plane", c.planes);
+        wgsl += &calls(modules, "hit_planes", "hit_plane", c.planes);
     }
     if has("main") {
         wgsl += &entry_point(rows);
@@ -88,15 +88,27 @@ fn material_choice(materials: u32) -> String {
 
 /// `all(r, best)`: one call of `one(r, k, best)` per object of the scene, rather than a loop,
 /// which a WGSL `for` becomes on OpenGL, where Mesa keeps it and reads the objects from memory
-/// (docs/speed.md, rule 7).
-fn calls(all: &str, one: &str, count: u32) -> String {
+/// (docs/speed.md, rule 7). Where a module has `one`'s robust twin, `{one}_robust`, the robust
+/// method calls it instead: `all` switches to `{all}_robust` in its first line.
+fn calls(modules: &[Module], all: &str, one: &str, count: u32) -> String {
+    let each = |name: &str| -> String { (0..count).map(|k| format!("    {name}(r, {k}u, best);\n")).collect() };
+    let twin = format!("{one}_robust");
+    let has_twin = modules.iter().any(|m| m.source.contains(&format!("fn {twin}(")));
     let mut wgsl = format!(
         "\n// One call per object of the scene (docs/speed.md, rule 7).\nfn {all}(r: Ray, best: ptr<function, Hit>) {{\n"
     );
-    for k in 0..count {
-        wgsl += &format!("    {one}(r, {k}u, best);\n");
+    if has_twin {
+        wgsl += &format!("    if ROBUST {{ {all}_robust(r, best); return; }}\n");
     }
-    wgsl + "}\n"
+    wgsl += &each(one);
+    wgsl += "}\n";
+    if has_twin {
+        wgsl += &format!(
+            "\nfn {all}_robust(r: Ray, best: ptr<function, Hit>) {{\n{}}}\n",
+            each(&twin)
+        );
+    }
+    wgsl
 }
 
 /// The ray stack's `push` and `pop` (its array and top are `stack.wgsl`'s): over every entry

@@ -20,9 +20,5 @@ fn hit_box(r: Ray, i: u32, best: ptr<function, Hit>) {
     // Still in box space.
     let n = slab_normal(s, local.dir);
     let uv = box_uv(p_local.p, b.mins, b.maxs, s.axis);
-    var p = Bounded(r.origin + s.t * r.dir, vec3f(0.0));
-    if ROBUST {
-        p = to_world(b.world_from_box, b.box_from_world, p_local);
-    }
-    *best = Hit(s.t, p.p, n, uv, b.material, s.axis, OBJECT_BOX + i32(i), s.inside, p.err);
+    *best = Hit(s.t, r.origin + s.t * r.dir, n, uv, b.material, s.axis, OBJECT_BOX + i32(i), s.inside, vec3f(0.0));
 }

@@ -15,8 +15,7 @@
 // divided by the larger of width and depth, so that the checker's squares come out square. The
 // Hit's fields: t, the world point on the ray at t, n, uv, pl.material, face 0u,
 // OBJECT_PLANE + i32(i), inside false, and vec3f(0.0) for the lecture's error bound. (The
-// course's robust method, `--method robust`, which the check does not trace, also moves the
-// plane-space point back to the world, with its bound, by `Bounded`, `gamma` and `to_world`:
-// it is not asked for here.)
+// robust method, `--method robust`, which the check does not trace, runs `hit_plane_robust`
+// below, which moves the plane-space point back to the world itself: it is not asked for here.)
 fn hit_plane(r: Ray, i: u32, best: ptr<function, Hit>) {
 }

@@ -15,8 +15,8 @@
 // world normal, of unit length: `slab_normal(s, local_dir)` gives the face's normal in box
 // space, which goes back with the inverse transpose of world_from_box (in WGSL,
 // `transpose(m)`); uv is `box_uv(p_box, b.mins, b.maxs, s.axis)` of the box-space point
-// (`slab_point(local_ray, s, b.mins, b.maxs).p`). The last field is the robust method's error
-// bound, not checked here: with `ROBUST`, the point and its bound, a `Bounded` (`p`, `err`),
-// are the box-space point's moved back by `to_world(b.world_from_box, b.box_from_world, ...)`.
+// (`slab_point(local_ray, s, b.mins, b.maxs).p`, a `Bounded`). The last field is the robust
+// method's error bound, 0 for the lecture's: the robust method (`--method robust`, not checked
+// here) runs `hit_box_robust` below, which moves the box-space point back itself.
 fn hit_box(r: Ray, i: u32, best: ptr<function, Hit>) {
 }

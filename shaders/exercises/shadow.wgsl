@@ -12,11 +12,8 @@
 // (which faces the side the ray came from): `offset_origin(h, h.n, 0.01)` (ray.wgsl), so that
 // it does not hit the surface it starts on.
 fn light_visible(h: Hit) -> bool {
+    // Given: the robust method (`--method robust`) has its own, `light_visible_robust` below.
+    if ROBUST { return light_visible_robust(h); }
     let to_light = light.position - h.p;
-    // Given: with the robust method (ROBUST), a face turned away from the light is in its own
-    // shadow before any ray, for one started off it near an edge could pass the edge.
-    if ROBUST && dot(h.n, to_light) <= 0.0 {
-        return false;
-    }
     return true;
 }

@@ -3,9 +3,9 @@
 
 use super::{Case, same, wrong};
 
-const ROOTS: &str = "t_near = (-b - root) / (2.0 * a);\n        t_far = (-b + root) / (2.0 * a);";
+const ROOTS: &str = "t_near = (-b - root) / (2.0 * a);\n    let t_far = (-b + root) / (2.0 * a);";
 const RETURN: &str = "*inside = t_near < 0.0;\n    return select(t_near, t_far, *inside);";
-const SLABS: &str = "let t_mins = (mins - r.origin) / r.dir;\n        let t_maxs = (maxs - r.origin) / r.dir;";
+const SLABS: &str = "let t_mins = (mins - r.origin) / r.dir;\n    let t_maxs = (maxs - r.origin) / r.dir;";
 const AXIS: &str = "var axis = 2u;\n    if t == slabs.x {\n        axis = 0u;\n    } else if t == slabs.y {\n        axis = 1u;\n    }";
 
 pub const CASES: &[Case] = &[
@@ -15,7 +15,7 @@ pub const CASES: &[Case] = &[
         "the far root for the near one",
         &[(
             ROOTS,
-            "t_near = (-b + root) / (2.0 * a);\n        t_far = (-b - root) / (2.0 * a);",
+            "t_near = (-b + root) / (2.0 * a);\n    let t_far = (-b - root) / (2.0 * a);",
         )],
     ),
     wrong(
@@ -31,7 +31,7 @@ pub const CASES: &[Case] = &[
     wrong(
         "sphere",
         "the roots over a, not 2a",
-        &[(ROOTS, "t_near = (-b - root) / a;\n        t_far = (-b + root) / a;")],
+        &[(ROOTS, "t_near = (-b - root) / a;\n    let t_far = (-b + root) / a;")],
     ),
     wrong(
         "sphere",
@@ -82,7 +82,7 @@ pub const CASES: &[Case] = &[
         &[
             ("let b = 2.0 * dot(r.dir, oc);", "let b = dot(r.dir, oc);"),
             ("b * b - 4.0 * a * c", "b * b - a * c"),
-            (ROOTS, "t_near = (-b - root) / a;\n        t_far = (-b + root) / a;"),
+            (ROOTS, "t_near = (-b - root) / a;\n    let t_far = (-b + root) / a;"),
         ],
     ),
     same(
@@ -100,8 +100,8 @@ pub const CASES: &[Case] = &[
         "box",
         "the slabs sorted in a loop over the axes",
         &[(
-            "t_min = min(t_mins, t_maxs);\n        t_max = max(t_mins, t_maxs);",
-            "for (var k = 0u; k < 3u; k += 1u) {\n            t_min[k] = min(t_mins[k], t_maxs[k]);\n            t_max[k] = max(t_mins[k], t_maxs[k]);\n        }",
+            "let t_min = min(t_mins, t_maxs);\n    let t_max = max(t_mins, t_maxs);",
+            "var t_min: vec3f;\n    var t_max: vec3f;\n    for (var k = 0u; k < 3u; k += 1u) {\n        t_min[k] = min(t_mins[k], t_maxs[k]);\n        t_max[k] = max(t_mins[k], t_maxs[k]);\n    }",
         )],
     ),
     wrong(
@@ -124,8 +124,8 @@ pub const CASES: &[Case] = &[
         "box",
         "the entries and exits not sorted (no min and max)",
         &[(
-            "t_min = min(t_mins, t_maxs);\n        t_max = max(t_mins, t_maxs);",
-            "t_min = t_mins;\n        t_max = t_maxs;",
+            "let t_min = min(t_mins, t_maxs);\n    let t_max = max(t_mins, t_maxs);",
+            "let t_min = t_mins;\n    let t_max = t_maxs;",
         )],
     ),
     wrong(
@@ -133,7 +133,7 @@ pub const CASES: &[Case] = &[
         "the origin minus the corners (the distances' sign)",
         &[(
             SLABS,
-            "let t_mins = (r.origin - mins) / r.dir;\n        let t_maxs = (r.origin - maxs) / r.dir;",
+            "let t_mins = (r.origin - mins) / r.dir;\n    let t_maxs = (r.origin - maxs) / r.dir;",
         )],
     ),
     wrong(
@@ -191,7 +191,7 @@ pub const CASES: &[Case] = &[
         "the direction's reciprocal, once",
         &[(
             SLABS,
-            "let inv = 1.0 / r.dir;\n        let t_mins = (mins - r.origin) * inv;\n        let t_maxs = (maxs - r.origin) * inv;",
+            "let inv = 1.0 / r.dir;\n    let t_mins = (mins - r.origin) * inv;\n    let t_maxs = (maxs - r.origin) * inv;",
         )],
     ),
 ];

@@ -96,7 +96,7 @@ pub const CASES: &[Case] = &[
         "offset",
         "the lecture's fixed step kept",
         &[
-            (BOUND_STEP, "    let moved = h.p + side * distance;"),
+            (BOUND_STEP, "    let moved = h.p + side * 0.01;"),
             (ULP_STEP, "    return moved;"),
         ],
     )
@@ -143,17 +143,17 @@ pub const CASES: &[Case] = &[
     ),
     wrong(
         "offset",
-        "at least the lecture's distance",
+        "at least the lecture's 0.01",
         &[(
             "max(dot(abs(side), h.err), MIN_STEP)",
-            "max(dot(abs(side), h.err), distance)",
+            "max(dot(abs(side), h.err), 0.01)",
         )],
     )
     .saying("1000 times smaller"),
     wrong(
         "offset",
         "the lecture's fixed step for the step past the bound",
-        &[(BOUND_STEP, "    let moved = h.p + side * distance;")],
+        &[(BOUND_STEP, "    let moved = h.p + side * 0.01;")],
     )
     .saying("1000 times smaller"),
     wrong(
@@ -192,10 +192,10 @@ pub const CASES: &[Case] = &[
     ),
     same(
         "offset",
-        "the robust branch first",
+        "the ulp step named first",
         &[(
-            "    if !ROBUST {\n        return h.p + side * distance;\n    }",
-            "    if ROBUST {\n        let m = h.p + max(dot(abs(side), h.err), MIN_STEP) * side;\n        return m + sign(side) * max(abs(m) * 1.1920929e-7, vec3f(MIN_STEP));\n    }\n    return h.p + side * distance;\n    if !ROBUST {\n        return h.p + side * distance;\n    }",
+            ULP_STEP,
+            "    let ulp = max(abs(moved) * 1.1920929e-7, vec3f(MIN_STEP));\n    return moved + sign(side) * ulp;",
         )],
     ),
 ];

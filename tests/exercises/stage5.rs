@@ -27,8 +27,8 @@ pub const CASES: &[Case] = &[
         "oriented",
         "the box-space point for the world's",
         &[(
-            "var p = Bounded(r.origin + s.t * r.dir, vec3f(0.0));",
-            "var p = Bounded(p_local.p, vec3f(0.0));",
+            "*best = Hit(s.t, r.origin + s.t * r.dir, n,",
+            "*best = Hit(s.t, p_local.p, n,",
         )],
     ),
     wrong(
@@ -106,16 +106,16 @@ pub const CASES: &[Case] = &[
         "oriented",
         "the point's terms in another order",
         &[(
-            "r.origin + s.t * r.dir, vec3f(0.0)",
-            "r.dir * s.t + r.origin, vec3f(0.0)",
+            "*best = Hit(s.t, r.origin + s.t * r.dir, n,",
+            "*best = Hit(s.t, r.dir * s.t + r.origin, n,",
         )],
     ),
     same(
         "oriented",
         "the world point as the box-space point moved back",
         &[(
-            "var p = Bounded(r.origin + s.t * r.dir, vec3f(0.0));",
-            "var p = Bounded((b.world_from_box * vec4f(p_local.p, 1.0)).xyz, vec3f(0.0));",
+            "*best = Hit(s.t, r.origin + s.t * r.dir, n,",
+            "*best = Hit(s.t, (b.world_from_box * vec4f(p_local.p, 1.0)).xyz, n,",
         )],
     ),
     same(

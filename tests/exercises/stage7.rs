@@ -8,15 +8,8 @@ const UV: &str = "    let u = select(q.z, q.x, axis != 0u);
     return vec2f(select(u, 1.0 - u, face == 1u || face == 4u), select(v, 1.0 - v, face == 3u));";
 const FLIPS: &str = "    return vec2f(select(u, 1.0 - u, face == 1u || face == 4u), select(v, 1.0 - v, face == 3u));";
 
-const PARALLEL: &str = "    if select(d.y == 0.0, abs(d.y) < 1.0e-30, ROBUST) {";
 const NORMAL: &str = "    let n = normalize((transpose(pl.plane_from_world) * vec4f(n_local, 0.0)).xyz);";
 const UV_PLANE: &str = "    let uv = vec2f(q.x + 0.5 * pl.width, q.z + 0.5 * pl.depth) / extent;";
-const ROBUST_POINT: &str = "    var p = Bounded(r.origin + t * r.dir, vec3f(0.0));
-    if ROBUST {
-        let local = Bounded(vec3f(q.x, 0.0, q.z), gamma(4.0) * (abs(o) + abs(t * d)) * vec3f(1.0, 0.0, 1.0));
-        p = to_world(pl.world_from_plane, pl.plane_from_world, local);
-    }
-    *best = Hit(t, p.p, n, uv, pl.material, 0u, OBJECT_PLANE + i32(i), false, p.err);";
 
 pub const CASES: &[Case] = &[
     // The sky box's faces.
@@ -256,20 +249,14 @@ pub const CASES: &[Case] = &[
         "floor",
         "the hit point left in plane space",
         &[(
-            "var p = Bounded(r.origin + t * r.dir, vec3f(0.0));",
-            "var p = Bounded(q, vec3f(0.0));",
+            "*best = Hit(t, r.origin + t * r.dir, n,",
+            "*best = Hit(t, q, n,",
         )],
     ),
     same(
         "floor",
-        "the lecture's function, without the robust method's lines",
-        &[
-            (PARALLEL, "    if d.y == 0.0 {"),
-            (
-                ROBUST_POINT,
-                "    *best = Hit(t, r.origin + t * r.dir, n, uv, pl.material, 0u, OBJECT_PLANE + i32(i), false, vec3f(0.0));",
-            ),
-        ],
+        "the robust method's test for a parallel ray",
+        &[("    if d.y == 0.0 {", "    if abs(d.y) < 1.0e-30 {")],
     ),
     same(
         "floor",
