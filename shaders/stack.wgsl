@@ -5,8 +5,8 @@
 //     colour = lighting x (base x albedo + reflect x seen_reflected + refract x seen_refracted)
 // so a pending ray needs only its weight, the product of the factors above it, and the pixel is
 // the sum of weight x lighting x base x albedo over the tree. Nothing is returned up the stack,
-// so there is no per-entry phase to update (the book's `stack[i].phase++` after a push is what
-// Mesa 22.3.6 miscompiles) and each waiting ray is taken exactly once.
+// so no entry has a phase to update (docs/stage10.md says why that matters), and each waiting ray
+// is taken exactly once.
 //
 // The ray being traced stays in registers, and one child of each hit is traced next: only a
 // sibling left for later goes into the array. Walking a tree of depth D whose nodes have at most
@@ -44,29 +44,16 @@ fn raytrace(primary: Ray) -> vec3f {
             if m.base != 0.0 {
                 color += w * m.base * albedo(h);
             }
-            // Both children are worked out first, as values, and then one is chosen: a SIMD CPU
-            // driver runs every branch anyway, and variables set under nested tests inside a loop
-            // cost it more than the values (docs/speed.md, rule 10).
-            let deeper = e.depth < params.max_depth;
-            let refracts = deeper && m.refract != 0.0;
-            let ratio = select(m.ior_ratio, 1.0 / m.ior_ratio, h.inside);
-            let t = refract(e.ray.dir, h.n, ratio);
-            // Total internal reflection: the refracted share goes to the mirror ray.
-            let total = dot(t, t) == 0.0;
-            let reflect_weight = select(w * m.reflect, w * m.reflect + w * m.refract, refracts && total);
-            let reflected = Pending(Ray(offset_origin(h, h.n, 0.001), reflect(e.ray.dir, h.n)), reflect_weight, e.depth + 1u);
-            let refracted = Pending(Ray(offset_origin(h, -h.n, 0.001), normalize(t)), w * m.refract, e.depth + 1u);
-            let reflects = deeper && worth_tracing(reflected.weight);
-            let has_refracted = refracts && !total && worth_tracing(refracted.weight);
+            let c = children(e, h, m, w);
             // The mirror ray is traced next and the refracted one waits, if there are both.
-            if reflects && has_refracted && top < STACK_SIZE {
-                push(refracted);
+            if c.reflects && c.refracts && top < STACK_SIZE {
+                push(c.refracted);
             }
-            if reflects {
-                e = reflected;
+            if c.reflects {
+                e = c.reflected;
                 from_stack = false;
-            } else if has_refracted {
-                e = refracted;
+            } else if c.refracts {
+                e = c.refracted;
                 from_stack = false;
             }
         }
@@ -78,6 +65,32 @@ fn raytrace(primary: Ray) -> vec3f {
         }
     }
     return color;
+}
+
+// A hit's two children, and whether each is traced.
+struct Children {
+    reflected: Pending,
+    refracted: Pending,
+    reflects: bool,
+    refracts: bool,
+}
+
+// The children of e's hit h, of material m, with w = e's weight x the lighting at h. Both are
+// worked out as values, and booleans say which go on: in the walk's loop, variables set under
+// tests cost lavapipe more than values (docs/speed.md, rule 10).
+fn children(e: Pending, h: Hit, m: Material, w: vec3f) -> Children {
+    let deeper = e.depth < params.max_depth;
+    let refracts = deeper && m.refract != 0.0;
+    let ratio = select(m.ior_ratio, 1.0 / m.ior_ratio, h.inside);
+    let t = refract(e.ray.dir, h.n, ratio);
+    // Total internal reflection: the refracted share goes to the mirror ray.
+    let total = dot(t, t) == 0.0;
+    let reflect_weight = select(w * m.reflect, w * m.reflect + w * m.refract, refracts && total);
+    let reflected = Pending(Ray(offset_origin(h, h.n, 0.001), reflect(e.ray.dir, h.n)), reflect_weight, e.depth + 1u);
+    let refracted = Pending(Ray(offset_origin(h, -h.n, 0.001), normalize(t)), w * m.refract, e.depth + 1u);
+    let reflects = deeper && worth_tracing(reflected.weight);
+    let has_refracted = refracts && !total && worth_tracing(refracted.weight);
+    return Children(reflected, refracted, reflects, has_refracted);
 }
 
 // A ray whose largest weight is below the threshold cannot change the pixel by much: skip it.

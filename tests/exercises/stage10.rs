@@ -8,11 +8,11 @@ const REFLECT_WEIGHT: &str =
 const REFLECTED: &str = "let reflected = Pending(Ray(offset_origin(h, h.n, 0.001), reflect(e.ray.dir, h.n)), reflect_weight, e.depth + 1u);";
 const REFRACTED: &str =
     "let refracted = Pending(Ray(offset_origin(h, -h.n, 0.001), normalize(t)), w * m.refract, e.depth + 1u);";
-const NEXT: &str = "            if reflects {
-                e = reflected;
+const NEXT: &str = "            if c.reflects {
+                e = c.reflected;
                 from_stack = false;
-            } else if has_refracted {
-                e = refracted;
+            } else if c.refracts {
+                e = c.refracted;
                 from_stack = false;
             }";
 const POP: &str = "            if top == 0u {
@@ -60,7 +60,7 @@ pub const CASES: &[Case] = &[
     wrong(
         "stack",
         "the child traced next pushed too: the refracted ray lost",
-        &[("push(refracted);", "push(reflected);")],
+        &[("push(c.refracted);", "push(c.reflected);")],
     ),
     wrong("stack", "the loop never pops", &[("            e = pop();\n", "")]).saying("the loop never ends"),
     wrong(
@@ -145,6 +145,14 @@ pub const CASES: &[Case] = &[
     .saying("the two cubes"),
     wrong(
         "stack",
+        "the children's flags swapped",
+        &[(
+            "return Children(reflected, refracted, reflects, has_refracted);",
+            "return Children(reflected, refracted, has_refracted, reflects);",
+        )],
+    ),
+    wrong(
+        "stack",
         "the refracted direction left unnormalised",
         &[("normalize(t)), w * m.refract", "t), w * m.refract")],
     )
@@ -153,14 +161,14 @@ pub const CASES: &[Case] = &[
         "stack",
         "the refracted ray traced next and the mirror ray pushed",
         &[
-            ("push(refracted);", "push(reflected);"),
+            ("push(c.refracted);", "push(c.reflected);"),
             (
                 NEXT,
-                "            if has_refracted {
-                e = refracted;
+                "            if c.refracts {
+                e = c.refracted;
                 from_stack = false;
-            } else if reflects {
-                e = reflected;
+            } else if c.reflects {
+                e = c.reflected;
                 from_stack = false;
             }",
             ),
@@ -206,11 +214,11 @@ pub const CASES: &[Case] = &[
         "from_stack set once from whether a child goes on",
         &[(
             NEXT,
-            "            from_stack = !(reflects || has_refracted);
-            if reflects {
-                e = reflected;
-            } else if has_refracted {
-                e = refracted;
+            "            from_stack = !(c.reflects || c.refracts);
+            if c.reflects {
+                e = c.reflected;
+            } else if c.refracts {
+                e = c.refracted;
             }",
         )],
     ),
