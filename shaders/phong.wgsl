@@ -14,7 +14,7 @@ fn lighting(r: Ray, h: Hit) -> vec3f {
         let cos_theta = dot(to_light, h.n);
         let cos_phi = dot(-r.dir, mirrored);
         ads += light.diffuse * m.diffuse * max(cos_theta, 0.0);
-        // pow(0, s) is 0 for s > 0; lavapipe gives 0 for pow(0, 0) as well, and s is never 0.
+        // pow(0, s) is 0 for s > 0, and no material's shininess is 0 (docs/stage3.md).
         ads += light.specular * m.specular * pow(max(cos_phi, 0.0), m.shininess);
     }
     return vec3f(ads);
