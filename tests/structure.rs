@@ -356,3 +356,96 @@ fn the_guides_index_lists_the_course_in_order() {
         );
     }
 }
+
+/// The functions of the lecture, by module. Each reads as the lecture's, top to bottom: the robust
+/// method's twin of one is `<name>_robust`, beside it, and the switch between them is one line.
+const LECTURE_FUNCTIONS: &[(&str, &[&str])] = &[
+    ("camera", &["primary_ray"]),
+    ("sphere", &["sphere_t", "hit_sphere"]),
+    ("box", &["slab_t", "slab_hit", "slab_point", "slab_normal", "box_uv"]),
+    ("aligned", &["hit_box"]),
+    ("oriented", &["hit_box"]),
+    ("plane", &["hit_plane"]),
+    ("room", &["hit_room", "room_uv"]),
+    ("world", &["closest_hit"]),
+    ("world_room", &["closest_hit"]),
+    ("color", &["albedo"]),
+    ("texture", &["albedo", "texel"]),
+    ("flat", &["shade"]),
+    ("phong", &["lighting", "shade"]),
+    ("unshadowed", &["light_visible"]),
+    ("shadow", &["light_visible"]),
+    ("ray", &["offset_origin"]),
+    ("trace", &["raytrace"]),
+    ("reflect", &["raytrace"]),
+    ("refract", &["raytrace", "bend"]),
+    ("stack", &["raytrace", "children", "worth_tracing"]),
+];
+
+/// The names of a WGSL signature's parameters: `fn f(r: Ray, inside: ptr<function, bool>)` has
+/// `r` and `inside`, each the last word before a colon.
+fn parameters(signature: &str) -> Vec<&str> {
+    let list = signature.split_once('(').map_or("", |(_, rest)| rest);
+    let list = list.rsplit_once(')').map_or(list, |(inside, _)| inside);
+    let parts: Vec<&str> = list.split(':').collect();
+    parts[..parts.len() - 1]
+        .iter()
+        .filter_map(|part| part.rsplit([' ', ',', '(']).find(|w| !w.is_empty()))
+        .collect()
+}
+
+/// `if ROBUST { return f_robust(a, b); }` or `if ROBUST { f_robust(a, b); return; }`, where
+/// `f_robust` is `name`'s twin, given some of `name`'s own parameters, in order.
+fn is_switch(line: &str, name: &str, params: &[&str]) -> bool {
+    let call = line
+        .strip_prefix("if ROBUST { return ")
+        .and_then(|rest| rest.strip_suffix("; }"))
+        .or_else(|| {
+            line.strip_prefix("if ROBUST { ")
+                .and_then(|rest| rest.strip_suffix("; return; }"))
+        });
+    let Some(args) = call
+        .and_then(|c| c.strip_prefix(&format!("{name}_robust(")))
+        .and_then(|c| c.strip_suffix(')'))
+    else {
+        return false;
+    };
+    let mut rest = params.iter();
+    args.split(", ").all(|a| rest.any(|p| p == &a))
+}
+
+/// No function of the lecture interleaves the robust method's lines with its own: none tests
+/// `ROBUST` (no `if ROBUST`, `!ROBUST` or `select(.., ROBUST)`) but in the one-line switch to its
+/// twin, first in the function, and the twin is in the same module.
+#[test]
+fn the_lectures_functions_read_unbroken() {
+    let mut broken = Vec::new();
+    for (module, names) in LECTURE_FUNCTIONS {
+        let source = raystages::shader::ALL
+            .iter()
+            .find(|m| m.name == *module)
+            .unwrap_or_else(|| panic!("no module {module}"))
+            .source;
+        for name in *names {
+            let Some(text) = raystages::exercise::function_text(source, name) else {
+                broken.push(format!("{module}.wgsl has no fn {name}"));
+                continue;
+            };
+            let mut lines = text.lines().map(str::trim).filter(|l| !l.is_empty());
+            let params = parameters(lines.next().expect("a signature"));
+            for (i, line) in lines.enumerate().filter(|(_, l)| l.contains("ROBUST")) {
+                let twin = format!("{name}_robust");
+                if i != 0 || !is_switch(line, name, &params) {
+                    broken.push(format!("{module}.wgsl, {name}: {line:?}"));
+                } else if raystages::exercise::function_text(source, &twin).is_none() {
+                    broken.push(format!("{module}.wgsl, {name}: no fn {twin} beside it"));
+                }
+            }
+        }
+    }
+    assert!(
+        broken.is_empty(),
+        "the robust method breaks into the lecture's functions:\n{}",
+        broken.join("\n")
+    );
+}
