@@ -10,13 +10,12 @@ fn sphere_t(r: Ray, s: Sphere, inside: ptr<function, bool>) -> f32 {
     let b = 2.0 * dot(r.dir, oc);
     let c = dot(oc, oc) - s.radius * s.radius;
     let disc = b * b - 4.0 * a * c;
-    if disc < 0.0 {
-        return -1.0;
-    }
     let root = sqrt(disc);
     let t_near = (-b - root) / (2.0 * a);
     let t_far = (-b + root) / (2.0 * a);
-    if t_far < 0.0 {
+    // No roots, or both behind the ray: a miss. (One test after the roots, not a return before
+    // them, which costs lavapipe more: docs/speed.md.)
+    if disc < 0.0 || t_far < 0.0 {
         return -1.0;
     }
     *inside = t_near < 0.0;

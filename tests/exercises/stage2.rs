@@ -55,7 +55,7 @@ pub const CASES: &[Case] = &[
     wrong(
         "sphere",
         "the miss test the wrong way round",
-        &[("if disc < 0.0 {", "if disc > 0.0 {")],
+        &[("if disc < 0.0 ||", "if disc > 0.0 ||")],
     ),
     wrong(
         "sphere",
@@ -83,6 +83,17 @@ pub const CASES: &[Case] = &[
             ("let b = 2.0 * dot(r.dir, oc);", "let b = dot(r.dir, oc);"),
             ("b * b - 4.0 * a * c", "b * b - a * c"),
             (ROOTS, "t_near = (-b - root) / a;\n    let t_far = (-b + root) / a;"),
+        ],
+    ),
+    same(
+        "sphere",
+        "the miss on the discriminant returned before the roots",
+        &[
+            (
+                "let root = sqrt(disc);",
+                "if disc < 0.0 {\n        return -1.0;\n    }\n    let root = sqrt(disc);",
+            ),
+            ("if disc < 0.0 || t_far < 0.0 {", "if t_far < 0.0 {"),
         ],
     ),
     same(
