@@ -25,21 +25,9 @@ fn hit_room(r: Ray, best: ptr<function, Hit>) {
 
 // Where on its face the room's point q (0 to 1 along each axis) falls, as the face's image
 // runs: face 0 (q.z, q.y), 1 (1 - q.z, q.y), 2 (q.x, q.z), 3 (q.x, 1 - q.z), 4 (1 - q.x, q.y),
-// 5 (q.x, q.y).
+// 5 (q.x, q.y); with selects, as the plainer `if` chain is measurably slower (docs/speed.md).
 fn room_uv(q: vec3f, axis: u32, face: u32) -> vec2f {
-    var uv: vec2f;
-    if axis == 0u {
-        uv = vec2f(q.z, q.y);
-    } else if axis == 1u {
-        uv = vec2f(q.x, q.z);
-    } else {
-        uv = vec2f(q.x, q.y);
-    }
-    if face == 1u || face == 4u {
-        uv.x = 1.0 - uv.x;
-    }
-    if face == 3u {
-        uv.y = 1.0 - uv.y;
-    }
-    return uv;
+    let u = select(q.z, q.x, axis != 0u);
+    let v = select(q.y, q.z, axis == 1u);
+    return vec2f(select(u, 1.0 - u, face == 1u || face == 4u), select(v, 1.0 - v, face == 3u));
 }

@@ -3,28 +3,10 @@
 
 use super::{Case, same, wrong};
 
-const UV: &str = "    var uv: vec2f;
-    if axis == 0u {
-        uv = vec2f(q.z, q.y);
-    } else if axis == 1u {
-        uv = vec2f(q.x, q.z);
-    } else {
-        uv = vec2f(q.x, q.y);
-    }
-    if face == 1u || face == 4u {
-        uv.x = 1.0 - uv.x;
-    }
-    if face == 3u {
-        uv.y = 1.0 - uv.y;
-    }
-    return uv;";
-const FLIPS: &str = "    if face == 1u || face == 4u {
-        uv.x = 1.0 - uv.x;
-    }
-    if face == 3u {
-        uv.y = 1.0 - uv.y;
-    }
-    return uv;";
+const UV: &str = "    let u = select(q.z, q.x, axis != 0u);
+    let v = select(q.y, q.z, axis == 1u);
+    return vec2f(select(u, 1.0 - u, face == 1u || face == 4u), select(v, 1.0 - v, face == 3u));";
+const FLIPS: &str = "    return vec2f(select(u, 1.0 - u, face == 1u || face == 4u), select(v, 1.0 - v, face == 3u));";
 
 const NORMAL: &str = "    let n = normalize((transpose(pl.plane_from_world) * vec4f(n_local, 0.0)).xyz);";
 const UV_PLANE: &str = "    let uv = vec2f(q.x + 0.5 * pl.width, q.z + 0.5 * pl.depth) / extent;";
@@ -54,7 +36,7 @@ pub const CASES: &[Case] = &[
     wrong(
         "room",
         "no face turned: u and v straight from q",
-        &[(FLIPS, "    return uv;")],
+        &[(FLIPS, "    return vec2f(u, v);")],
     ),
     wrong(
         "room",
@@ -65,29 +47,34 @@ pub const CASES: &[Case] = &[
     wrong(
         "room",
         "the ceiling's image not turned round",
-        &[("    if face == 3u {\n        uv.y = 1.0 - uv.y;\n    }\n", "")],
+        &[("select(v, 1.0 - v, face == 3u)", "v")],
     )
     .saying("face 3"),
     wrong(
         "room",
         "the floor turned round instead of the ceiling",
-        &[("if face == 3u {", "if face == 2u {")],
+        &[("face == 3u));", "face == 2u));")],
     )
     .saying("face 2"),
     wrong(
         "room",
         "the floor's and ceiling's u and v swapped",
-        &[("uv = vec2f(q.x, q.z);", "uv = vec2f(q.z, q.x);")],
+        &[(
+            "    let u = select(q.z, q.x, axis != 0u);
+    let v = select(q.y, q.z, axis == 1u);",
+            "    let u = select(select(q.z, q.x, axis != 0u), q.z, axis == 1u);
+    let v = select(q.y, q.x, axis == 1u);",
+        )],
     ),
     wrong(
         "room",
         "v up the y axis on every face: the floor and ceiling smeared",
-        &[("uv = vec2f(q.x, q.z);", "uv = vec2f(q.x, q.y);")],
+        &[("    let v = select(q.y, q.z, axis == 1u);", "    let v = q.y;")],
     ),
     wrong(
         "room",
         "the face's number for its axis: the +x wall takes q.x",
-        &[("if axis == 0u {", "if face == 0u {")],
+        &[("select(q.z, q.x, axis != 0u)", "select(q.z, q.x, face != 0u)")],
     )
     .saying("face 1"),
     same(
@@ -107,12 +94,24 @@ pub const CASES: &[Case] = &[
     ),
     same(
         "room",
-        "selects for the axis and for each turn",
+        "an if chain on the axis, then each coordinate turned with an if",
         &[(
             UV,
-            "    let u = select(q.z, q.x, axis != 0u);
-    let v = select(q.y, q.z, axis == 1u);
-    return vec2f(select(u, 1.0 - u, face == 1u || face == 4u), select(v, 1.0 - v, face == 3u));",
+            "    var uv: vec2f;
+    if axis == 0u {
+        uv = vec2f(q.z, q.y);
+    } else if axis == 1u {
+        uv = vec2f(q.x, q.z);
+    } else {
+        uv = vec2f(q.x, q.y);
+    }
+    if face == 1u || face == 4u {
+        uv.x = 1.0 - uv.x;
+    }
+    if face == 3u {
+        uv.y = 1.0 - uv.y;
+    }
+    return uv;",
         )],
     ),
     same(
@@ -121,7 +120,7 @@ pub const CASES: &[Case] = &[
         &[(
             FLIPS,
             "    let flip = vec2f(select(0.0, 1.0, face == 1u || face == 4u), select(0.0, 1.0, face == 3u));
-    return abs(flip - uv);",
+    return abs(flip - vec2f(u, v));",
         )],
     ),
     same(
@@ -249,7 +248,10 @@ pub const CASES: &[Case] = &[
     wrong(
         "floor",
         "the hit point left in plane space",
-        &[("*best = Hit(t, r.origin + t * r.dir, n,", "*best = Hit(t, q, n,")],
+        &[(
+            "*best = Hit(t, r.origin + t * r.dir, n,",
+            "*best = Hit(t, q, n,",
+        )],
     ),
     same(
         "floor",
