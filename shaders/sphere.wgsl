@@ -13,8 +13,7 @@ fn sphere_t(r: Ray, s: Sphere, inside: ptr<function, bool>) -> f32 {
     let root = sqrt(disc);
     let t_near = (-b - root) / (2.0 * a);
     let t_far = (-b + root) / (2.0 * a);
-    // No roots, or both behind the ray: a miss. (One test after the roots, not a return before
-    // them, which costs lavapipe more: docs/speed.md.)
+    // No roots, or both behind the ray: a miss (one test after the roots: docs/speed.md).
     if disc < 0.0 || t_far < 0.0 {
         return -1.0;
     }

@@ -75,9 +75,9 @@ struct Children {
     refracts: bool,
 }
 
-// The children of e's hit h, of material m, with w = e's weight x the lighting at h. Both are
-// worked out as values, and booleans say which go on: in the walk's loop, variables set under
-// tests cost lavapipe more than values (docs/speed.md, rule 10).
+// The children of e's hit h, of material m, with w = e's weight x the lighting at h: both worked
+// out as values, and booleans for which go on, as variables set under tests in the walk's loop
+// are measurably slower (docs/speed.md, rule 10).
 fn children(e: Pending, h: Hit, m: Material, w: vec3f) -> Children {
     let deeper = e.depth < params.max_depth;
     let refracts = deeper && m.refract != 0.0;

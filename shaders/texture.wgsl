@@ -18,8 +18,8 @@ fn albedo(h: Hit) -> vec3f {
         let cell = floor(24.0 * h.uv);
         return vec3f((cell.x + cell.y) % 2.0);
     }
-    // One image, or one per room face. A single sampling site: on a SIMD CPU driver every
-    // sampling call a group of pixels reaches is paid by all of them.
+    // One image, or one per room face, at a single sampling site, as one per pattern is
+    // measurably slower (docs/speed.md, rule 4).
     return texel(h.uv, m.texture + select(0, i32(h.face), m.pattern == PATTERN_ROOM_FACES));
 }
 
