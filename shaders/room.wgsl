@@ -25,7 +25,7 @@ fn hit_room(r: Ray, best: ptr<function, Hit>) {
 
 // Where on its face the room's point q (0 to 1 along each axis) falls, as the face's image
 // runs: face 0 (q.z, q.y), 1 (1 - q.z, q.y), 2 (q.x, q.z), 3 (q.x, 1 - q.z), 4 (1 - q.x, q.y),
-// 5 (q.x, q.y); with selects rather than a switch, which a SIMD driver runs case by case.
+// 5 (q.x, q.y); with selects, as the plainer `if` chain is measurably slower (docs/speed.md).
 fn room_uv(q: vec3f, axis: u32, face: u32) -> vec2f {
     let u = select(q.z, q.x, axis != 0u);
     let v = select(q.y, q.z, axis == 1u);
