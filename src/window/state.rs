@@ -126,7 +126,8 @@ impl State {
     /// that an exposed, restored or uncovered window shows it rather than black. False if nothing
     /// was presented.
     pub(super) fn draw(&mut self) -> Result<bool> {
-        if self.screen.size().0 == 0 || self.screen.size().1 == 0 {
+        let (width, height) = self.screen.size();
+        if width == 0 || height == 0 {
             return Ok(false);
         }
         let mut retrace = self.dirty || self.tracer.output_view().is_none();
@@ -241,9 +242,13 @@ impl State {
         if let Some(exercise) = &self.exercise {
             return Ok(exercise.line());
         }
-        let untraced = self.watch.as_ref().filter(|w| !w.traced).map(|w| w.request.dir.clone());
+        let untraced = self
+            .watch
+            .as_ref()
+            .filter(|w| !w.traced)
+            .map(|w| w.request.dir.as_path());
         self.checker
-            .check(&self.gpu, &self.tracer, &self.view, &self.options, untraced.as_deref())
+            .check(&self.gpu, &self.tracer, &self.view, &self.options, untraced)
     }
 
     /// Starts compiling the pipeline the current options need on another thread, unless one is
