@@ -246,20 +246,19 @@ pub fn chart_far_sphere(
 }
 
 /// Log-scale bounds with a margin.
-/// Every power of ten from `lo` to `hi`, so that a log axis labels each decade.
+/// 1, 2 and 5 times every power of ten from `lo` to `hi`, so that a log axis is labelled in
+/// each decade, and inside one that spans less than a decade.
 fn decades(lo: f64, hi: f64) -> Vec<f64> {
-    (lo.log10().ceil() as i32..=hi.log10().floor() as i32)
-        .map(|e| 10f64.powi(e))
+    (lo.log10().floor() as i32..=hi.log10().ceil() as i32)
+        .flat_map(|e| [1.0, 2.0, 5.0].map(|m| m * 10f64.powi(e)))
+        .filter(|v| (lo..=hi).contains(v))
         .collect()
 }
 
-/// "1000", "1", "0.01": a decade as it is written.
+/// "1000", "2", "0.05": a key point as it is written, to its one significant digit.
 fn decade_label(v: f64) -> String {
-    if v >= 1.0 {
-        format!("{v:.0}")
-    } else {
-        format!("{}", 10f64.powi(v.log10().round() as i32))
-    }
+    let decimals = (-v.log10().floor()).max(0.0) as usize;
+    format!("{v:.decimals$}")
 }
 
 fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
