@@ -282,6 +282,21 @@ MUTANTS = [
         "    if t.dot(t) == c(0.0) {\n        return d;",
         ["stability", "lib"],
     ),
+    # Robust in every stage (issue 31): the truth placed in f64, and GL's own figures.
+    (
+        "the truth: the f64 tracer given the scene as f32 places it",
+        "lab/src/far.rs",
+        "reference::render::<f64>(self.composition, &self.home, &self.layers, &options).image",
+        "reference::render::<f64>(self.composition, &self.home.placed(placement), &self.layers, &reference::Options { placement: Placement::HOME, ..options }).image",
+        ["stability:every_stage_against_the_truth"],
+    ),
+    (
+        "gl figures: the lecture's acne on GL held to lavapipe's",
+        "tests/stability/shadows.rs",
+        "raystages::tolerance::Adapter::LlvmpipeGl => &LECTURE_SHADOWS_GL,",
+        "raystages::tolerance::Adapter::LlvmpipeGl => &LECTURE_SHADOWS,",
+        ["stability@gl:shadow_acne"],
+    ),
 ]
 
 
@@ -301,8 +316,10 @@ def copy_checkout(root, scratch):
 def test_args(test):
     """cargo test's arguments for one entry: a test binary of the root package, "lib" (the lab's
     unit tests), "framework" (the root package's), or "binary:filter" for the tests of that binary
-    whose names contain the filter."""
+    whose names contain the filter; "binary@gl:filter" runs them with no Vulkan driver, on
+    llvmpipe's GL."""
     name, _, only = test.partition(":")
+    name = name.removesuffix("@gl")
     if name == "lib":
         args = ["-p", "raystages-lab", "--lib"]
     elif name == "framework":
@@ -322,7 +339,8 @@ def run_tests(scratch, target, tests):
         args = ["cargo", "test", "--release", "--quiet"] + args
         if subprocess.run(args + ["--no-run"], cwd=scratch, env=env, capture_output=True).returncode:
             return "does not build"
-        result = subprocess.run(args + ["--"] + only, cwd=scratch, env=env, capture_output=True, text=True)
+        backend = dict(env, VK_ICD_FILENAMES="/nonexistent") if "@gl" in test else env
+        result = subprocess.run(args + ["--"] + only, cwd=scratch, env=backend, capture_output=True, text=True)
         failed |= result.returncode != 0
     return "fails" if failed else "passes"
 

@@ -18,6 +18,10 @@ use raystages_lab::probe::{Layout, ProbeKind, ProbeRay, SweepPoint, f32_ulp, far
 fn far_spheres() {
     let modules = stages::stage4::STAGE.modules;
     let distances = [2.0, 10.0, 100.0, 1e3, 3e3, 1e4, 3e4, 1e5, 3e5, 1e6];
+    let (t_bound, wrong_bound) = match raystages::tolerance::Adapter::of(gpu()) {
+        raystages::tolerance::Adapter::LlvmpipeGl => (9e-8, 0.38),
+        _ => (7e-8, 0.36),
+    };
     for layout in Layout::ALL {
         let sweep = |method| {
             far_sphere_sweep(gpu(), modules, &distances, 4000, method, layout).unwrap_or_else(|e| panic!("{e}"))
@@ -76,15 +80,16 @@ fn far_spheres() {
                 100.0 * band
             );
             // The robust roots' median relative error: measured 1.6e-8 to 5.5e-8 at every
-            // distance; the lecture's grows with D until it breaks (1.6e-5 and more at 1e3).
-            assert!(r.t_error < 7e-8, "{at}: robust t error {}", r.t_error);
+            // distance on lavapipe, up to 8.2e-8 on llvmpipe's GL (off the axes at 2); the
+            // lecture's grows with D until it breaks (1.6e-5 and more at 1e3).
+            assert!(r.t_error < t_bound, "{at}: robust t error {}", r.t_error);
             if l.distance >= 1e3 && l.distance <= 1e4 {
                 assert!(l.t_error > 1e-5, "{at}: lecture t error {}", l.t_error);
             }
             // Past its break, the lecture's misses about a third of the rays (measured 28.3% to
-            // 32.9%).
+            // 32.9% on lavapipe, 28.0% to 36.5% on llvmpipe's GL).
             if l.distance >= 3e3 {
-                assert!((0.25..0.36).contains(&l.wrong), "{at}: lecture wrong {}", l.wrong);
+                assert!((0.25..wrong_bound).contains(&l.wrong), "{at}: lecture wrong {}", l.wrong);
             }
         }
     }
@@ -219,3 +224,181 @@ fn far_scene_shares() {
         }
     }
 }
+
+/// Every ray stage's scenes (stage 10 each of its four) far away and scaled, each method's
+/// image against the truth: the f64 tracer's image of the same scene placed in f64
+/// (`docs/accuracy.md` has the table): the pixels off are as measured, and the run names each
+/// resolved placement ([`Far::resolvable`]) where the robust image is farther from the truth
+/// than the lecture's (its error summed over the image is larger).
+#[test]
+fn every_stage_against_the_truth() {
+    use raystages::Placement;
+    use raystages_lab::far::{Far, OffTruth};
+    const SIZE: u32 = 256;
+    let placements = [
+        Placement { far: 1e3, scale: 1.0 },
+        Placement { far: 1e4, scale: 1.0 },
+        Placement { far: 1e5, scale: 1.0 },
+        Placement { far: 0.0, scale: 1e-3 },
+        Placement { far: 0.0, scale: 1e3 },
+    ];
+    let measured = match raystages::tolerance::Adapter::of(gpu()) {
+        raystages::tolerance::Adapter::LlvmpipeGl => &AGAINST_TRUTH_GL[..],
+        _ => &AGAINST_TRUTH[..],
+    };
+    println!("| stage | scene | placement | resolved | lecture: off (surfaces) | robust: off (surfaces) |");
+    println!("|---|---|---|---|---|---|");
+    let mut found = Vec::new();
+    let mut failures = Vec::new();
+    for stage in stages::RAY_STAGES {
+        for choice in stage.scenes {
+            let mut far = Far::of(gpu(), stage, choice).unwrap_or_else(|e| panic!("{e}"));
+            let want = measured
+                .iter()
+                .find(|m| m.0 == stage.name && m.1 == choice.name)
+                .map(|m| m.2);
+            let mut row = Vec::new();
+            for (k, placement) in placements.into_iter().enumerate() {
+                let truth = far.truth(placement, SIZE);
+                let mut off = |method| {
+                    let image = far
+                        .render(gpu(), placement, method, SIZE)
+                        .unwrap_or_else(|e| panic!("{e}"));
+                    OffTruth::of(&truth, &image)
+                };
+                let (lecture, robust) = (off(Method::Lecture), off(Method::Robust));
+                let resolvable = far.resolvable(placement, SIZE);
+                let share = |n: usize| 100.0 * n as f64 / f64::from(SIZE * SIZE);
+                println!(
+                    "| {} | {} | {} | {} | {:.2}% ({:.2}%) | {:.2}% ({:.2}%) |",
+                    stage.name,
+                    choice.name,
+                    placement.describe(),
+                    if resolvable { "yes" } else { "no" },
+                    share(lecture.off),
+                    share(lecture.surfaces()),
+                    share(robust.off),
+                    share(robust.surfaces()),
+                );
+                let at = format!("{} {} at {}", stage.name, choice.name, placement.describe());
+                if resolvable && robust.error > lecture.error {
+                    println!(
+                        "{at}: the robust image is farther from the truth ({} against {})",
+                        robust.error, lecture.error
+                    );
+                }
+                // Within a fifth of what was measured, and 20 pixels (0.03%).
+                for (what, got, want) in [
+                    ("lecture", lecture.off, want.map(|w| w[k][0])),
+                    ("robust", robust.off, want.map(|w| w[k][1])),
+                ] {
+                    match want {
+                        Some(w) if got.abs_diff(w) <= 20 + w / 5 => {}
+                        _ => failures.push(format!("{at}: {what} {got} pixels off the truth, measured {want:?}")),
+                    }
+                }
+                row.push([lecture.off, robust.off]);
+            }
+            found.push(format!("(\"{}\", \"{}\", {:?}),", stage.name, choice.name, row));
+        }
+    }
+    println!("measured here:\n{}", found.join("\n"));
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// Pixels of 256 x 256 off the truth by more than 2/255, [lecture, robust], at far 1e3, 1e4 and
+/// 1e5 and at scale 1e-3 and 1e3, measured on lavapipe.
+const AGAINST_TRUTH: [(&str, &str, [[usize; 2]; 5]); 12] = [
+    ("stage2", "lecture", [[0, 0], [0, 0], [0, 0], [18, 18], [0, 0]]),
+    ("stage3", "lecture", [[0, 0], [0, 0], [91, 44], [18, 18], [0, 0]]),
+    ("stage4", "lecture", [[0, 0], [1, 4], [8858, 108], [2806, 18], [0, 0]]),
+    ("stage5", "lecture", [[13, 1], [26, 23], [3299, 211], [408, 0], [0, 0]]),
+    (
+        "stage6",
+        "lecture",
+        [[119, 109], [290, 261], [3953, 1047], [439, 41], [3, 3]],
+    ),
+    (
+        "stage7",
+        "lecture",
+        [[126, 104], [529, 520], [5442, 3088], [1757, 81], [88, 88]],
+    ),
+    (
+        "stage8",
+        "lecture",
+        [[130, 147], [6179, 1584], [11040, 11016], [6914, 1041], [98, 98]],
+    ),
+    (
+        "stage9",
+        "lecture",
+        [[585, 1040], [10880, 6503], [14998, 14174], [14880, 986], [621, 621]],
+    ),
+    (
+        "stage10",
+        "combined",
+        [[1208, 1201], [18027, 9127], [21988, 20851], [23040, 59], [24, 23]],
+    ),
+    (
+        "stage10",
+        "mirrors",
+        [[10, 44], [248, 383], [24813, 10008], [22430, 32], [0, 0]],
+    ),
+    (
+        "stage10",
+        "spheres",
+        [[247, 280], [5049, 2168], [6599, 6243], [6763, 18], [417, 45]],
+    ),
+    (
+        "stage10",
+        "cubes",
+        [[8, 72], [8358, 491], [8722, 4669], [5295, 24], [1, 0]],
+    ),
+];
+
+/// The same on llvmpipe's GL.
+const AGAINST_TRUTH_GL: [(&str, &str, [[usize; 2]; 5]); 12] = [
+    ("stage2", "lecture", [[0, 0], [0, 0], [0, 0], [18, 18], [0, 0]]),
+    ("stage3", "lecture", [[0, 0], [0, 0], [92, 45], [18, 18], [0, 0]]),
+    ("stage4", "lecture", [[0, 0], [1, 4], [8858, 109], [2806, 18], [0, 0]]),
+    ("stage5", "lecture", [[13, 1], [25, 20], [3590, 169], [408, 0], [0, 0]]),
+    (
+        "stage6",
+        "lecture",
+        [[120, 110], [341, 308], [4160, 1020], [401, 4], [3, 3]],
+    ),
+    (
+        "stage7",
+        "lecture",
+        [[152, 129], [553, 539], [5299, 2992], [1754, 77], [92, 92]],
+    ),
+    (
+        "stage8",
+        "lecture",
+        [[972, 162], [6248, 1589], [12828, 10892], [6914, 1041], [98, 98]],
+    ),
+    (
+        "stage9",
+        "lecture",
+        [[600, 1048], [10894, 6511], [14947, 14355], [14880, 986], [617, 617]],
+    ),
+    (
+        "stage10",
+        "combined",
+        [[1103, 813], [15834, 6642], [21822, 20706], [23038, 61], [32, 27]],
+    ),
+    (
+        "stage10",
+        "mirrors",
+        [[14, 47], [297, 394], [7472, 9856], [22430, 33], [0, 0]],
+    ),
+    (
+        "stage10",
+        "spheres",
+        [[251, 284], [5052, 2174], [6610, 6255], [6763, 18], [416, 38]],
+    ),
+    (
+        "stage10",
+        "cubes",
+        [[75, 65], [8986, 496], [9160, 4791], [5294, 24], [0, 0]],
+    ),
+];

@@ -58,6 +58,10 @@ fn shadow_acne() {
             rows.push((layout, scale, lecture, robust));
         }
     }
+    let lecture_shadows = match raystages::tolerance::Adapter::of(crate::common::gpu()) {
+        raystages::tolerance::Adapter::LlvmpipeGl => &LECTURE_SHADOWS_GL,
+        _ => &LECTURE_SHADOWS,
+    };
     for &(layout, scale, lecture, robust) in &rows {
         let at = format!("{} at scale {scale:e}", layout.name());
         // The target is no acne and no lost shadow from 1e-3 to 1e6; measured, none at all, so
@@ -67,7 +71,7 @@ fn shadow_acne() {
             (0.0, 0.0),
             "{at}: the robust method has acne or loses shadows"
         );
-        let (_, figures) = LECTURE_SHADOWS.iter().find(|f| f.0 == layout).expect("every layout");
+        let (_, figures) = lecture_shadows.iter().find(|f| f.0 == layout).expect("every layout");
         let want = figures[SHADOW_SCALES
             .iter()
             .position(|&s| s == scale)
@@ -481,6 +485,86 @@ const LECTURE_SHADOWS: [(ShadowLayout, [Shares; SHADOW_SCALES.len()]); 5] = [
             (0.5338, 0.0),
             (0.5338, 0.0),
             (0.4614, 0.0),
+        ],
+    ),
+];
+
+/// The same on llvmpipe's GL, which rounds differently: from 1e3 on, more of the lecture's lit
+/// points fall in shadow (6.10% against lavapipe's 0.89% as is at 1e4).
+const LECTURE_SHADOWS_GL: [(ShadowLayout, [Shares; SHADOW_SCALES.len()]); 5] = [
+    (
+        ShadowLayout::AsIs,
+        [
+            (0.0, 1.0),
+            (0.0, 1.0),
+            (0.0, 0.5018),
+            (0.0, 0.0162),
+            (0.0, 0.0018),
+            (0.0, 0.0018),
+            (0.061, 0.0),
+            (0.1331, 0.0),
+            (0.9323, 0.0),
+            (0.8625, 0.0),
+        ],
+    ),
+    (
+        ShadowLayout::Moved,
+        [
+            (0.0, 1.0),
+            (0.0, 1.0),
+            (0.0, 0.5),
+            (0.0, 0.0126),
+            (0.0, 0.0),
+            (0.0119, 0.0),
+            (0.9056, 0.0),
+            (0.9152, 0.0),
+            (0.9093, 0.0),
+            (0.8952, 0.0),
+        ],
+    ),
+    (
+        ShadowLayout::TopAtZero,
+        [
+            (0.0, 1.0),
+            (0.0, 1.0),
+            (0.0, 0.5018),
+            (0.0, 0.0162),
+            (0.0, 0.0018),
+            (0.0, 0.0018),
+            (0.061, 0.0),
+            (0.1331, 0.0),
+            (0.9323, 0.0),
+            (0.8625, 0.0),
+        ],
+    ),
+    (
+        ShadowLayout::Ground,
+        [
+            (0.0, 0.9779),
+            (0.0, 0.8605),
+            (0.0, 0.3438),
+            (0.0, 0.0105),
+            (0.0, 0.001),
+            (0.0023, 0.001),
+            (0.4037, 0.0),
+            (0.2962, 0.0),
+            (0.7325, 0.0),
+            (0.9103, 0.0),
+        ],
+    ),
+    (
+        ShadowLayout::RotatedMoved,
+        [
+            (0.0, 1.0),
+            (0.0, 1.0),
+            (0.0617, 0.8051),
+            (0.0024, 0.1017),
+            (0.0, 0.0),
+            (0.2028, 0.0),
+            (0.6928, 0.0),
+            (0.6204, 0.0),
+            (0.6738, 0.0),
+            (0.4033, 0.0),
         ],
     ),
 ];

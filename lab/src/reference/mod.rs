@@ -28,8 +28,8 @@ use raystages::shader::{Albedo, Boxes, Closest, Module, Role, Shade, Visibility}
 use self::port::{CpuTracer, Ray, camera_ray};
 use self::real::M4;
 pub use self::real::{Real, V3};
-pub use raystages::RenderOptions;
 pub use raystages::shader::Walk;
+pub use raystages::{Placement, RenderOptions};
 
 /// Which version of the ray math to run: the GPU's own switch (`ROBUST` in the shaders), so
 /// that a render's options carry over unchanged. `Lecture` is the course's formulas and fixed
@@ -142,6 +142,9 @@ pub struct Options {
     /// Waiting rays the stack holds: None for the GPU's (D − 1)(B − 1) (`Scene::stack_size`),
     /// or a count of one's own, to show that the GPU's bound drops no ray.
     pub stack_entries: Option<usize>,
+    /// Where the scene is put, in `T` from the scene's own values (`Scene::placed` puts it in
+    /// f64 and rounds it to f32 once, as the GPU is given it): in f64, the truth at `--far`.
+    pub placement: Placement,
 }
 
 impl From<&RenderOptions> for Options {
@@ -150,6 +153,7 @@ impl From<&RenderOptions> for Options {
         Options {
             render: *render,
             stack_entries: None,
+            placement: Placement::HOME,
         }
     }
 }

@@ -368,6 +368,18 @@ impl<T: Real> M4<T> {
         V3::new(self.cols[3][0], self.cols[3][1], self.cols[3][2]).abs()
     }
 
+    pub(crate) fn translation(&self) -> V3<T> {
+        V3::new(self.cols[3][0], self.cols[3][1], self.cols[3][2])
+    }
+
+    pub(crate) fn set_translation(&mut self, t: V3<T>) {
+        (self.cols[3][0], self.cols[3][1], self.cols[3][2]) = (t.x, t.y, t.z);
+    }
+
+    pub(crate) fn is_identity(&self) -> bool {
+        (0..4).all(|i| (0..4).all(|j| self.cols[i][j] == T::of(if i == j { 1.0 } else { 0.0 })))
+    }
+
     /// `(transpose(m) * vec4f(v, 0.0)).xyz`.
     pub(crate) fn transpose_mul(&self, v: V3<T>) -> V3<T> {
         let dot = |col: &[T; 4]| col[0] * v.x + col[1] * v.y + col[2] * v.z + col[3] * c(0.0);

@@ -65,6 +65,26 @@ pub(super) struct CpuTracer<'a, T> {
     jitter: Jitter,
 }
 
+/// p -> centre + scale (p - centre) + offset: a placement, in `T`.
+struct Map<T> {
+    centre: V3<T>,
+    scale: T,
+    offset: V3<T>,
+}
+
+impl<T: Real> Map<T> {
+    fn point(&self, p: V3<T>) -> V3<T> {
+        self.centre + (p - self.centre) * self.scale + self.offset
+    }
+
+    /// A rigid [R | t] and its inverse [R^T | -R^T t]: t mapped, the inverse's from it.
+    fn rigid(&self, world_from: &mut M4<T>, from_world: &mut M4<T>) {
+        let t = self.point(world_from.translation());
+        world_from.set_translation(t);
+        from_world.set_translation(-from_world.mul(t, T::of(0.0)));
+    }
+}
+
 /// `SAMPLE_GRID`, and the frame's seed for the jitter.
 struct Jitter {
     grid: u32,
@@ -85,7 +105,7 @@ impl<'a, T: Real> CpuTracer<'a, T> {
         let u = scene.uniform(RenderParams::new(o.max_depth, o.threshold, SEED));
         let counts = scene.counts();
         let l = u.light;
-        CpuTracer {
+        let tracer = CpuTracer {
             composition,
             method: o.method,
             camera: M4::from_mat4(u.camera.world_from_camera),
@@ -149,7 +169,42 @@ impl<'a, T: Real> CpuTracer<'a, T> {
                 grid: sample_grid(o.samples),
                 seed: u.params.seed,
             },
+        };
+        if options.placement.is_home() {
+            return tracer;
         }
+        let (centre, offset) = options.placement.centre_and_offset(scene);
+        tracer.placed(Map {
+            centre: V3::from_f64(centre.to_array()),
+            scale: T::of(options.placement.scale),
+            offset: V3::from_f64(offset.to_array()),
+        })
+    }
+
+    /// The scene moved by `map` in `T`, object by object as `Scene::placed` moves it.
+    fn placed(mut self, map: Map<T>) -> CpuTracer<'a, T> {
+        self.camera.set_translation(map.point(self.camera.translation()));
+        self.light.position = map.point(self.light.position);
+        for s in &mut self.spheres {
+            s.center = map.point(s.center);
+            s.radius = s.radius * map.scale;
+        }
+        for b in &mut self.boxes {
+            if b.world_from_box.is_identity() {
+                (b.mins, b.maxs) = (map.point(b.mins), map.point(b.maxs));
+            } else {
+                map.rigid(&mut b.world_from_box, &mut b.box_from_world);
+                (b.mins, b.maxs) = (b.mins * map.scale, b.maxs * map.scale);
+            }
+        }
+        for p in &mut self.planes {
+            map.rigid(&mut p.world_from_plane, &mut p.plane_from_world);
+            (p.width, p.depth) = (p.width * map.scale, p.depth * map.scale);
+        }
+        if let Some(room) = &mut self.room {
+            (room.mins, room.maxs) = (map.point(room.mins), map.point(room.maxs));
+        }
+        self
     }
 
     fn material(&self, h: &Hit<T>) -> &Material<T> {
