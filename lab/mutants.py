@@ -282,13 +282,35 @@ MUTANTS = [
         "    if t.dot(t) == c(0.0) {\n        return d;",
         ["stability", "lib"],
     ),
-    # Robust in every stage (issue 31): the truth placed in f64, and GL's own figures.
+    # Robust in every stage (issue 31): the scene about its centre, the truth placed in f64, and
+    # GL's own figures.
+    (
+        "about its centre: the robust method traces the scene where it is",
+        "src/tracer/mod.rs",
+        "Method::Robust if self.tuning.about_centre => Cow::Owned(self.scene.about_centre()),",
+        "Method::Robust if false => Cow::Owned(self.scene.about_centre()),",
+        ["stability:every_stage_against_the_truth", "stability:far_scene_shares"],
+    ),
+    (
+        "where it is: the offset's far setup traced about its centre",
+        "src/exercise/judge.rs",
+        "about_centre: !setup.where_it_is,",
+        "about_centre: true,",
+        ["exercises:every_case_on_lavapipe"],
+    ),
     (
         "the truth: the f64 tracer given the scene as f32 places it",
         "lab/src/far.rs",
         "reference::render::<f64>(self.composition, &self.home, &self.layers, &options).image",
         "reference::render::<f64>(self.composition, &self.home.placed(placement), &self.layers, &reference::Options { placement: Placement::HOME, ..options }).image",
         ["stability:every_stage_against_the_truth"],
+    ),
+    (
+        "secondary rays: the robust step half the bound",
+        "shaders/ray.wgsl",
+        "let moved = h.p + max(dot(abs(side), h.err), MIN_STEP) * side;",
+        "let moved = h.p + 0.5 * max(dot(abs(side), h.err), MIN_STEP) * side;",
+        ["stability:robust_secondary_rays_leave_their_surface"],
     ),
     (
         "gl figures: the lecture's acne on GL held to lavapipe's",
@@ -339,7 +361,7 @@ def run_tests(scratch, target, tests):
         args = ["cargo", "test", "--release", "--quiet"] + args
         if subprocess.run(args + ["--no-run"], cwd=scratch, env=env, capture_output=True).returncode:
             return "does not build"
-        backend = dict(env, VK_ICD_FILENAMES="/nonexistent") if "@gl" in test else env
+        backend = dict(env, WGPU_BACKEND="gl", VK_ICD_FILENAMES="/nonexistent") if "@gl" in test else env
         result = subprocess.run(args + ["--"] + only, cwd=scratch, env=backend, capture_output=True, text=True)
         failed |= result.returncode != 0
     return "fails" if failed else "passes"

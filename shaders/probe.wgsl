@@ -1,7 +1,8 @@
 // Probes for the stability tests: the stage's own functions, run on rays the test chooses
 // instead of on pixels. The framework composes this file with a stage's modules (less main.wgsl).
 // kind 0: the closest hit; 1: the closest hit and whether the light reaches it (light_visible);
-// the float probe lives in probe_float.wgsl.
+// 2: the closest hit, its next ray started into the surface; the float probe lives in
+// probe_float.wgsl.
 
 struct ProbeRay {
     origin: vec4f,
@@ -19,7 +20,8 @@ struct ProbeHit {
     p: vec4f,
     // The bound on p's error (zero for the lecture's method).
     err: vec4f,
-    // Where the stage starts the next ray on the side the normal faces (its shadow ray's origin).
+    // Where the stage starts the next ray on the side the normal faces (its shadow ray's origin),
+    // or for kind 2 on the other side (a refracted ray's).
     spawn: vec4f,
 }
 
@@ -43,7 +45,7 @@ fn probe_main(@builtin(global_invocation_id) id: vec3u) {
     }
     var spawn = vec3f(0.0);
     if h.object >= 0 {
-        spawn = offset_origin(h, h.n, 0.01);
+        spawn = offset_origin(h, select(h.n, -h.n, PROBE_KIND == 2u), 0.01);
     }
     probe_hits[i] = ProbeHit(h.t, h.object, lit, 0u, vec4f(h.n, 0.0), vec4f(h.p, 0.0), vec4f(h.err, 0.0), vec4f(spawn, 0.0));
 }

@@ -206,8 +206,28 @@ impl Scene {
         if placement.is_home() {
             return self.clone();
         }
-        let map = placement.map(self);
-        let s = placement.scale as f32;
+        self.mapped(&placement.map(self))
+    }
+
+    /// The same scene, camera and light too, moved so that the centre of its objects is at the
+    /// origin: what the robust method traces, so that f32 keeps its digits where the rays are,
+    /// however far the scene is from the origin (each coordinate the f64 difference, rounded
+    /// once). The centre is the objects', not the camera's, so that a camera that moves leaves the
+    /// objects' text, and so the shader, as it is.
+    pub fn about_centre(&self) -> Scene {
+        let (centre, _) = extent(self);
+        if centre == DVec3::ZERO {
+            return self.clone();
+        }
+        self.mapped(&PlacementMap {
+            centre: DVec3::ZERO,
+            scale: 1.0,
+            offset: -centre,
+        })
+    }
+
+    fn mapped(&self, map: &PlacementMap) -> Scene {
+        let s = map.scale as f32;
         let mut scene = self.clone();
         scene.camera.world_from_camera.w_axis = map.point(self.camera.world_from_camera.w_axis.truncate()).extend(1.0);
         scene.light.position = map.point(self.light.position);

@@ -60,16 +60,19 @@ const ROBUST_OFFSET: Exercise = Exercise {
             .method(Method::Robust)
             .scale(1e-3),
         setup::LECTURE
-            .named("1e5 scene sizes away, robust")
+            .named("1e5 scene sizes away, robust, traced where it is")
             .method(Method::Robust)
-            .far(1e5),
+            .far(1e5)
+            .where_it_is(),
         setup::LIGHT_MOVED
             .named("the light moved, robust")
             .method(Method::Robust),
-        // The box's face on the plane z = 0, lit, where the point's bound is 0.
+        // The box's face on the plane z = 0, lit, where the point's bound is 0 (where it is:
+        // about the objects' centre, the face is off z = 0).
         setup::LIGHT_MOVED
-            .named("from behind, the light moved, robust")
+            .named("from behind, the light moved, robust, traced where it is")
             .method(Method::Robust)
+            .where_it_is()
             .camera(Camera::Orbit {
                 yaw: -2.3,
                 pitch: -0.3,

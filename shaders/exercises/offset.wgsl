@@ -2,7 +2,8 @@
 // 6.8). Write `offset_origin_robust` below, the robust method's `offset_origin`; the check traces
 // the lecture's view, then the robust method (`--method robust`): in the lecture's view, with the
 // camera moved and the scene 1000 times smaller, 1e5 scene sizes away, with the light moved, and
-// from behind with the light moved.
+// from behind with the light moved (the far one and the one from behind traced where the scene
+// is, not about its centre as the robust method otherwise traces it, so that the step shows).
 
 // Where a secondary or shadow ray starts with the robust method: just off the surface at h.p,
 // towards `side` (the unit normal on the side the new ray leaves from). The lecture's

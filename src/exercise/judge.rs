@@ -15,7 +15,7 @@ use crate::gpu::Gpu;
 use crate::scene::Scene;
 use crate::shader;
 use crate::stage::Stage;
-use crate::tracer::{RayStats, Tracer};
+use crate::tracer::{RayStats, Tracer, Tuning};
 
 pub use super::where_line::Closeness;
 
@@ -208,11 +208,21 @@ impl<'g> Judge<'g> {
     ) -> Result<Outcome> {
         let stage = setup.stage(stage)?;
         let (scene, layers, options) = setup.load(stage)?;
-        let tracers_key = format!("{}/{}/{:?}", stage.name, setup.scene_name(stage), setup.sky);
+        let tracers_key = format!(
+            "{}/{}/{:?}/{}",
+            stage.name,
+            setup.scene_name(stage),
+            setup.sky,
+            setup.where_it_is
+        );
         let tracers = match self.tracers.entry(tracers_key) {
             std::collections::hash_map::Entry::Occupied(e) => e.into_mut(),
             std::collections::hash_map::Entry::Vacant(v) => {
-                let make = || Tracer::new(self.gpu, stage.modules, scene.clone(), &layers);
+                let tuning = Tuning {
+                    about_centre: !setup.where_it_is,
+                    ..Tuning::default()
+                };
+                let make = || Tracer::with_tuning(self.gpu, stage.modules, scene.clone(), &layers, tuning);
                 let mut objects = make()?;
                 let texts = stage
                     .modules

@@ -47,14 +47,23 @@ pub struct Setup {
     pub method: Method,
     /// `--far` and `--scale`: where the whole scene is placed.
     pub placement: Placement,
-    /// Each box stretched along its own axes by these factors (its transforms given the
-    /// scale): a general affine box, where a direction's length in box space matters.
-    pub stretch: Option<Vec3>,
-    /// Each box stretched along the world's axes (after its rotation): a sheared box, whose
-    /// normals only the inverse transpose turns right.
-    pub stretch_world: Option<Vec3>,
+    pub stretch: Stretch,
+    /// The robust method traces the scene where it is, not about its centre
+    /// ([`crate::tracer::Tuning::about_centre`]).
+    pub where_it_is: bool,
     /// The image is `size` x `size`.
     pub size: u32,
+}
+
+/// How a setup stretches each box, by factors along its axes; None leaves it as it is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Stretch {
+    /// Along the box's own axes (its transforms given the scale): a general affine box, where a
+    /// direction's length in box space matters.
+    pub box_axes: Option<Vec3>,
+    /// Along the world's axes (after its rotation): a sheared box, whose normals only the
+    /// inverse transpose turns right.
+    pub world_axes: Option<Vec3>,
 }
 
 /// The lecture's view, at the lecture's 512 x 512: the image the guide shows.
@@ -71,8 +80,11 @@ pub const LECTURE: Setup = Setup {
     light_terms: None,
     method: Method::Lecture,
     placement: Placement::HOME,
-    stretch: None,
-    stretch_world: None,
+    stretch: Stretch {
+        box_axes: None,
+        world_axes: None,
+    },
+    where_it_is: false,
     size: 512,
 };
 
@@ -153,6 +165,15 @@ impl Setup {
         Setup { method, ..self }
     }
 
+    /// Traced where it is by the robust method too: far away, the step past a point's bound then
+    /// shows, which about the scene's centre it hardly does.
+    pub const fn where_it_is(self) -> Setup {
+        Setup {
+            where_it_is: true,
+            ..self
+        }
+    }
+
     pub const fn far(self, far: f64) -> Setup {
         Setup {
             placement: Placement { far, ..self.placement },
@@ -191,7 +212,10 @@ impl Setup {
 
     pub const fn stretch_world(self, by: Vec3) -> Setup {
         Setup {
-            stretch_world: Some(by),
+            stretch: Stretch {
+                world_axes: Some(by),
+                ..self.stretch
+            },
             ..self
         }
     }
@@ -205,7 +229,10 @@ impl Setup {
 
     pub const fn stretch(self, by: Vec3) -> Setup {
         Setup {
-            stretch: Some(by),
+            stretch: Stretch {
+                box_axes: Some(by),
+                ..self.stretch
+            },
             ..self
         }
     }

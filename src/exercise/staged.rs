@@ -86,13 +86,13 @@ impl Setup {
         if self.no_room {
             scene.room = None;
         }
-        if let Some(by) = self.stretch {
+        if let Some(by) = self.stretch.box_axes {
             for b in &mut scene.boxes {
                 b.world_from_box *= Mat4::from_scale(by);
                 b.box_from_world = Mat4::from_scale(by.recip()) * b.box_from_world;
             }
         }
-        if let Some(by) = self.stretch_world {
+        if let Some(by) = self.stretch.world_axes {
             // About each box's own centre, so that it stays where it was.
             for b in &mut scene.boxes {
                 let centre = b.world_from_box.transform_point3(0.5 * (b.mins + b.maxs));

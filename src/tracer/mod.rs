@@ -17,7 +17,7 @@ use crate::error::{Error, Result};
 use crate::generated;
 use crate::gpu::Gpu;
 use crate::scene::{RenderParams, Scene, SceneUniform};
-use crate::settings::{RenderOptions, SEED};
+use crate::settings::{Method, RenderOptions, SEED};
 use crate::shader::{self, Composed, Features, Module};
 
 pub use crate::generated::MAX_ROWS_PER_INVOCATION;
@@ -65,7 +65,7 @@ pub struct Tracer {
     count_rays: bool,
     bind_layout: wgpu::BindGroupLayout,
     pipeline_layout: wgpu::PipelineLayout,
-    shaders: HashMap<u32, wgpu::ShaderModule>,
+    shaders: HashMap<(u32, Method), wgpu::ShaderModule>,
     pipelines: HashMap<PipelineKey, wgpu::ComputePipeline>,
     uniform: wgpu::Buffer,
     textures: wgpu::TextureView,
@@ -171,9 +171,11 @@ impl Tracer {
         self.target.as_ref().map(|t| &t.view)
     }
 
-    /// The whole shader for `stack_size` waiting rays, from the modules' current texts.
-    pub(super) fn source(&self, stack_size: u32) -> Composed {
-        let prelude = generated::prelude(self.modules, &self.scene, stack_size, self.tuning.rows_per_invocation);
+    /// The whole shader for `stack_size` waiting rays by `method`, from the modules' current
+    /// texts.
+    pub(super) fn source(&self, stack_size: u32, method: Method) -> Composed {
+        let scene = self.scene_for(method);
+        let prelude = generated::prelude(self.modules, &scene, stack_size, self.tuning.rows_per_invocation);
         let composed = match &self.watched {
             // Texts that are the modules' own, as `--watch` reads them before any edit, make the
             // program's own shader, without the loop counters an edited one gets.
@@ -193,7 +195,7 @@ impl Tracer {
     /// Whether the tracer's shader gets wgpu's loop counters: when a text differs from its
     /// module's (`--watch` after an edit), or with [`Tuning::loop_counters`].
     pub fn loop_counters(&self) -> bool {
-        !self.source(1).loops_end()
+        !self.source(1, Method::Lecture).loops_end()
     }
 
     /// New texture layers, as many and of the size the scene's were (the window's L): the
@@ -219,7 +221,10 @@ impl Tracer {
         }
         let old = self.watched.replace(texts);
         if let Err(e) = self
-            .source(generated::stack_size(self.features, &self.scene, options.max_depth))
+            .source(
+                generated::stack_size(self.features, &self.scene, options.max_depth),
+                options.method,
+            )
             .check_one_line()
         {
             self.watched = old;
@@ -291,7 +296,7 @@ impl Tracer {
         gpu.queue.write_buffer(
             &self.uniform,
             0,
-            bytemuck::bytes_of(&uniform(&self.scene, options, rows.start)),
+            bytemuck::bytes_of(&uniform(&self.scene_for(options.method), options, rows.start)),
         );
         let [wx, wy] = self.tuning.tile();
         // A handle (wgpu pipelines are reference-counted), so that `self` is free again.

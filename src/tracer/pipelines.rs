@@ -2,6 +2,8 @@
 //! constant or the shader's text depends on), their cache, and the jobs that compile them away
 //! from the render loop.
 
+use std::borrow::Cow;
+
 use super::Tracer;
 use super::Tuning;
 use crate::error::{Error, Result};
@@ -61,6 +63,12 @@ impl PipelineKey {
         }
     }
 
+    /// What the shader's text depends on: the stack's size, and the method, whose scene is the
+    /// robust one's about its centre ([`Scene::about_centre`]).
+    pub(super) fn shader(&self) -> (u32, Method) {
+        (self.stack_size, self.method)
+    }
+
     /// The pipeline-overridable constants of the shader, by name.
     pub(super) fn constants(&self) -> Vec<(&'static str, f64)> {
         let [x, y] = self.workgroup;
@@ -77,6 +85,15 @@ impl PipelineKey {
 }
 
 impl Tracer {
+    /// The scene as `method` traces it: the robust method's moved so that its objects' centre
+    /// is at the origin (unless [`Tuning::about_centre`] is off).
+    pub(super) fn scene_for(&self, method: Method) -> Cow<'_, Scene> {
+        match method {
+            Method::Robust if self.tuning.about_centre => Cow::Owned(self.scene.about_centre()),
+            _ => Cow::Borrowed(&self.scene),
+        }
+    }
+
     fn key(&self, options: &RenderOptions) -> PipelineKey {
         self.key_for_rows(options, 0)
     }
@@ -115,11 +132,11 @@ impl Tracer {
     ) -> Result<&wgpu::ComputePipeline> {
         let key = self.key_for_rows(options, first_row);
         if !self.pipelines.contains_key(&key) {
-            if !self.shaders.contains_key(&key.stack_size) {
-                let module = gpu.shader("tracer", &self.source(key.stack_size))?;
-                self.shaders.insert(key.stack_size, module);
+            if !self.shaders.contains_key(&key.shader()) {
+                let module = gpu.shader("tracer", &self.source(key.stack_size, key.method))?;
+                self.shaders.insert(key.shader(), module);
             }
-            let module = &self.shaders[&key.stack_size];
+            let module = &self.shaders[&key.shader()];
             let pipeline = make_pipeline(gpu, module, &self.pipeline_layout, &key)?;
             self.pipelines.insert(key, pipeline);
         }
@@ -135,11 +152,10 @@ impl Tracer {
             key,
             generation: self.generation,
             size: warm_up_size(options.width, options.height),
-            // The stack size's module, if a pipeline made it already (the M key changes only
-            // the method, a pipeline constant).
-            shader: match self.shaders.get(&key.stack_size) {
+            // The module, if a pipeline made it already (more samples change only a constant).
+            shader: match self.shaders.get(&key.shader()) {
                 Some(module) => JobShader::Module(module.clone()),
-                None => JobShader::Source(self.source(key.stack_size)),
+                None => JobShader::Source(self.source(key.stack_size, key.method)),
             },
             layout: self.pipeline_layout.clone(),
             bind_layout: self.bind_layout.clone(),
@@ -154,7 +170,7 @@ impl Tracer {
         if compiled.generation != self.generation {
             return;
         }
-        self.shaders.entry(compiled.key.stack_size).or_insert(compiled.module);
+        self.shaders.entry(compiled.key.shader()).or_insert(compiled.module);
         self.pipelines.insert(compiled.key, compiled.pipeline);
     }
 }

@@ -21,6 +21,10 @@ pub struct Tuning {
     /// ([`Composed::loops_end`]): for benchmarks that time modules of their own against the
     /// program's, and tests.
     pub loop_counters: bool,
+    /// The robust method traces the scene about its centre ([`crate::Scene::about_centre`]); off, it
+    /// traces it where it is, for the robust offset's exercise, whose far setup shows its step
+    /// only there.
+    pub about_centre: bool,
 }
 
 impl Tuning {
@@ -42,6 +46,7 @@ impl Default for Tuning {
             rows_per_invocation: ROWS_PER_INVOCATION,
             always_clear: false,
             loop_counters: false,
+            about_centre: true,
         }
     }
 }

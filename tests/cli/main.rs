@@ -158,9 +158,9 @@ fn far_writes_the_image_and_says_what_changed() {
     let dir = std::env::temp_dir().join(format!("raystages-far-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("make the test folder");
     // The pixels that differ from home, measured on lavapipe: 35,402 by the lecture's method
-    // (its acne), 443 by the robust one; the library's renders give the same
-    // (tests/stability/far.rs counts from far 1).
-    for (method, measured) in [("lecture", 31_000..=40_000), ("robust", 250..=700)] {
+    // (its acne), 0 by the robust one, which traces about its centre; the library's renders give
+    // the same (tests/stability/far.rs counts from far 1).
+    for (method, measured) in [("lecture", 31_000..=40_000), ("robust", 0..=30)] {
         let out = stage("stage4", &dir)
             .args(["--headless", "--far", "100000", "--method", method, "-o"])
             .arg(dir.join(format!("{method}.png")))

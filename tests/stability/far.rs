@@ -89,7 +89,11 @@ fn far_spheres() {
             // Past its break, the lecture's misses about a third of the rays (measured 28.3% to
             // 32.9% on lavapipe, 28.0% to 36.5% on llvmpipe's GL).
             if l.distance >= 3e3 {
-                assert!((0.25..wrong_bound).contains(&l.wrong), "{at}: lecture wrong {}", l.wrong);
+                assert!(
+                    (0.25..wrong_bound).contains(&l.wrong),
+                    "{at}: lecture wrong {}",
+                    l.wrong
+                );
             }
         }
     }
@@ -183,9 +187,8 @@ fn far_boxes() {
 /// 512 x 512 pixels differ by more than 2/255 from the same stage at one scene size (at home, for
 /// the scale), by each method. Measured on lavapipe (llvmpipe GL within 4):
 /// - far: the lecture's 17, 24 and 35,419 (13.5%) at 1e3, 1e4 and 1e5, where its acne covers the
-///   sphere and the box falls in its own shadow; the robust 20, 39 and 460 (0.18%): silhouette
-///   and shadow-edge pixels, where f32 places the objects themselves a few hundred-thousandths of
-///   their size apart;
+///   sphere and the box falls in its own shadow; the robust 17 at each (on llvmpipe GL too):
+///   traced about its centre, the scene keeps its digits however far it is;
 /// - scaled by 1e-3: the lecture's 0.01 offset is past the whole scene, and its shadow is lost
 ///   (11,197 pixels); the robust method's 0.
 #[test]
@@ -205,9 +208,9 @@ fn far_scene_shares() {
         (1e4, 1.0, Method::Lecture, 24, 0..=50),
         (1e5, 1.0, Method::Lecture, 35_419, 31_000..=40_000),
         (0.0, 1e-3, Method::Lecture, 11_197, 10_000..=12_500),
-        (1e3, 1.0, Method::Robust, 20, 0..=40),
-        (1e4, 1.0, Method::Robust, 39, 0..=80),
-        (1e5, 1.0, Method::Robust, 460, 250..=700),
+        (1e3, 1.0, Method::Robust, 17, 0..=35),
+        (1e4, 1.0, Method::Robust, 17, 0..=35),
+        (1e5, 1.0, Method::Robust, 17, 0..=35),
         (0.0, 1e-3, Method::Robust, 0, 0..=30),
     ];
     for method in Method::ALL {
@@ -227,9 +230,9 @@ fn far_scene_shares() {
 
 /// Every ray stage's scenes (stage 10 each of its four) far away and scaled, each method's
 /// image against the truth: the f64 tracer's image of the same scene placed in f64
-/// (`docs/accuracy.md` has the table): the pixels off are as measured, and the run names each
-/// resolved placement ([`Far::resolvable`]) where the robust image is farther from the truth
-/// than the lecture's (its error summed over the image is larger).
+/// (`docs/accuracy.md` has the table). Where f32 resolves the placement ([`Far::resolvable`]),
+/// the robust image is at least as close to the truth as the lecture's (its error summed over
+/// the image is no larger); everywhere, the pixels off are as measured.
 #[test]
 fn every_stage_against_the_truth() {
     use raystages::Placement;
@@ -281,11 +284,13 @@ fn every_stage_against_the_truth() {
                     share(robust.surfaces()),
                 );
                 let at = format!("{} {} at {}", stage.name, choice.name, placement.describe());
-                if resolvable && robust.error > lecture.error {
-                    println!(
-                        "{at}: the robust image is farther from the truth ({} against {})",
+                // Up to 8/255 summed over the image, where both are the truth to a rounding
+                // (measured: 1/255 more, at scales 1e-3 and 1e3, on both backends).
+                if resolvable && robust.error > lecture.error + 8 {
+                    failures.push(format!(
+                        "{at}: robust error {} past the lecture's {}",
                         robust.error, lecture.error
-                    );
+                    ));
                 }
                 // Within a fifth of what was measured, and 20 pixels (0.03%).
                 for (what, got, want) in [
@@ -310,95 +315,87 @@ fn every_stage_against_the_truth() {
 /// 1e5 and at scale 1e-3 and 1e3, measured on lavapipe.
 const AGAINST_TRUTH: [(&str, &str, [[usize; 2]; 5]); 12] = [
     ("stage2", "lecture", [[0, 0], [0, 0], [0, 0], [18, 18], [0, 0]]),
-    ("stage3", "lecture", [[0, 0], [0, 0], [91, 44], [18, 18], [0, 0]]),
-    ("stage4", "lecture", [[0, 0], [1, 4], [8858, 108], [2806, 18], [0, 0]]),
-    ("stage5", "lecture", [[13, 1], [26, 23], [3299, 211], [408, 0], [0, 0]]),
-    (
-        "stage6",
-        "lecture",
-        [[119, 109], [290, 261], [3953, 1047], [439, 41], [3, 3]],
-    ),
+    ("stage3", "lecture", [[0, 0], [0, 0], [91, 0], [18, 18], [0, 0]]),
+    ("stage4", "lecture", [[0, 0], [1, 0], [8858, 0], [2806, 18], [0, 0]]),
+    ("stage5", "lecture", [[13, 0], [26, 0], [3299, 0], [408, 0], [0, 0]]),
+    ("stage6", "lecture", [[119, 3], [290, 3], [3953, 3], [439, 3], [3, 3]]),
     (
         "stage7",
         "lecture",
-        [[126, 104], [529, 520], [5442, 3088], [1757, 81], [88, 88]],
+        [[126, 33], [529, 65], [5442, 307], [1757, 68], [88, 88]],
     ),
     (
         "stage8",
         "lecture",
-        [[130, 147], [6179, 1584], [11040, 11016], [6914, 1041], [98, 98]],
+        [[130, 84], [6179, 764], [11040, 8145], [6914, 1037], [98, 79]],
     ),
     (
         "stage9",
         "lecture",
-        [[585, 1040], [10880, 6503], [14998, 14174], [14880, 986], [621, 621]],
+        [[585, 155], [10880, 2903], [14998, 8673], [14880, 953], [621, 621]],
     ),
     (
         "stage10",
         "combined",
-        [[1208, 1201], [18027, 9127], [21988, 20851], [23040, 59], [24, 23]],
+        [[1208, 532], [18027, 3460], [21988, 17330], [23040, 29], [24, 23]],
     ),
     (
         "stage10",
         "mirrors",
-        [[10, 44], [248, 383], [24813, 10008], [22430, 32], [0, 0]],
+        [[10, 9], [248, 115], [24813, 5481], [22430, 22], [0, 0]],
     ),
     (
         "stage10",
         "spheres",
-        [[247, 280], [5049, 2168], [6599, 6243], [6763, 18], [417, 45]],
+        [[247, 114], [5049, 977], [6599, 3733], [6763, 11], [417, 45]],
     ),
     (
         "stage10",
         "cubes",
-        [[8, 72], [8358, 491], [8722, 4669], [5295, 24], [1, 0]],
+        [[8, 11], [8358, 202], [8722, 1471], [5295, 19], [1, 0]],
     ),
 ];
 
 /// The same on llvmpipe's GL.
 const AGAINST_TRUTH_GL: [(&str, &str, [[usize; 2]; 5]); 12] = [
     ("stage2", "lecture", [[0, 0], [0, 0], [0, 0], [18, 18], [0, 0]]),
-    ("stage3", "lecture", [[0, 0], [0, 0], [92, 45], [18, 18], [0, 0]]),
-    ("stage4", "lecture", [[0, 0], [1, 4], [8858, 109], [2806, 18], [0, 0]]),
-    ("stage5", "lecture", [[13, 1], [25, 20], [3590, 169], [408, 0], [0, 0]]),
-    (
-        "stage6",
-        "lecture",
-        [[120, 110], [341, 308], [4160, 1020], [401, 4], [3, 3]],
-    ),
+    ("stage3", "lecture", [[0, 0], [0, 0], [92, 0], [18, 18], [0, 0]]),
+    ("stage4", "lecture", [[0, 0], [1, 0], [8858, 0], [2806, 18], [0, 0]]),
+    ("stage5", "lecture", [[13, 0], [25, 0], [3590, 0], [408, 0], [0, 0]]),
+    ("stage6", "lecture", [[120, 3], [341, 3], [4160, 3], [401, 3], [3, 3]]),
     (
         "stage7",
         "lecture",
-        [[152, 129], [553, 539], [5299, 2992], [1754, 77], [92, 92]],
+        [[152, 48], [553, 80], [5299, 322], [1754, 60], [92, 92]],
     ),
     (
         "stage8",
         "lecture",
-        [[972, 162], [6248, 1589], [12828, 10892], [6914, 1041], [98, 98]],
+        [[972, 97], [6248, 776], [12828, 8155], [6914, 1037], [98, 76]],
     ),
     (
         "stage9",
         "lecture",
-        [[600, 1048], [10894, 6511], [14947, 14355], [14880, 986], [617, 617]],
+        [[600, 168], [10894, 2915], [14947, 8685], [14880, 953], [617, 617]],
     ),
     (
         "stage10",
         "combined",
-        [[1103, 813], [15834, 6642], [21822, 20706], [23038, 61], [32, 27]],
+        [[1103, 539], [15834, 3467], [21822, 17336], [23038, 29], [32, 27]],
     ),
     (
         "stage10",
         "mirrors",
-        [[14, 47], [297, 394], [7472, 9856], [22430, 33], [0, 0]],
+        [[14, 9], [297, 115], [7472, 5481], [22430, 22], [0, 0]],
     ),
     (
         "stage10",
         "spheres",
-        [[251, 284], [5052, 2174], [6610, 6255], [6763, 18], [416, 38]],
+        [[251, 116], [5052, 983], [6610, 3740], [6763, 11], [416, 38]],
     ),
     (
         "stage10",
         "cubes",
-        [[75, 65], [8986, 496], [9160, 4791], [5294, 24], [0, 0]],
+        [[75, 11], [8986, 202], [9160, 1471], [5294, 19], [0, 0]],
     ),
 ];

@@ -9,6 +9,7 @@ mod oracle;
 mod far;
 mod float;
 mod refraction;
+mod secondary;
 mod shadows;
 mod shared;
 mod stack;

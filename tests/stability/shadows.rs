@@ -192,16 +192,16 @@ fn robust_rays_leave_past_the_error_bound() {
     }
 }
 
-const SHADOW_SCALES: [f32; 10] = [1e-4, 1e-3, 1e-2, 1.0, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7];
+pub(crate) const SHADOW_SCALES: [f32; 10] = [1e-4, 1e-3, 1e-2, 1.0, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7];
 
 /// One layout and scale of the shadow studies: the scene, stage 4's or 5's modules, 96 x 96
 /// primary rays, and the oracle's answer for each: (object, lit or not or unsettled), None for a
 /// miss.
-struct ShadowStudy {
-    modules: &'static [raystages::shader::Module],
-    scene: Scene,
-    rays: Vec<ProbeRay>,
-    truth: Vec<Option<(i32, Option<bool>)>>,
+pub(crate) struct ShadowStudy {
+    pub(crate) modules: &'static [raystages::shader::Module],
+    pub(crate) scene: Scene,
+    pub(crate) rays: Vec<ProbeRay>,
+    pub(crate) truth: Vec<Option<(i32, Option<bool>)>>,
     lit: usize,
     shadowed: usize,
     unsettled: usize,
@@ -238,7 +238,7 @@ impl Sampling {
 }
 
 impl ShadowStudy {
-    fn new(layout: ShadowLayout, scale: f32) -> ShadowStudy {
+    pub(crate) fn new(layout: ShadowLayout, scale: f32) -> ShadowStudy {
         ShadowStudy::sampled(layout, scale, Sampling::CORNERS)
     }
 
@@ -364,7 +364,7 @@ type Shares = (f64, f64);
 
 /// Where the shadow studies put the lecture's scene, all of it scaled by the study's scale.
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum ShadowLayout {
+pub(crate) enum ShadowLayout {
     /// As the lecture has it, around the world origin, the box's faces on the axes' planes.
     AsIs,
     /// Moved off the axes by a hundred times its size.
@@ -378,7 +378,7 @@ enum ShadowLayout {
 }
 
 impl ShadowLayout {
-    const ALL: [ShadowLayout; 5] = [
+    pub(crate) const ALL: [ShadowLayout; 5] = [
         ShadowLayout::AsIs,
         ShadowLayout::Moved,
         ShadowLayout::TopAtZero,
@@ -386,7 +386,7 @@ impl ShadowLayout {
         ShadowLayout::RotatedMoved,
     ];
 
-    fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             ShadowLayout::AsIs => "as is",
             ShadowLayout::Moved => "moved",

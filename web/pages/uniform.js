@@ -84,8 +84,10 @@ export class SceneUniform {
   }
 
   // The bytes for the settings `now`, for its sample `sample` (0: the lecture's ray through
-  // each pixel's corner).
-  write(now, sample = 0) {
+  // each pixel's corner); the robust method's with the camera and light less `anchor`, the
+  // scene's centre, in f64 and rounded once, as Scene::about_centre moves them.
+  write(now, sample = 0, anchor = null) {
+    const centred = (p) => (anchor ? p.map((v, k) => f32(v - anchor[k])) : p);
     const P = this.scene.placement;
     const camera = this.at('camera.world_from_camera');
     if (now.cameraMoved) {
@@ -94,7 +96,7 @@ export class SceneUniform {
       this.bytes.set(this.home.subarray(camera, camera + 64), camera);
     }
     const eye = camera + 48;
-    this.setVec3(eye, place(P, this.vec3(eye), now));
+    this.setVec3(eye, centred(place(P, this.vec3(eye), now)));
     // A later sample: the image plane slid by the sample's offset, as src/progressive.rs shears
     // the camera (its third column plus the first two, scaled).
     const [dx, dy] = this.stage.samples[sample];
@@ -104,7 +106,7 @@ export class SceneUniform {
       const [a, b] = [f32((-2 * dx) / height), f32((-2 * dy) / height)];
       this.setVec3(camera + 32, [0, 1, 2].map((i) => f32(f32(f32(a * x[i]) + f32(b * y[i])) + z[i])));
     }
-    this.setVec3(this.at('light.position'), place(P, now.light, now));
+    this.setVec3(this.at('light.position'), centred(place(P, now.light, now)));
     this.view.setUint32(this.at('params.max_depth'), now.depth, true);
   }
 }

@@ -9,7 +9,6 @@ use serde_json::{Value, json};
 
 use raystages::controls::{self, Action, Orbit, Step};
 use raystages::error::{Error, Result};
-use raystages::placement::{self, Placement};
 use raystages::scene::Scene;
 use raystages::settings::{MAX_DEPTH, Method, RenderOptions};
 use raystages::shader::{self, Module};
@@ -21,7 +20,10 @@ use raystages::{add, png};
 use raystages::{check, exercise, generated};
 
 mod exercises;
+mod placed;
+
 pub use exercises::{course_files, exercise_entry, exercise_files, judge_of};
+use placed::{about_centre, placed_objects, placement_of};
 
 /// The uniform's fields that the page's controls write: the camera (drag, scroll, R), the
 /// light (the arrow keys), the depth (`[`, `]`) and the threshold.
@@ -101,7 +103,8 @@ pub fn module_change(stage: &[Module], previous: &[Module]) -> (Vec<&'static str
 }
 
 /// A stage's data, `data/<stage>/…`: `stage.json` and, for each scene, `<scene>/scene.json`,
-/// `<scene>/uniform.bin`, `<scene>/placed.json` ([`placed_objects`]) and the layers
+/// `<scene>/uniform.bin`, `<scene>/placed.json` ([`placed_objects`]), `<scene>/about_centre.json`
+/// ([`about_centre`]) and the layers
 /// `<scene>/layer<N>.png` (the labelled sky faces are [`sky_files`]'). `previous` is the stage before
 /// (for the module-list change).
 pub fn stage_files(stage: &'static Stage, previous: &[Module]) -> Result<Vec<File>> {
@@ -244,6 +247,7 @@ fn scene_files(stage: &Stage, choice: &SceneChoice, dir: &str) -> Result<Vec<Fil
         (format!("{dir}/scene.json"), pretty(&manifest)),
         (format!("{dir}/uniform.bin"), bytemuck::bytes_of(&uniform).to_vec()),
         (format!("{dir}/placed.json"), pretty(&placed_objects(&scene))),
+        (format!("{dir}/about_centre.json"), pretty(&about_centre(&scene))),
     ];
     for (i, layer) in layers.iter().enumerate() {
         files.push((format!("{dir}/layer{i}.png"), png::encode(layer)));
@@ -298,47 +302,6 @@ fn sky_of(scene: &Scene) -> Value {
         "sea": layers.iter().map(|i| format!("layer{i}.png")).collect::<Vec<_>>(),
         "labelled": layers.iter().map(|&i| format!("{LABELLED_DIR}/{}", labelled.textures[i])).collect::<Vec<_>>(),
     })
-}
-
-/// What the page's far and scale sliders need (`raystages::placement`): their stops, each far
-/// stop's move and the centre that scaling keeps, as [`Scene::placed`] computes them in f64, and
-/// the objects' text at home, which `placed.json` replaces.
-fn placement_of(scene: &Scene) -> Value {
-    let (centre, _) = Placement::HOME.centre_and_offset(scene);
-    let far: Vec<Value> = placement::far_stops()
-        .into_iter()
-        .map(|far| {
-            let (_, offset) = Placement { far, scale: 1.0 }.centre_and_offset(scene);
-            json!({"value": far, "label": placement::as_written(far), "offset": offset.to_array()})
-        })
-        .collect();
-    let scale: Vec<Value> = placement::scale_stops()
-        .into_iter()
-        .map(|scale| json!({"value": scale, "label": placement::as_written(scale)}))
-        .collect();
-    json!({
-        "centre": centre.to_array(),
-        "far": far,
-        "scale": scale,
-        "home": [0, placement::scale_stops().iter().position(|&s| s == 1.0)],
-        "objects": generated::geometry(scene),
-        "channel": placement::MOVED_CHANNEL,
-    })
-}
-
-/// `placed.json`: the objects' geometry at every pair of stops but home, by "far,scale" (the stops'
-/// indices), fetched when a slider first moves.
-fn placed_objects(scene: &Scene) -> Value {
-    let mut placed = serde_json::Map::new();
-    for (i, &far) in placement::far_stops().iter().enumerate() {
-        for (j, &scale) in placement::scale_stops().iter().enumerate() {
-            let at = Placement { far, scale };
-            if !at.is_home() {
-                placed.insert(format!("{i},{j}"), json!(generated::geometry(&scene.placed(at))));
-            }
-        }
-    }
-    Value::Object(placed)
 }
 
 /// The prelude of a composed shader: its text before the first module.

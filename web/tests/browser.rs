@@ -236,8 +236,9 @@ fn controls_change_the_image_and_reset_restores_it() {
 }
 
 /// The far slider's keys: six presses of F put stage 4 at 1e5 scene sizes, where the page traces
-/// the very WGSL the binary composes there, with the binary's camera and light to the bit, and
-/// its line counts the pixels that moving changed; R brings it home.
+/// the very WGSL the binary composes there, with the binary's camera and light to the bit, by
+/// each method (the robust one about the scene's centre), and its line counts the pixels that
+/// moving changed; R brings it home.
 #[test]
 fn far_puts_the_scene_where_the_binary_does() {
     let Some((_one, session)) = session() else { return };
@@ -285,6 +286,34 @@ fn far_puts_the_scene_where_the_binary_does() {
     println!("far 1e5 on the page: {moved} pixels moved");
     // Measured 35,400 (tests/stability/far.rs counts from far 1).
     assert!((34_000..=37_000).contains(&moved), "{status}");
+    // M: the robust method traces the placed scene about its centre, as the binary does.
+    page.key("m");
+    page.idle();
+    let centred = placed.about_centre();
+    let source = generated::shader_source(
+        stage4.modules,
+        &centred,
+        generated::stack_size(stage4.features(), &centred, 1),
+    );
+    assert_same_source(&page, &source.source, "stage4.html at far 1e5, robust");
+    let bytes = page.bytes("raystages.uniform()");
+    let options = raystages::RenderOptions {
+        method: raystages::Method::Robust,
+        ..raystages::RenderOptions::default()
+    };
+    let expected = raystages::tracer::uniform(&centred, &options, 0);
+    let expected = bytemuck::bytes_of(&expected);
+    for f in export::uniform_fields().expect("the fields") {
+        if f.path == "camera.world_from_camera" || f.path == "light.position" {
+            let (at, len) = (f.offset as usize, if f.path.starts_with("camera") { 64 } else { 12 });
+            assert_eq!(
+                bytes[at..at + len],
+                expected[at..at + len],
+                "the page's {} at far 1e5, robust",
+                f.path
+            );
+        }
+    }
     page.key("r");
     assert!(page.image() == first, "R did not bring the scene home");
     assert_eq!(page.eval("raystages.state().far"), 0);

@@ -62,6 +62,9 @@ pub enum ProbeKind {
     Hit = 0,
     /// The closest hit, and the stage's `light_visible` there.
     Shadow = 1,
+    /// The closest hit, its `spawn` on the side away from its normal, where a refracted ray
+    /// starts into the surface.
+    Inward = 2,
 }
 
 /// Runs `rays` through the closest hit (and, for [`ProbeKind::Shadow`], the light test) of
