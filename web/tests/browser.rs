@@ -252,26 +252,7 @@ fn far_puts_the_scene_where_the_binary_does() {
     let (home, _) = stage4.scenes[0].load(None).expect("the scene loads");
     let at = raystages::Placement { far: 1e5, scale: 1.0 };
     let placed = home.placed(at);
-    let source = generated::shader_source(
-        stage4.modules,
-        &placed,
-        generated::stack_size(stage4.features(), &placed, 1),
-    );
-    assert_same_source(&page, &source.source, "stage4.html at far 1e5");
-    let bytes = page.bytes("raystages.uniform()");
-    let expected = raystages::tracer::uniform(&placed, &raystages::RenderOptions::default(), 0);
-    let expected = bytemuck::bytes_of(&expected);
-    for f in export::uniform_fields().expect("the fields") {
-        if f.path == "camera.world_from_camera" || f.path == "light.position" {
-            let (at, len) = (f.offset as usize, if f.path.starts_with("camera") { 64 } else { 12 });
-            assert_eq!(
-                bytes[at..at + len],
-                expected[at..at + len],
-                "the page's {} at far 1e5",
-                f.path
-            );
-        }
-    }
+    assert_traces(&page, stage4, &placed, "stage4.html at far 1e5");
     let status = page.eval("document.getElementById('status').textContent");
     let status = status.as_str().unwrap_or_default();
     let line = status
@@ -289,19 +270,24 @@ fn far_puts_the_scene_where_the_binary_does() {
     // M: the robust method traces the placed scene about its centre, as the binary does.
     page.key("m");
     page.idle();
-    let centred = placed.about_centre();
-    let source = generated::shader_source(
-        stage4.modules,
-        &centred,
-        generated::stack_size(stage4.features(), &centred, 1),
+    assert_traces(&page, stage4, &placed.about_centre(), "stage4.html at far 1e5, robust");
+    page.key("r");
+    assert!(page.image() == first, "R did not bring the scene home");
+    assert_eq!(page.eval("raystages.state().far"), 0);
+    page.assert_console_clean("stage4.html");
+}
+
+/// That the page traces `scene` as the binary would: its WGSL, and its uniform's camera and light
+/// to the bit.
+fn assert_traces(page: &Page, stage: &Stage, scene: &raystages::Scene, what: &str) {
+    let stack = generated::stack_size(stage.features(), scene, 1);
+    assert_same_source(
+        page,
+        &generated::shader_source(stage.modules, scene, stack).source,
+        what,
     );
-    assert_same_source(&page, &source.source, "stage4.html at far 1e5, robust");
     let bytes = page.bytes("raystages.uniform()");
-    let options = raystages::RenderOptions {
-        method: raystages::Method::Robust,
-        ..raystages::RenderOptions::default()
-    };
-    let expected = raystages::tracer::uniform(&centred, &options, 0);
+    let expected = raystages::tracer::uniform(scene, &raystages::RenderOptions::default(), 0);
     let expected = bytemuck::bytes_of(&expected);
     for f in export::uniform_fields().expect("the fields") {
         if f.path == "camera.world_from_camera" || f.path == "light.position" {
@@ -309,15 +295,11 @@ fn far_puts_the_scene_where_the_binary_does() {
             assert_eq!(
                 bytes[at..at + len],
                 expected[at..at + len],
-                "the page's {} at far 1e5, robust",
+                "{what}: the page's {}",
                 f.path
             );
         }
     }
-    page.key("r");
-    assert!(page.image() == first, "R did not bring the scene home");
-    assert_eq!(page.eval("raystages.state().far"), 0);
-    page.assert_console_clean("stage4.html");
 }
 
 /// L on stage 7's page shows the labelled sky faces, as `--sky labelled` renders them, and R
