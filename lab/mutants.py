@@ -286,7 +286,7 @@ MUTANTS = [
     # GL's own figures.
     (
         "about its centre: the robust method traces the scene where it is",
-        "src/tracer/mod.rs",
+        "src/tracer/pipelines.rs",
         "Method::Robust if self.tuning.about_centre => Cow::Owned(self.scene.about_centre()),",
         "Method::Robust if false => Cow::Owned(self.scene.about_centre()),",
         ["stability:every_stage_against_the_truth", "stability:far_scene_shares"],
