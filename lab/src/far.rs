@@ -1,6 +1,6 @@
 //! The scene far away (`--far`) and scaled (`--scale`): any stage rendered there by each method,
 //! the f64 tracer's truth for the same placement, and how far an image is from it; the README's
-//! strip of stage 4.
+//! strip of stages 4 and 9.
 
 use image::RgbaImage;
 use raystages::placement::{MOVED_CHANNEL, extent};
@@ -136,20 +136,20 @@ impl OffTruth {
     }
 }
 
-/// The strip: a row per method (the lecture's above the robust), a column per distance of
-/// [`STRIP_FARS`], each tile `size` x `size`.
-pub fn strip(gpu: &Gpu, stage: &Stage, size: u32) -> Result<RgbaImage> {
-    let mut far = Far::new(gpu, stage)?;
-    let mut out = RgbaImage::new(size * STRIP_FARS.len() as u32, size * Method::ALL.len() as u32);
-    for (row, method) in Method::ALL.into_iter().enumerate() {
-        for (column, d) in STRIP_FARS.into_iter().enumerate() {
-            let tile = far.render(gpu, Placement { far: d, scale: 1.0 }, method, size)?;
-            image::imageops::replace(
-                &mut out,
-                &tile,
-                i64::from(size) * column as i64,
-                i64::from(size) * row as i64,
-            );
+/// The strip: a row per stage and method (each stage's lecture method above its robust one), a
+/// column per distance of [`STRIP_FARS`], each tile `size` x `size`.
+pub fn strip(gpu: &Gpu, stages: &[&Stage], size: u32) -> Result<RgbaImage> {
+    let rows = (stages.len() * Method::ALL.len()) as u32;
+    let mut out = RgbaImage::new(size * STRIP_FARS.len() as u32, size * rows);
+    let mut row = 0;
+    for stage in stages {
+        let mut far = Far::new(gpu, stage)?;
+        for method in Method::ALL {
+            for (column, d) in STRIP_FARS.into_iter().enumerate() {
+                let tile = far.render(gpu, Placement { far: d, scale: 1.0 }, method, size)?;
+                image::imageops::replace(&mut out, &tile, i64::from(size) * column as i64, i64::from(size) * row);
+            }
+            row += 1;
         }
     }
     Ok(out)
