@@ -4,10 +4,13 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
+use image::RgbaImage;
+
 use crate::error::{Error, Result};
 use crate::exercise::{self, Lesson};
 use crate::gpu::{self, Gpu};
-use crate::settings::RenderOptions;
+use crate::scene::Scene;
+use crate::settings::{Method, RenderOptions};
 use crate::stage::Stage;
 use crate::tracer::{Rendered, Tracer};
 use crate::{cli, generated, placement, png, window};
@@ -181,18 +184,31 @@ fn headless(stage: &Stage, args: &cli::Args) -> Result<()> {
     );
     if !args.placement.is_home() {
         // The same render at home, as the render was made (the first tracer's memory given
-        // back), to say what moving the scene changed.
-        let mut tracer = Tracer::new(&gpu, stage.modules, home, &layers)?;
-        if let Some(texts) = edited {
-            tracer.set_texts(texts, &options)?;
+        // back), to say what moving the scene changed; under the robust method, the lecture's too.
+        let trace = |scene: Scene, options: &RenderOptions| -> Result<RgbaImage> {
+            let mut tracer = Tracer::new(&gpu, stage.modules, scene, &layers)?;
+            if let Some(texts) = &edited {
+                tracer.set_texts(texts.clone(), options)?;
+            }
+            Ok(render(stage.name, &gpu, tracer, options)?.0.image)
+        };
+        let at_home = trace(home.clone(), &options)?;
+        let mut line = placement::moved_line(&at_home, &rendered.image);
+        if options.method == Method::Robust {
+            let lecture = RenderOptions {
+                method: Method::Lecture,
+                ..options
+            };
+            let (lecture_home, lecture_here) = (
+                trace(home.clone(), &lecture)?,
+                trace(home.placed(args.placement), &lecture)?,
+            );
+            line += &placement::methods_line(
+                placement::moved_pixels(&at_home, &rendered.image),
+                placement::moved_pixels(&lecture_home, &lecture_here),
+            );
         }
-        let (at_home, _, _) = render(stage.name, &gpu, tracer, &options)?;
-        println!(
-            "{}: at {}, {}",
-            stage.name,
-            args.placement.describe(),
-            placement::moved_line(&at_home.image, &rendered.image)
-        );
+        println!("{}: at {}, {line}", stage.name, args.placement.describe());
     }
     Ok(())
 }

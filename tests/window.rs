@@ -5,6 +5,7 @@
 
 mod common;
 
+use raystages::Method;
 use std::process::Command;
 
 #[test]
@@ -148,8 +149,9 @@ fn a_new_depth_compiles_without_freezing_the_window() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// F moves the scene ten times farther: the window traces it there, and its line counts the
-/// pixels that differ from the same view at home, as the headless renders count them.
+/// F moves the scene ten times farther: the window traces it there, by the robust method, and
+/// its line counts the pixels that differ from the same view at home, by that method and by the
+/// lecture's, as the headless renders count them.
 #[test]
 fn f_moves_the_scene_farther_and_counts_what_changed() {
     if !common::has_xvfb() || !common::has_tools(&["xdotool", "timeout"], "apt-get install xdotool") {
@@ -161,7 +163,7 @@ fn f_moves_the_scene_farther_and_counts_what_changed() {
     // one counts; F then compiles the new objects, and a frame after counts there.
     let (out, frames) = press_then_close(
         env!("CARGO_BIN_EXE_stage4"),
-        "--width 160 --height 120 --far 10000 --converge 1",
+        "--width 160 --height 120 --far 10000 --converge 1 --method robust",
         "presented; far 1e4, scale 1: [0-9]",
         "f",
         r#"grep -q "presented; far 1e5, scale 1: [0-9]" "$3""#,
@@ -175,14 +177,20 @@ fn f_moves_the_scene_farther_and_counts_what_changed() {
     );
     let stage = &common::stages::stage4::STAGE;
     let (home, layers) = stage.scenes[0].load(None).expect("loads");
-    let options = raystages::RenderOptions {
+    let by = |method| raystages::RenderOptions {
         width: 160,
         height: 120,
+        method,
         ..raystages::RenderOptions::default()
     };
-    let render = |scene| common::render_scene(stage, scene, &layers, &options);
-    let far = render(home.placed(raystages::Placement { far: 1e5, scale: 1.0 }));
-    let line = raystages::placement::moved_line(&render(home), &far);
+    let render = |scene: &raystages::Scene, method| common::render_scene(stage, scene.clone(), &layers, &by(method));
+    let placed = home.placed(raystages::Placement { far: 1e5, scale: 1.0 });
+    let moved = |method| {
+        let (at_home, far) = (render(&home, method), render(&placed, method));
+        (raystages::placement::moved_pixels(&at_home, &far), at_home, far)
+    };
+    let ((robust, at_home, far), (lecture, _, _)) = (moved(Method::Robust), moved(Method::Lecture));
+    let line = raystages::placement::moved_line(&at_home, &far) + &raystages::placement::methods_line(robust, lecture);
     assert!(
         frames.contains(
             "frame 1 presented; far 1e4, scale 1: counting what moving changed once the view at home compiles"

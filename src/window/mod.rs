@@ -122,7 +122,7 @@ impl ApplicationHandler<Wake> for App<'_> {
                 Err(e) => self.fail(event_loop, e),
             },
             Wake::ShadersChanged => state.reload(self.stage),
-            Wake::HomeCompiled(compiled, epoch) => state.home_compiled(compiled, epoch),
+            Wake::HomeCompiled(compiled, epoch, part) => state.home_compiled(compiled, epoch, part),
             Wake::Checked(verdict) => state.exercise_checked(verdict),
         }
     }

@@ -18,7 +18,7 @@ use super::options::WindowOptions;
 use super::screen::Screen;
 use super::title::Title;
 use super::view::View;
-use super::wake::{Wake, spawn_compile};
+use super::wake::{Part, Wake, spawn_compile};
 use super::watch::ActiveWatch;
 use crate::error::Result;
 use crate::gpu::Gpu;
@@ -280,9 +280,10 @@ impl State {
         Ok(())
     }
 
-    /// The home tracer's pipeline arrived: the next frame counts what moving changed.
-    pub(super) fn home_compiled(&mut self, compiled: Result<Compiled>, epoch: u64) {
-        match self.home.compiled(compiled, epoch) {
+    /// A pipeline of the count away from home arrived: the next frame counts what moving
+    /// changed.
+    pub(super) fn home_compiled(&mut self, compiled: Result<Compiled>, epoch: u64, part: Part) {
+        match self.home.compiled(compiled, epoch, part) {
             Ok(true) => {
                 self.dirty = true;
                 self.screen.window.request_redraw();

@@ -16,11 +16,20 @@ pub(super) enum Wake {
     Compiled(Result<Compiled>, f64),
     /// A file in the watched folder changed (`--watch`, `--exercise`).
     ShadersChanged,
-    /// The home tracer's pipeline, for the count away from home; the number is the tracer's
-    /// epoch, since a later tracer has other texts or layers.
-    HomeCompiled(Result<Compiled>, u64),
+    /// A pipeline for the count away from home, for one of its tracers; the number is the
+    /// count's epoch, since a later one has other texts or layers.
+    HomeCompiled(Result<Compiled>, u64, Part),
     /// The exercise's check of the learner's last text.
     Checked(Result<Verdict>),
+}
+
+/// Which of the count's tracers a pipeline was compiled for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Part {
+    /// The view at home.
+    Home,
+    /// The lecture's method where the window's scene is, beside the robust method.
+    LectureHere,
 }
 
 /// Compiles `job` on another thread, then wakes the loop with `wake(compiled, ms)`.

@@ -152,7 +152,8 @@ fn no_display_falls_back_to_a_png() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// `--far` writes the image far away, by either method, and says how much moving it changed.
+/// `--far` writes the image far away, by either method, and says how much moving it changed;
+/// under the robust method, by the lecture's too.
 #[test]
 fn far_writes_the_image_and_says_what_changed() {
     let dir = std::env::temp_dir().join(format!("raystages-far-{}", std::process::id()));
@@ -182,6 +183,15 @@ fn far_writes_the_image_and_says_what_changed() {
             measured.contains(&moved),
             "{method}: {moved} pixels moved, not in {measured:?}"
         );
+        // Under the robust method the line says what the lecture's moved at the same place too.
+        let lecture: Option<usize> = stdout
+            .split(&format!("; robust: {moved} pixels moved, lecture: "))
+            .nth(1)
+            .and_then(|rest| rest.trim().parse().ok());
+        match method {
+            "robust" => assert!(lecture.is_some_and(|n| (31_000..=40_000).contains(&n)), "{stdout}"),
+            _ => assert!(!stdout.contains("robust: "), "{stdout}"),
+        }
         assert_eq!(
             image::open(dir.join(format!("{method}.png"))).expect("written").width(),
             512

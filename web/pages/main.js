@@ -4,7 +4,7 @@
 // the page starts, as src/window/ does; the parts are the modules it imports.
 
 import * as common from './common.js';
-import { Checker, lectureImage, toleranceOf } from './check.js';
+import { Checker, countDiffering, lectureImage, toleranceOf } from './check.js';
 import { Converge } from './converge.js';
 import * as controls from './controls.js';
 import { Display, savePng } from './display.js';
@@ -127,10 +127,20 @@ async function frame(fresh) {
   }
   const now = settingsNow(state);
   let homeBytes = null;
+  let lectureMoved = null;
   if (!atHome(P, now)) {
     placed ??= await common.json(`${sceneDir}/placed.json`);
-    device.queue.submit([(await encodeTrace({ ...now, far: P.home[0], scale: P.home[1] })).finish()]);
-    homeBytes = await tracer.image(true);
+    const traced = async (settings) => {
+      device.queue.submit([(await encodeTrace(settings)).finish()]);
+      return tracer.image(true);
+    };
+    const home = (settings) => ({ ...settings, far: P.home[0], scale: P.home[1] });
+    homeBytes = await traced(home(now));
+    // Under the robust method, what moving changed by the lecture's too, as the window says.
+    if (robust(now)) {
+      const lecture = { ...now, method: 0 };
+      lectureMoved = countDiffering(await traced(lecture), await traced(home(lecture)), P.channel).pixels;
+    }
   }
   const encoder = await encodeTrace(now);
   display.encode(encoder);
@@ -156,7 +166,7 @@ async function frame(fresh) {
   let checked = page.check ? page.check.line : "off the lecture's view: R goes back to it, and the check";
   // Once an exercise is started its own check speaks, as in the window under --exercise.
   if (lesson?.started()) checked = `${lesson.exercise.name}: its check's line is the one above the modules`;
-  if (homeBytes) checked = `${describePlacement(P, now)}: ${movedLine(P, homeBytes, bytes)} (R goes back, and to the check)`;
+  if (homeBytes) checked = `${describePlacement(P, now)}: ${movedLine(P, homeBytes, bytes, lectureMoved)} (R goes back, and to the check)`;
   showView();
   page.line = `${width}x${height} · ${ms.toFixed(1)} ms · ${page.rays} · ${method} method${depth}${note} · ${checked}`;
   $('status').textContent = `${page.line} · ${converge.line()}`;

@@ -19,12 +19,14 @@ function place(P, p, now) {
 }
 
 // Away from home, what the sliders changed: the pixels of `bytes` that differ from `homeBytes`,
-// the same view traced at home, by more than the channel step, said as the window says it.
-export function movedLine(P, homeBytes, bytes) {
+// the same view traced at home, by more than the channel step, said as the window says it; under
+// the robust method, with what the lecture's moved (`lectureMoved`) beside it.
+export function movedLine(P, homeBytes, bytes, lectureMoved = null) {
   const n = countDiffering(bytes, homeBytes, P.channel).pixels;
   const share = ((100 * n) / (bytes.length / 4)).toFixed(2);
   const s = n === 1 ? '' : 's';
-  return `${n} pixel${s} (${share}%) differ${s ? '' : 's'} from far 0, scale 1 by more than ${P.channel}/255`;
+  const methods = lectureMoved === null ? '' : `; robust: ${n} pixels moved, lecture: ${lectureMoved}`;
+  return `${n} pixel${s} (${share}%) differ${s ? '' : 's'} from far 0, scale 1 by more than ${P.channel}/255${methods}`;
 }
 
 // The settings of the lecture's view, which the check compares and R goes back to: the stage's

@@ -238,7 +238,7 @@ fn controls_change_the_image_and_reset_restores_it() {
 /// The far slider's keys: six presses of F put stage 4 at 1e5 scene sizes, where the page traces
 /// the very WGSL the binary composes there, with the binary's camera and light to the bit, by
 /// each method (the robust one about the scene's centre), and its line counts the pixels that
-/// moving changed; R brings it home.
+/// moving changed, by the robust method beside the lecture's; R brings it home.
 #[test]
 fn far_puts_the_scene_where_the_binary_does() {
     let Some((_one, session)) = session() else { return };
@@ -271,6 +271,18 @@ fn far_puts_the_scene_where_the_binary_does() {
     page.key("m");
     page.idle();
     assert_traces(&page, stage4, &placed.about_centre(), "stage4.html at far 1e5, robust");
+    // Its line says what each method moved, as the binary's: the robust none, the lecture's acne.
+    let status = page.eval("document.getElementById('status').textContent");
+    let status = status.as_str().unwrap_or_default();
+    let counts: Vec<usize> = status
+        .split("; robust: ")
+        .nth(1)
+        .map(|rest| rest.split([' ', ',']).filter_map(|w| w.parse().ok()).take(2).collect())
+        .unwrap_or_default();
+    assert!(
+        matches!(counts[..], [robust, lecture] if robust <= 30 && (34_000..=37_000).contains(&lecture)),
+        "{status}"
+    );
     page.key("r");
     assert!(page.image() == first, "R did not bring the scene home");
     assert_eq!(page.eval("raystages.state().far"), 0);
