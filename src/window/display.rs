@@ -93,7 +93,8 @@ pub(super) fn upload(gpu: &Gpu, image: &image::RgbaImage, label: &str) -> wgpu::
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
             format: crate::tracer::FORMAT,
-            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+            // COPY_SRC: read back for --screenshot where the surface can't be (GL).
+            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST | wgpu::TextureUsages::COPY_SRC,
             view_formats: &[],
         },
         wgpu::util::TextureDataOrder::LayerMajor,

@@ -157,13 +157,13 @@ impl State {
             self.converge.add(&self.gpu, &mut self.tracer, &self.options)?;
             self.show_title();
         }
-        let shown = self
+        let shown_texture = self
             .exercise
             .as_ref()
             .and_then(|e| e.texture.as_ref())
             .or(self.checker.shown())
-            .or(self.converge.texture())
-            .map(|texture| texture.create_view(&wgpu::TextureViewDescriptor::default()));
+            .or(self.converge.texture());
+        let shown = shown_texture.map(|texture| texture.create_view(&wgpu::TextureViewDescriptor::default()));
         let image = shown
             .as_ref()
             .unwrap_or_else(|| self.tracer.output_view().expect("a frame was traced"));
@@ -172,9 +172,11 @@ impl State {
         // compiling on the other thread.
         if self.hooks.capture {
             self.gpu.wait()?;
-            let captured = match self.screen.screenshot(&self.gpu, &frame.texture)? {
-                Some(image) => image,
-                None => self.shown()?,
+            // Where the surface can't be read back (GL), the texture that was drawn to it.
+            let captured = match (self.screen.screenshot(&self.gpu, &frame.texture)?, shown_texture) {
+                (Some(image), _) => image,
+                (None, Some(texture)) => self.gpu.read_texture(texture)?,
+                (None, None) => self.tracer.read_back(&self.gpu)?,
             };
             self.hooks.captured = Some(captured);
         }
