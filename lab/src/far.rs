@@ -70,6 +70,16 @@ impl Far {
         reference::render::<f64>(self.composition, &self.home, &self.layers, &options).image
     }
 
+    /// The f64 tracer's image of the very scene the robust method is given at `placement`:
+    /// placed and rounded to f32, then moved about its centre. It is the robust image with exact
+    /// arithmetic, so what that image differs from it by is f32's arithmetic (acne, a ray lost
+    /// through an edge), not the rounding of the placement, which both share.
+    pub fn truth_as_given(&self, placement: Placement, size: u32) -> RgbaImage {
+        let given = self.home.placed(placement).about_centre();
+        let options = reference::Options::from(&self.options(Method::Robust, size));
+        reference::render::<f64>(self.composition, &given, &self.layers, &options).image
+    }
+
     /// Whether f32 can place the scene at `placement` to within a pixel: the spacing of f32 at
     /// the placed scene's largest coordinate, camera and light included, is under the footprint
     /// of a pixel of `size` across the scene.

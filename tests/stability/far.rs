@@ -232,7 +232,9 @@ fn far_scene_shares() {
 /// image against the truth: the f64 tracer's image of the same scene placed in f64
 /// (`docs/accuracy.md` has the table). Where f32 resolves the placement ([`Far::resolvable`]),
 /// the robust image is at least as close to the truth as the lecture's (its error summed over
-/// the image is no larger); everywhere, the pixels off are as measured.
+/// the image is no larger), and far away it has no acne: its surfaces are those of the f64 image
+/// of the scene it was given ([`Far::truth_as_given`]); everywhere, the pixels off are as
+/// measured.
 #[test]
 fn every_stage_against_the_truth() {
     use raystages::Placement;
@@ -252,7 +254,7 @@ fn every_stage_against_the_truth() {
     println!("| stage | scene | placement | resolved | lecture: off (surfaces) | robust: off (surfaces) |");
     println!("|---|---|---|---|---|---|");
     let mut found = Vec::new();
-    let mut failures = Vec::new();
+    let (mut acne_found, mut failures) = (Vec::new(), Vec::new());
     for stage in stages::RAY_STAGES {
         for choice in stage.scenes {
             let mut far = Far::of(gpu(), stage, choice).unwrap_or_else(|e| panic!("{e}"));
@@ -263,14 +265,28 @@ fn every_stage_against_the_truth() {
             let mut row = Vec::new();
             for (k, placement) in placements.into_iter().enumerate() {
                 let truth = far.truth(placement, SIZE);
-                let mut off = |method| {
-                    let image = far
-                        .render(gpu(), placement, method, SIZE)
-                        .unwrap_or_else(|e| panic!("{e}"));
-                    OffTruth::of(&truth, &image)
+                let mut traced = |method| {
+                    far.render(gpu(), placement, method, SIZE)
+                        .unwrap_or_else(|e| panic!("{e}"))
                 };
-                let (lecture, robust) = (off(Method::Lecture), off(Method::Robust));
+                let (lecture_image, robust_image) = (traced(Method::Lecture), traced(Method::Robust));
+                let (lecture, robust) = (
+                    OffTruth::of(&truth, &lecture_image),
+                    OffTruth::of(&truth, &robust_image),
+                );
                 let resolvable = far.resolvable(placement, SIZE);
+                let at = format!("{} {} at {}", stage.name, choice.name, placement.describe());
+                // Acne: surfaces off the exact image of the very scene the robust method was
+                // given, which shares its rounded placement (measured: 5 at most, stage 8's).
+                if placement.scale == 1.0 && resolvable {
+                    let acne = OffTruth::of(&far.truth_as_given(placement, SIZE), &robust_image).surfaces();
+                    acne_found.push(format!("{at}: {acne}"));
+                    if acne > ACNE_MOST {
+                        failures.push(format!(
+                            "{at}: robust acne, {acne} surface pixels off its own scene's truth"
+                        ));
+                    }
+                }
                 let share = |n: usize| 100.0 * n as f64 / f64::from(SIZE * SIZE);
                 println!(
                     "| {} | {} | {} | {} | {:.2}% ({:.2}%) | {:.2}% ({:.2}%) |",
@@ -283,7 +299,6 @@ fn every_stage_against_the_truth() {
                     share(robust.off),
                     share(robust.surfaces()),
                 );
-                let at = format!("{} {} at {}", stage.name, choice.name, placement.describe());
                 // Up to 8/255 summed over the image, where both are the truth to a rounding
                 // (measured: 1/255 more, at scales 1e-3 and 1e3, on both backends).
                 if resolvable && robust.error > lecture.error + 8 {
@@ -308,8 +323,17 @@ fn every_stage_against_the_truth() {
         }
     }
     println!("measured here:\n{}", found.join("\n"));
+    println!(
+        "robust surfaces off the truth of the scene it was given:\n{}",
+        acne_found.join("\n")
+    );
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// The most surface pixels of 256 x 256 by which a resolved far robust image may differ from
+/// the f64 image of the scene it was given: 5 measured on lavapipe and llvmpipe's GL, where the
+/// lecture's acne at far 1e4 is 5 742 in stage 8 and 10 227 in stage 9.
+const ACNE_MOST: usize = 8;
 
 /// Pixels of 256 x 256 off the truth by more than 2/255, [lecture, robust], at far 1e3, 1e4 and
 /// 1e5 and at scale 1e-3 and 1e3, measured on lavapipe.
