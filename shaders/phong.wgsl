@@ -3,10 +3,6 @@
 // The lighting factor at a hit, which the surface's colour is multiplied by.
 fn lighting(r: Ray, h: Hit) -> vec3f {
     let m = material(h.material);
-    // A sky box is not lit: it shows its image as it is.
-    if m.unlit != 0u {
-        return vec3f(1.0);
-    }
     var ads = light.global_ambient + light.ambient * m.ambient;
     if light_visible(h) {
         let to_light = normalize(light.position - h.p);
@@ -18,8 +14,4 @@ fn lighting(r: Ray, h: Hit) -> vec3f {
         ads += light.specular * m.specular * pow(max(cos_phi, 0.0), m.shininess);
     }
     return vec3f(ads);
-}
-
-fn shade(r: Ray, h: Hit) -> vec3f {
-    return lighting(r, h) * albedo(h);
 }

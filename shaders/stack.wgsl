@@ -40,7 +40,7 @@ fn raytrace(primary: Ray) -> vec3f {
         var from_stack = true;
         if h.object >= 0 {
             let m = material(h.material);
-            let w = e.weight * lighting(e.ray, h);
+            let w = e.weight * lit(e.ray, h);
             if m.base != 0.0 {
                 color += w * m.base * albedo(h);
             }

@@ -71,8 +71,11 @@ pub enum Albedo {
 pub enum Shade {
     /// `flat.wgsl`: the albedo, unlit.
     Flat,
-    /// `phong.wgsl`: ADS lighting (it also defines `lighting`, which the walks past `trace` call).
-    Phong,
+    /// `lit.wgsl`: the albedo times `lighting`, the ADS lighting of `phong.wgsl`.
+    Lit,
+    /// `unlit.wgsl`: the same, but an unlit material (the sky box) shows its albedo as it is; it
+    /// defines `lit`, the lighting factor that the stack multiplies by.
+    Unlit,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -172,8 +175,12 @@ modules! {
     TEXTURE = "texture", Role::Albedo(Albedo::Texture);
     /// Unlit shading.
     FLAT = "flat", Role::Shade(Shade::Flat);
-    /// ADS (Phong) lighting.
-    PHONG = "phong", Role::Shade(Shade::Phong);
+    /// ADS (Phong) lighting, `lighting`.
+    PHONG = "phong", Role::Common;
+    /// Lit shading.
+    LIT = "lit", Role::Shade(Shade::Lit);
+    /// Lit shading, with unlit materials for the sky box.
+    UNLIT = "unlit", Role::Shade(Shade::Unlit);
     /// Every point sees the light.
     UNSHADOWED = "unshadowed", Role::LightVisible(Visibility::Unshadowed);
     /// The shadow ray.

@@ -16,7 +16,7 @@ pub const STAGE: Stage = Stage {
     title: "many rays: an explicit ray stack",
     program: "16.11-16.13",
     modules: &[
-        SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, PLANE, ROOM, WORLD_ROOM, TEXTURE, PHONG, SHADOW, STACK, MAIN,
+        SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, PLANE, ROOM, WORLD_ROOM, TEXTURE, PHONG, UNLIT, SHADOW, STACK, MAIN,
     ],
     scenes: &[
         SceneChoice {

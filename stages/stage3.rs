@@ -1,8 +1,8 @@
 //! Stage 3: ADS (Phong) lighting (the book's Program 16.3).
 //!
 //! Builds on stage 2: flat colours (`FLAT`) give way to ambient, diffuse and specular lighting
-//! from one point light (`PHONG`). Program 16.3 has no shadow test yet, so every point sees the
-//! light (`UNSHADOWED`, which stage 4 replaces).
+//! from one point light (`PHONG`), which a hit's colour is multiplied by (`LIT`). Program 16.3
+//! has no shadow test yet, so every point sees the light (`UNSHADOWED`, which stage 4 replaces).
 
 use glam::vec3;
 use raystages::exercise::{Checked, Exercise, Setup, setup};
@@ -14,7 +14,7 @@ pub const STAGE: Stage = Stage {
     title: "ADS (Phong) lighting",
     program: "16.3",
     modules: &[
-        SCENE, RAY, CAMERA, SPHERE, BOX, ALIGNED, WORLD, COLOR, PHONG, UNSHADOWED, TRACE, MAIN,
+        SCENE, RAY, CAMERA, SPHERE, BOX, ALIGNED, WORLD, COLOR, PHONG, LIT, UNSHADOWED, TRACE, MAIN,
     ],
     scenes: &[scenes::SPHERE_AND_BOX],
     exercises: &[AMBIENT_DIFFUSE, SPECULAR],
@@ -44,11 +44,10 @@ const AMBIENT_DIFFUSE: Exercise = Exercise {
         // Surfaces that face away from the light: the clamp at 0.
         setup::LIGHT_MOVED.light_terms(NO_SPECULAR),
         setup::INSIDE_SPHERE.light_terms(NO_SPECULAR),
-        // Stage 3's scene has no unlit material and no shadow: stage 7's sky box is unlit, and
-        // its shadows show the ambient term outside the light's test.
+        // Stage 3's scene has no shadow: stage 4's show the ambient term outside the light's test.
         setup::LECTURE
-            .named("stage 7's scene, with its unlit sky box")
-            .in_stage("stage7")
+            .named("stage 4's shadows")
+            .in_stage("stage4")
             .light_terms(NO_SPECULAR),
     ]),
 };

@@ -16,7 +16,7 @@ pub const STAGE: Stage = Stage {
     title: "shadows",
     program: "16.4",
     modules: &[
-        SCENE, RAY, CAMERA, SPHERE, BOX, ALIGNED, WORLD, COLOR, PHONG, SHADOW, TRACE, MAIN,
+        SCENE, RAY, CAMERA, SPHERE, BOX, ALIGNED, WORLD, COLOR, PHONG, LIT, SHADOW, TRACE, MAIN,
     ],
     scenes: &[scenes::SPHERE_AND_BOX],
     exercises: &[SHADOW_RAY, ROBUST_OFFSET],

@@ -15,7 +15,7 @@ pub const STAGE: Stage = Stage {
     title: "an oriented (rotated) box",
     program: "16.5",
     modules: &[
-        SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, WORLD, COLOR, PHONG, SHADOW, TRACE, MAIN,
+        SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, WORLD, COLOR, PHONG, LIT, SHADOW, TRACE, MAIN,
     ],
     scenes: &[SceneChoice {
         name: "lecture",

@@ -16,7 +16,7 @@ pub const STAGE: Stage = Stage {
     title: "textures",
     program: "16.6",
     modules: &[
-        SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, WORLD, TEXTURE, PHONG, SHADOW, TRACE, MAIN,
+        SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, WORLD, TEXTURE, PHONG, LIT, SHADOW, TRACE, MAIN,
     ],
     scenes: &[SceneChoice {
         name: "lecture",

@@ -2,8 +2,8 @@
 //!
 //! Builds on stage 6: `WORLD_ROOM` replaces `WORLD`, adding two new shapes. `ROOM` is a big box
 //! seen from inside, each face showing its own unlit image; which image goes on which face is
-//! the lecture's "left or right?" question (see `room.wgsl`). `PLANE` is a bounded floor with the
-//! procedural checkerboard.
+//! the lecture's "left or right?" question (see `room.wgsl`); `UNLIT` replaces `LIT`, so that the
+//! sky box shows its images unlit. `PLANE` is a bounded floor with the procedural checkerboard.
 
 use raystages::exercise::setup::{self, Camera, Setup};
 use raystages::exercise::{Checked, Exercise};
@@ -15,7 +15,7 @@ pub const STAGE: Stage = Stage {
     title: "a sky box and a checkerboard floor",
     program: "16.7-16.8",
     modules: &[
-        SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, PLANE, ROOM, WORLD_ROOM, TEXTURE, PHONG, SHADOW, TRACE, MAIN,
+        SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, PLANE, ROOM, WORLD_ROOM, TEXTURE, PHONG, UNLIT, SHADOW, TRACE, MAIN,
     ],
     scenes: &[SceneChoice {
         name: "lecture",

@@ -14,7 +14,8 @@ pub const STAGE: Stage = Stage {
     title: "reflection",
     program: "16.9",
     modules: &[
-        SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, PLANE, ROOM, WORLD_ROOM, TEXTURE, PHONG, SHADOW, REFLECT, MAIN,
+        SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, PLANE, ROOM, WORLD_ROOM, TEXTURE, PHONG, UNLIT, SHADOW, REFLECT,
+        MAIN,
     ],
     scenes: &[SceneChoice {
         name: "lecture",

@@ -16,7 +16,8 @@ pub const STAGE: Stage = Stage {
     title: "refraction",
     program: "16.10",
     modules: &[
-        SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, PLANE, ROOM, WORLD_ROOM, TEXTURE, PHONG, SHADOW, REFRACT, MAIN,
+        SCENE, RAY, CAMERA, SPHERE, BOX, ORIENTED, PLANE, ROOM, WORLD_ROOM, TEXTURE, PHONG, UNLIT, SHADOW, REFRACT,
+        MAIN,
     ],
     scenes: &[SceneChoice {
         name: "lecture",

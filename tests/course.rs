@@ -218,11 +218,9 @@ fn a_loop_that_never_ends_and_a_type_error_are_said() {
         "{out}"
     );
     assert!(seconds < 10.0, "the loop took {seconds:.1} s to be caught");
-    let typo = stack.answered().replacen(
-        "let w = e.weight * lighting(e.ray, h);",
-        "let w = e.weight * h.material;",
-        1,
-    );
+    let typo = stack
+        .answered()
+        .replacen("let w = e.weight * lit(e.ray, h);", "let w = e.weight * h.material;", 1);
     std::fs::write(&file, typo).expect("write");
     let (_, out, _) = run(COURSE, &dir, &["check", "stack"]);
     assert!(

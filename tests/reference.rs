@@ -287,10 +287,10 @@ fn features_follow_the_module_lists() {
     assert!(!stage2.phong && !stage2.oriented && !stage2.texture && !stage2.room);
     assert_eq!(stage2.walk, reference::Walk::Trace);
     let stage4 = Composition::from_modules(stages::stage4::STAGE.modules);
-    assert!(stage4.phong && stage4.shadow && !stage4.oriented);
+    assert!(stage4.phong && !stage4.unlit && stage4.shadow && !stage4.oriented);
     assert!(!Composition::from_modules(stages::stage3::STAGE.modules).shadow);
     let stage10 = Composition::from_modules(stages::stage10::STAGE.modules);
-    assert!(stage10.phong && stage10.shadow && stage10.oriented && stage10.texture && stage10.room);
+    assert!(stage10.phong && stage10.unlit && stage10.shadow && stage10.oriented && stage10.texture && stage10.room);
     assert_eq!(stage10.walk, reference::Walk::Stack);
     let walks: Vec<_> = RAY_STAGES
         .iter()

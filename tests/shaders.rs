@@ -70,23 +70,22 @@ fn errors_name_the_module_and_line() {
     assert!(err.contains("broken.wgsl line 2"), "{err}");
 }
 
-/// Each stage is the one before it with one module added or replaced (stages 3 and 7 also add
-/// the modules their new function calls: the light test and the two new shapes).
+/// Each stage is the one before it with one module added or replaced (stage 3 also adds the
+/// light test and the shade that multiplies by its lighting; stage 7 the two new shapes, and the
+/// shade that leaves the sky box unlit in place of the lit one).
 #[test]
 fn each_stage_changes_little() {
     for pair in RAY_STAGES.windows(2) {
         let (before, after) = (pair[0].modules, pair[1].modules);
         let added = after.iter().filter(|m| !before.contains(m)).count();
         let removed = before.iter().filter(|m| !after.contains(m)).count();
-        let allowed = if pair[1].name == stages::stage7::STAGE.name {
-            3
-        } else if pair[1].name == "stage3" {
-            2
-        } else {
-            1
+        let (allowed, allowed_removed) = match pair[1].name {
+            "stage7" => (4, 2),
+            "stage3" => (3, 1),
+            _ => (1, 1),
         };
         assert!(
-            added <= allowed && removed <= 1,
+            added <= allowed && removed <= allowed_removed,
             "{} -> {}: +{added} -{removed}",
             pair[0].name,
             pair[1].name

@@ -9,13 +9,9 @@
 // points from the eye to the point. WGSL's `reflect(e, n)` mirrors a direction e that arrives
 // at the surface: e - 2 dot(n, e) n. Like the diffuse term, it only reaches a point the light
 // reaches. The light's fields are position, ambient, diffuse, specular and global_ambient; the
-// material's (`m`) ambient, diffuse, specular, shininess and unlit.
+// material's (`m`) ambient, diffuse, specular and shininess.
 fn lighting(r: Ray, h: Hit) -> vec3f {
     let m = material(h.material);
-    // A sky box is not lit: it shows its image as it is.
-    if m.unlit != 0u {
-        return vec3f(1.0);
-    }
     var ads = light.global_ambient + light.ambient * m.ambient;
     if light_visible(h) {
         let to_light = normalize(light.position - h.p);

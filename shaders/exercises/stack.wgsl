@@ -15,7 +15,8 @@
 // `pop()` takes the top one off and returns it (a Pending); `top` is how many wait (0: none).
 // The stack holds STACK_SIZE, room for the rays left waiting when one child of each hit is
 // traced next: push only while `top < STACK_SIZE`. `trace(ray)` gives the closest Hit (`object`
-// -1 for a miss), `lighting(ray, h)` the ADS factor at h for the ray that hit it, and
+// -1 for a miss), `lit(ray, h)` the lighting factor at h for the ray that hit it (1 on an
+// unlit material, such as the sky box's), and
 // `children(e, h, m, w)` a `Children`: its `reflected` and `refracted` rays, and whether each
 // goes on, `reflects` and `refracts`.
 fn raytrace(primary: Ray) -> vec3f {
@@ -26,10 +27,10 @@ fn raytrace(primary: Ray) -> vec3f {
         return vec3f(0.0);
     }
     let m = material(h.material);
-    return lighting(primary, h) * m.base * albedo(h);
+    return lit(primary, h) * m.base * albedo(h);
 }
 
-// The children of the ray e's hit h, on material m, with w = e.weight x lighting(e.ray, h). A hit
+// The children of the ray e's hit h, on material m, with w = e.weight x lit(e.ray, h). A hit
 // of a ray less deep than `params.max_depth` sends on a mirror ray, weighted w x m.reflect, and
 // where m.refract is not 0 a refracted ray, weighted w x m.refract, each one level deeper, and
 // each only if `worth_tracing(its weight)`. The refracted direction is `refract(d, h.n, ratio)`,

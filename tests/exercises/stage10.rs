@@ -119,7 +119,7 @@ pub const CASES: &[Case] = &[
     wrong(
         "stack",
         "the children's weights without the lighting",
-        &[("let w = e.weight * lighting(e.ray, h);", "let w = e.weight;")],
+        &[("let w = e.weight * lit(e.ray, h);", "let w = e.weight;")],
     ),
     wrong(
         "stack",

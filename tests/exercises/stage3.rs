@@ -3,14 +3,12 @@
 
 use super::{Case, same, wrong};
 
-const UNLIT: &str = "if m.unlit != 0u {\n        return vec3f(1.0);\n    }";
 const AMBIENT: &str = "var ads = light.global_ambient + light.ambient * m.ambient;";
 const DIFFUSE: &str = "ads += light.diffuse * m.diffuse * max(cos_theta, 0.0);";
 const SPECULAR: &str = "ads += light.specular * m.specular * pow(max(cos_phi, 0.0), m.shininess);";
 
 pub const CASES: &[Case] = &[
-    // phong: the ambient and diffuse terms, and the unlit sky box
-    wrong("phong", "without the branch for an unlit surface", &[(UNLIT, "")]).saying("stage 7's scene"),
+    // phong: the ambient and diffuse terms
     wrong(
         "phong",
         "the ambient term only where the light is visible",
@@ -19,7 +17,7 @@ pub const CASES: &[Case] = &[
             "var ads = 0.0;\n    if light_visible(h) {\n        ads += light.global_ambient + light.ambient * m.ambient;",
         )],
     )
-    .saying("stage 7's scene"),
+    .saying("stage 4's shadows"),
     wrong("phong", "the diffuse term not clamped at 0", &[("max(cos_theta, 0.0)", "cos_theta")]),
     wrong(
         "phong",
@@ -74,11 +72,6 @@ pub const CASES: &[Case] = &[
     ),
     same(
         "phong",
-        "the unlit surface as a select at the end",
-        &[(UNLIT, ""), ("return vec3f(ads);", "return vec3f(select(ads, 1.0, m.unlit != 0u));")],
-    ),
-    same(
-        "phong",
         "the ambient term added last",
         &[
             (AMBIENT, "var ads = 0.0;"),
@@ -88,7 +81,6 @@ pub const CASES: &[Case] = &[
             ),
         ],
     ),
-    same("phong", "unlit == 1u", &[("m.unlit != 0u", "m.unlit == 1u")]),
     // specular
     wrong(
         "specular",

@@ -40,8 +40,10 @@ pub use raystages::settings::Method;
 /// Which WGSL a stage composes, where the modules differ in what they compute.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Composition {
-    /// `PHONG` rather than `FLAT`.
+    /// `LIT` or `UNLIT`, which multiply by `PHONG`'s lighting, rather than `FLAT`.
     pub phong: bool,
+    /// `UNLIT`: an unlit material (the sky box) is not lit.
+    pub unlit: bool,
     /// `SHADOW` rather than `UNSHADOWED`.
     pub shadow: bool,
     /// `ORIENTED` rather than `ALIGNED`.
@@ -58,8 +60,9 @@ impl Composition {
     ///
     /// # Panics
     /// If the list fills a slot twice or leaves one of `hit_box`, `closest_hit`, `albedo`,
-    /// `shade` and `raytrace` empty, or combines `flat` with a walk that calls `lighting`
-    /// (which only `phong.wgsl` defines): such a shader would not compile either.
+    /// `shade` and `raytrace` empty, or combines `flat` with a walk that calls `lighting`, or the
+    /// stack with a shade other than `unlit`'s (which defines `lit`): such a shader would not
+    /// compile either.
     pub fn from_modules(modules: &[Module]) -> Composition {
         let walk = required(
             "raytrace",
@@ -76,8 +79,12 @@ impl Composition {
             }),
         );
         assert!(
-            shade == Shade::Phong || walk == Walk::Trace,
-            "{walk:?} calls lighting, which flat.wgsl does not define"
+            shade != Shade::Flat || walk == Walk::Trace,
+            "{walk:?} calls lighting, which a stage with flat.wgsl does not compose"
+        );
+        assert!(
+            shade == Shade::Unlit || walk != Walk::Stack,
+            "the stack calls lit, which only unlit.wgsl defines"
         );
         let visibility = filled(modules, |r| match r {
             Role::LightVisible(v) => Some(v),
@@ -105,7 +112,8 @@ impl Composition {
             }),
         );
         Composition {
-            phong: shade == Shade::Phong,
+            phong: shade != Shade::Flat,
+            unlit: shade == Shade::Unlit,
             // Stages without lighting never ask whether the light is visible.
             shadow: visibility == Some(Visibility::Shadow),
             oriented: boxes == Boxes::Oriented,

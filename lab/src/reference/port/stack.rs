@@ -25,7 +25,7 @@ impl<T: Real> CpuTracer<'_, T> {
             let h = self.trace(&e.ray, tally);
             if h.object >= 0 {
                 let m = self.material(&h);
-                let w = e.weight * self.lighting(&e.ray, &h);
+                let w = e.weight * self.lit(&e.ray, &h);
                 if m.base != c(0.0) {
                     color = color + w * m.base * self.albedo(&h);
                 }
