@@ -17,9 +17,8 @@ struct Light {
 }
 
 // How a surface looks. `pattern`: PATTERN_COLOR, PATTERN_TEXTURE (one layer), PATTERN_CHECKER or
-// PATTERN_ROOM_FACES (one layer per room face), constants of the prelude. The weights say what a hit adds to its pixel:
-// base x albedo, plus reflect x (what the mirror ray sees), plus refract x (what the
-// refracted ray sees), all times the lighting.
+// PATTERN_ROOM_FACES (a layer per face). A hit adds to its pixel the lighting times base x albedo
+// + reflect x (what the mirror ray sees) + refract x (what the refracted ray sees).
 struct Material {
     color: vec3f,
     texture: i32,
@@ -86,12 +85,9 @@ struct RenderParams {
     first_row: u32,
 }
 
-// The capacities (MAX_MATERIALS, MAX_SPHERES, MAX_BOXES, MAX_PLANES) and the objects are
-// constants of the prelude that Rust writes from the stage's scene (src/generated.rs):
-// `spheres`, `boxes`, `planes`, `room` and `materials`, with their counts SPHERES, BOXES,
-// PLANES, ROOM and MATERIALS. The driver compiles their values into the code (docs/speed.md,
-// rule 5). The uniform holds what changes while a stage runs: the camera, the light and the
-// render's parameters.
+// The objects (`spheres`, `boxes`, `planes`, `room`, `materials`, and their counts) are constants
+// of the prelude Rust writes from the scene (src/generated.rs), so the driver compiles them into
+// the code (docs/speed.md, rule 5); the uniform holds what changes while a stage runs.
 
 struct Scene {
     camera: Camera,
@@ -101,10 +97,8 @@ struct Scene {
 
 @group(0) @binding(1) var<uniform> scene: Scene;
 
-// The light and the render's parameters, copied out of the uniform by `copy_scene` at the very start of
-// each invocation, before any branch, and read from these copies from then on. On lavapipe a
-// uniform read inside a loop or a branch is made lane by lane, once per pixel of a group of 8;
-// read up front it is made once and stays in registers (docs/speed.md, rule 3).
+// The light and the render's parameters, copied out of the uniform before any branch: lavapipe
+// reads a uniform inside a branch lane by lane, and once up front (docs/speed.md, rule 3).
 var<private> light: Light;
 var<private> params: RenderParams;
 

@@ -272,7 +272,7 @@ pub fn moved_line(home: &RgbaImage, image: &RgbaImage) -> String {
     )
 }
 
-/// "; robust: 12 pixels moved, lecture: 35402": under the robust method, what moving changed by
+/// "; robust: N pixels moved, lecture: M": under the robust method, what moving changed by
 /// each method, each against its own image at home, so that a learner pressing M sees which
 /// keeps the image.
 pub fn methods_line(robust: usize, lecture: usize) -> String {

@@ -109,26 +109,17 @@ fn the_window_repaints_after_restore_and_uncover() {
 /// compiling, and the run would time out.
 #[test]
 fn a_new_depth_compiles_without_freezing_the_window() {
-    if !common::has_xvfb() || !common::has_tools(&["xdotool", "timeout"], "apt-get install xdotool") {
-        return;
-    }
-    let dir = std::env::temp_dir().join(format!("raystages-depth-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("make the test folder");
-    let shot = dir.join("shot.png");
-    let (out, frames) = press_then_close(
+    let Some(pressed) = press(
+        "depth",
         env!("CARGO_BIN_EXE_stage10"),
         "--width 160 --height 120 --depth 6 --threshold 0 --converge 1",
         "frame 1 presented",
         "bracketright",
         r#"sed -n '/while compiling/,$p' "$3" | grep -v "while compiling" | grep -q presented"#,
-        &dir,
-    );
-    assert!(
-        out.status.success(),
-        "the window did not trace the new depth after showing the old image (exit {:?}); frames: {frames:?}; {}",
-        out.status.code(),
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ) else {
+        return;
+    };
+    let frames = &pressed.frames;
     assert!(frames.contains("presented while compiling"), "{frames}");
     let stage = &common::stages::stage10::STAGE;
     let mut tracer = common::tracer(stage, "combined");
@@ -140,13 +131,12 @@ fn a_new_depth_compiles_without_freezing_the_window() {
         ..raystages::RenderOptions::default()
     };
     let headless = tracer.render(common::gpu(), &options).expect("renders").image;
-    let shown = image::open(&shot).expect("a screenshot").into_rgba8();
     assert_shows(
-        &shown,
+        &pressed.shown,
         &headless,
         &format!("the window at depth 7 (frames: {frames:?})"),
     );
-    let _ = std::fs::remove_dir_all(&dir);
+    pressed.done();
 }
 
 /// F moves the scene ten times farther: the window traces it there, by the robust method, and
@@ -154,27 +144,18 @@ fn a_new_depth_compiles_without_freezing_the_window() {
 /// lecture's, as the headless renders count them.
 #[test]
 fn f_moves_the_scene_farther_and_counts_what_changed() {
-    if !common::has_xvfb() || !common::has_tools(&["xdotool", "timeout"], "apt-get install xdotool") {
-        return;
-    }
-    let dir = std::env::temp_dir().join(format!("raystages-far-window-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("make the test folder");
     // The first frame says it counts once the view at home compiles (off the loop); a later
     // one counts; F then compiles the new objects, and a frame after counts there.
-    let (out, frames) = press_then_close(
+    let Some(pressed) = press(
+        "far-window",
         env!("CARGO_BIN_EXE_stage4"),
         "--width 160 --height 120 --far 10000 --converge 1 --method robust",
         "presented; far 1e4, scale 1: [0-9]",
         "f",
         r#"grep -q "presented; far 1e5, scale 1: [0-9]" "$3""#,
-        &dir,
-    );
-    assert!(
-        out.status.success(),
-        "exit {:?}: {}",
-        out.status.code(),
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ) else {
+        return;
+    };
     let stage = &common::stages::stage4::STAGE;
     let (home, layers) = stage.scenes[0].load(None).expect("loads");
     let by = |method| raystages::RenderOptions {
@@ -191,6 +172,7 @@ fn f_moves_the_scene_farther_and_counts_what_changed() {
     };
     let ((robust, at_home, far), (lecture, _, _)) = (moved(Method::Robust), moved(Method::Lecture));
     let line = raystages::placement::moved_line(&at_home, &far) + &raystages::placement::methods_line(robust, lecture);
+    let frames = &pressed.frames;
     assert!(
         frames.contains(
             "frame 1 presented; far 1e4, scale 1: counting what moving changed once the view at home compiles"
@@ -201,44 +183,37 @@ fn f_moves_the_scene_farther_and_counts_what_changed() {
         frames.contains(&format!(" presented; far 1e5, scale 1: {line}")),
         "{line}\n{frames}"
     );
-    let shown = image::open(dir.join("shot.png")).expect("a screenshot").into_rgba8();
-    assert_shows(&shown, &far, "the window at far 1e5");
-    let _ = std::fs::remove_dir_all(&dir);
+    assert_shows(&pressed.shown, &far, "the window at far 1e5");
+    pressed.done();
 }
 
 /// L shows the sky box's labelled faces in place of the sea's, as `--sky labelled` renders them.
 #[test]
 fn l_switches_to_the_labelled_sky() {
-    if !common::has_xvfb() || !common::has_tools(&["xdotool", "timeout"], "apt-get install xdotool") {
-        return;
-    }
-    let dir = std::env::temp_dir().join(format!("raystages-sky-window-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("make the test folder");
     // At the lecture's size, so that the check's line tells the labelled sky from the sea.
-    let (out, frames) = press_then_close(
+    let Some(pressed) = press(
+        "sky-window",
         env!("CARGO_BIN_EXE_stage7"),
         "--converge 1",
         "frame 1 presented",
         "l",
         r#"grep -q "presented; off the lecture's view" "$3""#,
-        &dir,
-    );
+    ) else {
+        return;
+    };
     assert!(
-        out.status.success(),
-        "exit {:?}: {}",
-        out.status.code(),
-        String::from_utf8_lossy(&out.stderr)
+        pressed.frames.contains("presented; off the lecture's view"),
+        "{}",
+        pressed.frames
     );
-    assert!(frames.contains("presented; off the lecture's view"), "{frames}");
     let stage = &common::stages::stage7::STAGE;
     let (scene, layers) = stage.scenes[0]
         .load_with(None, raystages::sky::Sky::Labelled)
         .expect("loads");
     let options = raystages::RenderOptions::default();
     let labelled = common::render_scene(stage, scene, &layers, &options);
-    let shown = image::open(dir.join("shot.png")).expect("a screenshot").into_rgba8();
-    assert_shows(&shown, &labelled, "the window after L");
-    let _ = std::fs::remove_dir_all(&dir);
+    assert_shows(&pressed.shown, &labelled, "the window after L");
+    pressed.done();
 }
 
 /// Left alone, the window converges: after N frames it shows the mean of N samples per pixel,
@@ -298,6 +273,40 @@ fn the_window_converges_to_the_samples_render() {
         last = d;
     }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A key pressed in a stage's window ([`press_then_close`]), in a test folder of its own.
+struct Pressed {
+    dir: std::path::PathBuf,
+    frames: String,
+    /// The last frame the window presented.
+    shown: image::RgbaImage,
+}
+
+impl Pressed {
+    /// Passed: the folder goes (a failing test leaves it, to look at).
+    fn done(self) {
+        let _ = std::fs::remove_dir_all(&self.dir);
+    }
+}
+
+/// [`press_then_close`] in a folder named after `name`, which must exit cleanly: None where
+/// Xvfb or xdotool is missing.
+fn press(name: &str, stage: &str, options: &str, before: &str, key: &str, after: &str) -> Option<Pressed> {
+    if !common::has_xvfb() || !common::has_tools(&["xdotool", "timeout"], "apt-get install xdotool") {
+        return None;
+    }
+    let dir = std::env::temp_dir().join(format!("raystages-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("make the test folder");
+    let (out, frames) = press_then_close(stage, options, before, key, after, &dir);
+    assert!(
+        out.status.success(),
+        "{name}: exit {:?}; frames: {frames:?}; {}",
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let shown = image::open(dir.join("shot.png")).expect("a screenshot").into_rgba8();
+    Some(Pressed { dir, frames, shown })
 }
 
 /// Runs the stage's window with `options`, presses `key` once its frame log has a line
