@@ -286,10 +286,17 @@ MUTANTS = [
     # GL's own figures.
     (
         "about its centre: the robust method traces the scene where it is",
-        "src/tracer/pipelines.rs",
-        "Method::Robust if self.tuning.about_centre => Cow::Owned(self.scene.about_centre()),",
-        "Method::Robust if false => Cow::Owned(self.scene.about_centre()),",
+        "src/tracer/tuning.rs",
+        "Method::Robust if self.about_centre => Cow::Owned(scene.about_centre()),",
+        "Method::Robust if false => Cow::Owned(scene.about_centre()),",
         ["stability:every_stage_against_the_truth", "stability:far_scene_shares"],
+    ),
+    (
+        "the page's exercise check: robust setups traced where they are, not about the centre",
+        "web/src/exercises.rs",
+        "let scene = tuning.scene_for(&placed, options.method).into_owned();",
+        "let scene = placed;",
+        ["web/export:the_exercises_export"],
     ),
     (
         "where it is: the offset's far setup traced about its centre",
@@ -372,7 +379,8 @@ def copy_checkout(root, scratch):
 
 def test_args(test):
     """cargo test's arguments for one entry: a test binary of the root package, "lib" (the lab's
-    unit tests), "framework" (the root package's), or "binary:filter" for the tests of that binary
+    unit tests), "framework" (the root package's), "web/binary" (a test binary of the page's
+    package), or "binary:filter" for the tests of that binary
     whose names contain the filter; "binary@gl:filter" runs them with no Vulkan driver, on
     llvmpipe's GL."""
     name, _, only = test.partition(":")
@@ -381,6 +389,8 @@ def test_args(test):
         args = ["-p", "raystages-lab", "--lib"]
     elif name == "framework":
         args = ["-p", "raystages", "--lib"]
+    elif name.startswith("web/"):
+        args = ["-p", "raystages-web", "--test", name.removeprefix("web/")]
     else:
         args = ["-p", "raystages", "--test", name]
     return args, ([only] if only else [])

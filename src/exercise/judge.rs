@@ -15,7 +15,7 @@ use crate::gpu::Gpu;
 use crate::scene::Scene;
 use crate::shader;
 use crate::stage::Stage;
-use crate::tracer::{RayStats, Tracer, Tuning};
+use crate::tracer::{RayStats, Tracer};
 
 pub use super::where_line::Closeness;
 
@@ -218,10 +218,7 @@ impl<'g> Judge<'g> {
         let tracers = match self.tracers.entry(tracers_key) {
             std::collections::hash_map::Entry::Occupied(e) => e.into_mut(),
             std::collections::hash_map::Entry::Vacant(v) => {
-                let tuning = Tuning {
-                    about_centre: !setup.where_it_is,
-                    ..Tuning::default()
-                };
+                let tuning = setup.tuning();
                 let make = || Tracer::with_tuning(self.gpu, stage.modules, scene.clone(), &layers, tuning);
                 let mut objects = make()?;
                 let texts = stage

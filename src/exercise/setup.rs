@@ -8,6 +8,7 @@ use glam::{Vec3, vec3};
 use crate::placement::Placement;
 use crate::settings::Method;
 use crate::sky::Sky;
+use crate::tracer::Tuning;
 
 /// Where the camera is.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -171,6 +172,15 @@ impl Setup {
         Setup {
             where_it_is: true,
             ..self
+        }
+    }
+
+    /// How the judge's tracers of this setup run: about the scene's centre by the robust method,
+    /// unless the setup is traced where it is.
+    pub fn tuning(&self) -> Tuning {
+        Tuning {
+            about_centre: !self.where_it_is,
+            ..Tuning::default()
         }
     }
 

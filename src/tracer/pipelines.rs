@@ -85,13 +85,9 @@ impl PipelineKey {
 }
 
 impl Tracer {
-    /// The scene as `method` traces it: the robust method's moved so that its objects' centre
-    /// is at the origin (unless [`Tuning::about_centre`] is off).
+    /// The scene as `method` traces it ([`Tuning::scene_for`]).
     pub(super) fn scene_for(&self, method: Method) -> Cow<'_, Scene> {
-        match method {
-            Method::Robust if self.tuning.about_centre => Cow::Owned(self.scene.about_centre()),
-            _ => Cow::Borrowed(&self.scene),
-        }
+        self.tuning.scene_for(&self.scene, method)
     }
 
     fn key(&self, options: &RenderOptions) -> PipelineKey {

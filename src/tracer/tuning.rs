@@ -1,6 +1,10 @@
 //! How the tracer runs its renders on the GPU, apart from what is rendered.
 
+use std::borrow::Cow;
+
 use crate::generated::ROWS_PER_INVOCATION;
+use crate::scene::Scene;
+use crate::settings::Method;
 
 /// How the tracer runs its renders on the GPU, apart from what is rendered ([`RenderOptions`]):
 /// given when the tracer is made ([`Tracer::with_tuning`]). The benchmarks and a few tests
@@ -28,6 +32,15 @@ pub struct Tuning {
 }
 
 impl Tuning {
+    /// The scene as `method` traces it: the robust method's moved so that its objects' centre is
+    /// at the origin, unless [`Tuning::about_centre`] is off.
+    pub fn scene_for<'a>(&self, scene: &'a Scene, method: Method) -> Cow<'a, Scene> {
+        match method {
+            Method::Robust if self.about_centre => Cow::Owned(scene.about_centre()),
+            _ => Cow::Borrowed(scene),
+        }
+    }
+
     /// The pixels one workgroup covers, x by y: its invocations, and their rows.
     pub fn tile(&self) -> [u32; 2] {
         let [x, y] = self.workgroup;

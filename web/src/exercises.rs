@@ -15,7 +15,7 @@ use raystages::exercise::{self, Checked, Exercise, Setup, guard, where_line};
 use raystages::scene::{OBJECT_ROOM, Scene};
 use raystages::sky::LABELLED_FACES;
 use raystages::stage::Stage;
-use raystages::tracer::{self, Tuning};
+use raystages::tracer;
 use raystages::{assets, generated, png, shader};
 
 use super::{File, LABELLED_DIR, pretty};
@@ -99,8 +99,10 @@ fn setup_entry(stage: &'static Stage, e: &Exercise, index: usize, setup: &Setup)
             e.name, setup.name, traced.name, e.module
         )));
     }
-    let (scene, options) = setup.scene_and_options(traced)?;
-    let tuning = Tuning::default();
+    let (placed, options) = setup.scene_and_options(traced)?;
+    // As the judge's tracer traces it: the robust method's about its centre, unless where it is.
+    let tuning = setup.tuning();
+    let scene = tuning.scene_for(&placed, options.method).into_owned();
     let stack = generated::stack_size(traced.features(), &scene, options.max_depth);
     let constants: serde_json::Map<String, Value> =
         tracer::pipeline_constants(traced.modules, &scene, tuning, &options)

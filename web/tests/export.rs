@@ -187,7 +187,9 @@ fn the_exercises_export_is_what_the_judge_traces() {
             for (e, setup) in exported.iter().zip(setups) {
                 let what = format!("{what}, {}", setup.name);
                 let traced = setup.stage(stage).unwrap_or_else(|err| panic!("{err}"));
-                let (scene, layers, options) = setup.load(traced).unwrap_or_else(|err| panic!("{what}: {err}"));
+                let (placed, layers, options) = setup.load(traced).unwrap_or_else(|err| panic!("{what}: {err}"));
+                // The scene as the judge's tracer traces it (the robust method's about its centre).
+                let scene = setup.tuning().scene_for(&placed, options.method).into_owned();
                 assert_eq!(e["name"], setup.name);
                 assert_eq!(e["stage"], traced.name, "{what}");
                 let modules: Vec<&str> = traced.modules.iter().map(|m| m.name).collect();
