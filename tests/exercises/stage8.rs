@@ -217,12 +217,21 @@ pub const CASES: &[Case] = &[
         "the factors the other way round",
         &[("return lighting(r, h) * color;", "return color * lighting(r, h);")],
     ),
-    same(
+    wrong(
         "mirror",
-        "shade written out: albedo times lighting",
+        "shade written out with the lecture's lighting: the sky box lit in the mirror",
         &[(
             "color = shade(mirror_ray, seen);",
             "color = albedo(seen) * lighting(mirror_ray, seen);",
+        )],
+    )
+    .saying("on the reflective box"),
+    same(
+        "mirror",
+        "shade written out: albedo times its lighting, the sky box's unlit",
+        &[(
+            "color = shade(mirror_ray, seen);",
+            "color = albedo(seen) * lit(mirror_ray, seen);",
         )],
     ),
     same(
