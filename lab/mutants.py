@@ -348,6 +348,13 @@ MUTANTS = [
         ["cli:far_writes"],
     ),
     (
+        "on screen: the page's lecture count traced by the robust method",
+        "web/pages/main.js",
+        "      const lecture = { ...now, method: 0 };",
+        "      const lecture = { ...now };",
+        ["web/browser:far_puts"],
+    ),
+    (
         "gl screenshot: where the surface can't be read, the traced image in place of the one drawn",
         "src/window/state.rs",
         "(None, Some(texture)) => self.gpu.read_texture(texture)?,",

@@ -22,12 +22,7 @@ fn window_frames_match_the_headless_render() {
     let resizes: String = sizes.iter().map(|s| format!(" --resize {s}")).collect();
     let script = format!(r#""$1" --frames 20{resizes} --screenshot "$2" > "$3""#);
     let (out, frames) = drive(&script, env!("CARGO_BIN_EXE_stage4"), &dir);
-    assert!(
-        out.status.success(),
-        "the window run failed (exit {:?}); frames: {frames:?}; {}",
-        out.status.code(),
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_ran(&out, &frames, "the window run");
     let shown = image::open(dir.join("shot.png")).expect("a screenshot").into_rgba8();
     let (w, h) = shown.dimensions();
     assert_eq!((w, h), (320, 240), "the last resize took effect");
@@ -89,12 +84,7 @@ fn the_window_repaints_after_restore_and_uncover() {
         wait "$app"
     "#;
     let (out, frames) = drive(script, env!("CARGO_BIN_EXE_stage4"), &dir);
-    assert!(
-        out.status.success(),
-        "the window did not present again after an expose (exit {:?}); frames: {frames:?}; {}",
-        out.status.code(),
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_ran(&out, &frames, "the window that must present again after an expose");
     assert!(frames.contains("frame 3 presented"), "{frames}");
     let shown = image::open(&shot).expect("a screenshot").into_rgba8();
     let headless = common::render(&common::stages::stage4::STAGE, "lecture", 320, 240).image;
@@ -247,12 +237,7 @@ fn the_window_converges_to_the_samples_render() {
     for (n, flip_bound) in [(4, 0.0088), (16, 0.0033)] {
         let script = format!(r#""$1" --width 256 --height 256 --frames {n} --screenshot "$2" > "$3""#);
         let (out, frames) = drive(&script, env!("CARGO_BIN_EXE_stage5"), &dir);
-        assert!(
-            out.status.success(),
-            "exit {:?}: {}",
-            out.status.code(),
-            String::from_utf8_lossy(&out.stderr)
-        );
+        assert_ran(&out, &frames, "the converging window");
         assert!(
             frames.contains(&format!("frame {n} presented; ")) && frames.contains(&format!("; {n} samples")),
             "{frames}"
@@ -299,12 +284,7 @@ fn press(name: &str, stage: &str, options: &str, before: &str, key: &str, after:
     let dir = std::env::temp_dir().join(format!("raystages-{name}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("make the test folder");
     let (out, frames) = press_then_close(stage, options, before, key, after, &dir);
-    assert!(
-        out.status.success(),
-        "{name}: exit {:?}; frames: {frames:?}; {}",
-        out.status.code(),
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_ran(&out, &frames, name);
     let shown = image::open(dir.join("shot.png")).expect("a screenshot").into_rgba8();
     Some(Pressed { dir, frames, shown })
 }
@@ -339,6 +319,16 @@ fn press_then_close(
     "#
     );
     drive(&script, stage, dir)
+}
+
+/// That the window `what` ran and closed cleanly, or its exit, frame log and stderr.
+fn assert_ran(out: &std::process::Output, frames: &str, what: &str) {
+    assert!(
+        out.status.success(),
+        "{what} failed (exit {:?}); frames: {frames:?}; {}",
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr)
+    );
 }
 
 /// Runs `script` under Xvfb, at most a minute, as `sh -c script sh STAGE SHOT LOG` with the
@@ -414,11 +404,7 @@ fn watch_traces_an_edited_module_and_keeps_the_image_on_a_mistake() {
     );
     let (out, frames) = drive(&script, env!("CARGO_BIN_EXE_stage4"), &dir);
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        out.status.success(),
-        "the watched window failed (exit {:?}); frames: {frames:?}; {stderr}",
-        out.status.code()
-    );
+    assert_ran(&out, &frames, "the watched window");
     let error: Vec<&str> = stderr.lines().filter(|l| l.contains("shadow.wgsl line")).collect();
     assert_eq!(error.len(), 1, "one line for the mistake: {stderr}");
     assert!(error[0].starts_with("stage4: shadow.wgsl line "), "{}", error[0]);
@@ -487,12 +473,7 @@ fn the_exercise_window_checks_each_save() {
         start = start.display()
     );
     let (out, frames) = drive(&script, env!("CARGO_BIN_EXE_stage4"), &dir);
-    assert!(
-        out.status.success(),
-        "the exercise window failed (exit {:?}); frames: {frames:?}; {}",
-        out.status.code(),
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_ran(&out, &frames, "the exercise window");
     let first = frames
         .lines()
         .find(|l| l.contains("frame 1 presented"))
@@ -522,7 +503,7 @@ fn the_exercise_window_checks_each_save() {
         answer = answer.display()
     );
     let (out, frames) = drive(&script, env!("CARGO_BIN_EXE_stage4"), &dir);
-    assert!(out.status.success(), "{frames}");
+    assert_ran(&out, &frames, "the exercise window with the answer");
     assert!(frames.contains("the same as the course's in all"), "{frames}");
     let _ = std::fs::remove_dir_all(&dir);
 }

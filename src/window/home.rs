@@ -62,7 +62,12 @@ impl HomeCount {
         if robust {
             needed.extend([(Part::Home, lecture), (Part::LectureHere, lecture)]);
         }
-        for (part, _) in &needed {
+        let parts: &[Part] = if robust {
+            &[Part::Home, Part::LectureHere]
+        } else {
+            &[Part::Home]
+        };
+        for part in parts {
             let scene = match part {
                 Part::Home => view.at_home(),
                 Part::LectureHere => tracer.scene().clone(),

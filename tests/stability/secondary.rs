@@ -46,8 +46,12 @@ fn robust_secondary_rays_leave_their_surface() {
                 let d = Vec3::from_slice(&study.rays[i].dir[..3]);
                 let nf = Vec3::from_slice(&h.n[..3]);
                 sources.push(id);
-                mirror.push(ProbeRay::new(xyz(h.spawn), (d - 2.0 * nf.dot(d) * nf).to_array()));
-                glass.push(ProbeRay::new(xyz(g.spawn), bend_in(d, nf, 1.0 / 1.5).to_array()));
+                // Stage 9's `bend` going in, which never reflects at 1/1.5: WGSL's refract, as glam's.
+                mirror.push(ProbeRay::new(xyz(h.spawn), d.reflect(nf).to_array()));
+                glass.push(ProbeRay::new(
+                    xyz(g.spawn),
+                    d.refract(nf, 1.0 / 1.5).normalize().to_array(),
+                ));
             }
             let (mirror_hits, glass_hits) = (probe(ProbeKind::Hit, &mirror), probe(ProbeKind::Hit, &glass));
             let (mut own, mut off, mut first_off) = (0, 0, None);
@@ -93,11 +97,4 @@ fn robust_secondary_rays_leave_their_surface() {
 /// A probe's f32 point as a ray's origin.
 fn xyz(v: [f32; 4]) -> [f32; 3] {
     [v[0], v[1], v[2]]
-}
-
-/// Stage 9's `bend` going in: the refracted direction, normalised (it never reflects at 1/1.5).
-fn bend_in(d: Vec3, n: Vec3, ratio: f32) -> Vec3 {
-    let cos = n.dot(d);
-    let k = 1.0 - ratio * ratio * (1.0 - cos * cos);
-    (d * ratio - n * (ratio * cos + k.sqrt())).normalize()
 }

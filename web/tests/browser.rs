@@ -270,7 +270,8 @@ fn far_puts_the_scene_where_the_binary_does() {
     // M: the robust method traces the placed scene about its centre, as the binary does.
     page.key("m");
     page.idle();
-    assert_traces(&page, stage4, &placed.about_centre(), "stage4.html at far 1e5, robust");
+    let robust = raystages::tracer::Tuning::default().scene_for(&placed, raystages::Method::Robust);
+    assert_traces(&page, stage4, &robust, "stage4.html at far 1e5, robust");
     // Its line says what each method moved, as the binary's: the robust none, the lecture's acne.
     let status = page.eval("document.getElementById('status').textContent");
     let status = status.as_str().unwrap_or_default();

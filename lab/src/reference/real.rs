@@ -365,7 +365,7 @@ impl<T: Real> M4<T> {
 
     /// `abs(m[3].xyz)`, the translation's size.
     pub(crate) fn abs_translation(&self) -> V3<T> {
-        V3::new(self.cols[3][0], self.cols[3][1], self.cols[3][2]).abs()
+        self.translation().abs()
     }
 
     pub(crate) fn translation(&self) -> V3<T> {
