@@ -174,6 +174,13 @@ impl Page {
         tab.enable_log().expect("Log.enable");
         tab.navigate_to(&format!("{}{path}", session.url)).expect("navigates");
         let page = Page { tab, console };
+        // A busy machine's headless Chromium was seen to stall the fetch of a module script,
+        // which the page's own `fetchOk` cannot ask again: a page whose script has not started
+        // in 20 s is loaded once more, and said so.
+        if !page.becomes("document.body?.dataset.step !== undefined", Duration::from_secs(20)) {
+            println!("{path}: its script had not started in 20 s; loaded again");
+            page.tab.reload(true, None).expect("reloads");
+        }
         page.wait_until("document.body && document.body.dataset.ready === 'yes'", path);
         let refetched = page.eval("JSON.stringify(raystages.page.refetched ?? [])");
         if refetched.as_str().is_some_and(|r| r != "[]") {
@@ -188,6 +195,18 @@ impl Page {
     pub fn eval(&self, js: &str) -> serde_json::Value {
         let result = self.tab.evaluate(js, true).unwrap_or_else(|e| panic!("{js}: {e}"));
         result.value.unwrap_or(serde_json::Value::Null)
+    }
+
+    /// Whether `condition` holds within `limit`.
+    fn becomes(&self, condition: &str, limit: Duration) -> bool {
+        let start = Instant::now();
+        while self.eval(condition) != serde_json::Value::Bool(true) {
+            if start.elapsed() >= limit {
+                return false;
+            }
+            std::thread::sleep(Duration::from_millis(100));
+        }
+        true
     }
 
     pub fn wait_until(&self, condition: &str, what: &str) {
